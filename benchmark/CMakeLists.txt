@@ -1,0 +1,5 @@
+foreach(fragment benchmarks.cmake)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${fragment})
+    include(${CMAKE_CURRENT_SOURCE_DIR}/${fragment})
+  endif()
+endforeach()

@@ -1,0 +1,8 @@
+find_package(CLI11 QUIET)
+find_package(nlohmann_json QUIET)
+
+foreach(fragment tool.cmake volume.cmake)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${fragment})
+    include(${CMAKE_CURRENT_SOURCE_DIR}/${fragment})
+  endif()
+endforeach()

@@ -1,0 +1,149 @@
+// Copyright (c) 2026 The ARAP project.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+
+#ifndef ARAP_IO_BOTSCH08_H
+#define ARAP_IO_BOTSCH08_H
+
+/// \file IO/Botsch08.h
+/// Readers for the selection (`.sel`) and handle transform (`.def`) files of the Botsch & Sorkine 2008
+/// deformation benchmark.
+///
+/// - `.sel`: lines starting with `#` are comments; then one status per vertex, in vertex order:
+///   0 outside the region of interest (fixed), 1 in the region (free), 2 handle (control, in the region).
+/// - `.def`: lines starting with `#` are comments; then 16 numbers, the 4x4 affine handle transform row
+///   by row, mapping each handle vertex's rest position to its target. The last row must be 0 0 0 1.
+
+#include <Eigen/Core>
+
+#include <cmath>
+#include <cstdint>
+#include <fstream>
+#include <istream>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace ARAP {
+namespace IO {
+
+/// A malformed `.sel` or `.def` file; `what()` names the file, the line and the problem.
+class Format_error : public std::runtime_error
+{
+public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Vertex status of a selection file.
+enum class Selection_status : std::uint8_t
+{
+  fixed = 0,
+  roi = 1,
+  control = 2
+};
+
+namespace internal {
+
+inline std::string where(const std::string& name, std::size_t line)
+{
+  return name + ":" + std::to_string(line) + ": ";
+}
+
+// Calls `f(token, line_number)` for every whitespace-separated token outside comment lines.
+template <class F>
+void for_each_token(std::istream& in, const std::string& name, const F& f)
+{
+  std::string line;
+  std::size_t number = 0;
+  while(std::getline(in, line))
+  {
+    ++number;
+    const std::size_t first = line.find_first_not_of(" \t\r");
+    if(first == std::string::npos || line[first] == '#')
+      continue;
+    std::istringstream tokens(line);
+    std::string token;
+    while(tokens >> token)
+      f(token, number);
+  }
+  if(in.bad())
+    throw Format_error(name + ": read error");
+}
+
+} // namespace internal
+
+/// Reads a selection from `in`. `expected_vertices`: the number of vertices of the mesh it goes with
+/// (the count must match), or 0 to accept any count.
+inline std::vector<Selection_status> read_selection(std::istream& in, std::size_t expected_vertices = 0,
+                                                    const std::string& name = "selection")
+{
+  std::vector<Selection_status> status;
+  internal::for_each_token(in, name, [&](const std::string& token, std::size_t line) {
+    if(token.size() != 1 || token[0] < '0' || token[0] > '2')
+      throw Format_error(internal::where(name, line) + "vertex status '" + token.substr(0, 32) +
+                         "' is not 0 (fixed), 1 (region of interest) or 2 (handle)");
+    if(expected_vertices != 0 && status.size() == expected_vertices)
+      throw Format_error(internal::where(name, line) + "more statuses than the mesh's " +
+                         std::to_string(expected_vertices) + " vertices");
+    status.push_back(static_cast<Selection_status>(token[0] - '0'));
+  });
+  if(expected_vertices != 0 && status.size() != expected_vertices)
+    throw Format_error(name + ": " + std::to_string(status.size()) + " vertex statuses for a mesh of " +
+                       std::to_string(expected_vertices) + " vertices");
+  return status;
+}
+
+/// Reads a 4x4 affine handle transform from `in`.
+inline Eigen::Matrix4d read_transform(std::istream& in, const std::string& name = "transform")
+{
+  Eigen::Matrix4d m;
+  std::size_t count = 0;
+  internal::for_each_token(in, name, [&](const std::string& token, std::size_t line) {
+    if(count == 16)
+      throw Format_error(internal::where(name, line) + "more than the 16 numbers of a 4x4 matrix");
+    std::size_t used = 0;
+    double v = 0;
+    try
+    {
+      v = std::stod(token, &used);
+    }
+    catch(const std::exception&)
+    {
+      used = 0;
+    }
+    if(used != token.size())
+      throw Format_error(internal::where(name, line) + "'" + token.substr(0, 32) + "' is not a number");
+    if(!std::isfinite(v))
+      throw Format_error(internal::where(name, line) + "'" + token.substr(0, 32) + "' is not finite");
+    m(Eigen::Index(count / 4), Eigen::Index(count % 4)) = v;
+    ++count;
+  });
+  if(count != 16)
+    throw Format_error(name + ": " + std::to_string(count) + " numbers where a 4x4 matrix needs 16");
+  if(m(3, 0) != 0 || m(3, 1) != 0 || m(3, 2) != 0 || m(3, 3) != 1)
+    throw Format_error(name + ": the last row must be 0 0 0 1 (an affine transform)");
+  if(!(std::abs(m.topLeftCorner<3, 3>().determinant()) > 1e-12))
+    throw Format_error(name + ": the linear part of the transform is singular");
+  return m;
+}
+
+inline std::vector<Selection_status> read_selection(const std::string& path, std::size_t expected_vertices = 0)
+{
+  std::ifstream in(path);
+  if(!in)
+    throw Format_error(path + ": cannot open the selection file");
+  return read_selection(in, expected_vertices, path);
+}
+
+inline Eigen::Matrix4d read_transform(const std::string& path)
+{
+  std::ifstream in(path);
+  if(!in)
+    throw Format_error(path + ": cannot open the transform file");
+  return read_transform(in, path);
+}
+
+} // namespace IO
+} // namespace ARAP
+
+#endif // ARAP_IO_BOTSCH08_H

@@ -1,0 +1,447 @@
+// Copyright (c) 2026 The ARAP project.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+
+#ifndef ARAP_LOCAL_GLOBAL_SOLVER_H
+#define ARAP_LOCAL_GLOBAL_SOLVER_H
+
+/// \file Local_global_solver.h
+/// The mesh-agnostic alternating solver: it sees `Energy_terms` and dense arrays, never a mesh.
+
+#include <ARAP/Closest_rotation_traits_3.h>
+#include <ARAP/Deformation_status.h>
+#include <ARAP/Energy_terms.h>
+#include <ARAP/internal/parallel.h>
+
+#include <Eigen/Core>
+#include <Eigen/SparseCholesky>
+#include <Eigen/SparseCore>
+#include <Eigen/SparseLU>
+
+#include <cmath>
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <memory>
+#include <numeric>
+#include <string>
+#include <type_traits>
+#include <vector>
+
+namespace ARAP {
+
+/// How the smoothness term of smooth-rotation energies reads the neighbours' rotations in a local step.
+enum class Smooth_rotation_update
+{
+  jacobi,      ///< neighbours' rotations of the previous iteration: order-independent, parallel
+  gauss_seidel ///< in place, in cell order, sequential: CGAL's SRE_ARAP
+};
+
+/// Options of `Local_global_solver`, with their defaults.
+struct Solver_options
+{
+  /// Threads of the local step and of the right-hand side: 0 uses every core, 1 the calling thread.
+  /// The result does not depend on it.
+  unsigned threads = 0;
+  Smooth_rotation_update smooth_update = Smooth_rotation_update::jacobi;
+};
+
+/// What `Local_global_solver::run()` did.
+struct Run_report
+{
+  unsigned iterations = 0;          ///< local-global rounds run
+  bool converged = false;           ///< the relative-energy stopping rule was met
+  std::vector<double> energy_trace; ///< full energy after each round (when requested)
+  Deformation_report status;        ///< failure reason; on failure the state passed in is unchanged
+};
+
+/// \ingroup PkgARAPRef
+/// Alternating minimisation of an `Energy_terms` energy.
+///
+/// `factor()` takes the terms, the rest positions `p` (one per point) and which points are free; it
+/// assembles the weighted Laplacian restricted to the free points and factors it once (SPD Cholesky
+/// with AMD ordering; sparse LU if the matrix is not positive definite, as negative cotangent weights can
+/// make it). `run()` then alternates, from the current positions `q` (constrained points hold their
+/// targets) and rotations `R` (one per cell):
+///
+/// - global step: solve `L q_free = b(R)` for the three coordinates;
+/// - local step: per cell, `R_c` = closest rotation to `S_c = sum w (p_i - p_j)(q_i - q_j)^T`
+///   (plus `sum w_cd R_d^T` for the smoothness term);
+///
+/// and stops as `CGAL::Surface_mesh_deformation::deform(iterations, tolerance)` does.
+///
+/// \tparam ClosestRotationTraits a model of CGAL's `DeformationClosestRotationTraits_3`.
+template <class ClosestRotationTraits = Closest_rotation_traits_3>
+class Local_global_solver
+{
+public:
+  typedef Eigen::Vector3d Vector3;
+  typedef Eigen::Matrix3d Matrix3;
+  typedef std::vector<Vector3> Positions;
+  typedef std::vector<Matrix3, Eigen::aligned_allocator<Matrix3>> Rotations;
+  typedef std::function<void(unsigned iteration, double energy)> Progress;
+
+  explicit Local_global_solver(Solver_options options = Solver_options()) : m_options(options) {}
+
+  Solver_options& options() { return m_options; }
+  const Solver_options& options() const { return m_options; }
+
+  bool is_factored() const { return m_factored; }
+  std::size_t num_free() const { return m_free_points.size(); }
+  /// "cholesky" or "lu": which factorization `factor()` ended up with.
+  const char* factorization() const { return m_use_lu ? "lu" : "cholesky"; }
+
+  /// Assembles and factors. `rest` has `terms.num_points` entries, `is_free` too (non-zero: unknown).
+  Deformation_report factor(const Energy_terms& terms, const Positions& rest, const std::vector<char>& is_free)
+  {
+    m_factored = false;
+    m_terms = terms;
+    const std::size_t n = terms.num_points;
+    const std::size_t m = terms.edges.size();
+
+    m_free_index.assign(n, -1);
+    m_free_points.clear();
+    for(std::size_t i = 0; i < n; ++i)
+      if(is_free[i])
+      {
+        m_free_index[i] = static_cast<std::int64_t>(m_free_points.size());
+        m_free_points.push_back(static_cast<std::uint32_t>(i));
+      }
+
+    m_rest_edges.resize(m);
+    m_edge_cell.resize(m);
+    for(std::size_t c = 0; c < terms.num_cells(); ++c)
+      for(std::size_t k = terms.cell_offsets[c]; k < terms.cell_offsets[c + 1]; ++k)
+      {
+        const Weighted_edge& e = terms.edges[k];
+        m_rest_edges[k] = rest[e.i] - rest[e.j];
+        m_edge_cell[k] = static_cast<std::uint32_t>(c);
+      }
+
+    if(Deformation_report r = check_constrained(); !r)
+      return r;
+
+    build_rhs_gather();
+
+    const std::size_t nf = m_free_points.size();
+    std::vector<Eigen::Triplet<double>> triplets;
+    triplets.reserve(4 * m);
+    std::vector<Eigen::Triplet<double>> coupling; // free row, constrained point, -L_fc
+    for(const Weighted_edge& e : terms.edges)
+    {
+      const std::int64_t fi = m_free_index[e.i], fj = m_free_index[e.j];
+      if(fi >= 0)
+        triplets.emplace_back(int(fi), int(fi), e.w);
+      if(fj >= 0)
+        triplets.emplace_back(int(fj), int(fj), e.w);
+      if(fi >= 0 && fj >= 0)
+      {
+        triplets.emplace_back(int(fi), int(fj), -e.w);
+        triplets.emplace_back(int(fj), int(fi), -e.w);
+      }
+      else if(fi >= 0)
+        coupling.emplace_back(int(fi), int(e.j), e.w);
+      else if(fj >= 0)
+        coupling.emplace_back(int(fj), int(e.i), e.w);
+    }
+    Eigen::SparseMatrix<double> L(static_cast<Eigen::Index>(nf), static_cast<Eigen::Index>(nf));
+    L.setFromTriplets(triplets.begin(), triplets.end());
+    m_coupling = Eigen::SparseMatrix<double, Eigen::RowMajor>(static_cast<Eigen::Index>(nf), static_cast<Eigen::Index>(n));
+    m_coupling.setFromTriplets(coupling.begin(), coupling.end());
+
+    m_use_lu = false;
+    m_llt.reset();
+    m_lu.reset();
+    if(nf > 0)
+    {
+      m_llt = std::make_unique<Eigen::SimplicialLLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::AMDOrdering<int>>>();
+      m_llt->compute(L);
+      if(m_llt->info() != Eigen::Success)
+      {
+        m_llt.reset();
+        m_use_lu = true;
+        m_lu = std::make_unique<Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>>>();
+        m_lu->compute(L);
+        if(m_lu->info() != Eigen::Success)
+          return Deformation_report::failure(Deformation_status::factorization_failed,
+                                             "the sparse factorization of the Laplacian failed (" + m_lu->lastErrorMessage() +
+                                               "); check the mesh for degenerate or inverted elements");
+      }
+    }
+    m_factored = true;
+    return Deformation_report::ok();
+  }
+
+  /// One global step: the free entries of `q` are replaced by the solution for the rotations `R`.
+  /// Returns false (and leaves `q` as it was) if the solve produced a non-finite value.
+  bool global_step(Positions& q, const Rotations& R) const
+  {
+    const std::size_t nf = m_free_points.size();
+    if(nf == 0)
+      return true;
+    Eigen::MatrixXd b(static_cast<Eigen::Index>(nf), 3);
+    internal::parallel_chunks(nf, m_options.threads, [&](std::size_t begin, std::size_t end) {
+      for(std::size_t f = begin; f < end; ++f)
+      {
+        Vector3 acc = Vector3::Zero();
+        for(std::size_t t = m_gather_offsets[f]; t < m_gather_offsets[f + 1]; ++t)
+        {
+          const Gather& g = m_gather[t];
+          acc.noalias() += g.signed_w * (R[m_edge_cell[g.edge]] * m_rest_edges[g.edge]);
+        }
+        for(Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(m_coupling, Eigen::Index(f)); it; ++it)
+          acc.noalias() += it.value() * q[std::size_t(it.col())];
+        b.row(Eigen::Index(f)) = acc.transpose();
+      }
+    });
+    const Eigen::MatrixXd x = m_use_lu ? Eigen::MatrixXd(m_lu->solve(b)) : Eigen::MatrixXd(m_llt->solve(b));
+    if(!x.allFinite())
+      return false;
+    for(std::size_t f = 0; f < nf; ++f)
+      q[m_free_points[f]] = x.row(Eigen::Index(f)).transpose();
+    return true;
+  }
+
+  /// One local step: every cell's rotation becomes the closest rotation to its covariance.
+  void local_step(const Positions& q, Rotations& R) const
+  {
+    const std::size_t nc = m_terms.num_cells();
+    const bool sequential = m_terms.has_smoothness() && m_options.smooth_update == Smooth_rotation_update::gauss_seidel;
+    if(sequential)
+    {
+      ClosestRotationTraits traits;
+      for(std::size_t c = 0; c < nc; ++c)
+        R[c] = closest_rotation(traits, covariance(c, q, R));
+      return;
+    }
+    const Rotations previous = m_terms.has_smoothness() ? R : Rotations();
+    const Rotations& neighbours = m_terms.has_smoothness() ? previous : R;
+    internal::parallel_chunks(nc, m_options.threads, [&](std::size_t begin, std::size_t end) {
+      ClosestRotationTraits traits;
+      for(std::size_t c = begin; c < end; ++c)
+        R[c] = closest_rotation(traits, covariance(c, q, neighbours));
+    });
+  }
+
+  /// The fitting part `sum_c sum w |(q_i - q_j) - R_c (p_i - p_j)|^2`: what CGAL's stopping rule uses.
+  double fitting_energy(const Positions& q, const Rotations& R) const
+  {
+    return sum_per_cell([&](std::size_t c) {
+      double e = 0;
+      for(std::size_t k = m_terms.cell_offsets[c]; k < m_terms.cell_offsets[c + 1]; ++k)
+      {
+        const Weighted_edge& t = m_terms.edges[k];
+        e += t.w * ((q[t.i] - q[t.j]) - R[c] * m_rest_edges[k]).squaredNorm();
+      }
+      return e;
+    });
+  }
+
+  /// The smoothness part `sum_c sum w_cd |R_c - R_d|_F^2` (0 without a smoothness term).
+  double smoothness_energy(const Rotations& R) const
+  {
+    if(!m_terms.has_smoothness())
+      return 0;
+    return sum_per_cell([&](std::size_t c) {
+      double e = 0;
+      for(std::size_t k = m_terms.neighbor_offsets[c]; k < m_terms.neighbor_offsets[c + 1]; ++k)
+        e += m_terms.neighbors[k].w * (R[c] - R[m_terms.neighbors[k].cell]).squaredNorm();
+      return e;
+    });
+  }
+
+  double energy(const Positions& q, const Rotations& R) const { return fitting_energy(q, R) + smoothness_energy(R); }
+
+  /// Up to `iterations` rounds of global then local step, from `q` and `R`, with CGAL's stopping rule:
+  /// after each round but the first and the last, stop when the relative change of the energy is below
+  /// `tolerance` (no energy is computed when `tolerance <= 0`). The energy of the rule is the fitting
+  /// energy when smooth rotations are updated Gauss-Seidel (as CGAL), the full energy otherwise.
+  /// On failure `q` and `R` are left as they were.
+  Run_report run(Positions& q, Rotations& R, unsigned iterations, double tolerance, bool record_trace = false,
+                 const Progress& progress = Progress()) const
+  {
+    Run_report report;
+    Positions work_q = q;
+    Rotations work_R = R;
+    const bool cgal_rule = m_options.smooth_update == Smooth_rotation_update::gauss_seidel;
+    double energy_this = 0, energy_last = 0;
+    for(unsigned ite = 0; ite < iterations; ++ite)
+    {
+      if(!global_step(work_q, work_R))
+      {
+        report.status = Deformation_report::failure(Deformation_status::non_finite_result,
+                                                    "the linear solve produced a non-finite position at iteration " +
+                                                      std::to_string(ite + 1) + "; the input was left unchanged");
+        return report;
+      }
+      local_step(work_q, work_R);
+      report.iterations = ite + 1;
+
+      double fitting = std::numeric_limits<double>::quiet_NaN();
+      double full = fitting;
+      const bool rule = tolerance > 0.0 && (ite + 1) < iterations;
+      if(rule || record_trace || progress)
+      {
+        fitting = fitting_energy(work_q, work_R);
+        full = fitting + smoothness_energy(work_R);
+      }
+      if(record_trace)
+        report.energy_trace.push_back(full);
+      if(progress)
+        progress(ite + 1, full);
+      if(rule)
+      {
+        energy_last = energy_this;
+        energy_this = cgal_rule ? fitting : full;
+        if(ite != 0 && std::abs((energy_last - energy_this) / energy_this) < tolerance)
+        {
+          report.converged = true;
+          break;
+        }
+      }
+    }
+    q.swap(work_q);
+    R.swap(work_R);
+    return report;
+  }
+
+private:
+  struct Gather
+  {
+    std::uint32_t edge;
+    double signed_w; // +w when the free point is the edge's i, -w when it is its j
+  };
+
+  template <class F>
+  double sum_per_cell(const F& f) const
+  {
+    // Per-cell values summed in cell order: the same total whatever the number of threads.
+    const std::size_t nc = m_terms.num_cells();
+    std::vector<double> per_cell(nc);
+    internal::parallel_chunks(nc, m_options.threads, [&](std::size_t begin, std::size_t end) {
+      for(std::size_t c = begin; c < end; ++c)
+        per_cell[c] = f(c);
+    });
+    return std::accumulate(per_cell.begin(), per_cell.end(), 0.0);
+  }
+
+  Matrix3 covariance(std::size_t c, const Positions& q, const Rotations& neighbours) const
+  {
+    Matrix3 S = Matrix3::Zero();
+    for(std::size_t k = m_terms.cell_offsets[c]; k < m_terms.cell_offsets[c + 1]; ++k)
+    {
+      const Weighted_edge& t = m_terms.edges[k];
+      S.noalias() += t.w * (m_rest_edges[k] * (q[t.i] - q[t.j]).transpose());
+    }
+    if(m_terms.has_smoothness())
+      for(std::size_t k = m_terms.neighbor_offsets[c]; k < m_terms.neighbor_offsets[c + 1]; ++k)
+        S.noalias() += m_terms.neighbors[k].w * neighbours[m_terms.neighbors[k].cell].transpose();
+    return S;
+  }
+
+  static Matrix3 closest_rotation(ClosestRotationTraits& traits, const Matrix3& S)
+  {
+    Matrix3 R;
+    if constexpr(std::is_same<typename ClosestRotationTraits::Matrix, Matrix3>::value)
+      traits.compute_close_rotation(S, R);
+    else
+    {
+      // The concept gives no element access: build the matrix from rank-one updates e_k s_k^T and read
+      // its columns back as products with the unit vectors.
+      typename ClosestRotationTraits::Matrix m = traits.zero_matrix(), r = traits.identity_matrix();
+      for(int k = 0; k < 3; ++k)
+        traits.add_scalar_t_vector_t_vector_transpose(m, 1.0, traits.vector(k == 0, k == 1, k == 2),
+                                                      traits.vector(S(k, 0), S(k, 1), S(k, 2)));
+      traits.compute_close_rotation(m, r);
+      for(int k = 0; k < 3; ++k)
+      {
+        typename ClosestRotationTraits::Vector col = traits.vector(0, 0, 0);
+        traits.add__scalar_t_matrix_p_scalar_t_matrix__t_vector(col, 1.0, r, 0.0, r, traits.vector(k == 0, k == 1, k == 2));
+        for(int i = 0; i < 3; ++i)
+          R(i, k) = traits.vector_coordinate(col, i);
+      }
+    }
+    return R;
+  }
+
+  // Every connected set of free points (linked by edges of non-zero weight) must reach a constrained
+  // point, or the Laplacian restricted to the free points is singular.
+  Deformation_report check_constrained() const
+  {
+    const std::size_t n = m_terms.num_points;
+    std::vector<std::uint32_t> parent(n);
+    std::iota(parent.begin(), parent.end(), 0u);
+    auto find = [&](std::uint32_t x) {
+      while(parent[x] != x)
+        x = parent[x] = parent[parent[x]];
+      return x;
+    };
+    std::vector<char> anchored(n, 0);
+    for(const Weighted_edge& e : m_terms.edges)
+    {
+      if(e.w == 0)
+        continue;
+      const bool fi = m_free_index[e.i] >= 0, fj = m_free_index[e.j] >= 0;
+      if(fi && fj)
+        parent[find(e.i)] = find(e.j);
+    }
+    for(const Weighted_edge& e : m_terms.edges)
+    {
+      if(e.w == 0)
+        continue;
+      const bool fi = m_free_index[e.i] >= 0, fj = m_free_index[e.j] >= 0;
+      if(fi && !fj)
+        anchored[find(e.i)] = 1;
+      if(fj && !fi)
+        anchored[find(e.j)] = 1;
+    }
+    for(std::uint32_t p : m_free_points)
+      if(!anchored[find(p)])
+      {
+        return Deformation_report::failure(Deformation_status::unconstrained_region,
+                                           unconstrained_message(p, "point"), p);
+      }
+    return Deformation_report::ok();
+  }
+
+  void build_rhs_gather()
+  {
+    const std::size_t nf = m_free_points.size();
+    m_gather_offsets.assign(nf + 1, 0);
+    for(const Weighted_edge& e : m_terms.edges)
+    {
+      if(m_free_index[e.i] >= 0)
+        ++m_gather_offsets[std::size_t(m_free_index[e.i]) + 1];
+      if(m_free_index[e.j] >= 0)
+        ++m_gather_offsets[std::size_t(m_free_index[e.j]) + 1];
+    }
+    std::partial_sum(m_gather_offsets.begin(), m_gather_offsets.end(), m_gather_offsets.begin());
+    m_gather.resize(m_gather_offsets.back());
+    std::vector<std::size_t> fill(m_gather_offsets.begin(), m_gather_offsets.end() - 1);
+    for(std::size_t k = 0; k < m_terms.edges.size(); ++k)
+    {
+      const Weighted_edge& e = m_terms.edges[k];
+      if(m_free_index[e.i] >= 0)
+        m_gather[fill[std::size_t(m_free_index[e.i])]++] = Gather{std::uint32_t(k), e.w};
+      if(m_free_index[e.j] >= 0)
+        m_gather[fill[std::size_t(m_free_index[e.j])]++] = Gather{std::uint32_t(k), -e.w};
+    }
+  }
+
+  Solver_options m_options;
+  Energy_terms m_terms;
+  Positions m_rest_edges;
+  std::vector<std::uint32_t> m_edge_cell;
+  std::vector<std::int64_t> m_free_index;
+  std::vector<std::uint32_t> m_free_points;
+  std::vector<std::size_t> m_gather_offsets;
+  std::vector<Gather> m_gather;
+  Eigen::SparseMatrix<double, Eigen::RowMajor> m_coupling;
+  std::unique_ptr<Eigen::SimplicialLLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::AMDOrdering<int>>> m_llt;
+  std::unique_ptr<Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>>> m_lu;
+  bool m_use_lu = false;
+  bool m_factored = false;
+};
+
+} // namespace ARAP
+
+#endif // ARAP_LOCAL_GLOBAL_SOLVER_H

@@ -1,0 +1,55 @@
+// Copyright (c) 2026 The ARAP project.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+
+#ifndef ARAP_ENERGY_TAGS_H
+#define ARAP_ENERGY_TAGS_H
+
+/// \file energy_tags.h
+/// Tags selecting the ARAP energy, and their correspondence with CGAL's `Deformation_algorithm_tag`.
+
+#include <CGAL/Surface_mesh_deformation.h>
+
+namespace ARAP {
+
+/// Spokes: one rotation per vertex, fitted to its one-ring edges (Sorkine & Alexa 2007); CGAL's ORIGINAL_ARAP.
+struct Spokes_tag
+{
+  static constexpr const char* name() { return "spokes"; }
+};
+
+/// Spokes and rims: one rotation per vertex, fitted to every edge of every incident triangle
+/// (Chao et al. 2010); CGAL's SPOKES_AND_RIMS.
+struct Spokes_and_rims_tag
+{
+  static constexpr const char* name() { return "spokes-and-rims"; }
+};
+
+/// Smooth rotations (Levi & Gotsman 2015): spokes plus `alpha * area * sum |R_i - R_j|^2` over
+/// neighbouring cells, as CGAL's SRE_ARAP.
+struct SR_ARAP_tag
+{
+  static constexpr const char* name() { return "sr-arap"; }
+};
+
+/// The tag of a CGAL `Deformation_algorithm_tag`: `Energy_tag_of<CGAL::ORIGINAL_ARAP>::type` is `Spokes_tag`.
+template <CGAL::Deformation_algorithm_tag tag>
+struct Energy_tag_of;
+template <>
+struct Energy_tag_of<CGAL::ORIGINAL_ARAP>
+{
+  typedef Spokes_tag type;
+};
+template <>
+struct Energy_tag_of<CGAL::SPOKES_AND_RIMS>
+{
+  typedef Spokes_and_rims_tag type;
+};
+template <>
+struct Energy_tag_of<CGAL::SRE_ARAP>
+{
+  typedef SR_ARAP_tag type;
+};
+
+} // namespace ARAP
+
+#endif // ARAP_ENERGY_TAGS_H
