@@ -486,7 +486,10 @@ private:
       is_free[i] = is_roi_vertex(m_ros[i]) && !is_control_vertex(m_ros[i]);
     Deformation_report r = m_solver.factor(terms, m_original, is_free);
     if(!r && r.status == Deformation_status::unconstrained_region)
-      r.message = unconstrained_message(id(m_points[r.index]));
+    {
+      r.index = id(m_points[r.index]);
+      r.message = unconstrained_message(r.index);
+    }
     return r;
   }
 

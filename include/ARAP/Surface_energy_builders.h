@@ -128,7 +128,7 @@ Deformation_report check_cell_faces(const TriangleMesh& tm, const Region& region
   {
     for(halfedge_descriptor h : CGAL::halfedges_around_target((*region.points)[c], tm))
     {
-      if(is_border(h, tm))
+      if(CGAL::is_border(h, tm))
         continue;
       if(next(next(next(h, tm), tm), tm) != h)
       {
@@ -208,7 +208,7 @@ Deformation_report build_surface_energy(const TriangleMesh& tm, const Region& re
     {
       for(halfedge_descriptor h : CGAL::halfedges_around_target(v, tm))
       {
-        if(is_border(h, tm))
+        if(CGAL::is_border(h, tm))
           continue;
         for(halfedge_descriptor g : CGAL::halfedges_around_face(h, tm))
           terms.edges.push_back(Weighted_edge{region.local(target(g, tm)), region.local(source(g, tm)),

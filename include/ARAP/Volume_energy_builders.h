@@ -1,0 +1,231 @@
+// Copyright (c) 2026 The ARAP project.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+
+#ifndef ARAP_VOLUME_ENERGY_BUILDERS_H
+#define ARAP_VOLUME_ENERGY_BUILDERS_H
+
+/// \file Volume_energy_builders.h
+/// Builders of the volume energies: tetrahedra, their rest positions and an energy tag in,
+/// `Energy_terms` out. Every tetrahedral cotangent weight is computed here and nowhere else.
+
+#include <ARAP/Deformation_status.h>
+#include <ARAP/Energy_terms.h>
+#include <ARAP/Tetrahedral_mesh_traits.h>
+#include <ARAP/volume_energy_tags.h>
+
+#include <CGAL/number_utils.h>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <functional>
+#include <sstream>
+#include <type_traits>
+#include <utility>
+#include <vector>
+
+namespace ARAP {
+
+/// The six edges of a tetrahedron (v0, v1, v2, v3), in the order of `tet_cotangent_weights`.
+constexpr int tet_edge_vertices[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
+
+/// Index in `tet_edge_vertices` of the edge (a, b), a != b, in 0..3.
+constexpr int tet_edge_index(int a, int b)
+{
+  return a > b ? tet_edge_index(b, a) : (a == 0 ? b - 1 : (a == 1 ? b + 1 : 5));
+}
+
+/// The per-tetrahedron cotangent weights of the six edges of (p0, p1, p2, p3), in the order of
+/// `tet_edge_vertices`: for edge (i, j), `w_ij = (1/6) l_kl cot(theta_kl)`, with (k, l) the opposite
+/// edge, `l_kl` its length and `theta_kl` the interior dihedral angle at it. They are the
+/// off-diagonal entries, negated, of the linear finite-element stiffness matrix of the tetrahedron,
+/// computed as `w_ij = -V grad(phi_i) . grad(phi_j)` (phi the barycentric coordinates, V the volume),
+/// which needs no angle. A weight is negative when its dihedral angle is obtuse; units: length.
+///
+/// \returns false, leaving `w` unspecified, when the tetrahedron is degenerate: its volume is at most
+/// 1e-12 times the cube of its longest edge (so the test does not depend on the model's scale), or a
+/// coordinate is not finite. `volume`, if given, receives the unsigned volume.
+inline bool tet_cotangent_weights(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, const Eigen::Vector3d& p2,
+                                  const Eigen::Vector3d& p3, std::array<double, 6>& w, double* volume = nullptr)
+{
+  const Eigen::Vector3d* p[4] = {&p0, &p1, &p2, &p3};
+  const double det = (p1 - p0).dot((p2 - p0).cross(p3 - p0));
+  double longest = 0;
+  for(const auto& e : tet_edge_vertices)
+    longest = (std::max)(longest, (*p[e[1]] - *p[e[0]]).squaredNorm());
+  longest = std::sqrt(longest);
+  if(volume)
+    *volume = std::abs(det) / 6;
+  if(!std::isfinite(det) || !(std::abs(det) > 1e-12 * longest * longest * longest))
+    return false;
+  // grad(phi_i) is normal to the face opposite i, scaled so that it rises by 1 from that face to p_i.
+  Eigen::Vector3d grad[4];
+  for(int i = 0; i < 4; ++i)
+  {
+    const Eigen::Vector3d& a = *p[(i + 1) % 4];
+    const Eigen::Vector3d n = (*p[(i + 2) % 4] - a).cross(*p[(i + 3) % 4] - a);
+    grad[i] = n / n.dot(*p[i] - a);
+  }
+  const double V = std::abs(det) / 6;
+  for(int e = 0; e < 6; ++e)
+    w[std::size_t(e)] = -V * grad[tet_edge_vertices[e][0]].dot(grad[tet_edge_vertices[e][1]]);
+  return true;
+}
+
+/// Total unsigned volume of the tetrahedra of `tm`, as tet SR-ARAP scales its smoothness term.
+template <class TetrahedralMesh, class VertexPointMap>
+double tetrahedral_mesh_volume(const TetrahedralMesh& tm, const VertexPointMap& vpm)
+{
+  double volume = 0;
+  for(auto c : ARAP::cells(tm))
+  {
+    Eigen::Vector3d p[4];
+    for(int i = 0; i < 4; ++i)
+    {
+      const auto& q = get(vpm, ARAP::vertex(c, i, tm));
+      p[i] = Eigen::Vector3d(CGAL::to_double(q[0]), CGAL::to_double(q[1]), CGAL::to_double(q[2]));
+    }
+    volume += std::abs((p[1] - p[0]).dot((p[2] - p[0]).cross(p[3] - p[0]))) / 6;
+  }
+  return volume;
+}
+
+/// What a volume builder reads, in dense point indices: the tetrahedra of the region (those the
+/// energy's cells touch), and for vertex-cell energies the first `num_vertex_cells` points as cells,
+/// with the region tetrahedra around each (`incident[incident_offsets[c] .. incident_offsets[c+1])`).
+/// Tetrahedron-cell energies use every region tetrahedron as a cell, in order, and ignore the rest.
+struct Tet_region
+{
+  std::size_t num_points = 0;
+  const std::vector<Eigen::Vector3d>* rest = nullptr;
+  std::vector<std::array<std::uint32_t, 4>> tets;
+  std::size_t num_vertex_cells = 0;
+  std::vector<std::size_t> incident_offsets{0};
+  std::vector<std::uint32_t> incident;
+  /// For messages: the user-facing index of a point, and of a region tetrahedron.
+  std::function<std::size_t(std::uint32_t)> user_vertex;
+  std::function<std::size_t(std::size_t)> user_tet;
+};
+
+namespace internal {
+
+inline Deformation_report tet_weights(const Tet_region& region, std::vector<std::array<double, 6>>& weights)
+{
+  weights.resize(region.tets.size());
+  const std::vector<Eigen::Vector3d>& rest = *region.rest;
+  for(std::size_t t = 0; t < region.tets.size(); ++t)
+  {
+    const auto& v = region.tets[t];
+    double volume = 0;
+    if(!tet_cotangent_weights(rest[v[0]], rest[v[1]], rest[v[2]], rest[v[3]], weights[t], &volume))
+    {
+      std::ostringstream msg;
+      msg << "tetrahedron " << (region.user_tet ? region.user_tet(t) : t) << " (vertices";
+      for(std::uint32_t i : v)
+        msg << ' ' << (region.user_vertex ? region.user_vertex(i) : i);
+      msg << ") has zero volume (" << volume
+          << "), so its cotangent weights are undefined; remove slivers and flat tetrahedra from the mesh "
+             "(e.g. TetGen with a quality bound, or CGAL::tetrahedral_isotropic_remeshing)";
+      return Deformation_report::failure(Deformation_status::degenerate_element, msg.str());
+    }
+  }
+  return Deformation_report::ok();
+}
+
+inline int local_position(const std::array<std::uint32_t, 4>& tet, std::uint32_t point)
+{
+  for(int k = 0; k < 4; ++k)
+    if(tet[std::size_t(k)] == point)
+      return k;
+  return -1;
+}
+
+} // namespace internal
+
+/// Builds the terms of a volume energy over `region`; fails with `degenerate_element` on a zero-volume
+/// region tetrahedron.
+///
+/// - tet spokes: cell of vertex i, one edge (i, j) per neighbour j, weight the sum over the tetrahedra
+///   containing (i, j) of their cotangent weight of (i, j);
+/// - tet spokes and rims: cell of vertex i, all six edges of every tetrahedron around i, each with
+///   that tetrahedron's cotangent weight;
+/// - tet elements: one cell per region tetrahedron, its six edges with its cotangent weights;
+/// - tet SR-ARAP: tet spokes and rims, plus smoothness towards every neighbouring vertex cell j of
+///   cell i, weight `alpha * volume / (number of neighbours of i)` (doc/volume.md explains the scale).
+template <class EnergyTag>
+Deformation_report build_tet_energy(const Tet_region& region, double alpha, double volume, Energy_terms& terms)
+{
+  std::vector<std::array<double, 6>> weights;
+  if(Deformation_report r = internal::tet_weights(region, weights); !r)
+    return r;
+
+  terms = Energy_terms();
+  terms.num_points = region.num_points;
+  constexpr bool smooth = std::is_same<EnergyTag, Tet_SR_ARAP_tag>::value;
+  constexpr bool rims = smooth || std::is_same<EnergyTag, Tet_spokes_and_rims_tag>::value;
+
+  if constexpr(std::is_same<EnergyTag, Tet_elements_tag>::value)
+  {
+    for(std::size_t t = 0; t < region.tets.size(); ++t)
+    {
+      const auto& v = region.tets[t];
+      for(int e = 0; e < 6; ++e)
+        terms.edges.push_back(Weighted_edge{v[std::size_t(tet_edge_vertices[e][0])],
+                                            v[std::size_t(tet_edge_vertices[e][1])], weights[t][std::size_t(e)]});
+      terms.close_cell();
+    }
+    return Deformation_report::ok();
+  }
+  else
+  {
+    if(smooth)
+      terms.neighbor_offsets.push_back(0);
+    std::vector<std::pair<std::uint32_t, double>> spokes; // neighbour, summed weight: a vertex has ~15
+    for(std::size_t c = 0; c < region.num_vertex_cells; ++c)
+    {
+      const std::uint32_t i = static_cast<std::uint32_t>(c);
+      spokes.clear();
+      for(std::size_t k = region.incident_offsets[c]; k < region.incident_offsets[c + 1]; ++k)
+      {
+        const std::uint32_t t = region.incident[k];
+        const auto& v = region.tets[t];
+        if constexpr(rims)
+          for(int e = 0; e < 6; ++e)
+            terms.edges.push_back(Weighted_edge{v[std::size_t(tet_edge_vertices[e][0])],
+                                                v[std::size_t(tet_edge_vertices[e][1])], weights[t][std::size_t(e)]});
+        const int a = internal::local_position(v, i);
+        for(int b = 0; b < 4; ++b)
+        {
+          if(b == a)
+            continue;
+          const double w = weights[t][std::size_t(tet_edge_index(a, b))];
+          auto it = std::find_if(spokes.begin(), spokes.end(), [&](const auto& s) { return s.first == v[std::size_t(b)]; });
+          if(it == spokes.end())
+            spokes.emplace_back(v[std::size_t(b)], w);
+          else
+            it->second += w;
+        }
+      }
+      if constexpr(!rims)
+        for(const auto& s : spokes)
+          terms.edges.push_back(Weighted_edge{i, s.first, s.second});
+      if constexpr(smooth)
+      {
+        for(const auto& s : spokes)
+          if(s.first < region.num_vertex_cells)
+            terms.neighbors.push_back(Cell_neighbor{s.first, alpha * volume / double(spokes.size())});
+        terms.neighbor_offsets.push_back(terms.neighbors.size());
+      }
+      terms.close_cell();
+    }
+    return Deformation_report::ok();
+  }
+}
+
+} // namespace ARAP
+
+#endif // ARAP_VOLUME_ENERGY_BUILDERS_H

@@ -1,0 +1,45 @@
+// Copyright (c) 2026 The ARAP project.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+
+// No include guard on purpose: like CGAL/boost/graph/graph_traits_inheritance_macros.h, this header
+// is included once per derived class, after defining
+//
+//   ARAP_TETRAHEDRAL_MESH_INHERITANCE_CLASS_NAME       the derived class (may name the template params)
+//   ARAP_TETRAHEDRAL_MESH_INHERITANCE_BASE_CLASS_NAME  a model of TetrahedralMesh it derives from
+//   ARAP_TETRAHEDRAL_MESH_INHERITANCE_TEMPLATE_PARAMS  (optional) the template parameter list, e.g.
+//                                                      `class GT, class TDS`
+//
+// and it undefines the three macros. The derived class then models TetrahedralMesh through its base:
+// descriptors, ranges and property maps are the base's.
+//
+//   #define ARAP_TETRAHEDRAL_MESH_INHERITANCE_TEMPLATE_PARAMS class GT, class TDS
+//   #define ARAP_TETRAHEDRAL_MESH_INHERITANCE_CLASS_NAME My_triangulation<GT, TDS>
+//   #define ARAP_TETRAHEDRAL_MESH_INHERITANCE_BASE_CLASS_NAME CGAL::Triangulation_3<GT, TDS>
+//   #include <ARAP/tetrahedral_mesh_traits_inheritance_macros.h>
+
+#include <ARAP/Tetrahedral_mesh_traits.h>
+
+#if !defined(ARAP_TETRAHEDRAL_MESH_INHERITANCE_CLASS_NAME) || !defined(ARAP_TETRAHEDRAL_MESH_INHERITANCE_BASE_CLASS_NAME)
+#error "define ARAP_TETRAHEDRAL_MESH_INHERITANCE_CLASS_NAME and ARAP_TETRAHEDRAL_MESH_INHERITANCE_BASE_CLASS_NAME before including ARAP/tetrahedral_mesh_traits_inheritance_macros.h"
+#else
+
+namespace ARAP {
+
+#ifdef ARAP_TETRAHEDRAL_MESH_INHERITANCE_TEMPLATE_PARAMS
+template <ARAP_TETRAHEDRAL_MESH_INHERITANCE_TEMPLATE_PARAMS>
+#else
+template <>
+#endif
+struct Tetrahedral_mesh_traits<ARAP_TETRAHEDRAL_MESH_INHERITANCE_CLASS_NAME>
+  : Tetrahedral_mesh_traits<ARAP_TETRAHEDRAL_MESH_INHERITANCE_BASE_CLASS_NAME>
+{};
+
+} // namespace ARAP
+
+#undef ARAP_TETRAHEDRAL_MESH_INHERITANCE_CLASS_NAME
+#undef ARAP_TETRAHEDRAL_MESH_INHERITANCE_BASE_CLASS_NAME
+#ifdef ARAP_TETRAHEDRAL_MESH_INHERITANCE_TEMPLATE_PARAMS
+#undef ARAP_TETRAHEDRAL_MESH_INHERITANCE_TEMPLATE_PARAMS
+#endif
+
+#endif

@@ -1,0 +1,315 @@
+// Copyright (c) 2026 The ARAP project.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+
+#ifndef ARAP_TETRAHEDRALIZE_H
+#define ARAP_TETRAHEDRALIZE_H
+
+/// \file tetrahedralize.h
+/// The TetGen bridge: a closed triangle surface in, a `Tetrahedral_mesh_3` of its inside out, with
+/// surface vertex i as tetrahedral vertex i. TetGen is AGPL, so this header is usable only through
+/// the CMake target `ARAP::TetGen_support`.
+
+#ifndef ARAP_TETGEN_ENABLED
+#error "ARAP/tetrahedralize.h needs TetGen: link your target with ARAP::TetGen_support (target_link_libraries(<target> PRIVATE ARAP::TetGen_support)); it defines ARAP_TETGEN_ENABLED and TETLIBRARY. Configure with -DARAP_WITH_TETGEN=ON and TetGen installed (Debian: libtet1.5-dev)."
+#endif
+#ifndef TETLIBRARY
+// TetGen declares its string-switch entry point, and makes its failures throw instead of exit, only
+// for library builds.
+#define TETLIBRARY
+#endif
+
+#include <ARAP/Tetrahedral_mesh_3.h>
+
+#include <CGAL/Named_function_parameters.h>
+#include <CGAL/Polygon_mesh_processing/self_intersections.h>
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/named_params_helper.h>
+
+#include <tetgen.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstddef>
+#include <iomanip>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace ARAP {
+
+/// Why `tetrahedralize()` could not mesh a surface; `what()` says what was wrong and what to do.
+class Tetrahedralization_error : public std::runtime_error
+{
+public:
+  enum Reason
+  {
+    not_triangle_mesh, ///< a face is not a triangle
+    not_closed,        ///< the surface has border edges
+    self_intersecting, ///< two faces intersect, or a face is degenerate
+    non_finite,        ///< a coordinate is NaN or infinite
+    too_small,         ///< fewer than 4 vertices or no face
+    tetgen_failed,     ///< TetGen rejected the switches or gave up; `tetgen_code()` is its code
+    surface_changed    ///< TetGen's output does not keep surface vertex i as vertex i
+  };
+
+  Tetrahedralization_error(Reason r, const std::string& message, int tetgen_code = 0)
+    : std::runtime_error(message), m_reason(r), m_code(tetgen_code)
+  {}
+  Reason reason() const { return m_reason; }
+  /// The integer TetGen threw (see `tetgen_error_message`), 0 if the failure is ours.
+  int tetgen_code() const { return m_code; }
+
+private:
+  Reason m_reason;
+  int m_code;
+};
+
+/// What `tetrahedralize()` did.
+struct Tetrahedralization_report
+{
+  std::string switches;             ///< the TetGen switches used
+  std::size_t surface_vertices = 0; ///< vertices 0..surface_vertices-1 are the surface's
+  std::size_t vertices = 0;
+  std::size_t cells = 0;
+  double seconds = 0; ///< wall time inside TetGen
+};
+
+namespace internal_np {
+enum radius_edge_ratio_t { radius_edge_ratio };
+enum maximum_volume_t { maximum_volume };
+enum preserve_surface_t { preserve_surface };
+enum tetgen_quiet_t { tetgen_quiet };
+enum tetgen_switches_t { tetgen_switches };
+} // namespace internal_np
+
+namespace parameters {
+
+#define ARAP_TETGEN_NAMED_PARAMETER(NAME, TYPE)                                                                    \
+  inline CGAL::Named_function_parameters<TYPE, internal_np::NAME##_t> NAME(TYPE v)                                 \
+  {                                                                                                                \
+    return CGAL::Named_function_parameters<TYPE, internal_np::NAME##_t>(v);                                        \
+  }                                                                                                                \
+  template <class T, class Tag, class Base>                                                                        \
+  CGAL::Named_function_parameters<TYPE, internal_np::NAME##_t, CGAL::Named_function_parameters<T, Tag, Base>> NAME( \
+    TYPE v, const CGAL::Named_function_parameters<T, Tag, Base>& np)                                               \
+  {                                                                                                                \
+    return CGAL::Named_function_parameters<TYPE, internal_np::NAME##_t, CGAL::Named_function_parameters<T, Tag, Base>>( \
+      v, np);                                                                                                      \
+  }
+
+/// Upper bound on the radius-edge ratio of the tetrahedra (TetGen `-q`); 0 asks for no quality
+/// (no Steiner point inside, slivers allowed). Default 2, TetGen's own `-q` default.
+ARAP_TETGEN_NAMED_PARAMETER(radius_edge_ratio, double)
+/// Upper bound on the volume of a tetrahedron (TetGen `-a`), in the surface's units cubed; 0: none.
+ARAP_TETGEN_NAMED_PARAMETER(maximum_volume, double)
+/// No Steiner point on the surface (TetGen `-Y`), so that its triangles are faces of the mesh and it
+/// has no vertex but the surface's on it. Default true; false lets TetGen split surface triangles,
+/// the surface vertices still come first.
+ARAP_TETGEN_NAMED_PARAMETER(preserve_surface, bool)
+/// No TetGen output on stdout (TetGen `-Q`). Default true.
+ARAP_TETGEN_NAMED_PARAMETER(tetgen_quiet, bool)
+/// TetGen's switches as one string, replacing all of the above (the tool's `--tetgen SWITCHES`),
+/// e.g. "pq1.2a0.001YQ". Must tetrahedralize a PLC (`p`); output-file switches have no effect.
+ARAP_TETGEN_NAMED_PARAMETER(tetgen_switches, std::string)
+
+#undef ARAP_TETGEN_NAMED_PARAMETER
+
+} // namespace parameters
+
+/// The sentence for an integer thrown by TetGen 1.5 (its `terminatetetgen` codes).
+inline std::string tetgen_error_message(int code)
+{
+  switch(code)
+  {
+    case 1: return "TetGen ran out of memory; lower the quality bound or raise the maximum volume";
+    case 2: return "TetGen hit an internal error; try other switches (e.g. without a quality bound)";
+    case 3: return "TetGen found a self-intersection of the surface; repair it first (CGAL::Polygon_mesh_processing::autorefine or remove_self_intersections)";
+    case 4: return "TetGen found a very small input feature; remove tiny edges or faces (or pass TetGen's -T with a smaller tolerance)";
+    case 5: return "TetGen found two very close input facets; keep the surface preserved (-Y) or remove near-duplicate faces";
+    case 10: return "TetGen found an input error (invalid switches or an invalid surface)";
+    default: return "TetGen failed with code " + std::to_string(code);
+  }
+}
+
+/// \ingroup PkgARAPRef
+/// Tetrahedralizes the inside of the closed triangle surface `surface` with TetGen into `out`.
+/// Surface vertex `v` is tetrahedral vertex `get(vertex_index_map, v)` (the vertex's position in
+/// `vertices(surface)` for the default index map), with the same coordinates; TetGen's Steiner
+/// points follow.
+///
+/// The surface is checked first (triangles only, finite coordinates, closed, no self-intersection or
+/// degenerate face, with CGAL), so that TetGen never sees an input it is known to fail on; what TetGen
+/// still throws becomes a `Tetrahedralization_error`, never an exit of the process (the library build
+/// of TetGen 1.5 throws an int where the program would call `exit`).
+///
+/// \param np the surface's `CGAL::parameters::vertex_point_map` and `vertex_index_map`, and
+/// | name | type | default |
+/// |---|---|---|
+/// | `ARAP::parameters::radius_edge_ratio` | `double` | 2 (TetGen `-q`), 0: no bound |
+/// | `ARAP::parameters::maximum_volume` | `double` | 0: no bound (TetGen `-a`) |
+/// | `ARAP::parameters::preserve_surface` | `bool` | true (TetGen `-Y`) |
+/// | `ARAP::parameters::tetgen_quiet` | `bool` | true (TetGen `-Q`) |
+/// | `ARAP::parameters::tetgen_switches` | `std::string` | built from the above, plus `pzJ` |
+/// \throws Tetrahedralization_error on an unmeshable surface or a TetGen failure; `out` is then unchanged.
+template <class TriangleMesh, class Point, class NamedParameters = CGAL::parameters::Default_named_parameters>
+Tetrahedralization_report tetrahedralize(const TriangleMesh& surface, Tetrahedral_mesh_3<Point>& out,
+                                         const NamedParameters& np = CGAL::parameters::default_values())
+{
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  typedef Tetrahedralization_error Error;
+  typedef typename boost::graph_traits<TriangleMesh>::vertex_descriptor vertex_descriptor;
+  typedef typename boost::graph_traits<TriangleMesh>::halfedge_descriptor halfedge_descriptor;
+
+  const auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point), get_const_property_map(CGAL::vertex_point, surface));
+  const auto vim = CGAL::get_initialized_vertex_index_map(surface, np);
+  const std::size_t n = static_cast<std::size_t>(num_vertices(surface));
+
+  if(n < 4 || faces(surface).empty())
+    throw Error(Error::too_small, "tetrahedralize: the surface has " + std::to_string(n) +
+                                    " vertices and " + std::to_string(faces(surface).size()) +
+                                    " faces; a closed surface needs at least 4 vertices");
+  if(!CGAL::is_triangle_mesh(surface))
+    throw Error(Error::not_triangle_mesh, "tetrahedralize: the surface has non-triangle faces; triangulate it first "
+                                          "(CGAL::Polygon_mesh_processing::triangulate_faces)");
+  std::vector<double> coordinates(3 * n);
+  for(vertex_descriptor v : vertices(surface))
+  {
+    const std::size_t i = static_cast<std::size_t>(get(vim, v));
+    const auto& p = get(vpm, v);
+    for(int k = 0; k < 3; ++k)
+    {
+      coordinates[3 * i + std::size_t(k)] = CGAL::to_double(p[k]);
+      if(!std::isfinite(coordinates[3 * i + std::size_t(k)]))
+        throw Error(Error::non_finite, "tetrahedralize: vertex " + std::to_string(i) +
+                                         " has a non-finite coordinate; fix the surface");
+    }
+  }
+  if(!CGAL::is_closed(surface))
+  {
+    std::size_t border = 0;
+    for(halfedge_descriptor h : halfedges(surface))
+      border += is_border(h, surface) ? 1 : 0;
+    throw Error(Error::not_closed, "tetrahedralize: the surface is not closed (" + std::to_string(border) +
+                                     " border edges), so it bounds no volume; close its holes first "
+                                     "(CGAL::Polygon_mesh_processing::triangulate_hole) or deform it with "
+                                     "ARAP::Surface_deformation_3");
+  }
+  // TetGen's own self-intersection detection is where its program exits and its library may loop
+  // or crash in some 1.5 paths: checking here means it only sees surfaces it can mesh.
+  if(CGAL::Polygon_mesh_processing::does_self_intersect(surface, CGAL::parameters::vertex_point_map(vpm)))
+    throw Error(Error::self_intersecting,
+                "tetrahedralize: the surface self-intersects or has a degenerate (zero-area) face; repair it "
+                "first (CGAL::Polygon_mesh_processing::remove_degenerate_faces, autorefine)");
+
+  std::string switches = choose_parameter(get_parameter(np, internal_np::tetgen_switches), std::string());
+  if(switches.empty())
+  {
+    const double ratio = choose_parameter(get_parameter(np, internal_np::radius_edge_ratio), 2.0);
+    const double volume = choose_parameter(get_parameter(np, internal_np::maximum_volume), 0.0);
+    std::ostringstream s;
+    s << std::setprecision(17) << "pzJ";
+    if(choose_parameter(get_parameter(np, internal_np::preserve_surface), true))
+      s << 'Y';
+    if(ratio > 0)
+      s << 'q' << ratio;
+    if(volume > 0)
+      s << 'a' << volume;
+    if(choose_parameter(get_parameter(np, internal_np::tetgen_quiet), true))
+      s << 'Q';
+    switches = s.str();
+  }
+
+  tetgenio in, result;
+  in.firstnumber = 0;
+  in.numberofpoints = static_cast<int>(n);
+  in.pointlist = new REAL[3 * n];
+  std::copy(coordinates.begin(), coordinates.end(), in.pointlist);
+  in.numberoffacets = static_cast<int>(faces(surface).size());
+  in.facetlist = new tetgenio::facet[std::size_t(in.numberoffacets)];
+  int f_index = 0;
+  for(auto f : faces(surface))
+  {
+    tetgenio::facet& facet = in.facetlist[f_index++];
+    tetgenio::init(&facet);
+    facet.numberofpolygons = 1;
+    facet.polygonlist = new tetgenio::polygon[1];
+    tetgenio::init(&facet.polygonlist[0]);
+    facet.polygonlist[0].numberofvertices = 3;
+    facet.polygonlist[0].vertexlist = new int[3];
+    int k = 0;
+    for(halfedge_descriptor h : CGAL::halfedges_around_face(halfedge(f, surface), surface))
+      facet.polygonlist[0].vertexlist[k++] = static_cast<int>(get(vim, target(h, surface)));
+  }
+
+  tetgenbehavior behavior;
+  std::vector<char> buffer(switches.begin(), switches.end());
+  buffer.push_back('\0');
+  const auto start = std::chrono::steady_clock::now();
+  try
+  {
+    if(!behavior.parse_commandline(buffer.data()))
+      throw Error(Error::tetgen_failed, "tetrahedralize: TetGen rejected the switches \"" + switches + "\"", 10);
+    if(!behavior.plc)
+      throw Error(Error::tetgen_failed, "tetrahedralize: the switches \"" + switches +
+                                          "\" do not mesh a surface; they must include 'p'");
+    ::tetrahedralize(&behavior, &in, &result);
+  }
+  catch(int code)
+  {
+    throw Error(Error::tetgen_failed, "tetrahedralize: " + tetgen_error_message(code) + " (switches \"" + switches + "\")",
+                code);
+  }
+  Tetrahedralization_report report;
+  report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  report.switches = switches;
+  report.surface_vertices = n;
+
+  const int first = result.firstnumber;
+  if(result.numberofpoints < int(n) || result.numberoftetrahedra <= 0 || result.numberofcorners < 4)
+    throw Error(Error::tetgen_failed, "tetrahedralize: TetGen returned " + std::to_string(result.numberofpoints) +
+                                        " points and " + std::to_string(result.numberoftetrahedra) +
+                                        " tetrahedra for a surface of " + std::to_string(n) + " vertices");
+  for(std::size_t i = 0; i < 3 * n; ++i)
+    if(result.pointlist[i] != coordinates[i])
+      throw Error(Error::surface_changed, "tetrahedralize: TetGen moved or renumbered surface vertex " +
+                                            std::to_string(i / 3) + "; do not pass switches that jettison or "
+                                            "reorder vertices, or merge duplicate vertices first");
+
+  Tetrahedral_mesh_3<Point> mesh;
+  mesh.points().reserve(std::size_t(result.numberofpoints));
+  for(int i = 0; i < result.numberofpoints; ++i)
+    mesh.points().emplace_back(result.pointlist[3 * i], result.pointlist[3 * i + 1], result.pointlist[3 * i + 2]);
+  mesh.cells().reserve(std::size_t(result.numberoftetrahedra));
+  std::vector<char> used(n, 0);
+  for(int t = 0; t < result.numberoftetrahedra; ++t)
+  {
+    typename Tetrahedral_mesh_3<Point>::Cell cell;
+    for(int k = 0; k < 4; ++k)
+    {
+      const int v = result.tetrahedronlist[t * result.numberofcorners + k] - first;
+      if(v < 0 || v >= result.numberofpoints)
+        throw Error(Error::tetgen_failed, "tetrahedralize: TetGen returned an invalid vertex index");
+      cell[std::size_t(k)] = std::size_t(v);
+      if(std::size_t(v) < n)
+        used[std::size_t(v)] = 1;
+    }
+    mesh.cells().push_back(cell);
+  }
+  for(std::size_t i = 0; i < n; ++i)
+    if(!used[i])
+      throw Error(Error::surface_changed, "tetrahedralize: surface vertex " + std::to_string(i) +
+                                            " is in no tetrahedron (TetGen merged it with another at the same position); merge "
+                                            "duplicate points first (e.g. through a polygon soup and "
+                                            "CGAL::Polygon_mesh_processing::merge_duplicate_points_in_polygon_soup)");
+  report.vertices = mesh.number_of_vertices();
+  report.cells = mesh.number_of_cells();
+  out = std::move(mesh);
+  return report;
+}
+
+} // namespace ARAP
+
+#endif // ARAP_TETRAHEDRALIZE_H

@@ -1,0 +1,5 @@
+cmake_minimum_required(VERSION 3.16)
+project(arap_consumer LANGUAGES CXX)
+find_package(ARAP REQUIRED)
+add_executable(consumer consumer.cpp)
+target_link_libraries(consumer PRIVATE ARAP::ARAP)

@@ -1,0 +1,727 @@
+// Properties of the surface deformation that need no oracle: genericity over mesh types, closed-form
+// invariants, bad input, the one-off function, the readers, and the solver on hand-made terms.
+#include "test_support.h"
+
+#include <ARAP/Local_global_solver.h>
+#include <ARAP/Surface_deformation_3.h>
+#include <ARAP/deform_surface.h>
+
+#include <CGAL/Polyhedron_3.h>
+#include <CGAL/Polyhedron_items_with_id_3.h>
+#include <CGAL/boost/graph/copy_face_graph.h>
+#include <CGAL/boost/graph/generators.h>
+#include <CGAL/boost/graph/graph_traits_Polyhedron_3.h>
+#include <CGAL/boost/graph/IO/OFF.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+
+#ifdef ARAP_TEST_OPENMESH
+#include <OpenMesh/Core/Mesh/PolyMesh_ArrayKernelT.hh>
+#include <CGAL/boost/graph/graph_traits_PolyMesh_ArrayKernelT.h>
+#endif
+
+#include <Eigen/Geometry>
+
+#include <fstream>
+#include <random>
+#include <sstream>
+
+using namespace arap_test;
+
+namespace {
+
+const std::string genericity_model = "cactus";
+
+// A user point map over storage outside the mesh, indexed by vertex index.
+struct Index_map
+{
+  typedef Mesh::Vertex_index key_type;
+  typedef Point value_type;
+  typedef Point& reference;
+  typedef boost::lvalue_property_map_tag category;
+  Point* base;
+  friend Point& get(const Index_map& m, key_type v) { return m.base[v.idx()]; }
+  friend void put(const Index_map& m, key_type v, const Point& p) { m.base[v.idx()] = p; }
+};
+
+// Runs the same deformation on any FaceGraph read from the model's OFF file, and returns the positions
+// in file order. Vertex i of the file is the i-th vertex of `vertices(g)` for every model used here.
+template <class Graph, class EnergyTag = ARAP::Spokes_and_rims_tag, class Vpm = CGAL::Default, class NP>
+std::vector<Point> deform_any(Graph& g, const NP& np)
+{
+  const Model& m = model(genericity_model);
+  typedef typename boost::graph_traits<Graph>::vertex_descriptor V;
+  std::vector<V> vs(vertices(g).begin(), vertices(g).end());
+  EXPECT_EQ(vs.size(), num_vertices(m.mesh));
+  ARAP::Surface_deformation_3<Graph, EnergyTag, Vpm> d(g, np);
+  typedef typename ARAP::Surface_deformation_3<Graph, EnergyTag, Vpm>::Point P;
+  for(std::size_t i = 0; i < vs.size(); ++i)
+  {
+    if(m.is_roi(i))
+      d.insert_roi_vertex(vs[i]);
+    if(m.is_control(i))
+      d.insert_control_vertex(vs[i]);
+  }
+  for(std::size_t i = 0; i < vs.size(); ++i)
+    if(m.is_control(i))
+    {
+      const Point t = m.target(m.mesh.point(Mesh::Vertex_index(static_cast<unsigned>(i))));
+      d.set_target_position(vs[i], P(t.x(), t.y(), t.z()));
+    }
+  EXPECT_TRUE(d.deform(10, 0)) << d.last_report().message;
+  auto vpm = CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, CGAL::internal_np::vertex_point),
+                                                get(CGAL::vertex_point, g));
+  std::vector<Point> out;
+  for(V v : vs)
+  {
+    const auto& p = get(vpm, v);
+    out.emplace_back(CGAL::to_double(p[0]), CGAL::to_double(p[1]), CGAL::to_double(p[2]));
+  }
+  return out;
+}
+
+template <class Graph, class NP = CGAL::parameters::Default_named_parameters>
+void read_off(Graph& g, const NP& np = CGAL::parameters::default_values())
+{
+  std::ifstream in(data_path("botsch08/" + genericity_model + ".off"));
+  ASSERT_TRUE(CGAL::IO::read_OFF(in, g, np));
+}
+
+std::vector<Point> reference_positions()
+{
+  static std::vector<Point> ref;
+  if(ref.empty())
+  {
+    Mesh m = model(genericity_model).mesh;
+    ref = deform_any(m, CGAL::parameters::default_values());
+  }
+  return ref;
+}
+
+void expect_same_as_reference(const std::vector<Point>& p)
+{
+  EXPECT_LE(max_deviation(reference_positions(), p) / bbox_diagonal(model(genericity_model).mesh), 1e-12);
+}
+
+TEST(Genericity, polyhedron_without_ids)
+{
+  CGAL::Polyhedron_3<K> g;
+  read_off(g);
+  expect_same_as_reference(deform_any(g, CGAL::parameters::default_values()));
+}
+
+TEST(Genericity, polyhedron_with_ids)
+{
+  CGAL::Polyhedron_3<K, CGAL::Polyhedron_items_with_id_3> g;
+  read_off(g);
+  expect_same_as_reference(deform_any(g, CGAL::parameters::default_values()));
+}
+
+TEST(Genericity, polyhedron_epick_with_user_vertex_index_map)
+{
+  typedef CGAL::Exact_predicates_inexact_constructions_kernel Epick;
+  typedef CGAL::Polyhedron_3<Epick> Poly;
+  Poly g;
+  read_off(g);
+  std::map<boost::graph_traits<Poly>::vertex_descriptor, std::size_t> ids;
+  std::size_t n = 0;
+  // Reverse numbering: any bijection onto [0, n) must do.
+  for(auto v : vertices(g))
+    ids[v] = num_vertices(g) - 1 - n++;
+  expect_same_as_reference(deform_any(g, CGAL::parameters::vertex_index_map(boost::make_assoc_property_map(ids))));
+}
+
+#ifdef ARAP_TEST_OPENMESH
+// CGAL's OpenMesh vertex_point map rounds every written point to float, so the test reads and writes
+// OpenMesh's double points through a map of its own; the graph itself goes through CGAL's graph traits.
+struct Traits_3d : OpenMesh::DefaultTraits
+{
+  typedef OpenMesh::Vec3d Point;
+};
+typedef OpenMesh::PolyMesh_ArrayKernelT<Traits_3d> Open_mesh;
+
+struct Open_mesh_point_map
+{
+  typedef boost::graph_traits<Open_mesh>::vertex_descriptor key_type;
+  typedef Point value_type;
+  typedef Point reference;
+  typedef boost::read_write_property_map_tag category;
+  Open_mesh* mesh;
+  friend Point get(const Open_mesh_point_map& m, key_type v)
+  {
+    const OpenMesh::Vec3d& p = m.mesh->point(v);
+    return Point(p[0], p[1], p[2]);
+  }
+  friend void put(const Open_mesh_point_map& m, key_type v, const Point& p)
+  {
+    m.mesh->set_point(v, OpenMesh::Vec3d(p.x(), p.y(), p.z()));
+  }
+};
+
+TEST(Genericity, openmesh)
+{
+  Open_mesh g;
+  Open_mesh_point_map vpm{&g};
+  read_off(g, CGAL::parameters::vertex_point_map(vpm));
+  expect_same_as_reference(deform_any<Open_mesh, ARAP::Spokes_and_rims_tag, Open_mesh_point_map>(
+    g, CGAL::parameters::vertex_point_map(vpm)));
+}
+#endif
+
+TEST(Genericity, custom_vertex_point_map)
+{
+  // Positions kept outside the mesh, in a vector indexed by vertex index; the mesh's own points are
+  // garbage and must be neither read nor written.
+  Mesh g = model(genericity_model).mesh;
+  std::vector<Point> storage = positions(g);
+  for(auto v : vertices(g))
+    g.point(v) = Point(1e300, 0, 0);
+  Index_map map{storage.data()};
+  const std::vector<Point> out = deform_any<Mesh, ARAP::Spokes_and_rims_tag, Index_map>(g, CGAL::parameters::vertex_point_map(map));
+  expect_same_as_reference(out);
+  expect_same_as_reference(storage);
+  for(auto v : vertices(g))
+    EXPECT_EQ(g.point(v).x(), 1e300);
+}
+
+// --- Closed forms and invariants -------------------------------------------------------------------
+
+// A rigid motion of every constrained vertex has zero energy, so the iteration must reach it. The ROI
+// is the whole mesh; the controls are the model's fixed part, its handles and every third free vertex,
+// so that plain local-global converges in a few hundred rounds.
+template <class EnergyTag>
+void rigid_motion_is_reproduced(unsigned iterations, ARAP::Smooth_rotation_update update = ARAP::Smooth_rotation_update::jacobi)
+{
+  const Model& m = model("cactus");
+  Mesh g = m.mesh;
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(0.5, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+  const Eigen::Vector3d t(0.3, -0.2, 0.7);
+  auto motion = [&](const Point& p) {
+    const Eigen::Vector3d q = R * Eigen::Vector3d(p.x(), p.y(), p.z()) + t;
+    return Point(q.x(), q.y(), q.z());
+  };
+  auto constrained = [&](vertex_descriptor v) { return !m.is_roi(v.idx()) || v.idx() % 3 == 0; };
+  ARAP::Surface_deformation_3<Mesh, EnergyTag> d(g);
+  d.set_smooth_rotation_update(update);
+  std::size_t free = 0;
+  for(auto v : vertices(g))
+  {
+    d.insert_roi_vertex(v);
+    if(constrained(v))
+      d.insert_control_vertex(v);
+    else
+      ++free;
+  }
+  ASSERT_GT(free, num_vertices(g) / 3);
+  for(auto v : vertices(g))
+    if(constrained(v))
+      d.set_target_position(v, motion(m.mesh.point(v)));
+  ASSERT_TRUE(d.deform(iterations, 0)) << d.last_report().message;
+  double dev = 0;
+  for(auto v : vertices(g))
+    dev = (std::max)(dev, std::sqrt(CGAL::squared_distance(g.point(v), motion(m.mesh.point(v)))));
+  EXPECT_LE(dev / bbox_diagonal(m.mesh), 1e-9) << EnergyTag::name();
+}
+
+TEST(Invariants, rigid_motion_spokes) { rigid_motion_is_reproduced<ARAP::Spokes_tag>(300); }
+TEST(Invariants, rigid_motion_spokes_and_rims) { rigid_motion_is_reproduced<ARAP::Spokes_and_rims_tag>(300); }
+TEST(Invariants, rigid_motion_sr_arap)
+{
+  // The smoothness term couples the rotations across the mesh, which slows plain iterations down.
+  rigid_motion_is_reproduced<ARAP::SR_ARAP_tag>(2000, ARAP::Smooth_rotation_update::jacobi);
+  rigid_motion_is_reproduced<ARAP::SR_ARAP_tag>(1000, ARAP::Smooth_rotation_update::gauss_seidel);
+}
+
+// Each global step minimises the energy over positions and each local step over rotations, so the
+// energy after each round never exceeds the one before.
+template <class EnergyTag>
+void energy_never_rises(const std::string& name)
+{
+  const Model& m = model(name);
+  Mesh g = m.mesh;
+  ARAP::Surface_deformation_3<Mesh, EnergyTag> d(g);
+  select(d, m, g);
+  set_targets(d, m, g);
+  d.set_record_energy(true);
+  ASSERT_TRUE(d.deform(60, 0));
+  const std::vector<double>& e = d.last_run().energy_trace;
+  ASSERT_EQ(e.size(), 60u);
+  for(std::size_t k = 1; k < e.size(); ++k)
+    EXPECT_LE(e[k], e[k - 1] * (1 + 1e-12)) << name << " " << EnergyTag::name() << " round " << k;
+  EXPECT_LT(e.back(), e.front());
+}
+
+TEST(Invariants, energy_never_rises_spokes)
+{
+  for(const char* n : {"bar", "cactus", "cylinder"})
+    energy_never_rises<ARAP::Spokes_tag>(n);
+}
+TEST(Invariants, energy_never_rises_spokes_and_rims)
+{
+  for(const char* n : {"bar", "cactus", "cylinder"})
+    energy_never_rises<ARAP::Spokes_and_rims_tag>(n);
+}
+
+// Relabelling: the cactus with its vertices and faces shuffled, the same selection shuffled alike,
+// gives the same positions under the new labels.
+template <class EnergyTag>
+double relabelling_deviation(ARAP::Smooth_rotation_update update)
+{
+  const Model& m = model("cactus");
+  const std::size_t n = num_vertices(m.mesh);
+  std::vector<std::size_t> perm(n); // new index of old vertex i
+  std::iota(perm.begin(), perm.end(), 0);
+  std::mt19937 rng(7);
+  std::shuffle(perm.begin(), perm.end(), rng);
+  std::vector<std::size_t> inverse(n);
+  for(std::size_t i = 0; i < n; ++i)
+    inverse[perm[i]] = i;
+
+  Mesh shuffled;
+  for(std::size_t k = 0; k < n; ++k)
+    shuffled.add_vertex(m.mesh.point(Mesh::Vertex_index(unsigned(inverse[k]))));
+  std::vector<Mesh::Face_index> faces(m.mesh.faces().begin(), m.mesh.faces().end());
+  std::shuffle(faces.begin(), faces.end(), rng);
+  for(auto f : faces)
+  {
+    std::vector<Mesh::Vertex_index> vs;
+    for(auto v : vertices_around_face(halfedge(f, m.mesh), m.mesh))
+      vs.push_back(Mesh::Vertex_index(unsigned(perm[v.idx()])));
+    shuffled.add_face(vs);
+  }
+
+  Mesh original = m.mesh;
+  ARAP::Surface_deformation_3<Mesh, EnergyTag> a(original), b(shuffled);
+  a.set_smooth_rotation_update(update);
+  b.set_smooth_rotation_update(update);
+  // Selection order shuffled too: insertion order must not matter either.
+  for(std::size_t k = 0; k < n; ++k)
+  {
+    const std::size_t i = inverse[k];
+    if(m.is_roi(i))
+      b.insert_roi_vertex(Mesh::Vertex_index(unsigned(k)));
+    if(m.is_control(i))
+      b.insert_control_vertex(Mesh::Vertex_index(unsigned(k)));
+  }
+  select(a, m, original);
+  for(std::size_t i = 0; i < n; ++i)
+    if(m.is_control(i))
+    {
+      const Point t = m.target(m.mesh.point(Mesh::Vertex_index(unsigned(i))));
+      a.set_target_position(Mesh::Vertex_index(unsigned(i)), t);
+      b.set_target_position(Mesh::Vertex_index(unsigned(perm[i])), t);
+    }
+  EXPECT_TRUE(a.deform(50, 0));
+  EXPECT_TRUE(b.deform(50, 0));
+  double dev = 0;
+  for(std::size_t i = 0; i < n; ++i)
+    dev = (std::max)(dev, std::sqrt(CGAL::squared_distance(original.point(Mesh::Vertex_index(unsigned(i))),
+                                                           shuffled.point(Mesh::Vertex_index(unsigned(perm[i]))))));
+  return dev / bbox_diagonal(m.mesh);
+}
+
+TEST(Invariants, relabelling_changes_nothing_but_labels)
+{
+  EXPECT_LE(relabelling_deviation<ARAP::Spokes_tag>(ARAP::Smooth_rotation_update::jacobi), 1e-10);
+  EXPECT_LE(relabelling_deviation<ARAP::Spokes_and_rims_tag>(ARAP::Smooth_rotation_update::jacobi), 1e-10);
+}
+
+// SR-ARAP's Jacobi update reads only the previous rotations, so it is order independent; CGAL's
+// Gauss-Seidel order is not, and the test would see it (checked below so that this test can fail).
+TEST(Sr_arap, jacobi_is_independent_of_vertex_order)
+{
+  EXPECT_LE(relabelling_deviation<ARAP::SR_ARAP_tag>(ARAP::Smooth_rotation_update::jacobi), 1e-10);
+  EXPECT_GT(relabelling_deviation<ARAP::SR_ARAP_tag>(ARAP::Smooth_rotation_update::gauss_seidel), 1e-10);
+}
+
+TEST(Invariants, thread_count_does_not_change_the_result)
+{
+  const Model& m = model("cactus");
+  std::vector<std::vector<Point>> results;
+  for(unsigned threads : {1u, 2u, 0u})
+  {
+    Mesh g = m.mesh;
+    ARAP::Surface_deformation_3<Mesh, ARAP::SR_ARAP_tag> d(g, ARAP::parameters::threads(threads));
+    select(d, m, g);
+    set_targets(d, m, g);
+    ASSERT_TRUE(d.deform(20, 1e-6));
+    results.push_back(positions(g));
+  }
+  EXPECT_TRUE(same_bits(results[0], results[1]));
+  EXPECT_TRUE(same_bits(results[0], results[2]));
+}
+
+// The cotangent Laplacian of the spokes-and-rims terms is zero on linear functions at interior vertices
+// of a flat, irregular triangulation (its weights are not clamped, unlike CGAL's spokes weights).
+TEST(Builders, spokes_and_rims_laplacian_reproduces_linear_functions)
+{
+  Mesh g;
+  CGAL::make_grid(8, 8, g, [](std::size_t i, std::size_t j) {
+    const double jitter = 0.3 * std::sin(double(7 * i + 13 * j));
+    return Point(double(i) + jitter, double(j) + 0.5 * jitter * std::cos(double(i)), 0);
+  }, true);
+  std::vector<Mesh::Vertex_index> points(vertices(g).begin(), vertices(g).end());
+  std::vector<Eigen::Vector3d> rest;
+  for(auto v : points)
+    rest.emplace_back(g.point(v).x(), g.point(v).y(), 0);
+  auto local = [](Mesh::Vertex_index v) { return std::uint32_t(v.idx()); };
+  auto user = [](Mesh::Vertex_index v) { return std::size_t(v.idx()); };
+  ARAP::internal::Surface_region<Mesh, decltype(local), decltype(user)> region{&points, points.size(), &rest, local, user};
+  ARAP::Energy_terms terms;
+  ASSERT_TRUE(ARAP::build_surface_energy<ARAP::Spokes_and_rims_tag>(
+    g, region, get(CGAL::vertex_point, g), CGAL::Weights::Single_cotangent_weight<Mesh>(), 0, 0, terms));
+  std::vector<double> lf(points.size(), 0.0);
+  auto f = [&](std::uint32_t i) { return 2.0 * rest[i].x() - 3.0 * rest[i].y() + 1.0; };
+  double largest_weight = 0;
+  for(const ARAP::Weighted_edge& e : terms.edges)
+  {
+    lf[e.i] += e.w * (f(e.i) - f(e.j));
+    lf[e.j] -= e.w * (f(e.i) - f(e.j));
+    largest_weight = (std::max)(largest_weight, std::abs(e.w));
+  }
+  std::size_t interior = 0;
+  for(auto v : points)
+    if(!is_border(v, g))
+    {
+      ++interior;
+      EXPECT_NEAR(lf[v.idx()], 0.0, 1e-12 * largest_weight) << "vertex " << v.idx();
+    }
+  EXPECT_GT(interior, 20u);
+}
+
+// --- The solver alone, on hand-made terms -----------------------------------------------------------
+
+TEST(Solver, chain_follows_a_rigid_motion_of_its_ends)
+{
+  // A bent chain of 6 points, one cell per point holding its two chain edges; ends constrained.
+  ARAP::Energy_terms terms;
+  terms.num_points = 6;
+  for(std::uint32_t c = 0; c < 6; ++c)
+  {
+    if(c > 0)
+      terms.edges.push_back(ARAP::Weighted_edge{c, c - 1, 1.0});
+    if(c < 5)
+      terms.edges.push_back(ARAP::Weighted_edge{c, c + 1, 1.0});
+    terms.close_cell();
+  }
+  ARAP::Local_global_solver<>::Positions rest;
+  for(int i = 0; i < 6; ++i)
+    rest.emplace_back(i, 0.3 * i * i, 0.1 * i);
+  std::vector<char> is_free{0, 1, 1, 1, 1, 0};
+  ARAP::Local_global_solver<> solver;
+  ASSERT_TRUE(solver.factor(terms, rest, is_free));
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(1.0, Eigen::Vector3d(0, 0, 1)).toRotationMatrix();
+  ARAP::Local_global_solver<>::Positions q = rest;
+  q[0] = R * rest[0];
+  q[5] = R * rest[5];
+  ARAP::Local_global_solver<>::Rotations rotations(6, Eigen::Matrix3d::Identity());
+  // Two points and their images leave a rotation about their axis free; the chain must still keep
+  // every length, and land on the rigid image when it starts there.
+  for(int i = 1; i < 5; ++i)
+    q[i] = R * rest[i];
+  rotations.assign(6, R);
+  const ARAP::Run_report r = solver.run(q, rotations, 5, 0, true);
+  ASSERT_TRUE(r.status);
+  for(int i = 0; i < 6; ++i)
+    EXPECT_LE((q[i] - R * rest[i]).norm(), 1e-12);
+  EXPECT_LE(r.energy_trace.back(), 1e-20);
+}
+
+TEST(Solver, detects_an_unconstrained_component)
+{
+  ARAP::Energy_terms terms;
+  terms.num_points = 4;
+  // Points 0-1 linked, 2-3 linked, no edge between the pairs; only point 0 constrained.
+  terms.edges = {{0, 1, 1.0}, {2, 3, 1.0}};
+  terms.cell_offsets = {0, 1, 2};
+  ARAP::Local_global_solver<>::Positions rest{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}};
+  ARAP::Local_global_solver<> solver;
+  const ARAP::Deformation_report r = solver.factor(terms, rest, {0, 1, 1, 1});
+  EXPECT_EQ(r.status, ARAP::Deformation_status::unconstrained_region);
+  EXPECT_TRUE(r.index == 2 || r.index == 3);
+}
+
+TEST(Solver, accepts_a_cgal_closest_rotation_traits_model)
+{
+  // The same problem with CGAL's SVD traits (its Matrix is Eigen's, through the generic path too).
+  const Model& m = model("cylinder");
+  struct Svd_traits : CGAL::Deformation_Eigen_closest_rotation_traits_3
+  {};
+  struct Traits : ARAP::Surface_deformation_traits<Mesh, ARAP::Spokes_and_rims_tag>
+  {
+    typedef Svd_traits Closest_rotation_traits;
+  };
+  Mesh a = m.mesh, b = m.mesh;
+  ARAP::Surface_deformation_3<Mesh, ARAP::Spokes_and_rims_tag, CGAL::Default, Traits> with_cgal(a);
+  ARAP::Surface_deformation_3<Mesh> ours(b);
+  select(with_cgal, m, a);
+  select(ours, m, b);
+  set_targets(with_cgal, m, a);
+  set_targets(ours, m, b);
+  ASSERT_TRUE(with_cgal.deform(20, 0));
+  ASSERT_TRUE(ours.deform(20, 0));
+  EXPECT_LE(max_deviation(positions(a), positions(b)) / bbox_diagonal(m.mesh), 1e-9);
+}
+
+// --- Weights ----------------------------------------------------------------------------------------
+
+TEST(Weights, user_weight_map_with_cotangents_equals_default_and_uniform_differs)
+{
+  const Model& m = model("cylinder");
+  Mesh a = m.mesh, b = m.mesh, c = m.mesh;
+  std::map<Mesh::Halfedge_index, double> w;
+  CGAL::Weights::Single_cotangent_weight<Mesh> cot;
+  for(auto h : halfedges(a))
+    w[h] = cot(h, a, get(CGAL::vertex_point, a));
+  typedef ARAP::Weight_map_calculator<boost::associative_property_map<std::map<Mesh::Halfedge_index, double>>> From_map;
+  struct Map_traits : ARAP::Surface_deformation_traits<Mesh, ARAP::Spokes_and_rims_tag>
+  {
+    typedef From_map Weight_calculator;
+  };
+  struct Uniform_traits : ARAP::Surface_deformation_traits<Mesh, ARAP::Spokes_and_rims_tag>
+  {
+    typedef ARAP::Uniform_weight Weight_calculator;
+  };
+  ARAP::Surface_deformation_3<Mesh> def(a);
+  ARAP::Surface_deformation_3<Mesh, ARAP::Spokes_and_rims_tag, CGAL::Default, Map_traits> from_map(
+    b, CGAL::parameters::weight_calculator(From_map(boost::make_assoc_property_map(w))));
+  ARAP::Surface_deformation_3<Mesh, ARAP::Spokes_and_rims_tag, CGAL::Default, Uniform_traits> uniform(c);
+  select(def, m, a);
+  select(from_map, m, b);
+  select(uniform, m, c);
+  set_targets(def, m, a);
+  set_targets(from_map, m, b);
+  set_targets(uniform, m, c);
+  ASSERT_TRUE(def.deform(10, 0));
+  ASSERT_TRUE(from_map.deform(10, 0));
+  ASSERT_TRUE(uniform.deform(10, 0));
+  const double diag = bbox_diagonal(m.mesh);
+  EXPECT_LE(max_deviation(positions(a), positions(b)) / diag, 1e-13);
+  EXPECT_GT(max_deviation(positions(a), positions(c)) / diag, 1e-4);
+}
+
+// --- Bad input: a defined status, no NaN, the mesh untouched ----------------------------------------
+
+template <class Deformation>
+void expect_failure(Deformation& d, const Mesh& g, ARAP::Deformation_status status, const std::string& fragment)
+{
+  const std::vector<Point> before = positions(g);
+  EXPECT_FALSE(d.preprocess());
+  EXPECT_EQ(d.last_report().status, status) << d.last_report().message;
+  EXPECT_NE(d.last_report().message.find(fragment), std::string::npos) << d.last_report().message;
+  EXPECT_FALSE(d.deform(5, 0));
+  EXPECT_TRUE(same_bits(before, positions(g)));
+}
+
+// make_grid(n, n) has (n + 1)^2 vertices, row by row.
+Mesh::Vertex_index interior_vertex(std::size_t n = 6) { return Mesh::Vertex_index(unsigned(2 * (n + 1) + 2)); }
+
+Mesh grid(std::size_t n = 6)
+{
+  Mesh g;
+  CGAL::make_grid(n, n, g, [](std::size_t i, std::size_t j) { return Point(double(i), double(j), 0.1 * double(i * j % 3)); }, true);
+  return g;
+}
+
+TEST(Bad_input, non_triangle_face)
+{
+  Mesh g;
+  CGAL::make_grid(5, 5, g, [](std::size_t i, std::size_t j) { return Point(double(i), double(j), 0); }, false);
+  ARAP::Surface_deformation_3<Mesh> d(g);
+  for(auto v : vertices(g))
+    d.insert_roi_vertex(v);
+  d.insert_control_vertex(*vertices(g).begin());
+  expect_failure(d, g, ARAP::Deformation_status::non_triangle_face, "not a triangle");
+}
+
+TEST(Bad_input, degenerate_triangle_in_roi)
+{
+  Mesh g = grid();
+  // Put an interior vertex on the segment of two of its neighbours: two triangles get zero area.
+  const Mesh::Vertex_index v = interior_vertex();
+  ASSERT_FALSE(is_border(v, g));
+  const auto h = halfedge(v, g);
+  g.point(v) = CGAL::midpoint(g.point(source(h, g)), g.point(target(next(h, g), g)));
+  ARAP::Surface_deformation_3<Mesh> d(g);
+  for(auto u : vertices(g))
+    if(!is_border(u, g))
+      d.insert_roi_vertex(u);
+  expect_failure(d, g, ARAP::Deformation_status::degenerate_element, "zero area");
+}
+
+TEST(Bad_input, nan_coordinate)
+{
+  for(double bad : {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()})
+  {
+    Mesh g = grid();
+    g.point(Mesh::Vertex_index(20)) = Point(bad, 0, 0);
+    ARAP::Surface_deformation_3<Mesh> d(g);
+    for(auto u : vertices(g))
+      if(!is_border(u, g))
+        d.insert_roi_vertex(u);
+    expect_failure(d, g, ARAP::Deformation_status::non_finite_input, "vertex 20");
+  }
+}
+
+TEST(Bad_input, nan_target_leaves_mesh_and_state_untouched)
+{
+  Mesh g = grid();
+  ARAP::Surface_deformation_3<Mesh> d(g);
+  for(auto u : vertices(g))
+    if(!is_border(u, g))
+      d.insert_roi_vertex(u);
+  const Mesh::Vertex_index handle = interior_vertex();
+  d.insert_control_vertex(handle);
+  d.set_target_position(handle, Point(2, 2, 1));
+  ASSERT_TRUE(d.deform(5, 0));
+  const std::vector<Point> good = positions(g);
+  d.set_target_position(handle, Point(std::numeric_limits<double>::quiet_NaN(), 0, 0));
+  EXPECT_FALSE(d.deform(5, 0));
+  EXPECT_EQ(d.last_report().status, ARAP::Deformation_status::non_finite_input);
+  EXPECT_TRUE(same_bits(good, positions(g)));
+  // The state survives: a finite target again deforms from where it was.
+  d.set_target_position(handle, Point(2, 2, 1));
+  EXPECT_TRUE(d.deform(5, 0));
+  EXPECT_TRUE(all_finite(g));
+}
+
+TEST(Bad_input, free_region_without_constraint)
+{
+  // The closed cactus entirely in the ROI, no control: nothing pins it.
+  Mesh g = model("cactus").mesh;
+  ARAP::Surface_deformation_3<Mesh> d(g);
+  for(auto v : vertices(g))
+    d.insert_roi_vertex(v);
+  expect_failure(d, g, ARAP::Deformation_status::unconstrained_region, "no fixed or control vertex");
+}
+
+TEST(Bad_input, one_component_without_constraint)
+{
+  // Two disjoint copies of a grid, all in the ROI; only the first has a control vertex.
+  Mesh g = grid(), second = grid();
+  for(auto v : vertices(second))
+    second.point(v) = second.point(v) + K::Vector_3(10, 0, 0);
+  CGAL::copy_face_graph(second, g);
+  ARAP::Surface_deformation_3<Mesh> d(g);
+  for(auto v : vertices(g))
+    d.insert_roi_vertex(v);
+  d.insert_control_vertex(Mesh::Vertex_index(0));
+  expect_failure(d, g, ARAP::Deformation_status::unconstrained_region, "no fixed or control vertex");
+  // The report names a vertex of the second copy, the one without a control.
+  EXPECT_GE(d.last_report().index, num_vertices(second));
+  EXPECT_NE(d.last_report().message.find("vertex " + std::to_string(d.last_report().index)), std::string::npos);
+}
+
+TEST(Bad_input, empty_roi)
+{
+  Mesh g = grid();
+  ARAP::Surface_deformation_3<Mesh> d(g);
+  expect_failure(d, g, ARAP::Deformation_status::empty_roi, "empty");
+}
+
+TEST(Bad_input, control_outside_roi_is_inserted_in_roi)
+{
+  Mesh g = grid();
+  ARAP::Surface_deformation_3<Mesh> d(g);
+  const Mesh::Vertex_index v = interior_vertex();
+  EXPECT_FALSE(d.is_roi_vertex(v));
+  EXPECT_TRUE(d.insert_control_vertex(v));
+  EXPECT_TRUE(d.is_roi_vertex(v));
+  EXPECT_TRUE(d.is_control_vertex(v));
+  EXPECT_FALSE(d.insert_control_vertex(v));
+  EXPECT_EQ(d.roi_vertices().size(), 1u);
+  // A ROI of control vertices only has nothing to solve: the handle goes to its target.
+  d.set_target_position(v, Point(1, 2, 3));
+  ASSERT_TRUE(d.deform(3, 0));
+  EXPECT_EQ(g.point(v), Point(1, 2, 3));
+}
+
+// --- The one-off function ---------------------------------------------------------------------------
+
+TEST(One_off, equals_the_stateful_class_and_throws_on_bad_input)
+{
+  const Model& m = model("cylinder");
+  Mesh a = m.mesh, b = m.mesh;
+  std::vector<vertex_descriptor> roi, controls;
+  std::vector<Point> targets;
+  for(auto v : vertices(a))
+  {
+    if(m.is_roi(v.idx()) || m.is_control(v.idx()))
+      roi.push_back(v);
+    if(m.is_control(v.idx()))
+    {
+      controls.push_back(v);
+      targets.push_back(m.target(m.mesh.point(v)));
+    }
+  }
+  const ARAP::Run_report r = ARAP::deform_surface<ARAP::Spokes_tag>(
+    a, roi, controls, targets, ARAP::parameters::tolerance(1e-5).number_of_iterations(40));
+  EXPECT_GT(r.iterations, 1u);
+  EXPECT_LE(r.iterations, 40u);
+  ARAP::Surface_deformation_3<Mesh, ARAP::Spokes_tag> d(b);
+  select(d, m, b);
+  set_targets(d, m, b);
+  ASSERT_TRUE(d.deform(40, 1e-5));
+  EXPECT_EQ(d.last_run().iterations, r.iterations);
+  EXPECT_LE(max_deviation(positions(a), positions(b)), 0.0);
+
+  Mesh c = m.mesh;
+  c.point(roi[3]) = Point(std::numeric_limits<double>::quiet_NaN(), 0, 0);
+  const std::vector<Point> before = positions(c);
+  try
+  {
+    ARAP::deform_surface(c, roi, controls, targets);
+    ADD_FAILURE() << "no exception";
+  }
+  catch(const ARAP::Deformation_error& e)
+  {
+    EXPECT_EQ(e.status(), ARAP::Deformation_status::non_finite_input);
+  }
+  EXPECT_TRUE(same_bits(before, positions(c)));
+}
+
+// --- Readers ----------------------------------------------------------------------------------------
+
+template <class F>
+std::string format_error(const F& f)
+{
+  try
+  {
+    f();
+  }
+  catch(const ARAP::IO::Format_error& e)
+  {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Readers, selection)
+{
+  std::istringstream good("# comment\n# 3 vertices\n0\n1\n2\n");
+  const auto s = ARAP::IO::read_selection(good, 3);
+  ASSERT_EQ(s.size(), 3u);
+  EXPECT_EQ(s[2], ARAP::IO::Selection_status::control);
+  EXPECT_NE(format_error([] { std::istringstream in("0\n1\n"); ARAP::IO::read_selection(in, 3, "x.sel"); }).find("2 vertex statuses for a mesh of 3"), std::string::npos);
+  EXPECT_NE(format_error([] { std::istringstream in("0\n1\n1\n1\n"); ARAP::IO::read_selection(in, 3, "x.sel"); }).find("x.sel:4"), std::string::npos);
+  EXPECT_NE(format_error([] { std::istringstream in("0\n3\n1\n"); ARAP::IO::read_selection(in, 3, "x.sel"); }).find("'3'"), std::string::npos);
+  EXPECT_NE(format_error([] { std::istringstream in("0\n-1\n1\n"); ARAP::IO::read_selection(in, 3); }).find("is not 0"), std::string::npos);
+  EXPECT_NE(format_error([] { ARAP::IO::read_selection("/nonexistent/x.sel"); }).find("cannot open"), std::string::npos);
+}
+
+TEST(Readers, transform)
+{
+  std::istringstream good("# t\n1 0 0 1\n0 1 0 2\n0 0 1 3\n0 0 0 1\n");
+  const Eigen::Matrix4d m = ARAP::IO::read_transform(good);
+  EXPECT_EQ(m(1, 3), 2.0);
+  auto error = [](const std::string& text) {
+    return format_error([&] { std::istringstream in(text); ARAP::IO::read_transform(in, "x.def"); });
+  };
+  EXPECT_NE(error("1 0 0 1\n0 1 0 2\n").find("8 numbers"), std::string::npos);
+  EXPECT_NE(error("1 0 0 1\n0 1 x 2\n0 0 1 3\n0 0 0 1\n").find("'x' is not a number"), std::string::npos);
+  EXPECT_NE(error("1 0 0 1\n0 1 0 nan\n0 0 1 3\n0 0 0 1\n").find("not finite"), std::string::npos);
+  EXPECT_NE(error("1 0 0 1\n0 0 0 2\n0 0 1 3\n0 0 0 1\n").find("singular"), std::string::npos);
+  EXPECT_NE(error("1 0 0 1\n0 1 0 2\n0 0 1 3\n0 1 0 1\n").find("0 0 0 1"), std::string::npos);
+  EXPECT_NE(error("1 0 0 1\n0 1 0 2\n0 0 1 3\n0 0 0 1 5\n").find("more than"), std::string::npos);
+}
+
+} // namespace
