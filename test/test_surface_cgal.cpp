@@ -145,7 +145,9 @@ TEST_P(Sre_arap_alpha, gauss_seidel_equals_cgal_for_every_alpha)
     if(alpha == 0.0)
       alpha0 = positions(p.our_mesh);
     if(alpha == 2.0)
+    {
       EXPECT_GT(max_deviation(alpha0, positions(p.our_mesh)) / p.diagonal, 1e-4);
+    }
   }
 }
 
@@ -247,7 +249,7 @@ void session(const Model& model)
   const std::vector<Point> before = positions(p.our_mesh);
   p.ours.overwrite_initial_geometry();
   ASSERT_TRUE(p.ours.deform(5, 0));
-  EXPECT_LE(max_deviation(before, positions(p.our_mesh)) / p.diagonal, 1e-10);
+  EXPECT_LE(max_deviation(before, positions(p.our_mesh)) / p.diagonal, relative_tolerance);
 }
 
 TEST(Session, spokes_equal_to_cgal_at_every_step) { session<CGAL::ORIGINAL_ARAP>(model("cactus")); }
