@@ -1,3 +1,7 @@
 add_executable(sr_update_orders sr_update_orders.cpp)
 target_link_libraries(sr_update_orders PRIVATE ARAP::ARAP ARAP_warnings)
 target_compile_definitions(sr_update_orders PRIVATE ARAP_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+
+add_executable(compare_cgal compare_cgal.cpp)
+target_link_libraries(compare_cgal PRIVATE ARAP::ARAP ARAP_warnings)
+target_compile_definitions(compare_cgal PRIVATE ARAP_DATA_DIR="${PROJECT_SOURCE_DIR}/data")

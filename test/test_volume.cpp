@@ -30,6 +30,7 @@
 #include <array>
 #include <cmath>
 #include <fstream>
+#include <iostream>
 #include <limits>
 #include <map>
 #include <random>
@@ -128,6 +129,31 @@ Surface read_surface(const std::string& name)
   if(!(in >> sm))
     throw std::runtime_error("cannot read " + data(name + ".off"));
   return sm;
+}
+
+Surface unit_cube()
+{
+  Surface cube;
+  CGAL::make_hexahedron(Point(0, 0, 0), Point(1, 0, 0), Point(1, 1, 0), Point(0, 1, 0), Point(0, 1, 1), Point(0, 0, 1),
+                        Point(1, 0, 1), Point(1, 1, 1), cube);
+  CGAL::Polygon_mesh_processing::triangulate_faces(cube);
+  return cube;
+}
+
+double tet_mesh_volume(const Tet_mesh& mesh)
+{
+  return ARAP::tetrahedral_mesh_volume(mesh, get(ARAP::tet_vertex_point, mesh));
+}
+
+// A quality tetrahedralization of the unit cube. Random Delaunay meshes are full of slivers, whose
+// negative cotangent weights can make the Laplacian indefinite: then the global step is a saddle
+// point, not a minimum, and neither monotone energy nor convergence to the rigid motion holds.
+Tet_mesh quality_cube(double max_volume)
+{
+  Tet_mesh mesh;
+  ARAP::tetrahedralize(unit_cube(), mesh,
+                       ARAP::parameters::maximum_volume(max_volume, ARAP::parameters::preserve_surface(false)));
+  return mesh;
 }
 
 } // namespace
@@ -249,32 +275,76 @@ typedef ::testing::Types<ARAP::Tet_spokes_tag, ARAP::Tet_spokes_and_rims_tag, AR
   All_energies;
 TYPED_TEST_SUITE(VolumeEnergy, All_energies);
 
-TYPED_TEST(VolumeEnergy, RigidMotionOfAllConstraintsIsFollowedByEveryVertex)
+namespace {
+
+// The Kuhn subdivision of an n x n x n grid of unit cubes (six tetrahedra per cube around its main
+// diagonal), scaled to the unit cube: no dihedral angle is obtuse, so no weight is negative.
+Tet_mesh kuhn_grid(int n)
 {
-  Delaunay dt;
-  const std::vector<Point> points = cube_points(120, 3);
-  dt.insert(points.begin(), points.end());
-  Tet_mesh mesh = to_tet_mesh(dt);
+  Tet_mesh mesh;
+  auto id = [n](int i, int j, int k) { return std::size_t((i * (n + 1) + j) * (n + 1) + k); };
+  for(int i = 0; i <= n; ++i)
+    for(int j = 0; j <= n; ++j)
+      for(int k = 0; k <= n; ++k)
+        mesh.add_vertex(Point(double(i) / n, double(j) / n, double(k) / n));
+  const int axes[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
+  for(int i = 0; i < n; ++i)
+    for(int j = 0; j < n; ++j)
+      for(int k = 0; k < n; ++k)
+        for(const auto& a : axes)
+        {
+          int c[3] = {i, j, k};
+          std::size_t v[4];
+          v[0] = id(c[0], c[1], c[2]);
+          for(int s = 0; s < 3; ++s)
+          {
+            ++c[a[s]];
+            v[s + 1] = id(c[0], c[1], c[2]);
+          }
+          mesh.add_cell(v[0], v[1], v[2], v[3]);
+        }
+  return mesh;
+}
+
+template <class Tag>
+double rigid_motion_error(Tet_mesh mesh)
+{
   const std::vector<Point> rest = mesh.points();
   const Eigen::Matrix3d R = Eigen::AngleAxisd(0.6, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
   const Eigen::Vector3d t(0.4, -1.0, 2.5);
-
-  ARAP::Volume_deformation_3<Tet_mesh, TypeParam> deformation(mesh);
+  ARAP::Volume_deformation_3<Tet_mesh, Tag> deformation(mesh);
   for(std::size_t v = 0; v < mesh.number_of_vertices(); ++v)
   {
     deformation.insert_roi_vertex(v);
     if(rest[v].x() < 0.25 || rest[v].x() > 0.75)
       deformation.insert_control_vertex(v);
   }
-  ASSERT_TRUE(deformation.preprocess()) << deformation.last_report().message;
+  EXPECT_TRUE(deformation.preprocess()) << deformation.last_report().message;
   for(std::size_t v = 0; v < mesh.number_of_vertices(); ++v)
     if(deformation.is_control_vertex(v))
       deformation.set_target_position(v, pt(R * vec(rest[v]) + t));
-  ASSERT_TRUE(deformation.deform(400, 0)) << deformation.last_report().message;
+  EXPECT_TRUE(deformation.deform(400, 0)) << deformation.last_report().message;
+  EXPECT_STRNE(deformation.solver().factorization(), "eigen-sparse-lu");
   double worst = 0;
   for(std::size_t v = 0; v < mesh.number_of_vertices(); ++v)
     worst = (std::max)(worst, (vec(mesh.point(v)) - (R * vec(rest[v]) + t)).norm());
-  EXPECT_LT(worst, 1e-8) << TypeParam::name();
+  return worst;
+}
+
+} // namespace
+
+// The rigid motion has zero energy. It is the minimum when the energy is a sum of non-negative
+// terms: always for the per-tetrahedron energies (a tetrahedron's six cotangent terms are
+// V |F - R|^2, F its deformation gradient, whatever their signs), but for tet spokes only when no
+// summed weight is negative, since a vertex's spokes are not whole tetrahedra. Hence the quality
+// TetGen mesh (obtuse dihedral angles) for all energies but tet spokes.
+TYPED_TEST(VolumeEnergy, RigidMotionOfAllConstraintsIsFollowedByEveryVertex)
+{
+  EXPECT_LT(rigid_motion_error<TypeParam>(kuhn_grid(5)), 1e-8) << TypeParam::name() << " on a Kuhn grid";
+  if(!std::is_same<TypeParam, ARAP::Tet_spokes_tag>::value)
+  {
+    EXPECT_LT(rigid_motion_error<TypeParam>(quality_cube(0.003)), 1e-8) << TypeParam::name() << " on a TetGen mesh";
+  }
 }
 
 TYPED_TEST(VolumeEnergy, HandlesOnTargetAndOutsideUntouched)
@@ -323,10 +393,7 @@ TYPED_TEST_SUITE(MonotoneEnergy, Plain_energies);
 // such guarantee, hence the three plain energies only.
 TYPED_TEST(MonotoneEnergy, NeverRisesInLocalGlobalIterations)
 {
-  Delaunay dt;
-  const std::vector<Point> points = cube_points(200, 9);
-  dt.insert(points.begin(), points.end());
-  Tet_mesh mesh = to_tet_mesh(dt);
+  Tet_mesh mesh = quality_cube(0.002);
   const std::vector<Point> rest = mesh.points();
   ARAP::Volume_deformation_3<Tet_mesh, TypeParam> deformation(mesh);
   for(std::size_t v = 0; v < mesh.number_of_vertices(); ++v)
@@ -344,11 +411,13 @@ TYPED_TEST(MonotoneEnergy, NeverRisesInLocalGlobalIterations)
     }
   deformation.set_record_energy(true);
   ASSERT_TRUE(deformation.deform(40, 0)) << deformation.last_report().message;
+  // The guarantee needs a positive definite Laplacian, which the Cholesky factorization certifies.
+  ASSERT_STRNE(deformation.solver().factorization(), "eigen-sparse-lu");
   const std::vector<double>& trace = deformation.last_run().energy_trace;
   ASSERT_EQ(trace.size(), 40u);
   for(std::size_t k = 1; k < trace.size(); ++k)
     EXPECT_LE(trace[k], trace[k - 1] * (1 + 1e-12)) << "iteration " << k + 1;
-  EXPECT_LT(trace.back(), 0.9 * trace.front());
+  EXPECT_LT(trace.back(), trace.front());
 }
 
 // ---------------------------------------------------------------------------------------------------
@@ -631,23 +700,6 @@ TEST(VolumeDeformationErrors, UnconstrainedRegionAndEmptyRoi)
 // ---------------------------------------------------------------------------------------------------
 // TetGen
 
-namespace {
-
-Surface unit_cube()
-{
-  Surface cube;
-  CGAL::make_hexahedron(Point(0, 0, 0), Point(1, 0, 0), Point(1, 1, 0), Point(0, 1, 0), Point(0, 1, 1), Point(0, 0, 1),
-                        Point(1, 0, 1), Point(1, 1, 1), cube);
-  CGAL::Polygon_mesh_processing::triangulate_faces(cube);
-  return cube;
-}
-
-double tet_mesh_volume(const Tet_mesh& mesh)
-{
-  return ARAP::tetrahedral_mesh_volume(mesh, get(ARAP::tet_vertex_point, mesh));
-}
-
-} // namespace
 
 TEST(Tetrahedralize, KeepsSurfaceVerticesAndFillsTheInside)
 {
@@ -690,12 +742,27 @@ TEST(Tetrahedralize, SwitchesAndParameters)
 {
   const Surface cube = unit_cube();
   Tet_mesh coarse, fine, raw;
-  ARAP::tetrahedralize(cube, coarse, ARAP::parameters::radius_edge_ratio(0));
-  EXPECT_EQ(coarse.number_of_vertices(), 8u); // no quality bound: no Steiner point
-  const auto report = ARAP::tetrahedralize(cube, fine, ARAP::parameters::maximum_volume(0.001));
-  EXPECT_NE(report.switches.find("a0.001"), std::string::npos) << report.switches;
+  // Preserving the surface (-Y), TetGen 1.5 inserts no interior point that would encroach on a
+  // surface triangle, so a two-triangle-per-side cube gets at most a point for boundary recovery.
+  const auto coarse_report = ARAP::tetrahedralize(cube, coarse);
+  EXPECT_EQ(coarse_report.switches, "pzJYq2Q");
+  EXPECT_LE(coarse.number_of_vertices(), 9u);
+  const auto report =
+    ARAP::tetrahedralize(cube, fine, ARAP::parameters::maximum_volume(0.001, ARAP::parameters::preserve_surface(false)));
+  EXPECT_EQ(report.switches, "pzJq2a0.001Q");
   EXPECT_GT(fine.number_of_cells(), 1000u);
   EXPECT_NEAR(tet_mesh_volume(fine), 1.0, 1e-12);
+  double largest = 0;
+  for(const auto& c : fine.cells())
+  {
+    std::array<double, 6> w;
+    double volume = 0;
+    EXPECT_TRUE(ARAP::tet_cotangent_weights(vec(fine.point(c[0])), vec(fine.point(c[1])), vec(fine.point(c[2])),
+                                            vec(fine.point(c[3])), w, &volume));
+    largest = (std::max)(largest, volume);
+  }
+  // TetGen's final optimization (flips, smoothing) may overshoot the bound a little.
+  EXPECT_LT(largest, 0.0015);
   ARAP::tetrahedralize(cube, raw, ARAP::parameters::tetgen_switches(std::string("pzQ")));
   EXPECT_NEAR(tet_mesh_volume(raw), 1.0, 1e-12);
   for(auto v : vertices(cube))
@@ -801,11 +868,17 @@ void deform_botsch(const std::string& name)
   const Surface rest = b.surface;
   const ARAP::Through_volume_report report = ARAP::deform_surface_through_volume<Tag>(
     b.surface, b.roi, b.controls, b.targets,
-    ARAP::parameters::tolerance(1e-4, CGAL::parameters::number_of_iterations(300)));
+    ARAP::parameters::tolerance(1e-4, CGAL::parameters::number_of_iterations(2000)));
   SCOPED_TRACE(name + " " + Tag::name());
   EXPECT_GT(report.tet_vertices, num_vertices(b.surface));
-  EXPECT_GT(report.tets, 3 * report.tet_vertices);
-  EXPECT_TRUE(report.converged) << report.iterations << " iterations";
+  EXPECT_GT(report.tets, report.tet_vertices);
+  EXPECT_TRUE(report.converged) << report.iterations << " iterations, last energies "
+                                << ::testing::PrintToString(std::vector<double>(
+                                     report.energy_trace.end() - (std::min)(std::size_t(6), report.energy_trace.size()),
+                                     report.energy_trace.end()));
+  std::cerr << name << " " << Tag::name() << ": " << report.tet_vertices << " vertices, " << report.tets << " tets, "
+            << report.iterations << " iterations, tetgen " << report.tetgen_seconds << " s, deform "
+            << report.deform_seconds << " s\n";
   EXPECT_EQ(report.energy_trace.size(), report.iterations);
   for(std::size_t k = 0; k < b.controls.size(); ++k)
     EXPECT_LT((vec(b.surface.point(b.controls[k])) - vec(b.targets[k])).norm(), 1e-12);

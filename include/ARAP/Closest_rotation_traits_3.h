@@ -8,7 +8,9 @@
 /// The default closest-rotation computer, a model of CGAL's `DeformationClosestRotationTraits_3`.
 
 #include <Eigen/Core>
+#include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
 #include <Eigen/SVD>
 
 #include <cmath>
@@ -19,11 +21,15 @@ namespace ARAP {
 /// Model of CGAL's `DeformationClosestRotationTraits_3` on `Eigen::Matrix3d`.
 ///
 /// `compute_close_rotation(m, R)` returns the rotation `R` (det +1) maximising `trace(R m)`, that is the
-/// minimiser of `sum w |q - R p|^2` for `m = sum w p q^T`. Well-conditioned, orientation-preserving
-/// covariances (almost every cell of a smooth deformation) take the polar decomposition through the
-/// closed-form symmetric eigen-solver of `m^T m`, about five times cheaper than a 3x3 SVD; the others
-/// (reflections, rank-deficient cells such as flat one-rings) take a full SVD with the smallest
-/// singular direction flipped, which is exact in those cases.
+/// minimiser of `sum w |q - R p|^2` for `m = sum w p q^T`.
+///
+/// With `m = U diag(s1, s2, s3) V^T` (s1 >= s2 >= s3 >= 0), the answer is
+/// `R = v1 u1^T + v2 u2^T + (v1 x v2)(u1 x u2)^T`: the rotation taking the two dominant left singular
+/// directions to the right ones. It needs only the two dominant eigenvectors of `m^T m`, which the
+/// closed-form 3x3 symmetric eigen-solver gives, and it holds whatever s3 is: orientation-preserving
+/// cells, reflections (s3 flipped) and flat one-rings (s3 = 0, as on the Botsch08 plane) all take the same
+/// path, about five times cheaper than a 3x3 SVD. Only rank-one covariances (collinear cells, where the
+/// rotation is not unique) and ill-conditioned ones fall back to a full SVD.
 class Closest_rotation_traits_3
 {
 public:
@@ -51,29 +57,53 @@ public:
 
   void compute_close_rotation(const Matrix& m, Matrix& R) const
   {
-    if(!polar(m, R))
+    if(!from_dominant_pair(m, R))
       svd(m, R);
   }
 
 private:
-  static bool polar(const Matrix& m, Matrix& R)
+  static bool from_dominant_pair(const Matrix& m, Matrix& R)
   {
-    if(!(m.determinant() > 0))
-      return false;
-    // Below this eigenvalue ratio of m^T m the closed-form eigenvectors lose too many digits.
-    const double threshold = std::sqrt(Eigen::NumTraits<double>::dummy_precision());
     Eigen::SelfAdjointEigenSolver<Matrix> eig;
     eig.computeDirect(m.transpose() * m);
-    const Vector& lambda = eig.eigenvalues();
-    if(!(lambda(0) > 0) || lambda(0) / lambda(2) < threshold)
+    const Vector& lambda = eig.eigenvalues(); // increasing
+    // s2 / s1 below 1e-6 (lambda ratio 1e-12): u2 would carry too few correct digits.
+    if(!(lambda(2) > 0) || !(lambda(1) > 1e-12 * lambda(2)))
       return false;
-    const Vector inv_sqrt = lambda.cwiseSqrt().cwiseInverse();
-    // m = U_p H with H = V diag(sqrt(lambda)) V^T; the rotation we want is U_p^T.
-    Matrix up = m * eig.eigenvectors() * inv_sqrt.asDiagonal() * eig.eigenvectors().transpose();
-    if(std::abs(up.squaredNorm() - 3.) > threshold || up.determinant() < 0)
+    const Vector v1 = eig.eigenvectors().col(2);
+    Vector v2 = eig.eigenvectors().col(1);
+    v2 -= v1.dot(v2) * v1; // the closed-form solver's vectors are orthogonal to a few ulps only
+    v2.normalize();
+    Vector u1 = m * v1;
+    u1.normalize();
+    Vector u2 = m * v2;
+    u2 -= u1.dot(u2) * u1;
+    const double n2 = u2.norm();
+    if(!(n2 > 0) || !u1.allFinite())
       return false;
-    R = up.transpose();
+    u2 /= n2;
+    R.noalias() = v1 * u1.transpose() + v2 * u2.transpose() + v1.cross(v2) * u1.cross(u2).transpose();
+    if(!R.allFinite())
+      return false;
+    newton_polish(m, R);
     return true;
+  }
+
+  // The closed-form eigenvectors carry errors up to ~1e-9 on nearly flat cells; one Newton step on
+  // f(w) = trace(exp([w]) R m) squares that error away. With C = R m, the gradient is the axial vector
+  // of C - C^T and the Hessian trace(C) I - sym(C), whose eigenvalues near the optimum are the pairwise
+  // sums of singular values: positive whenever the rotation is unique.
+  static void newton_polish(const Matrix& m, Matrix& R)
+  {
+    const Matrix C = R * m;
+    const Vector g(C(1, 2) - C(2, 1), C(2, 0) - C(0, 2), C(0, 1) - C(1, 0));
+    const Matrix H = C.trace() * Matrix::Identity() - 0.5 * (C + C.transpose());
+    const Vector w = H.ldlt().solve(g);
+    if(!w.allFinite() || w.squaredNorm() > 1e-6)
+      return;
+    // exp([w]) through the unit quaternion (1, w/2): orthogonal to rounding, exact to O(|w|^3).
+    const Eigen::Quaterniond q(1.0, 0.5 * w.x(), 0.5 * w.y(), 0.5 * w.z());
+    R = q.normalized().toRotationMatrix() * R;
   }
 
   static void svd(const Matrix& m, Matrix& R)

@@ -10,10 +10,10 @@
 #include <ARAP/Closest_rotation_traits_3.h>
 #include <ARAP/Deformation_status.h>
 #include <ARAP/Energy_terms.h>
+#include <ARAP/internal/Spd_factorization.h>
 #include <ARAP/internal/parallel.h>
 
 #include <Eigen/Core>
-#include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 #include <Eigen/SparseLU>
 
@@ -36,9 +36,19 @@ enum class Smooth_rotation_update
   gauss_seidel ///< in place, in cell order, sequential: CGAL's SRE_ARAP
 };
 
+/// How `Local_global_solver::run()` iterates.
+enum class Acceleration
+{
+  none,    ///< plain local-global rounds: CGAL's iteration, equal to it
+  anderson ///< Anderson acceleration of the local-global map with an energy safeguard (Peng et al. 2018)
+};
+
 /// Options of `Local_global_solver`, with their defaults.
 struct Solver_options
 {
+  Acceleration acceleration = Acceleration::none;
+  /// Number of previous rounds Anderson acceleration combines.
+  unsigned anderson_depth = 5;
   /// Threads of the local step and of the right-hand side: 0 uses every core, 1 the calling thread.
   /// The result does not depend on it.
   unsigned threads = 0;
@@ -50,6 +60,7 @@ struct Run_report
 {
   unsigned iterations = 0;          ///< local-global rounds run
   bool converged = false;           ///< the relative-energy stopping rule was met
+  unsigned fallbacks = 0;           ///< Anderson rounds whose extrapolation was rejected for the plain step
   std::vector<double> energy_trace; ///< full energy after each round (when requested)
   Deformation_report status;        ///< failure reason; on failure the state passed in is unchanged
 };
@@ -87,8 +98,9 @@ public:
 
   bool is_factored() const { return m_factored; }
   std::size_t num_free() const { return m_free_points.size(); }
-  /// "cholesky" or "lu": which factorization `factor()` ended up with.
-  const char* factorization() const { return m_use_lu ? "lu" : "cholesky"; }
+  /// Which factorization `factor()` ended up with: a Cholesky ("cholmod-supernodal" or
+  /// "eigen-simplicial-llt"), or "eigen-sparse-lu" when the matrix was not positive definite.
+  const char* factorization() const { return m_use_lu ? "eigen-sparse-lu" : internal::Spd_factorization::name(); }
 
   /// Assembles and factors. `rest` has `terms.num_points` entries, `is_free` too (non-zero: unknown).
   Deformation_report factor(const Energy_terms& terms, const Positions& rest, const std::vector<char>& is_free)
@@ -108,13 +120,11 @@ public:
       }
 
     m_rest_edges.resize(m);
-    m_edge_cell.resize(m);
     for(std::size_t c = 0; c < terms.num_cells(); ++c)
       for(std::size_t k = terms.cell_offsets[c]; k < terms.cell_offsets[c + 1]; ++k)
       {
         const Weighted_edge& e = terms.edges[k];
         m_rest_edges[k] = rest[e.i] - rest[e.j];
-        m_edge_cell[k] = static_cast<std::uint32_t>(c);
       }
 
     if(Deformation_report r = check_constrained(); !r)
@@ -153,9 +163,8 @@ public:
     m_lu.reset();
     if(nf > 0)
     {
-      m_llt = std::make_unique<Eigen::SimplicialLLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::AMDOrdering<int>>>();
-      m_llt->compute(L);
-      if(m_llt->info() != Eigen::Success)
+      m_llt = std::make_unique<internal::Spd_factorization>();
+      if(!m_llt->compute(L))
       {
         m_llt.reset();
         m_use_lu = true;
@@ -184,10 +193,7 @@ public:
       {
         Vector3 acc = Vector3::Zero();
         for(std::size_t t = m_gather_offsets[f]; t < m_gather_offsets[f + 1]; ++t)
-        {
-          const Gather& g = m_gather[t];
-          acc.noalias() += g.signed_w * (R[m_edge_cell[g.edge]] * m_rest_edges[g.edge]);
-        }
+          acc.noalias() += R[m_gather[t].cell] * m_gather[t].rest;
         for(Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(m_coupling, Eigen::Index(f)); it; ++it)
           acc.noalias() += it.value() * q[std::size_t(it.col())];
         b.row(Eigen::Index(f)) = acc.transpose();
@@ -259,6 +265,8 @@ public:
   Run_report run(Positions& q, Rotations& R, unsigned iterations, double tolerance, bool record_trace = false,
                  const Progress& progress = Progress()) const
   {
+    if(m_options.acceleration == Acceleration::anderson && iterations > 1 && !m_free_points.empty())
+      return run_anderson(q, R, iterations, tolerance, record_trace, progress);
     Run_report report;
     Positions work_q = q;
     Rotations work_R = R;
@@ -304,11 +312,130 @@ public:
     return report;
   }
 
+  /// Anderson-accelerated rounds (Peng et al. 2018, "Anderson Acceleration for Geometry Optimization
+  /// and Physics Simulation"). The fixed-point map is G(x) = global step with the rotations of x; each
+  /// round extrapolates from the last `anderson_depth` rounds, and the extrapolated positions are kept
+  /// only if their energy (after their local step) does not exceed the last accepted energy; otherwise
+  /// the round falls back to the plain step, whose energy never rises, and the history restarts. The
+  /// accepted energies therefore never rise. The stopping rule is CGAL's, on the full energy.
+  Run_report run_anderson(Positions& q, Rotations& R, unsigned iterations, double tolerance, bool record_trace,
+                          const Progress& progress) const
+  {
+    Run_report report;
+    Positions work_q = q;
+    Rotations work_R = R;
+    auto fail = [&](unsigned ite) {
+      report.status = Deformation_report::failure(Deformation_status::non_finite_result,
+                                                  "the linear solve produced a non-finite position at iteration " +
+                                                    std::to_string(ite) + "; the input was left unchanged");
+      return report;
+    };
+    auto record = [&](unsigned ite, double e) {
+      report.iterations = ite;
+      if(record_trace)
+        report.energy_trace.push_back(e);
+      if(progress)
+        progress(ite, e);
+    };
+
+    // A plain first round: the rotations then belong to the positions.
+    if(!global_step(work_q, work_R))
+      return fail(1);
+    local_step(work_q, work_R);
+    double energy_accepted = energy(work_q, work_R);
+    record(1, energy_accepted);
+
+    const std::size_t nf = m_free_points.size(), dim = 3 * nf;
+    const Eigen::Index depth = Eigen::Index((std::max)(1u, m_options.anderson_depth));
+    auto gather = [&](const Positions& p) {
+      Eigen::VectorXd x(static_cast<Eigen::Index>(dim));
+      for(std::size_t f = 0; f < nf; ++f)
+        x.segment<3>(Eigen::Index(3 * f)) = p[m_free_points[f]];
+      return x;
+    };
+    auto scatter = [&](const Eigen::VectorXd& x, Positions& p) {
+      for(std::size_t f = 0; f < nf; ++f)
+        p[m_free_points[f]] = x.segment<3>(Eigen::Index(3 * f));
+    };
+
+    Eigen::MatrixXd dF(Eigen::Index(dim), depth), dG(Eigen::Index(dim), depth);
+    Eigen::Index stored = 0, next_column = 0;
+    Eigen::VectorXd x = gather(work_q), f_prev, g_prev;
+    bool have_prev = false;
+    Positions candidate_q = work_q;
+    Rotations candidate_R = work_R;
+    for(unsigned ite = 1; ite < iterations; ++ite)
+    {
+      candidate_q = work_q;
+      if(!global_step(candidate_q, work_R))
+        return fail(ite + 1);
+      const Eigen::VectorXd g = gather(candidate_q);
+      const Eigen::VectorXd f = g - x;
+      if(have_prev)
+      {
+        dF.col(next_column) = f - f_prev;
+        dG.col(next_column) = g - g_prev;
+        next_column = (next_column + 1) % depth;
+        stored = (std::min)(stored + 1, depth);
+      }
+      f_prev = f;
+      g_prev = g;
+      have_prev = true;
+
+      Eigen::VectorXd x_next = g;
+      if(stored > 0)
+      {
+        const auto F = dF.leftCols(stored);
+        Eigen::MatrixXd normal = F.transpose() * F;
+        // A relative Tikhonov term keeps the tiny least-squares problem solvable when columns align.
+        normal.diagonal().array() += 1e-10 * (normal.trace() / double(stored) + 1e-300);
+        const Eigen::VectorXd gamma = normal.ldlt().solve(F.transpose() * f);
+        if(gamma.allFinite())
+          x_next = g - dG.leftCols(stored) * gamma;
+      }
+      scatter(x_next, candidate_q);
+      candidate_R = work_R;
+      local_step(candidate_q, candidate_R);
+      double energy_next = energy(candidate_q, candidate_R);
+      if(stored > 0 && !(energy_next <= energy_accepted))
+      {
+        // The extrapolation raised the energy: take the plain step instead and forget the history.
+        x_next = g;
+        scatter(g, candidate_q);
+        candidate_R = work_R;
+        local_step(candidate_q, candidate_R);
+        energy_next = energy(candidate_q, candidate_R);
+        stored = 0;
+        next_column = 0;
+        have_prev = false;
+        ++report.fallbacks;
+      }
+      x.swap(x_next);
+      work_q.swap(candidate_q);
+      work_R.swap(candidate_R);
+      record(ite + 1, energy_next);
+      const double energy_last = energy_accepted;
+      energy_accepted = energy_next;
+      if(tolerance > 0.0 && (ite + 1) < iterations &&
+         std::abs((energy_last - energy_accepted) / energy_accepted) < tolerance)
+      {
+        report.converged = true;
+        break;
+      }
+    }
+    q.swap(work_q);
+    R.swap(work_R);
+    return report;
+  }
+
 private:
+  // The right-hand side of free point f is sum_c R_c v_fc, where v_fc = sum of +-w (p_i - p_j) over the
+  // edges of cell c at f (+ when f is the edge's i). v_fc depends on the rest shape only: one
+  // matrix-vector product per cell touching f instead of one per edge (3x fewer for spokes and rims).
   struct Gather
   {
-    std::uint32_t edge;
-    double signed_w; // +w when the free point is the edge's i, -w when it is its j
+    std::uint32_t cell;
+    Vector3 rest;
   };
 
   template <class F>
@@ -406,37 +533,51 @@ private:
   void build_rhs_gather()
   {
     const std::size_t nf = m_free_points.size();
+    // One pass per cell: merge the contributions of its edges per free point, then bucket by point.
+    std::vector<std::pair<std::uint32_t, Gather>> entries; // (free index, contribution)
+    std::vector<std::pair<std::uint32_t, Vector3>> cell_sum;
+    for(std::size_t c = 0; c < m_terms.num_cells(); ++c)
+    {
+      cell_sum.clear();
+      auto add = [&](std::int64_t f, const Vector3& v) {
+        if(f < 0)
+          return;
+        for(auto& e : cell_sum)
+          if(e.first == std::uint32_t(f))
+          {
+            e.second += v;
+            return;
+          }
+        cell_sum.emplace_back(std::uint32_t(f), v);
+      };
+      for(std::size_t k = m_terms.cell_offsets[c]; k < m_terms.cell_offsets[c + 1]; ++k)
+      {
+        const Weighted_edge& e = m_terms.edges[k];
+        add(m_free_index[e.i], e.w * m_rest_edges[k]);
+        add(m_free_index[e.j], -e.w * m_rest_edges[k]);
+      }
+      for(const auto& e : cell_sum)
+        entries.emplace_back(e.first, Gather{std::uint32_t(c), e.second});
+    }
     m_gather_offsets.assign(nf + 1, 0);
-    for(const Weighted_edge& e : m_terms.edges)
-    {
-      if(m_free_index[e.i] >= 0)
-        ++m_gather_offsets[std::size_t(m_free_index[e.i]) + 1];
-      if(m_free_index[e.j] >= 0)
-        ++m_gather_offsets[std::size_t(m_free_index[e.j]) + 1];
-    }
+    for(const auto& e : entries)
+      ++m_gather_offsets[e.first + 1];
     std::partial_sum(m_gather_offsets.begin(), m_gather_offsets.end(), m_gather_offsets.begin());
-    m_gather.resize(m_gather_offsets.back());
+    m_gather.resize(entries.size());
     std::vector<std::size_t> fill(m_gather_offsets.begin(), m_gather_offsets.end() - 1);
-    for(std::size_t k = 0; k < m_terms.edges.size(); ++k)
-    {
-      const Weighted_edge& e = m_terms.edges[k];
-      if(m_free_index[e.i] >= 0)
-        m_gather[fill[std::size_t(m_free_index[e.i])]++] = Gather{std::uint32_t(k), e.w};
-      if(m_free_index[e.j] >= 0)
-        m_gather[fill[std::size_t(m_free_index[e.j])]++] = Gather{std::uint32_t(k), -e.w};
-    }
+    for(const auto& e : entries)
+      m_gather[fill[e.first]++] = e.second;
   }
 
   Solver_options m_options;
   Energy_terms m_terms;
   Positions m_rest_edges;
-  std::vector<std::uint32_t> m_edge_cell;
   std::vector<std::int64_t> m_free_index;
   std::vector<std::uint32_t> m_free_points;
   std::vector<std::size_t> m_gather_offsets;
   std::vector<Gather> m_gather;
   Eigen::SparseMatrix<double, Eigen::RowMajor> m_coupling;
-  std::unique_ptr<Eigen::SimplicialLLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::AMDOrdering<int>>> m_llt;
+  std::unique_ptr<internal::Spd_factorization> m_llt;
   std::unique_ptr<Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>>> m_lu;
   bool m_use_lu = false;
   bool m_factored = false;

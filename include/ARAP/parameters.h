@@ -20,6 +20,7 @@ enum tolerance_t { tolerance };
 enum sr_alpha_t { sr_alpha };
 enum threads_t { threads };
 enum smooth_rotation_update_t { smooth_rotation_update };
+enum acceleration_t { acceleration };
 } // namespace internal_np
 
 namespace parameters {
@@ -45,6 +46,8 @@ ARAP_NAMED_PARAMETER(sr_alpha, double)
 ARAP_NAMED_PARAMETER(threads, unsigned)
 /// Update order of smooth rotations (`Smooth_rotation_update::jacobi` by default).
 ARAP_NAMED_PARAMETER(smooth_rotation_update, Smooth_rotation_update)
+/// `Acceleration::none` (CGAL's plain iteration, default) or `Acceleration::anderson`.
+ARAP_NAMED_PARAMETER(acceleration, Acceleration)
 
 #undef ARAP_NAMED_PARAMETER
 

@@ -1,0 +1,46 @@
+# Tests of the arap_deform command-line tool, all labelled "tool": ctest -L tool
+if(NOT TARGET arap_deform)
+  message(STATUS "arap_deform tests skipped: the tool is not built (ARAP_BUILD_EXAMPLES is OFF)")
+  return()
+endif()
+
+# The helpers that need no CGAL (atomic output, JSON, strict OFF/OBJ reading), tested directly.
+find_package(nlohmann_json QUIET)
+add_executable(test_arap_deform_io ${CMAKE_CURRENT_LIST_DIR}/tool/test_arap_deform_io.cpp)
+target_include_directories(test_arap_deform_io PRIVATE ${PROJECT_SOURCE_DIR}/examples)
+target_link_libraries(test_arap_deform_io PRIVATE ARAP_warnings GTest::gtest GTest::gtest_main)
+target_compile_features(test_arap_deform_io PRIVATE cxx_std_17)
+if(nlohmann_json_FOUND)
+  target_link_libraries(test_arap_deform_io PRIVATE nlohmann_json::nlohmann_json)
+  target_compile_definitions(test_arap_deform_io PRIVATE ARAP_TOOL_WITH_NLOHMANN_JSON)
+endif()
+gtest_discover_tests(test_arap_deform_io TEST_PREFIX "tool_io." DISCOVERY_TIMEOUT 60
+                     PROPERTIES LABELS tool TIMEOUT 60)
+
+# The tool itself, one process per case; tool/tool_test.cmake writes each case's fixtures.
+if(CMAKE_VERSION VERSION_LESS 3.19)
+  message(STATUS "arap_deform command-line tests skipped: they need CMake 3.19 (string(JSON))")
+  return()
+endif()
+set(ARAP_TOOL_TEST_CASES
+    help default_run quiet stats zero_iterations tolerance energies threads formats precision replace_existing
+    anderson tiny
+    # exit 2: usage
+    unknown_energy volume_energy bad_iterations bad_tolerance bad_alpha bad_threads bad_sr_update bad_accelerate
+    unknown_option two_meshes bad_out_extension out_is_input
+    # exit 3: invalid input
+    missing_mesh mesh_is_directory unsupported_mesh garbled_off empty_off nan_coordinate overflowing_coordinate
+    non_finite_homogeneous truncated_off extra_data_off fractional_index index_out_of_range quad_face repeated_vertex
+    non_manifold_edge non_manifold_vertex nan_obj obj_bad_index garbled_ply missing_selection selection_count
+    selection_status missing_transform transform_count transform_values
+    # exit 4: the deformation fails
+    empty_roi unconstrained degenerate_triangle
+    # exit 5: unwritable output
+    out_directory_missing out_is_directory stats_unwritable)
+foreach(case IN LISTS ARAP_TOOL_TEST_CASES)
+  add_test(NAME tool_${case}
+           COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:arap_deform> -DDATA=${PROJECT_SOURCE_DIR}/data
+                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/tool/${case} -DCASE=${case}
+                   -P ${CMAKE_CURRENT_LIST_DIR}/tool/tool_test.cmake)
+  set_tests_properties(tool_${case} PROPERTIES LABELS tool TIMEOUT 60)
+endforeach()
