@@ -1,7 +1,7 @@
 find_package(CLI11 QUIET)
 find_package(nlohmann_json QUIET)
 
-foreach(fragment tool.cmake volume.cmake)
+foreach(fragment tool.cmake volume.cmake manual_examples.cmake)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${fragment})
     include(${CMAKE_CURRENT_SOURCE_DIR}/${fragment})
   endif()
