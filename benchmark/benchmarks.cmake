@@ -5,3 +5,7 @@ target_compile_definitions(sr_update_orders PRIVATE ARAP_DATA_DIR="${PROJECT_SOU
 add_executable(compare_cgal compare_cgal.cpp)
 target_link_libraries(compare_cgal PRIVATE ARAP::ARAP ARAP_warnings)
 target_compile_definitions(compare_cgal PRIVATE ARAP_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+
+add_executable(convergence convergence.cpp)
+target_link_libraries(convergence PRIVATE ARAP::ARAP ARAP_warnings)
+target_compile_definitions(convergence PRIVATE ARAP_DATA_DIR="${PROJECT_SOURCE_DIR}/data")

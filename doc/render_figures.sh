@@ -1,64 +1,156 @@
 #!/usr/bin/env bash
 # Regenerates the before/after pictures in doc/fig/ from arap_deform outputs.
 #
-#   doc/render_figures.sh [ARAP_DEFORM_BINARY]
+#   doc/render_figures.sh [ARAP_DEFORM_BINARY [EX_VOLUME_TETGEN_BINARY]]
 #
-# Needs f3d and xvfb-run (Debian packages f3d, xvfb, xauth). For each model and energy it runs
-# arap_deform, puts the rest shape (grey, left) and the deformed one (right) side by side in one OFF,
-# and renders it with f3d under a virtual X server.
+# Needs f3d and xvfb-run (Debian packages f3d, xvfb, xauth). For each Botsch08 model and energy it
+# runs arap_deform, puts the rest shape (grey, left) and the deformed ones (orange, right of it) side
+# by side in one legacy VTK file, and renders it with f3d under a virtual X server, with a camera
+# looking at the plane of the bend (the models are z-up; the cactus bends in the yz plane, the other
+# three in the xz plane).
+#
+# Pictures (doc/fig/):
+#   MODEL_ENERGY.png           rest | deformed, for MODEL in bar cactus cylinder plane and ENERGY in
+#                              spokes spokes-and-rims sr-arap
+#   MODEL_sr-arap-vs-sar.png   rest | spokes-and-rims | sr-arap, for the cylinder and the bar
+#   MODEL_surface-vs-volume.png  rest | spokes-and-rims | tet-elements, for the cylinder and the cactus
+#                              (the volume result from `arap_deform --energy tet-elements` when the tool
+#                              supports it, else from examples/ex_volume_tetgen MESH OUT.off)
+#
+# Environment: ARAP_FIGURE_MODELS, ARAP_FIGURE_ENERGIES restrict the first set; ARAP_FIGURE_SIZE
+# (default 900,560) is the picture size.
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 tool="${1:-$root/build/examples/arap_deform}"
+volume_tool="${2:-$(dirname "$tool")/ex_volume_tetgen}"
 out="$root/doc/fig"
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 mkdir -p "$out"
+size="${ARAP_FIGURE_SIZE:-900,560}"
 
-# side_by_side REST.off DEFORMED.off RESULT.off: the deformed copy shifted along x by 1.3 times the
-# width of the rest shape. Both inputs are plain OFF files with the counts on the second line.
+# side_by_side AXIS RESULT.vtk SHAPE.off... : the shapes in a row along AXIS (1 x, 2 y), each shifted
+# so that it starts a gap of 15% of the rest shape's extent after the previous one ends. Point scalar
+# "part": 0 for the first (rest) shape, 1 for the others. Inputs: plain OFF, counts on line 2.
 side_by_side() {
-  awk -v out="$3" '
+  local axis="$1" result="$2"
+  shift 2
+  awk -v axis="$axis" -v out="$result" '
     FNR == 1 { file++; next }
     FNR == 2 { nv[file] = $1; nf[file] = $2; next }
     /^#/ || NF == 0 { next }
     {
-      line[file, ++n[file]] = $0
-      if (file == 1 && n[1] <= nv[1]) { if (min == "" || $1 < min) min = $1; if (max == "" || $1 > max) max = $1 }
+      k = ++n[file]
+      line[file, k] = $0
+      if (k <= nv[file]) {
+        if (!(file in lo) || $axis < lo[file]) lo[file] = $axis
+        if (!(file in hi) || $axis > hi[file]) hi[file] = $axis
+      }
     }
     END {
-      shift = 1.3 * (max - min)
-      print "OFF" > out
-      print nv[1] + nv[2], nf[1] + nf[2], 0 > out
-      for (f = 1; f <= 2; f++)
+      gap = 0.15 * (hi[1] - lo[1]); off[1] = 0; total_v = 0; total_f = 0; size = 0
+      for (f = 2; f <= file; f++) off[f] = off[f - 1] + hi[f - 1] - lo[f] + gap
+      for (f = 1; f <= file; f++) { total_v += nv[f]; total_f += nf[f] }
+      for (f = 1; f <= file; f++) for (i = nv[f] + 1; i <= n[f]; i++) { split(line[f, i], q, " "); size += q[1] + 1 }
+      print "# vtk DataFile Version 3.0\nARAP figure\nASCII\nDATASET POLYDATA" > out
+      print "POINTS", total_v, "double" > out
+      for (f = 1; f <= file; f++)
         for (i = 1; i <= nv[f]; i++) {
           split(line[f, i], p, " ")
-          printf "%.17g %.17g %.17g\n", p[1] + (f == 2 ? shift : 0), p[2], p[3] > out
+          p[axis] += off[f]
+          printf "%.9g %.9g %.9g\n", p[1], p[2], p[3] > out
         }
-      for (f = 1; f <= 2; f++)
+      print "POLYGONS", total_f, size > out
+      base = 0
+      for (f = 1; f <= file; f++) {
         for (i = nv[f] + 1; i <= n[f]; i++) {
-          k = split(line[f, i], q, " ")
+          m = split(line[f, i], q, " ")
           s = q[1]
-          for (j = 2; j <= q[1] + 1; j++) s = s " " (q[j] + (f == 2 ? nv[1] : 0))
+          for (j = 2; j <= q[1] + 1; j++) s = s " " (q[j] + base)
           print s > out
         }
-    }' "$1" "$2"
+        base += nv[f]
+      }
+      print "POINT_DATA", total_v, "\nSCALARS part double 1\nLOOKUP_TABLE default" > out
+      for (f = 1; f <= file; f++) for (i = 1; i <= nv[f]; i++) print (f == 1 ? 0 : 1) > out
+    }' "$@"
 }
 
-render() { # render MESH.off PICTURE.png UP
-  xvfb-run -a -s "-screen 0 1600x1000x24" f3d --geometry-only --up="$3" --resolution=1200,700 \
-    --camera-azimuth-angle=0 --camera-elevation-angle=15 --output="$2" "$1" >/dev/null 2>&1
+# camera MESH.vtk VIEW_AXIS ELEVATION: prints f3d camera options looking at the mesh along VIEW_AXIS
+# (the camera sits on the +x side for "x", on the -y side for "y"), raised by ELEVATION degrees
+# towards +z, far enough for the whole row to fit in a 30 degree view angle.
+camera() {
+  awk -v view="$2" -v elev="$3" -v size="$size" '
+    /^POINTS/ { n = $2; reading = 1; next }
+    reading && n-- > 0 {
+      for (k = 1; k <= 3; k++) { if (!(k in lo) || $k < lo[k]) lo[k] = $k; if (!(k in hi) || $k > hi[k]) hi[k] = $k }
+      next
+    }
+    reading { exit }
+    END {
+      pi = atan2(0, -1); e = elev * pi / 180
+      for (k = 1; k <= 3; k++) c[k] = (lo[k] + hi[k]) / 2
+      split(size, wh, ",")
+      aspect = wh[1] / wh[2]
+      if (view == "x") { dx = cos(e); dy = 0; width = hi[2] - lo[2]; depth = hi[1] - lo[1] }
+      else { dx = 0; dy = -cos(e); width = hi[1] - lo[1]; depth = hi[2] - lo[2] }
+      dz = sin(e)
+      height = hi[3] - lo[3]
+      # Distance for the larger of the width (over the aspect ratio) and the height to fill 85%.
+      extent = width / aspect > height ? width / aspect : height
+      dist = 0.5 * extent / 0.85 / (sin(15 * pi / 180) / cos(15 * pi / 180)) + depth / 2
+      printf "--camera-focal-point=%g,%g,%g --camera-position=%g,%g,%g --camera-view-up=0,0,1\n",
+        c[1], c[2], c[3], c[1] + dist * dx, c[2] + dist * dy, c[3] + dist * dz
+    }' "$1"
 }
 
-for model in cactus cylinder bar plane; do
-  case "$model" in
-    plane) up=+Z ;;
-    *) up=+Z ;;
-  esac
+# render MESH.vtk PICTURE.png VIEW_AXIS ELEVATION
+render() {
+  # shellcheck disable=SC2046
+  xvfb-run -a -s "-screen 0 1600x1200x24" f3d --geometry-only --up=+Z --resolution="$size" \
+    --camera-view-angle=30 $(camera "$1" "$3" "$4") --scalars=part --range=0,1 \
+    --colormap=0,0.72,0.72,0.72,1,0.93,0.52,0.22 -a -t --output="$2" "$1" >/dev/null 2>&1
+}
+
+# The axis the shapes are lined up along and the view axis, per model.
+row_axis() { case "$1" in cactus) echo 2 ;; *) echo 1 ;; esac; }
+view_axis() { case "$1" in cactus) echo x ;; *) echo y ;; esac; }
+elevation() { case "$1" in plane) echo 25 ;; bar) echo 12 ;; *) echo 8 ;; esac; }
+
+deform() { # deform MODEL ENERGY OUT.off
+  "$tool" "$root/data/botsch08/$1.off" --energy "$2" --iterations 300 --tolerance 1e-6 --quiet --out "$3"
+}
+
+figure() { # figure MODEL NAME SHAPE.off...
+  local model="$1" name="$2"
+  shift 2
+  side_by_side "$(row_axis "$model")" "$work/row.vtk" "$root/data/botsch08/$model.off" "$@"
+  render "$work/row.vtk" "$out/${model}_${name}.png" "$(view_axis "$model")" "$(elevation "$model")"
+  echo "doc/fig/${model}_${name}.png"
+}
+
+for model in ${ARAP_FIGURE_MODELS:-cactus cylinder bar plane}; do
   for energy in ${ARAP_FIGURE_ENERGIES:-spokes spokes-and-rims sr-arap}; do
-    "$tool" "$root/data/botsch08/$model.off" --energy "$energy" --iterations 200 --tolerance 1e-6 --quiet \
-      --out "$work/$model-$energy.off"
-    side_by_side "$root/data/botsch08/$model.off" "$work/$model-$energy.off" "$work/pair.off"
-    render "$work/pair.off" "$out/${model}_${energy}.png" "$up"
-    echo "doc/fig/${model}_${energy}.png"
+    deform "$model" "$energy" "$work/$model-$energy.off"
+    figure "$model" "$energy" "$work/$model-$energy.off"
   done
+done
+
+for model in cylinder bar; do
+  [ -f "$work/$model-spokes-and-rims.off" ] || deform "$model" spokes-and-rims "$work/$model-spokes-and-rims.off"
+  [ -f "$work/$model-sr-arap.off" ] || deform "$model" sr-arap "$work/$model-sr-arap.off"
+  figure "$model" sr-arap-vs-sar "$work/$model-spokes-and-rims.off" "$work/$model-sr-arap.off"
+done
+
+for model in cylinder cactus; do
+  [ -f "$work/$model-spokes-and-rims.off" ] || deform "$model" spokes-and-rims "$work/$model-spokes-and-rims.off"
+  if deform "$model" tet-elements "$work/$model-tet-elements.off" 2>/dev/null; then
+    :
+  elif [ -x "$volume_tool" ]; then
+    "$volume_tool" "$root/data/botsch08/$model.off" "$work/$model-tet-elements.off" >/dev/null
+  else
+    echo "skipping doc/fig/${model}_surface-vs-volume.png: no tet-elements in $tool and no $volume_tool" >&2
+    continue
+  fi
+  figure "$model" surface-vs-volume "$work/$model-spokes-and-rims.off" "$work/$model-tet-elements.off"
 done

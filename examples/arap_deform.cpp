@@ -9,7 +9,12 @@
 
 #include <ARAP/IO/Botsch08.h>
 #include <ARAP/Surface_deformation_3.h>
+#if defined(ARAP_TETGEN_ENABLED)
+#include <ARAP/deform_surface_through_volume.h>
+#include <ARAP/volume_energy_tags.h>
+#endif
 
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/IO/OBJ.h>
 #include <CGAL/IO/OFF.h>
 #include <CGAL/IO/PLY.h>
@@ -27,6 +32,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -43,6 +49,7 @@
 #include <utility>
 #include <vector>
 
+#include <fcntl.h>
 #include <unistd.h>
 
 #ifndef ARAP_DATA_DIR
@@ -94,6 +101,9 @@ struct Energy_choice
   bool smooth_rotations; // takes --alpha and --sr-update
 };
 
+// The switches of ARAP::tetrahedralize() when --tetgen is not given (what the manual documents).
+const char* const default_tetgen_switches = "pzJYq2Q";
+
 const Energy_choice energy_choices[] = {
   {"spokes", Energy_family::surface, false},
   {"spokes-and-rims", Energy_family::surface, false},
@@ -130,7 +140,8 @@ struct Options
   double tolerance = 1e-6;
   double alpha = 0.02;
   std::string sr_update = "jacobi";
-  std::string accelerate = "none";
+  std::string accelerate = "anderson";
+  std::string tetgen; // empty: ARAP::tetrahedralize()'s default switches
   unsigned threads = 0;
 
   // As typed: parsed by complete_options(), whose messages say what a valid value is.
@@ -144,6 +155,7 @@ struct Options
 
   bool alpha_given = false;
   bool sr_update_given = false;
+  bool tetgen_given = false;
   bool mesh_given = false;
   bool selection_given = false;
   bool transform_given = false;
@@ -188,8 +200,12 @@ replaced by .sel and .def; --out is <MESH's name without extension>_deformed.off
 the current directory. The handle (status 2) vertices go to the .def transform of
 their rest positions, the other ROI (status 1) vertices are free, the rest is fixed.
 
-Exit status: 0 success, 2 usage error, 3 unreadable or invalid input file,
-4 deformation failed (empty ROI, degenerate triangle, unconstrained region...),
+The tet-* energies deform the closed surface as the boundary of its inside, which
+TetGen tetrahedralizes (--tetgen replaces its switches); interior vertices are free.
+
+Exit status: 0 success, 2 usage error, 3 unreadable or invalid input file (also an
+open or self-intersecting surface for tet-*), 4 deformation failed (empty ROI,
+degenerate triangle, unconstrained region, TetGen cannot mesh the inside...),
 5 output not writable, 1 internal error. On failure no output file is changed.
 See doc/arap_deform.md for the full manual.)";
 
@@ -203,7 +219,9 @@ std::optional<int> parse_command_line(int argc, char** argv, Options& o)
   app.add_option("MESH", o.mesh, "input triangle mesh: .off, .obj, .ply or .stl")->type_name("FILE");
   app.add_option("--sel", o.selection, "vertex selection: 0 fixed, 1 region of interest, 2 handle")->type_name("FILE");
   app.add_option("--def", o.transform, "4x4 affine handle transform")->type_name("FILE");
-  app.add_option("--energy", o.energy, "spokes, spokes-and-rims, sr-arap (tet-* need volume ARAP)")
+  app.add_option("--energy", o.energy,
+                 "spokes, spokes-and-rims, sr-arap; through the volume (TetGen): tet-spokes, tet-spokes-and-rims, "
+                 "tet-elements, tet-sr-arap")
     ->type_name("NAME")
     ->capture_default_str();
   app.add_option("--iterations", o.iterations_text, "at most N local-global iterations")
@@ -212,15 +230,18 @@ std::optional<int> parse_command_line(int argc, char** argv, Options& o)
   app.add_option("--tolerance", o.tolerance_text, "stop when the relative energy change is below T; 0 runs all N")
     ->type_name("T")
     ->capture_default_str();
-  app.add_option("--alpha", o.alpha_text, "rotation smoothness weight of sr-arap")
+  app.add_option("--alpha", o.alpha_text, "rotation smoothness weight of sr-arap and tet-sr-arap")
     ->type_name("A")
     ->capture_default_str();
-  app.add_option("--sr-update", o.sr_update, "sr-arap rotation update: jacobi or gauss-seidel (CGAL's)")
+  app.add_option("--sr-update", o.sr_update, "(tet-)sr-arap rotation update: jacobi or gauss-seidel (CGAL's)")
     ->type_name("MODE")
     ->capture_default_str();
-  app.add_option("--accelerate", o.accelerate, "none or anderson (anderson runs as none in this version)")
+  app.add_option("--accelerate", o.accelerate, "anderson, or none for the plain iteration (equal to CGAL's)")
     ->type_name("METHOD")
     ->capture_default_str();
+  app.add_option("--tetgen", o.tetgen, std::string("TetGen switches for the tet-* energies (default ") +
+                                         default_tetgen_switches + ")")
+    ->type_name("SWITCHES");
   app.add_option("--threads", o.threads_text, "threads of the local step, 0 = every core")
     ->type_name("K")
     ->capture_default_str();
@@ -248,6 +269,7 @@ std::optional<int> parse_command_line(int argc, char** argv, Options& o)
   o.transform_given = app.count("--def") > 0;
   o.alpha_given = app.count("--alpha") > 0;
   o.sr_update_given = app.count("--sr-update") > 0;
+  o.tetgen_given = app.count("--tetgen") > 0;
   return std::nullopt;
 }
 
@@ -315,9 +337,42 @@ void complete_options(Options& o)
   if(!find_energy(o.energy)->smooth_rotations)
   {
     if(o.alpha_given)
-      notice(o, "note: --alpha only affects --energy sr-arap; ignored");
+      notice(o, "note: --alpha only affects --energy sr-arap and tet-sr-arap; ignored");
     if(o.sr_update_given)
-      notice(o, "note: --sr-update only affects --energy sr-arap; ignored");
+      notice(o, "note: --sr-update only affects --energy sr-arap and tet-sr-arap; ignored");
+  }
+  if(o.tetgen_given)
+  {
+    if(!o.tetgen.empty() && o.tetgen[0] == '-')
+      o.tetgen.erase(0, 1); // as typed for the tetgen program
+    if(o.tetgen.empty())
+      throw usage(std::string("--tetgen needs TetGen's switches, e.g. ") + default_tetgen_switches);
+    // TetGen's program exits for some switches and its library cannot do what others ask: say so
+    // before anything is read.
+    const std::string forbidden = "rdchH?v";
+    const std::size_t bad = o.tetgen.find_first_of(forbidden);
+    if(bad != std::string::npos)
+      throw usage("--tetgen " + o.tetgen + ": switch '" + o.tetgen[bad] +
+                  "' cannot be used here (r, d, c, h and v do not tetrahedralize a surface); e.g. " +
+                  default_tetgen_switches);
+    // TetGen 1.5 asserts (and aborts) on a zero volume bound, and may not terminate below ratio 1.
+    for(std::size_t k = 0; k < o.tetgen.size(); ++k)
+    {
+      const char s = o.tetgen[k];
+      if((s != 'a' && s != 'q') || k + 1 == o.tetgen.size() ||
+         !(std::isdigit(static_cast<unsigned char>(o.tetgen[k + 1])) || o.tetgen[k + 1] == '.'))
+        continue;
+      const double v = std::strtod(o.tetgen.c_str() + k + 1, nullptr);
+      if(s == 'a' && !(v > 0))
+        throw usage("--tetgen " + o.tetgen + ": the maximum volume after 'a' must be greater than 0");
+      if(s == 'q' && !(v >= 1))
+        throw usage("--tetgen " + o.tetgen + ": the radius-edge ratio after 'q' must be at least 1");
+    }
+    if(o.tetgen.find('p') == std::string::npos)
+      throw usage("--tetgen " + o.tetgen + ": the switches must include 'p' (tetrahedralize a surface), e.g. " +
+                  default_tetgen_switches);
+    if(find_energy(o.energy)->family != Energy_family::volume)
+      notice(o, "note: --tetgen only affects the tet-* energies; ignored");
   }
 }
 
@@ -607,21 +662,46 @@ struct Deformation_result
 {
   unsigned iterations = 0;
   bool converged = false;
+  unsigned fallbacks = 0;
   std::vector<double> energy_trace;
   double preprocess_seconds = 0;
   double deform_seconds = 0;
   std::string factorization;
+  // The tetrahedral mesh of the tet-* energies (unset for the surface energies).
+  std::optional<std::size_t> tet_vertices, tets;
+  std::string tetgen_switches;
+  double tetgen_seconds = 0;
 };
+
+ARAP::Acceleration acceleration(const Options& o)
+{
+  return o.accelerate == "anderson" ? ARAP::Acceleration::anderson : ARAP::Acceleration::none;
+}
+
+ARAP::Smooth_rotation_update smooth_rotation_update(const Options& o)
+{
+  return o.sr_update == "gauss-seidel" ? ARAP::Smooth_rotation_update::gauss_seidel
+                                       : ARAP::Smooth_rotation_update::jacobi;
+}
+
+void print_progress(unsigned iteration, double energy)
+{
+  std::fflush(stdout); // what TetGen printed (sent to stderr) comes first
+  if(std::isfinite(energy))
+    std::fprintf(stderr, "iteration %u energy %.6e\n", iteration, energy);
+  else
+    std::fprintf(stderr, "iteration %u\n", iteration);
+}
 
 template <class EnergyTag>
 Deformation_result deform_with(const Options& o, Surface_input& in)
 {
   typedef ARAP::Surface_deformation_3<Mesh, EnergyTag> Deformation;
-  const ARAP::Smooth_rotation_update update =
-    o.sr_update == "gauss-seidel" ? ARAP::Smooth_rotation_update::gauss_seidel : ARAP::Smooth_rotation_update::jacobi;
   Deformation deformation(
     in.mesh, ARAP::parameters::threads(
-               o.threads, ARAP::parameters::smooth_rotation_update(update, ARAP::parameters::sr_alpha(o.alpha))));
+               o.threads, ARAP::parameters::smooth_rotation_update(smooth_rotation_update(o),
+                                                                   ARAP::parameters::sr_alpha(o.alpha))));
+  deformation.set_acceleration(acceleration(o));
   std::vector<Vertex> controls;
   for(std::size_t i = 0; i < in.status.size(); ++i)
     if(in.status[i] != ARAP::IO::Selection_status::fixed)
@@ -660,12 +740,7 @@ Deformation_result deform_with(const Options& o, Surface_input& in)
 
   deformation.set_record_energy(!o.stats.empty());
   if(!o.quiet)
-    deformation.set_progress([](unsigned iteration, double energy) {
-      if(std::isfinite(energy))
-        std::fprintf(stderr, "iteration %u energy %.6e\n", iteration, energy);
-      else
-        std::fprintf(stderr, "iteration %u\n", iteration);
-    });
+    deformation.set_progress(print_progress);
 
   start = std::chrono::steady_clock::now();
   if(!deformation.deform(o.iterations, o.tolerance))
@@ -673,6 +748,7 @@ Deformation_result deform_with(const Options& o, Surface_input& in)
   result.deform_seconds = seconds_since(start);
   result.iterations = deformation.last_run().iterations;
   result.converged = deformation.last_run().converged;
+  result.fallbacks = deformation.last_run().fallbacks;
   result.energy_trace = deformation.last_run().energy_trace;
   return result;
 }
@@ -698,8 +774,9 @@ arap_tool::Stats make_stats(const Options& o, const Surface_input& in, const Def
   // Keys the other energies do not use are null rather than absent: scripts read one schema.
   s.set("alpha", smooth ? arap_tool::Stat_value(o.alpha) : arap_tool::Stat_value(nullptr));
   s.set("sr_update", smooth ? arap_tool::Stat_value(o.sr_update) : arap_tool::Stat_value(nullptr));
-  s.set("accelerate", "none");
+  s.set("accelerate", o.accelerate);
   s.set("accelerate_requested", o.accelerate);
+  s.set("fallbacks", r.fallbacks);
   s.set("threads", o.threads);
 #if defined(ARAP_HAS_TBB)
   s.set("threads_used", o.threads == 0 ? ARAP::internal::default_thread_count() : o.threads);
@@ -711,6 +788,13 @@ arap_tool::Stats make_stats(const Options& o, const Surface_input& in, const Def
   s.set("iterations", r.iterations);
   s.set("converged", r.converged);
   s.set("factorization", r.factorization);
+  auto count_or_null = [](const std::optional<std::size_t>& n) {
+    return n ? arap_tool::Stat_value(static_cast<std::int64_t>(*n)) : arap_tool::Stat_value(nullptr);
+  };
+  s.set("tet_vertices", count_or_null(r.tet_vertices));
+  s.set("tets", count_or_null(r.tets));
+  s.set("tetgen_switches", r.tets ? arap_tool::Stat_value(r.tetgen_switches) : arap_tool::Stat_value(nullptr));
+  s.set("tetgen_seconds", r.tets ? arap_tool::Stat_value(r.tetgen_seconds) : arap_tool::Stat_value(nullptr));
   s.set("read_seconds", in.read_seconds);
   s.set("preprocess_seconds", r.preprocess_seconds);
   s.set("deform_seconds", r.deform_seconds);
@@ -756,21 +840,24 @@ void finish(const Options& o, const Surface_input& in, const Deformation_result&
   notice(o, summary.str());
 }
 
-// One dispatch per energy family: each reads what its family needs and runs it.
-int deform_with_surface_energy(const Options& o)
+Surface_input read_checked_input(const Options& o)
 {
   check_output_location(o.out, "--out");
   if(!o.stats.empty())
     check_output_location(o.stats, "--stats");
   Surface_input in = read_surface_input(o);
-
-  if(o.accelerate == "anderson")
-    notice(o, "note: --accelerate anderson is not available in this version; running plain iterations (none)");
   if(in.control == 0)
     notice(o, "note: " + o.selection + " has no handle (status 2) vertex; the region of interest stays at rest");
   notice(o, o.mesh + ": " + std::to_string(in.rest.size()) + " vertices, " + std::to_string(num_faces(in.mesh)) +
               " faces; region of interest " + std::to_string(in.roi) + " vertices, " + std::to_string(in.control) +
-              " handles; energy " + o.energy);
+              " handles; energy " + o.energy + (o.accelerate == "anderson" ? ", Anderson acceleration" : ""));
+  return in;
+}
+
+// One dispatch per energy family: each reads what its family needs and runs it.
+int deform_with_surface_energy(const Options& o)
+{
+  Surface_input in = read_checked_input(o);
 
   Deformation_result result;
   if(o.energy == "spokes")
@@ -783,11 +870,188 @@ int deform_with_surface_energy(const Options& o)
   return exit_success;
 }
 
+#if defined(ARAP_TETGEN_ENABLED)
+// TetGen's library prints with printf on standard output, which the tool keeps for --help: while it
+// runs, file descriptor 1 goes to standard error (to /dev/null with --quiet).
+class Stdout_to_stderr
+{
+public:
+  explicit Stdout_to_stderr(bool discard)
+  {
+    std::cout.flush();
+    std::fflush(stdout);
+    m_saved = ::dup(STDOUT_FILENO);
+    const int target = discard ? ::open("/dev/null", O_WRONLY | O_CLOEXEC) : ::dup(STDERR_FILENO);
+    if(m_saved >= 0 && target >= 0)
+      ::dup2(target, STDOUT_FILENO);
+    if(target >= 0)
+      ::close(target);
+  }
+  ~Stdout_to_stderr()
+  {
+    std::fflush(stdout);
+    if(m_saved >= 0)
+    {
+      ::dup2(m_saved, STDOUT_FILENO);
+      ::close(m_saved);
+    }
+  }
+  Stdout_to_stderr(const Stdout_to_stderr&) = delete;
+  Stdout_to_stderr& operator=(const Stdout_to_stderr&) = delete;
+
+private:
+  int m_saved = -1;
+};
+
+// The surface deformed as the boundary of its inside: TetGen tetrahedralizes it (surface vertex i is
+// tetrahedral vertex i), the surface statuses apply to the surface vertices, every interior vertex
+// is free.
+template <class EnergyTag>
+Deformation_result deform_through_volume(const Options& o, Surface_input& in)
+{
+  // The self-intersection check before TetGen needs exact predicates: with Simple_cartesian's,
+  // near-coplanar faces (the bundled cylinder's) read as intersecting. Same vertices, same order.
+  typedef CGAL::Exact_predicates_inexact_constructions_kernel::Point_3 Exact_point;
+  typedef CGAL::Surface_mesh<Exact_point> Exact_mesh;
+  typedef Exact_mesh::Vertex_index Exact_vertex;
+  Exact_mesh surface;
+  surface.reserve(num_vertices(in.mesh), num_edges(in.mesh), num_faces(in.mesh));
+  for(Vertex v : vertices(in.mesh))
+    surface.add_vertex(Exact_point(in.mesh.point(v).x(), in.mesh.point(v).y(), in.mesh.point(v).z()));
+  for(Mesh::Face_index f : faces(in.mesh))
+  {
+    std::vector<Exact_vertex> corners;
+    for(Vertex v : CGAL::vertices_around_face(in.mesh.halfedge(f), in.mesh))
+      corners.push_back(Exact_vertex(static_cast<Exact_mesh::size_type>(std::size_t(v))));
+    if(surface.add_face(corners) == Exact_mesh::null_face())
+      throw Tool_error{exit_internal, "cannot copy face " + std::to_string(std::size_t(f)) + " of " + o.mesh};
+  }
+
+  std::vector<Exact_vertex> roi, controls;
+  std::vector<Exact_point> targets;
+  const Eigen::Matrix3d linear = in.transform.topLeftCorner<3, 3>();
+  const Eigen::Vector3d shift = in.transform.topRightCorner<3, 1>();
+  for(std::size_t i = 0; i < in.status.size(); ++i)
+  {
+    const Exact_vertex v(static_cast<Exact_mesh::size_type>(i));
+    if(in.status[i] == ARAP::IO::Selection_status::roi)
+      roi.push_back(v);
+    else if(in.status[i] == ARAP::IO::Selection_status::control)
+    {
+      controls.push_back(v);
+      const Point& p = in.rest[i];
+      const Eigen::Vector3d t = linear * Eigen::Vector3d(p.x(), p.y(), p.z()) + shift;
+      targets.push_back(Exact_point(t.x(), t.y(), t.z()));
+    }
+  }
+
+  const auto np = ARAP::parameters::tetgen_switches(
+    o.tetgen,
+    ARAP::parameters::record_energy(
+      !o.stats.empty(),
+      ARAP::parameters::progress(
+        o.quiet ? ARAP::Progress_callback() : ARAP::Progress_callback(print_progress),
+        ARAP::parameters::threads(
+          o.threads,
+          ARAP::parameters::sr_alpha(
+            o.alpha,
+            ARAP::parameters::smooth_rotation_update(
+              smooth_rotation_update(o),
+              ARAP::parameters::acceleration(
+                acceleration(o),
+                ARAP::parameters::tolerance(o.tolerance, CGAL::parameters::number_of_iterations(o.iterations)))))))));
+
+  notice(o, "tetrahedralizing the inside with TetGen (switches " +
+              (o.tetgen.empty() ? std::string(default_tetgen_switches) : o.tetgen) + ")");
+  const std::string context = o.mesh + ": --energy " + o.energy + ": ";
+  ARAP::Through_volume_report report;
+  try
+  {
+    Stdout_to_stderr redirect(o.quiet);
+    report = ARAP::deform_surface_through_volume<EnergyTag>(surface, roi, controls, targets, np);
+  }
+  catch(const ARAP::Tetrahedralization_error& e)
+  {
+    typedef ARAP::Tetrahedralization_error Error;
+    std::string message = e.what();
+    if(message.compare(0, 16, "tetrahedralize: ") == 0)
+      message.erase(0, 16);
+    // A surface that bounds no volume is an invalid input; one TetGen cannot mesh (or not with
+    // these switches) is a deformation that cannot be computed.
+    const bool bad_surface = e.reason() != Error::tetgen_failed;
+    if(e.reason() == Error::not_closed)
+    {
+      const std::string library_hint = " or deform it with ARAP::Surface_deformation_3";
+      const std::size_t at = message.find(library_hint);
+      if(at != std::string::npos)
+        message.erase(at, library_hint.size());
+      message += "; a surface energy (spokes, spokes-and-rims, sr-arap) deforms open surfaces";
+    }
+    if(!bad_surface && o.tetgen_given)
+      message += "; try other --tetgen switches";
+    throw Tool_error{bad_surface ? exit_input : exit_deform, context + "cannot tetrahedralize the inside: " + message};
+  }
+  catch(const ARAP::Deformation_error& e)
+  {
+    std::string message = std::string("deformation through the volume failed (") + ARAP::to_string(e.status()) +
+                          "): " + e.what();
+    if(e.status() == ARAP::Deformation_status::unconstrained_region)
+      message += " (vertex numbers from " + std::to_string(in.rest.size()) +
+                 " up are interior vertices of the tetrahedral mesh)";
+    throw Tool_error{exit_deform, context + message};
+  }
+
+  for(Vertex v : vertices(in.mesh))
+  {
+    const Exact_point& p = surface.point(Exact_vertex(static_cast<Exact_mesh::size_type>(std::size_t(v))));
+    in.mesh.point(v) = Point(p.x(), p.y(), p.z());
+  }
+
+  Deformation_result result;
+  result.iterations = report.iterations;
+  result.converged = report.converged;
+  result.fallbacks = report.fallbacks;
+  result.energy_trace = report.energy_trace;
+  result.preprocess_seconds = report.preprocess_seconds;
+  result.deform_seconds = (std::max)(0.0, report.deform_seconds - report.preprocess_seconds);
+  result.factorization = report.factorization;
+  result.tet_vertices = report.tet_vertices;
+  result.tets = report.tets;
+  result.tetgen_switches = report.tetgen_switches;
+  result.tetgen_seconds = report.tetgen_seconds;
+  notice(o, "TetGen: " + std::to_string(report.tet_vertices) + " vertices (" +
+              std::to_string(report.tet_vertices - in.rest.size()) + " inside), " + std::to_string(report.tets) +
+              " tetrahedra in " + std::to_string(report.tetgen_seconds) + " s; preprocess " +
+              std::to_string(result.preprocess_seconds) + " s (" + result.factorization + ")");
+  return result;
+}
+#endif
+
 int deform_with_volume_energy(const Options& o)
 {
+#if defined(ARAP_TETGEN_ENABLED)
+  Surface_input in = read_checked_input(o);
+  // The interior vertices are free whatever the selection, so check what the surface path would.
+  if(in.roi == 0 && CGAL::is_closed(in.mesh))
+    throw Tool_error{exit_deform, "preprocessing failed (empty ROI): the region of interest is empty; insert ROI or "
+                                  "control vertices first (" + o.selection + " gives no vertex the status 1 or 2)"};
+  Deformation_result result;
+  if(o.energy == "tet-spokes")
+    result = deform_through_volume<ARAP::Tet_spokes_tag>(o, in);
+  else if(o.energy == "tet-elements")
+    result = deform_through_volume<ARAP::Tet_elements_tag>(o, in);
+  else if(o.energy == "tet-sr-arap")
+    result = deform_through_volume<ARAP::Tet_SR_ARAP_tag>(o, in);
+  else
+    result = deform_through_volume<ARAP::Tet_spokes_and_rims_tag>(o, in);
+  finish(o, in, result);
+  return exit_success;
+#else
   throw Tool_error{exit_usage, "energy '" + o.energy +
-                                 "' needs volume ARAP, which this build does not have yet; "
+                                 "' deforms through the volume, but this build has no TetGen support "
+                                 "(configure with TetGen installed, e.g. Debian's libtet1.5-dev); "
                                  "use spokes, spokes-and-rims or sr-arap"};
+#endif
 }
 
 int run(const Options& o)

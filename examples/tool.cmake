@@ -10,3 +10,8 @@ if(nlohmann_json_FOUND)
   target_link_libraries(arap_deform PRIVATE nlohmann_json::nlohmann_json)
   target_compile_definitions(arap_deform PRIVATE ARAP_TOOL_WITH_NLOHMANN_JSON)
 endif()
+# The tet-* energies tetrahedralize with TetGen (AGPL): only when ARAP::TetGen_support exists; without
+# it they exit with a "no TetGen support" usage error.
+if(TARGET ARAP::TetGen_support)
+  target_link_libraries(arap_deform PRIVATE ARAP::TetGen_support)
+endif()

@@ -24,9 +24,9 @@ if(CMAKE_VERSION VERSION_LESS 3.19)
 endif()
 set(ARAP_TOOL_TEST_CASES
     help default_run quiet stats zero_iterations tolerance energies threads formats precision replace_existing
-    anderson tiny
+    anderson anderson_energy tiny
     # exit 2: usage
-    unknown_energy volume_energy bad_iterations bad_tolerance bad_alpha bad_threads bad_sr_update bad_accelerate
+    unknown_energy bad_iterations bad_tolerance bad_alpha bad_threads bad_sr_update bad_accelerate
     unknown_option two_meshes bad_out_extension out_is_input
     # exit 3: invalid input
     missing_mesh mesh_is_directory unsupported_mesh garbled_off empty_off nan_coordinate overflowing_coordinate
@@ -37,6 +37,16 @@ set(ARAP_TOOL_TEST_CASES
     empty_roi unconstrained degenerate_triangle
     # exit 5: unwritable output
     out_directory_missing out_is_directory stats_unwritable)
+# The tet-* energies deform through the volume when the tool links ARAP::TetGen_support
+# (examples/tool.cmake), and are a usage error otherwise.
+if(TARGET ARAP::TetGen_support)
+  list(APPEND ARAP_TOOL_TEST_CASES
+       tet_spokes tet_spokes_and_rims tet_elements tet_sr_arap tet_switches tet_notes
+       # exit 2, 3, 4
+       tet_bad_switches tet_open_mesh tet_self_intersecting tet_empty_roi tet_unconstrained)
+else()
+  list(APPEND ARAP_TOOL_TEST_CASES volume_energy_unsupported)
+endif()
 foreach(case IN LISTS ARAP_TOOL_TEST_CASES)
   add_test(NAME tool_${case}
            COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:arap_deform> -DDATA=${PROJECT_SOURCE_DIR}/data

@@ -8,7 +8,6 @@
 /// The default closest-rotation computer, a model of CGAL's `DeformationClosestRotationTraits_3`.
 
 #include <Eigen/Core>
-#include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 #include <Eigen/SVD>
@@ -61,7 +60,60 @@ public:
       svd(m, R);
   }
 
+  /// The same rotation, found by Newton's method on `f(w) = trace(exp([w]) R m)` from the rotation
+  /// that `R` holds on entry (the cell's rotation of the previous iteration, which is usually within a
+  /// few degrees of the new one): two or three steps of a few dozen flops each. The iterate is accepted
+  /// only once the step is below 1e-10 and the Hessian is positive definite, which certifies the
+  /// global maximum; anything else (a far or a rank-one start) takes `compute_close_rotation`.
+  void compute_close_rotation_from(const Matrix& m, Matrix& R) const
+  {
+    Matrix X = R;
+    for(int step = 0; step < 4; ++step)
+    {
+      Vector w;
+      if(!newton_step(m, X, w) || w.squaredNorm() > 0.25)
+        break;
+      const Eigen::Quaterniond q(1.0, 0.5 * w.x(), 0.5 * w.y(), 0.5 * w.z());
+      X = q.normalized().toRotationMatrix() * X;
+      if(w.squaredNorm() < 1e-20)
+      {
+        R = X;
+        return;
+      }
+    }
+    compute_close_rotation(m, R);
+  }
+
 private:
+  // Newton step w of f(w) = trace(exp([w]) R m) at w = 0: with C = R m, the gradient is the axial vector
+  // of C - C^T and the Hessian trace(C) I - sym(C). False if the Hessian is not positive definite (R is
+  // then not near the maximum, or the maximum is not unique).
+  static bool newton_step(const Matrix& m, const Matrix& R, Vector& w)
+  {
+    const Matrix C = R * m;
+    const Vector g(C(1, 2) - C(2, 1), C(2, 0) - C(0, 2), C(0, 1) - C(1, 0));
+    const Matrix H = C.trace() * Matrix::Identity() - 0.5 * (C + C.transpose());
+    // H is symmetric 3x3: its adjugate solves the system in a few dozen flops, and its leading minors
+    // (H00, adj22, det) tell positive definiteness.
+    Matrix adj;
+    adj(0, 0) = H(1, 1) * H(2, 2) - H(1, 2) * H(1, 2);
+    adj(0, 1) = H(0, 2) * H(1, 2) - H(0, 1) * H(2, 2);
+    adj(0, 2) = H(0, 1) * H(1, 2) - H(0, 2) * H(1, 1);
+    adj(1, 1) = H(0, 0) * H(2, 2) - H(0, 2) * H(0, 2);
+    adj(1, 2) = H(0, 1) * H(0, 2) - H(0, 0) * H(1, 2);
+    adj(2, 2) = H(0, 0) * H(1, 1) - H(0, 1) * H(0, 1);
+    adj(1, 0) = adj(0, 1);
+    adj(2, 0) = adj(0, 2);
+    adj(2, 1) = adj(1, 2);
+    const double det = H(0, 0) * adj(0, 0) + H(0, 1) * adj(1, 0) + H(0, 2) * adj(2, 0);
+    // Relative thresholds: a Hessian this close to singular means a non-unique rotation.
+    const double scale = H.trace();
+    if(!(H(0, 0) > 0) || !(adj(2, 2) > 1e-12 * scale * scale) || !(det > 1e-12 * scale * scale * scale))
+      return false;
+    w = adj * g / det;
+    return w.allFinite();
+  }
+
   static bool from_dominant_pair(const Matrix& m, Matrix& R)
   {
     Eigen::SelfAdjointEigenSolver<Matrix> eig;
@@ -89,17 +141,12 @@ private:
     return true;
   }
 
-  // The closed-form eigenvectors carry errors up to ~1e-9 on nearly flat cells; one Newton step on
-  // f(w) = trace(exp([w]) R m) squares that error away. With C = R m, the gradient is the axial vector
-  // of C - C^T and the Hessian trace(C) I - sym(C), whose eigenvalues near the optimum are the pairwise
-  // sums of singular values: positive whenever the rotation is unique.
+  // The closed-form eigenvectors carry errors up to ~1e-9 on nearly flat cells; one Newton step
+  // squares that error away.
   static void newton_polish(const Matrix& m, Matrix& R)
   {
-    const Matrix C = R * m;
-    const Vector g(C(1, 2) - C(2, 1), C(2, 0) - C(0, 2), C(0, 1) - C(1, 0));
-    const Matrix H = C.trace() * Matrix::Identity() - 0.5 * (C + C.transpose());
-    const Vector w = H.ldlt().solve(g);
-    if(!w.allFinite() || w.squaredNorm() > 1e-6)
+    Vector w;
+    if(!newton_step(m, R, w) || w.squaredNorm() > 1e-6)
       return;
     // exp([w]) through the unit quaternion (1, w/2): orthogonal to rounding, exact to O(|w|^3).
     const Eigen::Quaterniond q(1.0, 0.5 * w.x(), 0.5 * w.y(), 0.5 * w.z());

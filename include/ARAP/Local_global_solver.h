@@ -28,6 +28,18 @@
 #include <vector>
 
 namespace ARAP {
+namespace internal {
+
+template <class Traits, class = void>
+struct Has_warm_start : std::false_type
+{};
+template <class Traits>
+struct Has_warm_start<Traits, std::void_t<decltype(std::declval<const Traits&>().compute_close_rotation_from(
+                                std::declval<const Eigen::Matrix3d&>(), std::declval<Eigen::Matrix3d&>()))>>
+  : std::true_type
+{};
+
+} // namespace internal
 
 /// How the smoothness term of smooth-rotation energies reads the neighbours' rotations in a local step.
 enum class Smooth_rotation_update
@@ -103,12 +115,13 @@ public:
   const char* factorization() const { return m_use_lu ? "eigen-sparse-lu" : internal::Spd_factorization::name(); }
 
   /// Assembles and factors. `rest` has `terms.num_points` entries, `is_free` too (non-zero: unknown).
-  Deformation_report factor(const Energy_terms& terms, const Positions& rest, const std::vector<char>& is_free)
+  Deformation_report factor(Energy_terms terms, const Positions& rest, const std::vector<char>& is_free)
   {
     m_factored = false;
-    m_terms = terms;
-    const std::size_t n = terms.num_points;
-    const std::size_t m = terms.edges.size();
+    m_terms = std::move(terms);
+    const Energy_terms& t = m_terms;
+    const std::size_t n = t.num_points;
+    const std::size_t m = t.edges.size();
 
     m_free_index.assign(n, -1);
     m_free_points.clear();
@@ -120,55 +133,30 @@ public:
       }
 
     m_rest_edges.resize(m);
-    for(std::size_t c = 0; c < terms.num_cells(); ++c)
-      for(std::size_t k = terms.cell_offsets[c]; k < terms.cell_offsets[c + 1]; ++k)
-      {
-        const Weighted_edge& e = terms.edges[k];
-        m_rest_edges[k] = rest[e.i] - rest[e.j];
-      }
+    for(std::size_t k = 0; k < m; ++k)
+      m_rest_edges[k] = rest[t.edges[k].i] - rest[t.edges[k].j];
+    m_rest_energy.assign(t.num_cells(), 0.0);
+    for(std::size_t c = 0; c < t.num_cells(); ++c)
+      for(std::size_t k = t.cell_offsets[c]; k < t.cell_offsets[c + 1]; ++k)
+        m_rest_energy[c] += t.edges[k].w * m_rest_edges[k].squaredNorm();
 
     if(Deformation_report r = check_constrained(); !r)
       return r;
 
     build_rhs_gather();
-
-    const std::size_t nf = m_free_points.size();
-    std::vector<Eigen::Triplet<double>> triplets;
-    triplets.reserve(4 * m);
-    std::vector<Eigen::Triplet<double>> coupling; // free row, constrained point, -L_fc
-    for(const Weighted_edge& e : terms.edges)
-    {
-      const std::int64_t fi = m_free_index[e.i], fj = m_free_index[e.j];
-      if(fi >= 0)
-        triplets.emplace_back(int(fi), int(fi), e.w);
-      if(fj >= 0)
-        triplets.emplace_back(int(fj), int(fj), e.w);
-      if(fi >= 0 && fj >= 0)
-      {
-        triplets.emplace_back(int(fi), int(fj), -e.w);
-        triplets.emplace_back(int(fj), int(fi), -e.w);
-      }
-      else if(fi >= 0)
-        coupling.emplace_back(int(fi), int(e.j), e.w);
-      else if(fj >= 0)
-        coupling.emplace_back(int(fj), int(e.i), e.w);
-    }
-    Eigen::SparseMatrix<double> L(static_cast<Eigen::Index>(nf), static_cast<Eigen::Index>(nf));
-    L.setFromTriplets(triplets.begin(), triplets.end());
-    m_coupling = Eigen::SparseMatrix<double, Eigen::RowMajor>(static_cast<Eigen::Index>(nf), static_cast<Eigen::Index>(n));
-    m_coupling.setFromTriplets(coupling.begin(), coupling.end());
-
+    const Eigen::SparseMatrix<double> U = assemble();
     m_use_lu = false;
     m_llt.reset();
     m_lu.reset();
-    if(nf > 0)
+    if(!m_free_points.empty())
     {
       m_llt = std::make_unique<internal::Spd_factorization>();
-      if(!m_llt->compute(L))
+      if(!m_llt->compute(U))
       {
         m_llt.reset();
         m_use_lu = true;
         m_lu = std::make_unique<Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>>>();
+        const Eigen::SparseMatrix<double> L = U.selfadjointView<Eigen::Upper>();
         m_lu->compute(L);
         if(m_lu->info() != Eigen::Success)
           return Deformation_report::failure(Deformation_status::factorization_failed,
@@ -208,24 +196,45 @@ public:
   }
 
   /// One local step: every cell's rotation becomes the closest rotation to its covariance.
-  void local_step(const Positions& q, Rotations& R) const
+  void local_step(const Positions& q, Rotations& R) const { local_step(q, R, nullptr); }
+
+  /// A local step that also returns, through `fitting`, the fitting energy of `q` with the new
+  /// rotations, at no extra pass over the edges: per cell, sum w |q_ij - R p_ij|^2 =
+  /// sum w |q_ij|^2 + sum w |p_ij|^2 - 2 trace(R S). The cancellation costs digits when the energy is
+  /// tiny against the edge lengths, so the CGAL-equal stopping rule keeps `fitting_energy()`.
+  void local_step(const Positions& q, Rotations& R, double* fitting) const
   {
     const std::size_t nc = m_terms.num_cells();
+    std::vector<double> per_cell(fitting ? nc : 0);
+    auto update = [&](ClosestRotationTraits& traits, std::size_t c, const Rotations& neighbours) {
+      double moving = 0;
+      const Matrix3 S = fitting_covariance(c, q, fitting ? &moving : nullptr);
+      if(m_terms.has_smoothness())
+        update_rotation(traits, S + smoothness_covariance(c, neighbours), R[c]);
+      else
+        update_rotation(traits, S, R[c]);
+      if(fitting)
+        per_cell[c] = moving + m_rest_energy[c] - 2.0 * (R[c] * S).trace();
+    };
     const bool sequential = m_terms.has_smoothness() && m_options.smooth_update == Smooth_rotation_update::gauss_seidel;
     if(sequential)
     {
       ClosestRotationTraits traits;
       for(std::size_t c = 0; c < nc; ++c)
-        R[c] = closest_rotation(traits, covariance(c, q, R));
-      return;
+        update(traits, c, R);
     }
-    const Rotations previous = m_terms.has_smoothness() ? R : Rotations();
-    const Rotations& neighbours = m_terms.has_smoothness() ? previous : R;
-    internal::parallel_chunks(nc, m_options.threads, [&](std::size_t begin, std::size_t end) {
-      ClosestRotationTraits traits;
-      for(std::size_t c = begin; c < end; ++c)
-        R[c] = closest_rotation(traits, covariance(c, q, neighbours));
-    });
+    else
+    {
+      const Rotations previous = m_terms.has_smoothness() ? R : Rotations();
+      const Rotations& neighbours = m_terms.has_smoothness() ? previous : R;
+      internal::parallel_chunks(nc, m_options.threads, [&](std::size_t begin, std::size_t end) {
+        ClosestRotationTraits traits;
+        for(std::size_t c = begin; c < end; ++c)
+          update(traits, c, neighbours);
+      });
+    }
+    if(fitting)
+      *fitting = std::accumulate(per_cell.begin(), per_cell.end(), 0.0);
   }
 
   /// The fitting part `sum_c sum w |(q_i - q_j) - R_c (p_i - p_j)|^2`: what CGAL's stopping rule uses.
@@ -341,8 +350,9 @@ public:
     // A plain first round: the rotations then belong to the positions.
     if(!global_step(work_q, work_R))
       return fail(1);
-    local_step(work_q, work_R);
-    double energy_accepted = energy(work_q, work_R);
+    double fitting = 0;
+    local_step(work_q, work_R, &fitting);
+    double energy_accepted = fitting + smoothness_energy(work_R);
     record(1, energy_accepted);
 
     const std::size_t nf = m_free_points.size(), dim = 3 * nf;
@@ -395,16 +405,16 @@ public:
       }
       scatter(x_next, candidate_q);
       candidate_R = work_R;
-      local_step(candidate_q, candidate_R);
-      double energy_next = energy(candidate_q, candidate_R);
+      local_step(candidate_q, candidate_R, &fitting);
+      double energy_next = fitting + smoothness_energy(candidate_R);
       if(stored > 0 && !(energy_next <= energy_accepted))
       {
         // The extrapolation raised the energy: take the plain step instead and forget the history.
         x_next = g;
         scatter(g, candidate_q);
         candidate_R = work_R;
-        local_step(candidate_q, candidate_R);
-        energy_next = energy(candidate_q, candidate_R);
+        local_step(candidate_q, candidate_R, &fitting);
+        energy_next = fitting + smoothness_energy(candidate_R);
         stored = 0;
         next_column = 0;
         have_prev = false;
@@ -451,18 +461,39 @@ private:
     return std::accumulate(per_cell.begin(), per_cell.end(), 0.0);
   }
 
-  Matrix3 covariance(std::size_t c, const Positions& q, const Rotations& neighbours) const
+  // S_c = sum w p_ij q_ij^T over the cell's edges; `moving` receives sum w |q_ij|^2 when asked.
+  Matrix3 fitting_covariance(std::size_t c, const Positions& q, double* moving) const
   {
     Matrix3 S = Matrix3::Zero();
+    double a = 0;
     for(std::size_t k = m_terms.cell_offsets[c]; k < m_terms.cell_offsets[c + 1]; ++k)
     {
       const Weighted_edge& t = m_terms.edges[k];
-      S.noalias() += t.w * (m_rest_edges[k] * (q[t.i] - q[t.j]).transpose());
+      const Vector3 d = q[t.i] - q[t.j];
+      S.noalias() += t.w * (m_rest_edges[k] * d.transpose());
+      a += t.w * d.squaredNorm();
     }
-    if(m_terms.has_smoothness())
-      for(std::size_t k = m_terms.neighbor_offsets[c]; k < m_terms.neighbor_offsets[c + 1]; ++k)
-        S.noalias() += m_terms.neighbors[k].w * neighbours[m_terms.neighbors[k].cell].transpose();
+    if(moving)
+      *moving = a;
     return S;
+  }
+
+  // The smoothness term's share of the covariance: sum w_cd R_d^T.
+  Matrix3 smoothness_covariance(std::size_t c, const Rotations& neighbours) const
+  {
+    Matrix3 S = Matrix3::Zero();
+    for(std::size_t k = m_terms.neighbor_offsets[c]; k < m_terms.neighbor_offsets[c + 1]; ++k)
+      S.noalias() += m_terms.neighbors[k].w * neighbours[m_terms.neighbors[k].cell].transpose();
+    return S;
+  }
+
+  // Traits that can start from the previous rotation (ours) do; CGAL's models compute from scratch.
+  static void update_rotation(ClosestRotationTraits& traits, const Matrix3& S, Matrix3& R)
+  {
+    if constexpr(internal::Has_warm_start<ClosestRotationTraits>::value)
+      traits.compute_close_rotation_from(S, R);
+    else
+      R = closest_rotation(traits, S);
   }
 
   static Matrix3 closest_rotation(ClosestRotationTraits& traits, const Matrix3& S)
@@ -530,6 +561,112 @@ private:
     return Deformation_report::ok();
   }
 
+  // The Laplacian restricted to the free points, as its upper triangle (column f holds rows g <= f),
+  // and the coupling rows to the constrained points (m_coupling). Built row by row with a dense marker
+  // over the points: linear in the number of terms, without the four triplets per term that
+  // setFromTriplets would sort and merge.
+  Eigen::SparseMatrix<double> assemble()
+  {
+    const std::size_t n = m_terms.num_points, nf = m_free_points.size();
+    std::vector<std::size_t> offsets(nf + 1, 0);
+    for(const Weighted_edge& e : m_terms.edges)
+    {
+      if(m_free_index[e.i] >= 0)
+        ++offsets[std::size_t(m_free_index[e.i]) + 1];
+      if(m_free_index[e.j] >= 0)
+        ++offsets[std::size_t(m_free_index[e.j]) + 1];
+    }
+    std::partial_sum(offsets.begin(), offsets.end(), offsets.begin());
+    std::vector<std::uint32_t> other(offsets.back());
+    std::vector<double> weight(offsets.back());
+    {
+      std::vector<std::size_t> fill(offsets.begin(), offsets.end() - 1);
+      for(const Weighted_edge& e : m_terms.edges)
+      {
+        if(m_free_index[e.i] >= 0)
+        {
+          const std::size_t k = fill[std::size_t(m_free_index[e.i])]++;
+          other[k] = e.j;
+          weight[k] = e.w;
+        }
+        if(m_free_index[e.j] >= 0)
+        {
+          const std::size_t k = fill[std::size_t(m_free_index[e.j])]++;
+          other[k] = e.i;
+          weight[k] = e.w;
+        }
+      }
+    }
+
+    std::vector<int> outer(nf + 1, 0), inner;
+    std::vector<double> values;
+    std::vector<int> coupling_outer(nf + 1, 0), coupling_inner;
+    std::vector<double> coupling_values;
+    inner.reserve(offsets.back() / 2 + nf);
+    values.reserve(offsets.back() / 2 + nf);
+    std::vector<std::int64_t> slot(n, -1); // where point p sits in the current row's accumulator
+    std::vector<std::pair<std::uint32_t, double>> row;
+    for(std::size_t f = 0; f < nf; ++f)
+    {
+      row.clear();
+      double diagonal = 0;
+      for(std::size_t k = offsets[f]; k < offsets[f + 1]; ++k)
+      {
+        diagonal += weight[k];
+        const std::uint32_t p = other[k];
+        if(slot[p] < 0)
+        {
+          slot[p] = std::int64_t(row.size());
+          row.emplace_back(p, 0.0);
+        }
+        row[std::size_t(slot[p])].second += weight[k];
+      }
+      std::vector<std::pair<int, double>> upper; // free columns g < f
+      for(const auto& [p, w] : row)
+      {
+        slot[p] = -1;
+        if(p == m_free_points[f])
+          diagonal -= w; // a term from a point to itself contributes nothing
+        else if(m_free_index[p] < 0)
+        {
+          coupling_inner.push_back(int(p));
+          coupling_values.push_back(w);
+        }
+        else if(m_free_index[p] < std::int64_t(f))
+          upper.emplace_back(int(m_free_index[p]), -w);
+      }
+      std::sort(upper.begin(), upper.end());
+      for(const auto& [g, v] : upper)
+      {
+        inner.push_back(g);
+        values.push_back(v);
+      }
+      inner.push_back(int(f));
+      values.push_back(diagonal);
+      outer[f + 1] = int(inner.size());
+      coupling_outer[f + 1] = int(coupling_inner.size());
+    }
+    // Coupling columns need not be sorted for the row iteration of the right-hand side, but Eigen's
+    // compressed format requires it.
+    for(std::size_t f = 0; f < nf; ++f)
+    {
+      std::vector<std::pair<int, double>> r;
+      for(int k = coupling_outer[f]; k < coupling_outer[f + 1]; ++k)
+        r.emplace_back(coupling_inner[std::size_t(k)], coupling_values[std::size_t(k)]);
+      std::sort(r.begin(), r.end());
+      for(std::size_t k = 0; k < r.size(); ++k)
+      {
+        coupling_inner[std::size_t(coupling_outer[f]) + k] = r[k].first;
+        coupling_values[std::size_t(coupling_outer[f]) + k] = r[k].second;
+      }
+    }
+    m_coupling = Eigen::Map<const Eigen::SparseMatrix<double, Eigen::RowMajor>>(
+      Eigen::Index(nf), Eigen::Index(n), Eigen::Index(coupling_inner.size()), coupling_outer.data(),
+      coupling_inner.data(), coupling_values.data());
+    return Eigen::Map<const Eigen::SparseMatrix<double>>(Eigen::Index(nf), Eigen::Index(nf), Eigen::Index(inner.size()),
+                                                       outer.data(), inner.data(), values.data());
+  }
+
   void build_rhs_gather()
   {
     const std::size_t nf = m_free_points.size();
@@ -572,6 +709,7 @@ private:
   Solver_options m_options;
   Energy_terms m_terms;
   Positions m_rest_edges;
+  std::vector<double> m_rest_energy; // per cell, sum w |p_ij|^2
   std::vector<std::int64_t> m_free_index;
   std::vector<std::uint32_t> m_free_points;
   std::vector<std::size_t> m_gather_offsets;

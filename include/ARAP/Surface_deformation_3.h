@@ -23,6 +23,7 @@
 #include <Eigen/Core>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <functional>
 #include <limits>
@@ -476,6 +477,14 @@ private:
         return Deformation_report::failure(Deformation_status::non_finite_input, msg.str());
       }
 
+    if constexpr(std::is_same<EnergyTag, SR_ARAP_tag>::value)
+      if(!std::isfinite(m_area) || !(m_area > 0))
+        return Deformation_report::failure(
+          Deformation_status::non_finite_input,
+          "the surface area that scales the SR-ARAP smoothness term is " + std::to_string(m_area) +
+            ": a vertex of the mesh (possibly outside the region) has a non-finite coordinate, or the mesh has no "
+            "area; fix the input mesh");
+
     auto local = [this](vertex_descriptor v) -> std::uint32_t {
       const std::size_t i = m_ros_id[id(v)];
       return i == no_id ? (std::numeric_limits<std::uint32_t>::max)() : static_cast<std::uint32_t>(i);
@@ -490,7 +499,7 @@ private:
     std::vector<char> is_free(m_points.size(), 0);
     for(std::size_t i = 0; i < m_ros.size(); ++i)
       is_free[i] = is_roi_vertex(m_ros[i]) && !is_control_vertex(m_ros[i]);
-    Deformation_report r = m_solver.factor(terms, m_original, is_free);
+    Deformation_report r = m_solver.factor(std::move(terms), m_original, is_free);
     if(!r && r.status == Deformation_status::unconstrained_region)
     {
       r.index = id(m_points[r.index]);

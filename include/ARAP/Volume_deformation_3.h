@@ -83,6 +83,7 @@ public:
   /// | `ARAP::parameters::sr_alpha` | `double` | 0.02 |
   /// | `ARAP::parameters::threads` | `unsigned` | 0 (every core) |
   /// | `ARAP::parameters::smooth_rotation_update` | `Smooth_rotation_update` | `jacobi` |
+  /// | `ARAP::parameters::acceleration` | `Acceleration` | `none` |
   template <class NamedParameters = CGAL::parameters::Default_named_parameters>
   explicit Volume_deformation_3(TetrahedralMesh& tm, const NamedParameters& np = CGAL::parameters::default_values())
     : m_tm(tm),
@@ -95,6 +96,8 @@ public:
     options.threads = CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, internal_np::threads), 0u);
     options.smooth_update = CGAL::parameters::choose_parameter(
       CGAL::parameters::get_parameter(np, internal_np::smooth_rotation_update), Smooth_rotation_update::jacobi);
+    options.acceleration = CGAL::parameters::choose_parameter(
+      CGAL::parameters::get_parameter(np, internal_np::acceleration), Acceleration::none);
     read_connectivity();
     if constexpr(std::is_same<EnergyTag, Tet_SR_ARAP_tag>::value)
       m_volume = tetrahedral_mesh_volume(tm, m_vpm);
@@ -330,6 +333,9 @@ public:
   /// Threads of the local step (0: every core). The result does not depend on it.
   void set_threads(unsigned threads) { m_solver.options().threads = threads; }
   void set_smooth_rotation_update(Smooth_rotation_update u) { m_solver.options().smooth_update = u; }
+  /// `Acceleration::none` (default) is the plain local-global iteration; `Acceleration::anderson`
+  /// reaches the converged shape in far fewer rounds (no longer equal to the plain one round by round).
+  void set_acceleration(Acceleration a) { m_solver.options().acceleration = a; }
 
   /// Record the energy after every iteration in `last_run().energy_trace` (costs about a local step).
   void set_record_energy(bool on) { m_record_energy = on; }

@@ -18,11 +18,47 @@
 
 #include <chrono>
 #include <cstddef>
+#include <functional>
 #include <iterator>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 namespace ARAP {
+
+namespace internal_np {
+enum progress_t { progress };
+enum record_energy_t { record_energy };
+} // namespace internal_np
+
+/// Called after every local-global round with its number and the energy after it (NaN when the
+/// energy was not computed), as `Volume_deformation_3::set_progress()`.
+typedef std::function<void(unsigned iteration, double energy)> Progress_callback;
+
+namespace parameters {
+
+#define ARAP_THROUGH_VOLUME_NAMED_PARAMETER(NAME, TYPE)                                                            \
+  inline CGAL::Named_function_parameters<TYPE, internal_np::NAME##_t> NAME(TYPE v)                                 \
+  {                                                                                                                \
+    return CGAL::Named_function_parameters<TYPE, internal_np::NAME##_t>(v);                                        \
+  }                                                                                                                \
+  template <class T, class Tag, class Base>                                                                        \
+  CGAL::Named_function_parameters<TYPE, internal_np::NAME##_t, CGAL::Named_function_parameters<T, Tag, Base>> NAME( \
+    TYPE v, const CGAL::Named_function_parameters<T, Tag, Base>& np)                                               \
+  {                                                                                                                \
+    return CGAL::Named_function_parameters<TYPE, internal_np::NAME##_t, CGAL::Named_function_parameters<T, Tag, Base>>( \
+      v, np);                                                                                                      \
+  }
+
+/// Progress of `deform_surface_through_volume()`: called after every round (none by default).
+ARAP_THROUGH_VOLUME_NAMED_PARAMETER(progress, Progress_callback)
+/// Whether `deform_surface_through_volume()` evaluates the energy after every round for
+/// `Through_volume_report::energy_trace` (default true; costs about a local step per round).
+ARAP_THROUGH_VOLUME_NAMED_PARAMETER(record_energy, bool)
+
+#undef ARAP_THROUGH_VOLUME_NAMED_PARAMETER
+
+} // namespace parameters
 
 /// What `deform_surface_through_volume()` did.
 struct Through_volume_report
@@ -32,9 +68,12 @@ struct Through_volume_report
   std::string tetgen_switches;      ///< the switches TetGen ran with
   double tetgen_seconds = 0;        ///< wall time in TetGen
   double deform_seconds = 0;        ///< wall time in preprocessing and iterations
+  double preprocess_seconds = 0;    ///< the part of `deform_seconds` spent building and factoring
+  std::string factorization;        ///< the sparse factorization the solver chose
   unsigned iterations = 0;          ///< local-global rounds run
   bool converged = false;           ///< the relative-energy stopping rule was met
-  std::vector<double> energy_trace; ///< volume energy after each round
+  unsigned fallbacks = 0;           ///< Anderson rounds that fell back to the plain step (`Run_report::fallbacks`)
+  std::vector<double> energy_trace; ///< volume energy after each round (empty if `record_energy(false)`)
 };
 
 /// \ingroup PkgARAPRef
@@ -61,6 +100,10 @@ struct Through_volume_report
 /// | `ARAP::parameters::tolerance` | `double` | 1e-4 |
 /// | `ARAP::parameters::sr_alpha` | `double` | 0.02 |
 /// | `ARAP::parameters::threads` | `unsigned` | 0 (every core) |
+/// | `ARAP::parameters::smooth_rotation_update` | `Smooth_rotation_update` | `jacobi` |
+/// | `ARAP::parameters::acceleration` | `Acceleration` | `none` |
+/// | `ARAP::parameters::record_energy` | `bool` | true |
+/// | `ARAP::parameters::progress` | `Progress_callback` | none |
 /// \throws Tetrahedralization_error if the surface cannot be tetrahedralized (open, self-intersecting,
 /// non-triangle, ...), Deformation_error if the volume cannot be deformed, std::invalid_argument if
 /// `controls` and `targets` differ in length. `surface` is unchanged on any failure.
@@ -92,8 +135,14 @@ Through_volume_report deform_surface_through_volume(TriangleMesh& surface, const
 
   const auto start = std::chrono::steady_clock::now();
   Volume_deformation_3<Tet_mesh, EnergyTag> deformation(
-    volume, parameters::threads(choose_parameter(get_parameter(np, internal_np::threads), 0u),
-                                parameters::sr_alpha(choose_parameter(get_parameter(np, internal_np::sr_alpha), 0.02))));
+    volume,
+    parameters::threads(
+      choose_parameter(get_parameter(np, internal_np::threads), 0u),
+      parameters::sr_alpha(
+        choose_parameter(get_parameter(np, internal_np::sr_alpha), 0.02),
+        parameters::smooth_rotation_update(
+          choose_parameter(get_parameter(np, internal_np::smooth_rotation_update), Smooth_rotation_update::jacobi),
+          parameters::acceleration(choose_parameter(get_parameter(np, internal_np::acceleration), Acceleration::none))))));
   for(auto v : roi)
     deformation.insert_roi_vertex(static_cast<std::size_t>(get(vim, v)));
   for(std::size_t i = meshing.surface_vertices; i < volume.number_of_vertices(); ++i)
@@ -102,18 +151,22 @@ Through_volume_report deform_surface_through_volume(TriangleMesh& surface, const
     deformation.insert_control_vertex(static_cast<std::size_t>(get(vim, v)));
   if(!deformation.preprocess())
     throw Deformation_error(deformation.last_report());
+  report.preprocess_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  report.factorization = deformation.solver().factorization();
   auto t = std::begin(targets);
   for(auto c = std::begin(controls); c != std::end(controls); ++c, ++t)
     deformation.set_target_position(static_cast<std::size_t>(get(vim, *c)),
                                     Tet_point(CGAL::to_double((*t)[0]), CGAL::to_double((*t)[1]), CGAL::to_double((*t)[2])));
   const unsigned iterations = choose_parameter(get_parameter(np, CGAL::internal_np::number_of_iterations), 5u);
   const double tolerance = choose_parameter(get_parameter(np, internal_np::tolerance), 1e-4);
-  deformation.set_record_energy(true);
+  deformation.set_record_energy(choose_parameter(get_parameter(np, internal_np::record_energy), true));
+  deformation.set_progress(choose_parameter(get_parameter(np, internal_np::progress), Progress_callback()));
   if(!deformation.deform(iterations, tolerance))
     throw Deformation_error(deformation.last_report());
   report.deform_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   report.iterations = deformation.last_run().iterations;
   report.converged = deformation.last_run().converged;
+  report.fallbacks = deformation.last_run().fallbacks;
   report.energy_trace = deformation.last_run().energy_trace;
 
   // Nothing can fail from here on: the surface changes only once the deformation has succeeded.

@@ -22,7 +22,7 @@ class Spd_factorization
 public:
   typedef Eigen::SparseMatrix<double> Matrix;
 
-  /// False if the matrix is not (numerically) positive definite.
+  /// `A`: the upper triangle of the matrix. False if it is not (numerically) positive definite.
   bool compute(const Matrix& A)
   {
 #if defined(ARAP_HAS_CHOLMOD)
@@ -54,9 +54,9 @@ public:
 
 private:
 #if defined(ARAP_HAS_CHOLMOD)
-  mutable Eigen::CholmodSupernodalLLT<Matrix, Eigen::Lower> m_cholmod;
+  mutable Eigen::CholmodSupernodalLLT<Matrix, Eigen::Upper> m_cholmod;
 #else
-  Eigen::SimplicialLLT<Matrix, Eigen::Lower, Eigen::AMDOrdering<int>> m_llt;
+  Eigen::SimplicialLLT<Matrix, Eigen::Upper, Eigen::AMDOrdering<int>> m_llt;
 #endif
 };
 

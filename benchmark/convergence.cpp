@@ -1,0 +1,244 @@
+// Time to a converged shape: CGAL::Surface_mesh_deformation's plain iterations against ours (plain and
+// Anderson-accelerated), on the Botsch08 models. For each, the rounds and seconds needed to come within
+// 1e-3 and 1e-4 of the bounding-box diagonal of the converged shape. Prints a Markdown table.
+//
+// The converged shape is ours with Anderson acceleration run until the relative energy change is
+// below 1e-13 (plain iterations, CGAL's included, would need tens of thousands of rounds to get
+// there); the table also gives how far plain iterations still are after the budget.
+//
+// Usage: convergence [--models bar,cactus,cylinder,plane] [--energy spokes|spokes-and-rims]
+//                    [--budget SECONDS] [--max-rounds N]
+#include <ARAP/IO/Botsch08.h>
+#include <ARAP/Surface_deformation_3.h>
+
+#include <CGAL/Polygon_mesh_processing/IO/polygon_mesh_io.h>
+#include <CGAL/Simple_cartesian.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/Surface_mesh_deformation.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+#include <string>
+#include <vector>
+
+typedef CGAL::Simple_cartesian<double>::Point_3 Point;
+typedef CGAL::Surface_mesh<Point> Mesh;
+typedef ARAP::IO::Selection_status Status;
+
+namespace {
+
+struct Problem
+{
+  std::string name;
+  Mesh mesh;
+  std::vector<Status> selection;
+  Eigen::Matrix4d transform;
+  double diagonal = 0;
+};
+
+template <class D>
+void setup(D& d, const Problem& p, const Mesh& m)
+{
+  for(auto v : vertices(m))
+  {
+    if(p.selection[v.idx()] == Status::roi)
+      d.insert_roi_vertex(v);
+    if(p.selection[v.idx()] == Status::control)
+      d.insert_control_vertex(v);
+  }
+  for(auto v : vertices(m))
+    if(p.selection[v.idx()] == Status::control)
+    {
+      const Point& q = p.mesh.point(v);
+      const Eigen::Vector4d t = p.transform * Eigen::Vector4d(q.x(), q.y(), q.z(), 1);
+      d.set_target_position(v, Point(t[0], t[1], t[2]));
+    }
+  d.preprocess();
+}
+
+double distance(const Mesh& a, const Mesh& b)
+{
+  double d = 0;
+  for(auto v : vertices(a))
+    d = std::max(d, std::sqrt(CGAL::squared_distance(a.point(v), b.point(v))));
+  return d;
+}
+
+struct Reach
+{
+  long rounds[2] = {-1, -1};
+  double seconds[2] = {NAN, NAN};
+  double final_distance = NAN;
+  long rounds_run = 0;
+};
+
+const double thresholds[2] = {1e-3, 1e-4};
+
+// Plain iterations step by step: the same rounds as one deform(N, 0) call (tolerance 0), timed without
+// the distance measurements in between.
+template <class D>
+Reach plain_trajectory(D& d, const Mesh& m, const Mesh& reference, double diagonal, double budget, long max_rounds)
+{
+  Reach r;
+  double elapsed = 0;
+  for(long k = 1; k <= max_rounds && elapsed < budget; ++k)
+  {
+    const auto t0 = std::chrono::steady_clock::now();
+    d.deform(1, 0);
+    elapsed += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double dist = distance(m, reference) / diagonal;
+    r.final_distance = dist;
+    r.rounds_run = k;
+    for(int t = 0; t < 2; ++t)
+      if(r.rounds[t] < 0 && dist <= thresholds[t])
+      {
+        r.rounds[t] = k;
+        r.seconds[t] = elapsed;
+      }
+    if(r.rounds[1] >= 0)
+      break;
+  }
+  return r;
+}
+
+// Anderson keeps a history within one deform call, so each budget is a fresh run from the rest shape;
+// budgets grow by 10% so that the reported rounds are within 10% of the least sufficient.
+template <class Tag>
+Reach anderson_reach(const Problem& p, const Mesh& reference, long max_rounds)
+{
+  Reach r;
+  for(long k = 5; k <= max_rounds; k = std::max(k + 1, long(k * 1.1)))
+  {
+    Mesh m = p.mesh;
+    ARAP::Surface_deformation_3<Mesh, Tag> d(m, ARAP::parameters::acceleration(ARAP::Acceleration::anderson));
+    setup(d, p, m);
+    const auto t0 = std::chrono::steady_clock::now();
+    d.deform(unsigned(k), 0);
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double dist = distance(m, reference) / p.diagonal;
+    r.final_distance = dist;
+    r.rounds_run = k;
+    for(int t = 0; t < 2; ++t)
+      if(r.rounds[t] < 0 && dist <= thresholds[t])
+      {
+        r.rounds[t] = k;
+        r.seconds[t] = s;
+      }
+    if(r.rounds[1] >= 0)
+      break;
+  }
+  return r;
+}
+
+std::string cell(const Reach& r, int t)
+{
+  char buf[64];
+  if(r.rounds[t] < 0)
+    std::snprintf(buf, sizeof buf, "not in %ld (%.1e)", r.rounds_run, r.final_distance);
+  else
+    std::snprintf(buf, sizeof buf, "%ld / %.2f s", r.rounds[t], r.seconds[t]);
+  return buf;
+}
+
+template <CGAL::Deformation_algorithm_tag tag>
+void run(const Problem& p, double budget, long max_rounds)
+{
+  typedef typename ARAP::Energy_tag_of<tag>::type Tag;
+  Mesh reference = p.mesh;
+  long reference_rounds = 0;
+  {
+    ARAP::Surface_deformation_3<Mesh, Tag> d(reference, ARAP::parameters::acceleration(ARAP::Acceleration::anderson));
+    setup(d, p, reference);
+    d.deform(200000, 1e-13);
+    reference_rounds = long(d.last_run().iterations);
+  }
+  Reach cgal, plain;
+  {
+    Mesh m = p.mesh;
+    CGAL::Surface_mesh_deformation<Mesh, CGAL::Default, CGAL::Default, tag> d(m);
+    setup(d, p, m);
+    cgal = plain_trajectory(d, m, reference, p.diagonal, budget, max_rounds);
+  }
+  {
+    Mesh m = p.mesh;
+    ARAP::Surface_deformation_3<Mesh, Tag> d(m);
+    setup(d, p, m);
+    plain = plain_trajectory(d, m, reference, p.diagonal, budget, max_rounds);
+  }
+  const Reach anderson = anderson_reach<Tag>(p, reference, max_rounds);
+  auto ratio = [&](int t) {
+    char buf[32];
+    if(cgal.rounds[t] < 0 || anderson.rounds[t] < 0)
+      std::snprintf(buf, sizeof buf, "%s", cgal.rounds[t] < 0 && anderson.rounds[t] >= 0 ? "> budget" : "n/a");
+    else
+      std::snprintf(buf, sizeof buf, "%.1f", cgal.seconds[t] / anderson.seconds[t]);
+    return std::string(buf);
+  };
+  std::printf("| %s | %s | %zu | %ld | %s | %s | %s | %s | %s | %s | %s | %s |\n", p.name.c_str(), Tag::name(),
+              std::size_t(num_vertices(p.mesh)), reference_rounds, cell(cgal, 0).c_str(), cell(plain, 0).c_str(),
+              cell(anderson, 0).c_str(), ratio(0).c_str(), cell(cgal, 1).c_str(), cell(plain, 1).c_str(),
+              cell(anderson, 1).c_str(), ratio(1).c_str());
+  std::fflush(stdout);
+}
+
+std::vector<std::string> split(const std::string& s)
+{
+  std::vector<std::string> out;
+  std::stringstream in(s);
+  std::string item;
+  while(std::getline(in, item, ','))
+    out.push_back(item);
+  return out;
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  std::vector<std::string> models{"bar", "cactus", "cylinder", "plane"};
+  std::string energy = "spokes-and-rims";
+  double budget = 120;
+  long max_rounds = 20000;
+  for(int i = 1; i + 1 < argc; i += 2)
+  {
+    const std::string a = argv[i], v = argv[i + 1];
+    if(a == "--models")
+      models = split(v);
+    else if(a == "--energy")
+      energy = v;
+    else if(a == "--budget")
+      budget = std::stod(v);
+    else if(a == "--max-rounds")
+      max_rounds = std::stol(v);
+    else
+    {
+      std::fprintf(stderr, "unknown argument %s\n", a.c_str());
+      return 2;
+    }
+  }
+  std::printf("| model | energy | vertices | reference rounds | CGAL to 1e-3 | ours plain to 1e-3 | ours Anderson to 1e-3 | "
+              "CGAL / Anderson time | CGAL to 1e-4 | ours plain to 1e-4 | ours Anderson to 1e-4 | CGAL / Anderson time |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  for(const std::string& name : models)
+  {
+    Problem p;
+    p.name = name;
+    const std::string base = std::string(ARAP_DATA_DIR) + "/botsch08/" + name;
+    if(!CGAL::IO::read_polygon_mesh(base + ".off", p.mesh))
+      return 1;
+    p.selection = ARAP::IO::read_selection(base + ".sel", num_vertices(p.mesh));
+    p.transform = ARAP::IO::read_transform(base + ".def");
+    CGAL::Bbox_3 box;
+    for(auto v : vertices(p.mesh))
+      box += p.mesh.point(v).bbox();
+    p.diagonal = std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
+                           CGAL::square(box.zmax() - box.zmin()));
+    if(energy == "spokes")
+      run<CGAL::ORIGINAL_ARAP>(p, budget, max_rounds);
+    else
+      run<CGAL::SPOKES_AND_RIMS>(p, budget, max_rounds);
+  }
+  return 0;
+}
