@@ -346,6 +346,8 @@ public:
   /// `Acceleration::none` (default) is CGAL's plain iteration; `Acceleration::anderson` reaches the
   /// converged shape in far fewer rounds (no longer equal to CGAL round by round).
   void set_acceleration(Acceleration a) { m_solver.options().acceleration = a; }
+  /// Number of previous rounds Anderson acceleration combines (default 5).
+  void set_anderson_depth(unsigned m) { m_solver.options().anderson_depth = m; }
 
   /// Record the energy after every iteration in `last_run().energy_trace` (costs about a local step).
   void set_record_energy(bool on) { m_record_energy = on; }
