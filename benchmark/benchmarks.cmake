@@ -9,3 +9,7 @@ target_compile_definitions(compare_cgal PRIVATE ARAP_DATA_DIR="${PROJECT_SOURCE_
 add_executable(convergence convergence.cpp)
 target_link_libraries(convergence PRIVATE ARAP::ARAP ARAP_warnings)
 target_compile_definitions(convergence PRIVATE ARAP_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+
+add_executable(drag_latency drag_latency.cpp)
+target_link_libraries(drag_latency PRIVATE ARAP::ARAP ARAP_warnings)
+target_compile_definitions(drag_latency PRIVATE ARAP_DATA_DIR="${PROJECT_SOURCE_DIR}/data")

@@ -7,39 +7,22 @@
 //   --levels L      also the cactus Loop-subdivided 1..L times (4 gives 1.35M vertices)
 //   --iterations K  iterations timed per run (tolerance 0); fewer are run above 500k vertices
 //   --no-cgal       ours only (to measure our peak memory alone)
-#include <ARAP/IO/Botsch08.h>
+#include "benchmark_support.h"
+
 #include <ARAP/Surface_deformation_3.h>
 
-#include <CGAL/Polygon_mesh_processing/IO/polygon_mesh_io.h>
-#include <CGAL/Simple_cartesian.h>
-#include <CGAL/Subdivision_method_3/subdivision_methods_3.h>
-#include <CGAL/Surface_mesh.h>
 #include <CGAL/Surface_mesh_deformation.h>
 
 #include <sys/resource.h>
 
 #include <chrono>
-#include <cmath>
 #include <cstdio>
-#include <cstring>
-#include <sstream>
 #include <string>
 #include <vector>
 
-typedef CGAL::Simple_cartesian<double> K;
-typedef K::Point_3 Point;
-typedef CGAL::Surface_mesh<Point> Mesh;
-typedef ARAP::IO::Selection_status Status;
+using namespace arap_benchmark;
 
 namespace {
-
-struct Problem
-{
-  std::string name;
-  Mesh mesh;
-  std::vector<Status> selection;
-  Eigen::Matrix4d transform;
-};
 
 double seconds_since(std::chrono::steady_clock::time_point t0)
 {
@@ -53,52 +36,6 @@ double peak_rss_gib()
   return double(u.ru_maxrss) / (1024.0 * 1024.0);
 }
 
-// Loop subdivision keeps the old vertices' indices and appends the new ones; a new vertex takes the
-// lowest status of its old neighbours, so that handles do not grow into the free region.
-void subdivide(Problem& p)
-{
-  const std::size_t old = num_vertices(p.mesh);
-  CGAL::Subdivision_method_3::Loop_subdivision(p.mesh, CGAL::parameters::number_of_iterations(1));
-  std::vector<Status> s(num_vertices(p.mesh), Status::control);
-  for(auto v : vertices(p.mesh))
-  {
-    if(v.idx() < old)
-    {
-      s[v.idx()] = p.selection[v.idx()];
-      continue;
-    }
-    for(auto u : vertices_around_target(halfedge(v, p.mesh), p.mesh))
-      if(u.idx() < old && p.selection[u.idx()] < s[v.idx()])
-        s[v.idx()] = p.selection[u.idx()];
-  }
-  p.selection = s;
-  p.name += "+loop";
-}
-
-template <class Deformation>
-void setup(Deformation& d, const Problem& p, const Mesh& mesh)
-{
-  for(auto v : vertices(mesh))
-  {
-    if(p.selection[v.idx()] == Status::roi)
-      d.insert_roi_vertex(v);
-    if(p.selection[v.idx()] == Status::control)
-      d.insert_control_vertex(v);
-  }
-}
-
-template <class Deformation>
-void target(Deformation& d, const Problem& p, const Mesh& mesh)
-{
-  for(auto v : vertices(mesh))
-    if(p.selection[v.idx()] == Status::control)
-    {
-      const Point& q = p.mesh.point(v);
-      const Eigen::Vector4d t = p.transform * Eigen::Vector4d(q.x(), q.y(), q.z(), 1);
-      d.set_target_position(v, Point(t[0], t[1], t[2]));
-    }
-}
-
 struct Timing
 {
   double preprocess = 0, per_iteration = 0;
@@ -108,7 +45,7 @@ template <class Deformation>
 Timing time_run(Deformation& d, const Problem& p, const Mesh& mesh, unsigned iterations)
 {
   Timing t;
-  setup(d, p, mesh);
+  select(d, p, mesh);
   auto t0 = std::chrono::steady_clock::now();
   if(!d.preprocess())
     throw std::runtime_error(p.name + ": preprocess failed");
@@ -141,31 +78,13 @@ void compare(const Problem& p, unsigned iterations, bool with_cgal, unsigned thr
     Mesh cgal_mesh = p.mesh;
     CGAL::Surface_mesh_deformation<Mesh, CGAL::Default, CGAL::Default, tag> d(cgal_mesh);
     cgal = time_run(d, p, cgal_mesh, iterations);
-    CGAL::Bbox_3 box;
-    deviation = 0;
-    for(auto v : vertices(p.mesh))
-    {
-      box += p.mesh.point(v).bbox();
-      deviation = std::max(deviation, std::sqrt(CGAL::squared_distance(ours_mesh.point(v), cgal_mesh.point(v))));
-    }
-    deviation /= std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
-                           CGAL::square(box.zmax() - box.zmin()));
+    deviation = max_distance(ours_mesh, cgal_mesh) / p.diagonal();
   }
   std::printf("| %s | %s | %zu | %u | %.3f | %.3f | %.1f | %.4f | %.4f | %.1f | %.1e | %.2f |\n", p.name.c_str(),
               Tag::name(), n, iterations, cgal.preprocess, ours.preprocess, cgal.preprocess / ours.preprocess,
               cgal.per_iteration, ours.per_iteration, cgal.per_iteration / ours.per_iteration, deviation,
               peak_rss_gib());
   std::fflush(stdout);
-}
-
-std::vector<std::string> split(const std::string& s)
-{
-  std::vector<std::string> out;
-  std::stringstream in(s);
-  std::string item;
-  while(std::getline(in, item, ','))
-    out.push_back(item);
-  return out;
 }
 
 } // namespace
@@ -205,16 +124,7 @@ int main(int argc, char** argv)
 
   std::vector<Problem> problems;
   for(const std::string& m : models)
-  {
-    Problem p;
-    p.name = m;
-    const std::string base = std::string(ARAP_DATA_DIR) + "/botsch08/" + m;
-    if(!CGAL::IO::read_polygon_mesh(base + ".off", p.mesh))
-      return 1;
-    p.selection = ARAP::IO::read_selection(base + ".sel", num_vertices(p.mesh));
-    p.transform = ARAP::IO::read_transform(base + ".def");
-    problems.push_back(p);
-  }
+    problems.push_back(load(m));
   if(levels > 0)
   {
     Problem p = problems.front();

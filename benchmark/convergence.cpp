@@ -8,62 +8,28 @@
 //
 // Usage: convergence [--models bar,cactus,cylinder,plane] [--energy spokes|spokes-and-rims]
 //                    [--budget SECONDS] [--max-rounds N]
-#include <ARAP/IO/Botsch08.h>
+#include "benchmark_support.h"
+
 #include <ARAP/Surface_deformation_3.h>
 
-#include <CGAL/Polygon_mesh_processing/IO/polygon_mesh_io.h>
-#include <CGAL/Simple_cartesian.h>
-#include <CGAL/Surface_mesh.h>
 #include <CGAL/Surface_mesh_deformation.h>
 
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <sstream>
 #include <string>
 #include <vector>
 
-typedef CGAL::Simple_cartesian<double>::Point_3 Point;
-typedef CGAL::Surface_mesh<Point> Mesh;
-typedef ARAP::IO::Selection_status Status;
+using namespace arap_benchmark;
 
 namespace {
-
-struct Problem
-{
-  std::string name;
-  Mesh mesh;
-  std::vector<Status> selection;
-  Eigen::Matrix4d transform;
-  double diagonal = 0;
-};
 
 template <class D>
 void setup(D& d, const Problem& p, const Mesh& m)
 {
-  for(auto v : vertices(m))
-  {
-    if(p.selection[v.idx()] == Status::roi)
-      d.insert_roi_vertex(v);
-    if(p.selection[v.idx()] == Status::control)
-      d.insert_control_vertex(v);
-  }
-  for(auto v : vertices(m))
-    if(p.selection[v.idx()] == Status::control)
-    {
-      const Point& q = p.mesh.point(v);
-      const Eigen::Vector4d t = p.transform * Eigen::Vector4d(q.x(), q.y(), q.z(), 1);
-      d.set_target_position(v, Point(t[0], t[1], t[2]));
-    }
+  select(d, p, m);
+  target(d, p, m);
   d.preprocess();
-}
-
-double distance(const Mesh& a, const Mesh& b)
-{
-  double d = 0;
-  for(auto v : vertices(a))
-    d = std::max(d, std::sqrt(CGAL::squared_distance(a.point(v), b.point(v))));
-  return d;
 }
 
 struct Reach
@@ -88,7 +54,7 @@ Reach plain_trajectory(D& d, const Mesh& m, const Mesh& reference, double diagon
     const auto t0 = std::chrono::steady_clock::now();
     d.deform(1, 0);
     elapsed += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    const double dist = distance(m, reference) / diagonal;
+    const double dist = max_distance(m, reference) / diagonal;
     r.final_distance = dist;
     r.rounds_run = k;
     for(int t = 0; t < 2; ++t)
@@ -117,7 +83,7 @@ Reach anderson_reach(const Problem& p, const Mesh& reference, long max_rounds)
     const auto t0 = std::chrono::steady_clock::now();
     d.deform(unsigned(k), 0);
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    const double dist = distance(m, reference) / p.diagonal;
+    const double dist = max_distance(m, reference) / p.diagonal();
     r.final_distance = dist;
     r.rounds_run = k;
     for(int t = 0; t < 2; ++t)
@@ -159,13 +125,13 @@ void run(const Problem& p, double budget, long max_rounds)
     Mesh m = p.mesh;
     CGAL::Surface_mesh_deformation<Mesh, CGAL::Default, CGAL::Default, tag> d(m);
     setup(d, p, m);
-    cgal = plain_trajectory(d, m, reference, p.diagonal, budget, max_rounds);
+    cgal = plain_trajectory(d, m, reference, p.diagonal(), budget, max_rounds);
   }
   {
     Mesh m = p.mesh;
     ARAP::Surface_deformation_3<Mesh, Tag> d(m);
     setup(d, p, m);
-    plain = plain_trajectory(d, m, reference, p.diagonal, budget, max_rounds);
+    plain = plain_trajectory(d, m, reference, p.diagonal(), budget, max_rounds);
   }
   const Reach anderson = anderson_reach<Tag>(p, reference, max_rounds);
   auto ratio = [&](int t) {
@@ -181,16 +147,6 @@ void run(const Problem& p, double budget, long max_rounds)
               cell(anderson, 0).c_str(), ratio(0).c_str(), cell(cgal, 1).c_str(), cell(plain, 1).c_str(),
               cell(anderson, 1).c_str(), ratio(1).c_str());
   std::fflush(stdout);
-}
-
-std::vector<std::string> split(const std::string& s)
-{
-  std::vector<std::string> out;
-  std::stringstream in(s);
-  std::string item;
-  while(std::getline(in, item, ','))
-    out.push_back(item);
-  return out;
 }
 
 } // namespace
@@ -223,18 +179,7 @@ int main(int argc, char** argv)
   std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   for(const std::string& name : models)
   {
-    Problem p;
-    p.name = name;
-    const std::string base = std::string(ARAP_DATA_DIR) + "/botsch08/" + name;
-    if(!CGAL::IO::read_polygon_mesh(base + ".off", p.mesh))
-      return 1;
-    p.selection = ARAP::IO::read_selection(base + ".sel", num_vertices(p.mesh));
-    p.transform = ARAP::IO::read_transform(base + ".def");
-    CGAL::Bbox_3 box;
-    for(auto v : vertices(p.mesh))
-      box += p.mesh.point(v).bbox();
-    p.diagonal = std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
-                           CGAL::square(box.zmax() - box.zmin()));
+    const Problem p = load(name);
     if(energy == "spokes")
       run<CGAL::ORIGINAL_ARAP>(p, budget, max_rounds);
     else

@@ -20,7 +20,9 @@
 #include <CGAL/Mesh_triangulation_3.h>
 #include <CGAL/Polygon_mesh_processing/measure.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
+#include <CGAL/Simple_cartesian.h>
 #include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/IO/OFF.h>
 #include <CGAL/boost/graph/generators.h>
 
 #include <Eigen/Geometry>
@@ -736,6 +738,20 @@ TEST(Tetrahedralize, KeepsSurfaceVerticesAndFillsTheInside)
     std::sort(t.begin(), t.end());
     EXPECT_TRUE(tet_faces.count(t)) << "surface face " << std::size_t(f);
   }
+}
+
+// The self-intersection check runs with exact predicates whatever the surface's kernel: with the
+// inexact Simple_cartesian<double> the closed Botsch08 cylinder used to be refused.
+TEST(Tetrahedralize, InexactKernelSurfaceIsNotFalselySelfIntersecting)
+{
+  typedef CGAL::Simple_cartesian<double>::Point_3 Inexact_point;
+  CGAL::Surface_mesh<Inexact_point> cylinder;
+  std::ifstream in(std::string(ARAP_DATA_DIR) + "/botsch08/cylinder.off");
+  ASSERT_TRUE(CGAL::IO::read_OFF(in, cylinder));
+  ARAP::Tetrahedral_mesh_3<Inexact_point> mesh;
+  const ARAP::Tetrahedralization_report report = ARAP::tetrahedralize(cylinder, mesh);
+  EXPECT_EQ(report.surface_vertices, num_vertices(cylinder));
+  EXPECT_GT(mesh.number_of_cells(), 0u);
 }
 
 TEST(Tetrahedralize, SwitchesAndParameters)

@@ -8,6 +8,7 @@
 /// One call: a closed surface deformed as the boundary of an as-rigid-as-possible volume. Needs
 /// TetGen (link `ARAP::TetGen_support`).
 
+#include <ARAP/parameters.h>
 #include <ARAP/Deformation_status.h>
 #include <ARAP/Tetrahedral_mesh_3.h>
 #include <ARAP/Volume_deformation_3.h>
@@ -37,26 +38,13 @@ typedef std::function<void(unsigned iteration, double energy)> Progress_callback
 
 namespace parameters {
 
-#define ARAP_THROUGH_VOLUME_NAMED_PARAMETER(NAME, TYPE)                                                            \
-  inline CGAL::Named_function_parameters<TYPE, internal_np::NAME##_t> NAME(TYPE v)                                 \
-  {                                                                                                                \
-    return CGAL::Named_function_parameters<TYPE, internal_np::NAME##_t>(v);                                        \
-  }                                                                                                                \
-  template <class T, class Tag, class Base>                                                                        \
-  CGAL::Named_function_parameters<TYPE, internal_np::NAME##_t, CGAL::Named_function_parameters<T, Tag, Base>> NAME( \
-    TYPE v, const CGAL::Named_function_parameters<T, Tag, Base>& np)                                               \
-  {                                                                                                                \
-    return CGAL::Named_function_parameters<TYPE, internal_np::NAME##_t, CGAL::Named_function_parameters<T, Tag, Base>>( \
-      v, np);                                                                                                      \
-  }
 
 /// Progress of `deform_surface_through_volume()`: called after every round (none by default).
-ARAP_THROUGH_VOLUME_NAMED_PARAMETER(progress, Progress_callback)
+ARAP_NAMED_PARAMETER(progress, Progress_callback)
 /// Whether `deform_surface_through_volume()` evaluates the energy after every round for
 /// `Through_volume_report::energy_trace` (default true; costs about a local step per round).
-ARAP_THROUGH_VOLUME_NAMED_PARAMETER(record_energy, bool)
+ARAP_NAMED_PARAMETER(record_energy, bool)
 
-#undef ARAP_THROUGH_VOLUME_NAMED_PARAMETER
 
 } // namespace parameters
 

@@ -25,6 +25,8 @@ enum acceleration_t { acceleration };
 
 namespace parameters {
 
+// Defines ARAP::parameters::NAME(value) and NAME(value, pack); the other headers that add named
+// parameters (tetrahedralize.h, deform_surface_through_volume.h) use it too.
 #define ARAP_NAMED_PARAMETER(NAME, TYPE)                                                                           \
   inline CGAL::Named_function_parameters<TYPE, internal_np::NAME##_t> NAME(TYPE v)                                 \
   {                                                                                                                \
@@ -49,7 +51,6 @@ ARAP_NAMED_PARAMETER(smooth_rotation_update, Smooth_rotation_update)
 /// `Acceleration::none` (CGAL's plain iteration, default) or `Acceleration::anderson`.
 ARAP_NAMED_PARAMETER(acceleration, Acceleration)
 
-#undef ARAP_NAMED_PARAMETER
 
 } // namespace parameters
 } // namespace ARAP

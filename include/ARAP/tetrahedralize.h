@@ -18,9 +18,11 @@
 #define TETLIBRARY
 #endif
 
+#include <ARAP/parameters.h>
 #include <ARAP/Tetrahedral_mesh_3.h>
 
 #include <CGAL/Named_function_parameters.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/named_params_helper.h>
@@ -86,35 +88,22 @@ enum tetgen_switches_t { tetgen_switches };
 
 namespace parameters {
 
-#define ARAP_TETGEN_NAMED_PARAMETER(NAME, TYPE)                                                                    \
-  inline CGAL::Named_function_parameters<TYPE, internal_np::NAME##_t> NAME(TYPE v)                                 \
-  {                                                                                                                \
-    return CGAL::Named_function_parameters<TYPE, internal_np::NAME##_t>(v);                                        \
-  }                                                                                                                \
-  template <class T, class Tag, class Base>                                                                        \
-  CGAL::Named_function_parameters<TYPE, internal_np::NAME##_t, CGAL::Named_function_parameters<T, Tag, Base>> NAME( \
-    TYPE v, const CGAL::Named_function_parameters<T, Tag, Base>& np)                                               \
-  {                                                                                                                \
-    return CGAL::Named_function_parameters<TYPE, internal_np::NAME##_t, CGAL::Named_function_parameters<T, Tag, Base>>( \
-      v, np);                                                                                                      \
-  }
 
 /// Upper bound on the radius-edge ratio of the tetrahedra (TetGen `-q`); 0 asks for no quality
 /// (no Steiner point inside, slivers allowed). Default 2, TetGen's own `-q` default.
-ARAP_TETGEN_NAMED_PARAMETER(radius_edge_ratio, double)
+ARAP_NAMED_PARAMETER(radius_edge_ratio, double)
 /// Upper bound on the volume of a tetrahedron (TetGen `-a`), in the surface's units cubed; 0: none.
-ARAP_TETGEN_NAMED_PARAMETER(maximum_volume, double)
+ARAP_NAMED_PARAMETER(maximum_volume, double)
 /// No Steiner point on the surface (TetGen `-Y`), so that its triangles are faces of the mesh and it
 /// has no vertex but the surface's on it. Default true; false lets TetGen split surface triangles,
 /// the surface vertices still come first.
-ARAP_TETGEN_NAMED_PARAMETER(preserve_surface, bool)
+ARAP_NAMED_PARAMETER(preserve_surface, bool)
 /// No TetGen output on stdout (TetGen `-Q`). Default true.
-ARAP_TETGEN_NAMED_PARAMETER(tetgen_quiet, bool)
+ARAP_NAMED_PARAMETER(tetgen_quiet, bool)
 /// TetGen's switches as one string, replacing all of the above (the tool's `--tetgen SWITCHES`),
 /// e.g. "pq1.2a0.001YQ". Must tetrahedralize a PLC (`p`); output-file switches have no effect.
-ARAP_TETGEN_NAMED_PARAMETER(tetgen_switches, std::string)
+ARAP_NAMED_PARAMETER(tetgen_switches, std::string)
 
-#undef ARAP_TETGEN_NAMED_PARAMETER
 
 } // namespace parameters
 
@@ -132,6 +121,25 @@ inline std::string tetgen_error_message(int code)
     default: return "TetGen failed with code " + std::to_string(code);
   }
 }
+
+namespace internal {
+// The surface's points, read from a copy of its coordinates, as exact-predicates points.
+template <class VertexDescriptor, class VertexIndexMap>
+struct Epick_point_map
+{
+  typedef VertexDescriptor key_type;
+  typedef CGAL::Exact_predicates_inexact_constructions_kernel::Point_3 value_type;
+  typedef value_type reference;
+  typedef boost::readable_property_map_tag category;
+  const std::vector<double>* coordinates;
+  VertexIndexMap vim;
+  friend value_type get(const Epick_point_map& m, key_type v)
+  {
+    const std::size_t i = static_cast<std::size_t>(get(m.vim, v));
+    return value_type((*m.coordinates)[3 * i], (*m.coordinates)[3 * i + 1], (*m.coordinates)[3 * i + 2]);
+  }
+};
+} // namespace internal
 
 /// \ingroup PkgARAPRef
 /// Tetrahedralizes the inside of the closed triangle surface `surface` with TetGen into `out`.
@@ -199,7 +207,12 @@ Tetrahedralization_report tetrahedralize(const TriangleMesh& surface, Tetrahedra
   }
   // TetGen's own self-intersection detection is where its program exits and its library may loop
   // or crash in some 1.5 paths: checking here means it only sees surfaces it can mesh.
-  if(CGAL::Polygon_mesh_processing::does_self_intersect(surface, CGAL::parameters::vertex_point_map(vpm)))
+  // With exact predicates: an inexact kernel reports false intersections between adjacent faces of
+  // finely tessellated surfaces (the Botsch08 cylinder is one).
+  typedef CGAL::Exact_predicates_inexact_constructions_kernel Epick;
+  internal::Epick_point_map<vertex_descriptor, decltype(vim)> exact_points{&coordinates, vim};
+  if(CGAL::Polygon_mesh_processing::does_self_intersect(
+       surface, CGAL::parameters::vertex_point_map(exact_points).geom_traits(Epick())))
     throw Error(Error::self_intersecting,
                 "tetrahedralize: the surface self-intersects or has a degenerate (zero-area) face; repair it "
                 "first (CGAL::Polygon_mesh_processing::remove_degenerate_faces, autorefine)");
