@@ -58,12 +58,14 @@ enum class Acceleration
 /// Options of `Local_global_solver`, with their defaults.
 struct Solver_options
 {
+  /// Plain rounds (CGAL's iteration) or Anderson-accelerated ones.
   Acceleration acceleration = Acceleration::none;
   /// Number of previous rounds Anderson acceleration combines.
   unsigned anderson_depth = 5;
   /// Threads of the local step and of the right-hand side: 0 uses every core, 1 the calling thread.
   /// The result does not depend on it.
   unsigned threads = 0;
+  /// Update order of the smooth-rotation term (ignored by energies without one).
   Smooth_rotation_update smooth_update = Smooth_rotation_update::jacobi;
 };
 
@@ -97,18 +99,24 @@ template <class ClosestRotationTraits = Closest_rotation_traits_3>
 class Local_global_solver
 {
 public:
-  typedef Eigen::Vector3d Vector3;
-  typedef Eigen::Matrix3d Matrix3;
-  typedef std::vector<Vector3> Positions;
-  typedef std::vector<Matrix3, Eigen::aligned_allocator<Matrix3>> Rotations;
+  typedef Eigen::Vector3d Vector3;                                           ///< a point or an edge vector
+  typedef Eigen::Matrix3d Matrix3;                                           ///< a rotation
+  typedef std::vector<Vector3> Positions;                                    ///< one position per point
+  typedef std::vector<Matrix3, Eigen::aligned_allocator<Matrix3>> Rotations; ///< one rotation per cell
+  /// Called after each round with its number and the energy after it (NaN when not computed).
   typedef std::function<void(unsigned iteration, double energy)> Progress;
 
+  /// A solver with the given options; `factor()` must be called before `run()`.
   explicit Local_global_solver(Solver_options options = Solver_options()) : m_options(options) {}
 
+  /// The options; they may change between runs without a new `factor()`.
   Solver_options& options() { return m_options; }
+  /// The options.
   const Solver_options& options() const { return m_options; }
 
+  /// Whether the last `factor()` succeeded.
   bool is_factored() const { return m_factored; }
+  /// Number of free points (unknowns) of the last `factor()`.
   std::size_t num_free() const { return m_free_points.size(); }
   /// Which factorization `factor()` ended up with: a Cholesky ("cholmod-supernodal" or
   /// "eigen-simplicial-llt"), or "eigen-sparse-lu" when the matrix was not positive definite.

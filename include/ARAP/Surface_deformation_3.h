@@ -61,22 +61,29 @@ template <class TriangleMesh, class EnergyTag = Spokes_and_rims_tag, class Verte
 class Surface_deformation_3
 {
 public:
-  typedef TriangleMesh Triangle_mesh;
-  typedef TriangleMesh Halfedge_graph;
-  typedef EnergyTag Energy_tag;
+  /// \name Types
+  /// @{
+  typedef TriangleMesh Triangle_mesh;   ///< the mesh type
+  typedef TriangleMesh Halfedge_graph;  ///< the mesh type, CGAL's older name
+  typedef EnergyTag Energy_tag;         ///< the energy
+  /// the vertex point map: `VertexPointMap`, or the mesh's internal one
   typedef typename CGAL::Default::Get<
     VertexPointMap, typename boost::property_map<TriangleMesh, CGAL::vertex_point_t>::type>::type Vertex_point_map;
+  /// the traits: `Traits`, or `Surface_deformation_traits<TriangleMesh, EnergyTag>`
   typedef typename CGAL::Default::Get<Traits, Surface_deformation_traits<TriangleMesh, EnergyTag>>::type
     Deformation_traits;
-  typedef typename Deformation_traits::Weight_calculator Weight_calculator;
-  typedef typename Deformation_traits::Closest_rotation_traits Closest_rotation_traits;
-  typedef Local_global_solver<Closest_rotation_traits> Solver;
+  typedef typename Deformation_traits::Weight_calculator Weight_calculator;             ///< halfedge weights
+  typedef typename Deformation_traits::Closest_rotation_traits Closest_rotation_traits; ///< local step
+  typedef Local_global_solver<Closest_rotation_traits> Solver;                         ///< the solver used
 
-  typedef typename boost::graph_traits<TriangleMesh>::vertex_descriptor vertex_descriptor;
-  typedef typename boost::graph_traits<TriangleMesh>::halfedge_descriptor halfedge_descriptor;
-  typedef typename boost::property_traits<Vertex_point_map>::value_type Point;
-  typedef std::vector<vertex_descriptor> Roi_vertex_range;
+  typedef typename boost::graph_traits<TriangleMesh>::vertex_descriptor vertex_descriptor;     ///< a vertex
+  typedef typename boost::graph_traits<TriangleMesh>::halfedge_descriptor halfedge_descriptor; ///< a halfedge
+  typedef typename boost::property_traits<Vertex_point_map>::value_type Point;                 ///< a position
+  typedef std::vector<vertex_descriptor> Roi_vertex_range; ///< the ROI, in insertion order
+  /// @}
 
+  /// Prepares the deformation of `tm`, which must outlive this object; nothing is computed yet.
+  /// \param tm the mesh, read and written through the vertex point map.
   /// \param np optional named parameters:
   /// | name | type | default |
   /// |---|---|---|
@@ -118,6 +125,7 @@ public:
 
   /// \name Region of interest and control vertices
   /// @{
+  /// Empties the ROI and the control set.
   void clear_roi_vertices()
   {
     need_preprocess_both();
@@ -126,6 +134,7 @@ public:
     m_is_ctrl.assign(m_num_vertices, false);
   }
 
+  /// Empties the control set; the ROI stays.
   void clear_control_vertices()
   {
     m_need_factorization = true;
@@ -143,6 +152,7 @@ public:
     return true;
   }
 
+  /// Inserts every vertex of the range as a control vertex.
   template <class InputIterator>
   void insert_control_vertices(InputIterator begin, InputIterator end)
   {
@@ -150,6 +160,7 @@ public:
       insert_control_vertex(*begin);
   }
 
+  /// Makes control vertex `vd` a free ROI vertex again. False if it was not a control vertex.
   bool erase_control_vertex(vertex_descriptor vd)
   {
     if(!is_control_vertex(vd))
@@ -159,6 +170,7 @@ public:
     return true;
   }
 
+  /// Inserts every vertex of the range in the ROI.
   template <class InputIterator>
   void insert_roi_vertices(InputIterator begin, InputIterator end)
   {
@@ -166,6 +178,7 @@ public:
       insert_roi_vertex(*begin);
   }
 
+  /// Inserts `vd` in the ROI (free unless it is or becomes a control vertex). False if it already was.
   bool insert_roi_vertex(vertex_descriptor vd)
   {
     if(is_roi_vertex(vd))
@@ -188,8 +201,11 @@ public:
     return true;
   }
 
+  /// The ROI vertices, in insertion order.
   const Roi_vertex_range& roi_vertices() const { return m_roi; }
+  /// Whether `vd` is in the ROI (control vertices are).
   bool is_roi_vertex(vertex_descriptor vd) const { return m_is_roi[id(vd)]; }
+  /// Whether `vd` is a control vertex.
   bool is_control_vertex(vertex_descriptor vd) const { return m_is_ctrl[id(vd)]; }
   /// @}
 
@@ -228,6 +244,7 @@ public:
       m_solution[ros_id(vd)] += Eigen::Vector3d(CGAL::to_double(t[0]), CGAL::to_double(t[1]), CGAL::to_double(t[2]));
   }
 
+  /// `translate(v, t)` for every vertex of the range.
   template <class InputIterator, class Vect>
   void translate(InputIterator begin, InputIterator end, const Vect& t)
   {
@@ -250,6 +267,7 @@ public:
                                     CGAL::to_double(center[2] + v[2]));
   }
 
+  /// `rotate(v, center, quat)` for every vertex of the range.
   template <class InputIterator, class Vect, class Quaternion>
   void rotate(InputIterator begin, InputIterator end, const Vect& center, const Quaternion& quat)
   {
@@ -324,9 +342,13 @@ public:
 
   /// \name Parameters
   /// @{
+  /// Rounds `deform()` runs at most (default 5, as CGAL).
   unsigned int iterations() const { return m_iterations; }
+  /// Relative energy change below which `deform()` stops (default 1e-4, as CGAL).
   double tolerance() const { return m_tolerance; }
+  /// Sets `iterations()`.
   void set_iterations(unsigned int iterations) { m_iterations = iterations; }
+  /// Sets `tolerance()`.
   void set_tolerance(double tolerance) { m_tolerance = tolerance; }
 
   /// Weight of the rotation smoothness term (SR-ARAP only; ignored by the other energies).
@@ -338,10 +360,12 @@ public:
     if(std::is_same<EnergyTag, SR_ARAP_tag>::value)
       m_need_factorization = true;
   }
+  /// The weight of the rotation smoothness term (SR-ARAP).
   double sre_arap_alpha() const { return m_alpha; }
 
   /// Threads of the local step (0: every core). The result does not depend on it.
   void set_threads(unsigned threads) { m_solver.options().threads = threads; }
+  /// SR-ARAP's update order: `jacobi` (default, order-independent, parallel) or `gauss_seidel` (CGAL's).
   void set_smooth_rotation_update(Smooth_rotation_update u) { m_solver.options().smooth_update = u; }
   /// `Acceleration::none` (default) is CGAL's plain iteration; `Acceleration::anderson` reaches the
   /// converged shape in far fewer rounds (no longer equal to CGAL round by round).
@@ -361,10 +385,13 @@ public:
   const Deformation_report& last_report() const { return m_report; }
   /// Iterations, convergence and energy trace of the last `deform()`.
   const Run_report& last_run() const { return m_run; }
+  /// The solver, for its options and `factorization()`.
   const Solver& solver() const { return m_solver; }
   /// Vertices in the region of solution: the ROI, then the fixed ring around it.
   const std::vector<vertex_descriptor>& region_of_solution_vertices() { region_of_solution(); return m_ros; }
+  /// The deformed mesh.
   const Triangle_mesh& triangle_mesh() const { return m_tm; }
+  /// The deformed mesh (CGAL's older name).
   const Triangle_mesh& halfedge_graph() const { return m_tm; }
   /// @}
 
