@@ -136,7 +136,7 @@ struct Options
   std::string selection;
   std::string transform;
   std::string energy = "spokes-and-rims";
-  unsigned iterations = 100;
+  unsigned iterations = 1000;
   double tolerance = 1e-6;
   double alpha = 0.02;
   std::string sr_update = "jacobi";
@@ -145,7 +145,7 @@ struct Options
   unsigned threads = 0;
 
   // As typed: parsed by complete_options(), whose messages say what a valid value is.
-  std::string iterations_text = "100";
+  std::string iterations_text = "1000";
   std::string tolerance_text = "1e-6";
   std::string alpha_text = "0.02";
   std::string threads_text = "0";

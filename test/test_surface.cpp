@@ -183,6 +183,33 @@ TEST(Genericity, custom_vertex_point_map)
     EXPECT_EQ(g.point(v).x(), 1e300);
 }
 
+// Points written back go through the geometric traits' Construct_point_3 when one is given.
+struct Counting_traits
+{
+  struct Construct_point_3
+  {
+    int* calls;
+    Point operator()(double x, double y, double z) const
+    {
+      ++*calls;
+      return Point(x, y, z);
+    }
+  };
+  int* calls;
+  Construct_point_3 construct_point_3_object() const { return Construct_point_3{calls}; }
+};
+
+TEST(Genericity, geom_traits_constructs_the_written_points)
+{
+  Mesh g = model(genericity_model).mesh;
+  int calls = 0;
+  expect_same_as_reference(deform_any(g, CGAL::parameters::geom_traits(Counting_traits{&calls})));
+  std::size_t roi = 0;
+  for(auto v : vertices(g))
+    roi += model(genericity_model).is_roi(v.idx()) || model(genericity_model).is_control(v.idx());
+  EXPECT_GE(std::size_t(calls), roi);
+}
+
 // --- Closed forms and invariants -------------------------------------------------------------------
 
 // A rigid motion of every constrained vertex has zero energy, so the iteration must reach it. The ROI

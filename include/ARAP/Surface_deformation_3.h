@@ -89,6 +89,7 @@ public:
   /// |---|---|---|
   /// | `CGAL::parameters::vertex_point_map` | `Vertex_point_map` | `get(CGAL::vertex_point, tm)` |
   /// | `CGAL::parameters::vertex_index_map` | readable map vertex -> `std::size_t` in `[0, num_vertices)` | internal or initialized |
+  /// | `CGAL::parameters::geom_traits` | a kernel whose `Construct_point_3` makes `Point`s from three doubles | `Point(x, y, z)` |
   /// | `CGAL::parameters::weight_calculator` | `Weight_calculator` | `Weight_calculator()` |
   /// | `ARAP::parameters::sr_alpha` | `double` | 0.02 |
   /// | `ARAP::parameters::threads` | `unsigned` | 0 (every core) |
@@ -106,6 +107,16 @@ public:
   {
     auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
     m_vertex_index = [vim](vertex_descriptor v) { return static_cast<std::size_t>(get(vim, v)); };
+    // Points written back are made by the geometric traits' Construct_point_3 when one is given
+    // (a kernel whose points do not construct from three doubles), else by Point(x, y, z).
+    if constexpr(!std::is_same<typename CGAL::internal_np::Lookup_named_param_def<CGAL::internal_np::geom_traits_t,
+                                                                                   NamedParameters,
+                                                                                   CGAL::internal_np::Param_not_found>::type,
+                               CGAL::internal_np::Param_not_found>::value)
+    {
+      const auto gt = CGAL::parameters::get_parameter(np, CGAL::internal_np::geom_traits);
+      m_make_point = [gt](double x, double y, double z) { return gt.construct_point_3_object()(x, y, z); };
+    }
     m_num_vertices = static_cast<std::size_t>(num_vertices(tm));
     m_is_roi.assign(m_num_vertices, false);
     m_is_ctrl.assign(m_num_vertices, false);
@@ -415,7 +426,10 @@ private:
   {
     return Eigen::Vector3d(CGAL::to_double(p[0]), CGAL::to_double(p[1]), CGAL::to_double(p[2]));
   }
-  static Point to_point(const Eigen::Vector3d& v) { return Point(v.x(), v.y(), v.z()); }
+  Point to_point(const Eigen::Vector3d& v) const
+  {
+    return m_make_point ? m_make_point(v.x(), v.y(), v.z()) : Point(v.x(), v.y(), v.z());
+  }
 
   void need_preprocess_both()
   {
@@ -543,6 +557,7 @@ private:
   double m_alpha;
   double m_area = 0;
   std::function<std::size_t(vertex_descriptor)> m_vertex_index;
+  std::function<Point(double, double, double)> m_make_point;
   std::size_t m_num_vertices = 0;
 
   std::vector<vertex_descriptor> m_roi, m_ros, m_outside, m_points;
