@@ -360,6 +360,41 @@ TEST(Sr_arap, jacobi_is_independent_of_vertex_order)
   EXPECT_GT(relabelling_deviation<ARAP::SR_ARAP_tag>(ARAP::Smooth_rotation_update::gauss_seidel), 1e-10);
 }
 
+// Every threshold is relative, so a uniformly scaled input gives the scaled result, round by round.
+// (Anderson's trajectory is not compared: its accept-or-fall-back decisions compare energies that can
+// be equal to rounding, and a scale that is not a power of two rounds differently.)
+TEST(Invariants, uniform_scale_gives_the_scaled_result)
+{
+  const Model& m = model("cactus");
+  const double diag = bbox_diagonal(m.mesh);
+  for(ARAP::Acceleration acceleration : {ARAP::Acceleration::none})
+  {
+    std::vector<Point> reference;
+    for(double scale : {1.0, 1e6, 1e-6})
+    {
+      Mesh g = m.mesh;
+      for(auto v : vertices(g))
+        g.point(v) = Point(scale * g.point(v).x(), scale * g.point(v).y(), scale * g.point(v).z());
+      ARAP::Surface_deformation_3<Mesh, ARAP::SR_ARAP_tag> d(g, ARAP::parameters::acceleration(acceleration));
+      select(d, m, g);
+      for(auto v : vertices(g))
+        if(m.is_control(v.idx()))
+        {
+          const Point t = m.target(m.mesh.point(v));
+          d.set_target_position(v, Point(scale * t.x(), scale * t.y(), scale * t.z()));
+        }
+      ASSERT_TRUE(d.deform(30, 0)) << d.last_report().message;
+      std::vector<Point> unscaled;
+      for(auto v : vertices(g))
+        unscaled.emplace_back(g.point(v).x() / scale, g.point(v).y() / scale, g.point(v).z() / scale);
+      if(scale == 1.0)
+        reference = unscaled;
+      else
+        EXPECT_LE(max_deviation(reference, unscaled) / diag, 1e-9) << "scale " << scale << " acceleration " << int(acceleration);
+    }
+  }
+}
+
 TEST(Invariants, thread_count_does_not_change_the_result)
 {
   const Model& m = model("cactus");
