@@ -63,19 +63,26 @@ class Volume_deformation_3
   typedef Tetrahedral_mesh_traits<TetrahedralMesh> Mesh_traits;
 
 public:
-  typedef TetrahedralMesh Tetrahedral_mesh;
-  typedef EnergyTag Energy_tag;
+  /// \name Types
+  /// @{
+  typedef TetrahedralMesh Tetrahedral_mesh; ///< the mesh type
+  typedef EnergyTag Energy_tag;             ///< the energy
+  /// the vertex point map: `VertexPointMap`, or the mesh's own
   typedef typename CGAL::Default::Get<VertexPointMap, typename Mesh_traits::Vertex_point_map>::type Vertex_point_map;
+  /// the traits: `Traits`, or `Volume_deformation_traits<TetrahedralMesh, EnergyTag>`
   typedef typename CGAL::Default::Get<Traits, Volume_deformation_traits<TetrahedralMesh, EnergyTag>>::type
     Deformation_traits;
-  typedef typename Deformation_traits::Closest_rotation_traits Closest_rotation_traits;
-  typedef Local_global_solver<Closest_rotation_traits> Solver;
+  typedef typename Deformation_traits::Closest_rotation_traits Closest_rotation_traits; ///< local step
+  typedef Local_global_solver<Closest_rotation_traits> Solver;                         ///< the solver used
 
-  typedef typename Mesh_traits::vertex_descriptor vertex_descriptor;
-  typedef typename Mesh_traits::cell_descriptor cell_descriptor;
-  typedef typename boost::property_traits<Vertex_point_map>::value_type Point;
-  typedef std::vector<vertex_descriptor> Roi_vertex_range;
+  typedef typename Mesh_traits::vertex_descriptor vertex_descriptor;            ///< a vertex
+  typedef typename Mesh_traits::cell_descriptor cell_descriptor;                ///< a tetrahedron
+  typedef typename boost::property_traits<Vertex_point_map>::value_type Point; ///< a position
+  typedef std::vector<vertex_descriptor> Roi_vertex_range;                     ///< the ROI, in insertion order
+  /// @}
 
+  /// Prepares the deformation of `tm`, which must outlive this object; reads its connectivity once.
+  /// \param tm the tetrahedral mesh, read and written through the vertex point map.
   /// \param np optional named parameters:
   /// | name | type | default |
   /// |---|---|---|
@@ -116,6 +123,7 @@ public:
     m_is_ctrl.assign(m_num_vertices, false);
   }
 
+  /// Empties the control set; the ROI stays.
   void clear_control_vertices()
   {
     m_need_factorization = true;
@@ -140,6 +148,7 @@ public:
       insert_control_vertex(*begin);
   }
 
+  /// Makes control vertex `vd` a free ROI vertex again. False if it was not a control vertex.
   bool erase_control_vertex(vertex_descriptor vd)
   {
     if(!is_control_vertex(vd))
@@ -156,6 +165,7 @@ public:
       insert_roi_vertex(*begin);
   }
 
+  /// Inserts `vd` in the ROI (free unless it is or becomes a control vertex). False if it already was.
   bool insert_roi_vertex(vertex_descriptor vd)
   {
     if(is_roi_vertex(vd))
@@ -178,8 +188,11 @@ public:
     return true;
   }
 
+  /// The ROI vertices, in insertion order.
   const Roi_vertex_range& roi_vertices() const { return m_roi; }
+  /// Whether `vd` is in the ROI (control vertices are).
   bool is_roi_vertex(vertex_descriptor vd) const { return m_is_roi[id(vd)]; }
+  /// Whether `vd` is a control vertex.
   bool is_control_vertex(vertex_descriptor vd) const { return m_is_ctrl[id(vd)]; }
   /// @}
 
@@ -315,8 +328,11 @@ public:
   /// \name Parameters
   /// @{
   unsigned int iterations() const { return m_iterations; }
+  /// Relative energy change below which `deform()` stops (default 1e-4).
   double tolerance() const { return m_tolerance; }
+  /// Sets `iterations()`.
   void set_iterations(unsigned int iterations) { m_iterations = iterations; }
+  /// Sets `tolerance()`.
   void set_tolerance(double tolerance) { m_tolerance = tolerance; }
 
   /// Weight of the rotation smoothness term (tet SR-ARAP only; ignored by the other energies).
@@ -332,6 +348,7 @@ public:
 
   /// Threads of the local step (0: every core). The result does not depend on it.
   void set_threads(unsigned threads) { m_solver.options().threads = threads; }
+  /// Tet SR-ARAP's update order: `jacobi` (default) or `gauss_seidel`.
   void set_smooth_rotation_update(Smooth_rotation_update u) { m_solver.options().smooth_update = u; }
   /// `Acceleration::none` (default) is the plain local-global iteration; `Acceleration::anderson`
   /// reaches the converged shape in far fewer rounds (no longer equal to the plain one round by round).
@@ -347,6 +364,7 @@ public:
   /// @{
   const Deformation_report& last_report() const { return m_report; }
   const Run_report& last_run() const { return m_run; }
+  /// The solver, for its options and `factorization()`.
   const Solver& solver() const { return m_solver; }
   /// Vertices in the region of solution: the ROI, then the fixed ring around it.
   const std::vector<vertex_descriptor>& region_of_solution_vertices()
