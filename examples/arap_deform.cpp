@@ -9,6 +9,7 @@
 
 #include <ARAP/IO/Botsch08.h>
 #include <ARAP/Surface_deformation_3.h>
+#include <ARAP/tetgen_switches.h>
 #if defined(ARAP_TETGEN_ENABLED)
 #include <ARAP/deform_surface_through_volume.h>
 #include <ARAP/volume_energy_tags.h>
@@ -141,6 +142,7 @@ struct Options
   double alpha = 0.02;
   std::string sr_update = "jacobi";
   std::string accelerate = "anderson";
+  std::string negative_weights = "keep";
   std::string tetgen; // empty: ARAP::tetrahedralize()'s default switches
   unsigned threads = 0;
 
@@ -236,6 +238,10 @@ std::optional<int> parse_command_line(int argc, char** argv, Options& o)
   app.add_option("--sr-update", o.sr_update, "(tet-)sr-arap rotation update: jacobi or gauss-seidel (CGAL's)")
     ->type_name("MODE")
     ->capture_default_str();
+  app.add_option("--negative-weights", o.negative_weights,
+                 "keep (the cotangent weights as CGAL has them) or clamp (negative term weights become 0)")
+    ->type_name("MODE")
+    ->capture_default_str();
   app.add_option("--accelerate", o.accelerate, "anderson, or none for the plain iteration (equal to CGAL's)")
     ->type_name("METHOD")
     ->capture_default_str();
@@ -309,6 +315,8 @@ void complete_options(Options& o)
     throw usage("unknown --sr-update '" + o.sr_update + "'; valid: jacobi, gauss-seidel");
   if(o.accelerate != "none" && o.accelerate != "anderson")
     throw usage("unknown --accelerate '" + o.accelerate + "'; valid: none, anderson");
+  if(o.negative_weights != "keep" && o.negative_weights != "clamp")
+    throw usage("unknown --negative-weights '" + o.negative_weights + "'; valid: keep, clamp");
 
   if(!o.mesh_given)
     o.mesh = std::string(ARAP_DATA_DIR) + "/botsch08/cactus.off";
@@ -347,30 +355,9 @@ void complete_options(Options& o)
       o.tetgen.erase(0, 1); // as typed for the tetgen program
     if(o.tetgen.empty())
       throw usage(std::string("--tetgen needs TetGen's switches, e.g. ") + default_tetgen_switches);
-    // TetGen's program exits for some switches and its library cannot do what others ask: say so
-    // before anything is read.
-    const std::string forbidden = "rdchH?v";
-    const std::size_t bad = o.tetgen.find_first_of(forbidden);
-    if(bad != std::string::npos)
-      throw usage("--tetgen " + o.tetgen + ": switch '" + o.tetgen[bad] +
-                  "' cannot be used here (r, d, c, h and v do not tetrahedralize a surface); e.g. " +
-                  default_tetgen_switches);
-    // TetGen 1.5 asserts (and aborts) on a zero volume bound, and may not terminate below ratio 1.
-    for(std::size_t k = 0; k < o.tetgen.size(); ++k)
-    {
-      const char s = o.tetgen[k];
-      if((s != 'a' && s != 'q') || k + 1 == o.tetgen.size() ||
-         !(std::isdigit(static_cast<unsigned char>(o.tetgen[k + 1])) || o.tetgen[k + 1] == '.'))
-        continue;
-      const double v = std::strtod(o.tetgen.c_str() + k + 1, nullptr);
-      if(s == 'a' && !(v > 0))
-        throw usage("--tetgen " + o.tetgen + ": the maximum volume after 'a' must be greater than 0");
-      if(s == 'q' && !(v >= 1))
-        throw usage("--tetgen " + o.tetgen + ": the radius-edge ratio after 'q' must be at least 1");
-    }
-    if(o.tetgen.find('p') == std::string::npos)
-      throw usage("--tetgen " + o.tetgen + ": the switches must include 'p' (tetrahedralize a surface), e.g. " +
-                  default_tetgen_switches);
+    // Refused before anything is read: some switches end TetGen's process or never return.
+    if(const std::string problem = ARAP::tetgen_switches_problem(o.tetgen); !problem.empty())
+      throw usage("--tetgen: " + problem);
     if(find_energy(o.energy)->family != Energy_family::volume)
       notice(o, "note: --tetgen only affects the tet-* energies; ignored");
   }
@@ -475,7 +462,7 @@ void check_soup(const std::string& path, const std::vector<Point>& points,
 template <class Checker>
 arap_tool::Off_check check_text(const std::string& path, const Checker& checker)
 {
-  std::ifstream in(path);
+  std::ifstream in(path, std::ios::binary);
   const arap_tool::Off_check check = checker(in);
   if(check.result == arap_tool::Off_check::malformed)
     throw input_error(path + ":" + (check.line ? std::to_string(check.line) + ":" : std::string()) + " " +
@@ -529,6 +516,8 @@ Mesh read_mesh(const std::string& path, std::vector<Point>& points)
     check = check_text(path, [](std::istream& in) { return arap_tool::check_ascii_off(in); });
   else if(ext == ".obj")
     check = check_text(path, [](std::istream& in) { return arap_tool::check_obj(in); });
+  else if(ext == ".ply")
+    check = check_text(path, [](std::istream& in) { return arap_tool::check_ply_header(in); });
 
   std::vector<std::vector<std::size_t>> polygons;
   bool ok = false;
@@ -667,6 +656,7 @@ struct Deformation_result
   double preprocess_seconds = 0;
   double deform_seconds = 0;
   std::string factorization;
+  ARAP::Weight_summary weights;
   // The tetrahedral mesh of the tet-* energies (unset for the surface energies).
   std::optional<std::size_t> tet_vertices, tets;
   std::string tetgen_switches;
@@ -676,6 +666,31 @@ struct Deformation_result
 ARAP::Acceleration acceleration(const Options& o)
 {
   return o.accelerate == "anderson" ? ARAP::Acceleration::anderson : ARAP::Acceleration::none;
+}
+
+ARAP::Negative_weights negative_weights(const Options& o)
+{
+  return o.negative_weights == "clamp" ? ARAP::Negative_weights::clamp : ARAP::Negative_weights::keep;
+}
+
+// Negative weights are legitimate (obtuse angles) but can fold the result: the user should know.
+void report_weights(const Options& o, const Deformation_result& r)
+{
+  const ARAP::Weight_summary& w = r.weights;
+  if(w.negative == 0)
+    return;
+  std::ostringstream m;
+  m << "note: " << w.negative << " of " << w.terms << " energy terms have a negative cotangent weight (obtuse "
+    << (find_energy(o.energy)->family == Energy_family::volume ? "dihedral angles" : "triangles")
+    << "; the most negative is " << w.most_negative << "); ";
+  if(w.clamped)
+    m << "--negative-weights clamp set them to 0";
+  else
+    m << (find_energy(o.energy)->family == Energy_family::volume ? "kept" : "kept, as CGAL does")
+      << "; --negative-weights clamp sets them to 0 if the result folds";
+  if(r.factorization == "eigen-sparse-lu")
+    m << "; the Laplacian is not positive definite, so sparse LU replaced Cholesky";
+  notice(o, m.str());
 }
 
 ARAP::Smooth_rotation_update smooth_rotation_update(const Options& o)
@@ -702,6 +717,7 @@ Deformation_result deform_with(const Options& o, Surface_input& in)
                o.threads, ARAP::parameters::smooth_rotation_update(smooth_rotation_update(o),
                                                                    ARAP::parameters::sr_alpha(o.alpha))));
   deformation.set_acceleration(acceleration(o));
+  deformation.set_negative_weights(negative_weights(o));
   std::vector<Vertex> controls;
   for(std::size_t i = 0; i < in.status.size(); ++i)
     if(in.status[i] != ARAP::IO::Selection_status::fixed)
@@ -727,7 +743,9 @@ Deformation_result deform_with(const Options& o, Surface_input& in)
     throw failure("preprocessing");
   result.preprocess_seconds = seconds_since(start);
   result.factorization = deformation.solver().factorization();
+  result.weights = deformation.solver().weights();
   notice(o, "preprocess " + std::to_string(result.preprocess_seconds) + " s (" + result.factorization + ")");
+  report_weights(o, result);
 
   const Eigen::Matrix3d linear = in.transform.topLeftCorner<3, 3>();
   const Eigen::Vector3d shift = in.transform.topRightCorner<3, 1>();
@@ -788,6 +806,11 @@ arap_tool::Stats make_stats(const Options& o, const Surface_input& in, const Def
   s.set("iterations", r.iterations);
   s.set("converged", r.converged);
   s.set("factorization", r.factorization);
+  s.set("negative_weights", o.negative_weights);
+  s.set("weight_terms", r.weights.terms);
+  s.set("negative_weight_terms", r.weights.negative);
+  s.set("clamped_weight_terms", r.weights.clamped);
+  s.set("most_negative_weight", r.weights.most_negative);
   auto count_or_null = [](const std::optional<std::size_t>& n) {
     return n ? arap_tool::Stat_value(static_cast<std::int64_t>(*n)) : arap_tool::Stat_value(nullptr);
   };
@@ -959,7 +982,10 @@ Deformation_result deform_through_volume(const Options& o, Surface_input& in)
               smooth_rotation_update(o),
               ARAP::parameters::acceleration(
                 acceleration(o),
-                ARAP::parameters::tolerance(o.tolerance, CGAL::parameters::number_of_iterations(o.iterations)))))))));
+                ARAP::parameters::negative_weights(
+                  negative_weights(o),
+                  ARAP::parameters::tolerance(o.tolerance,
+                                              CGAL::parameters::number_of_iterations(o.iterations))))))))));
 
   notice(o, "tetrahedralizing the inside with TetGen (switches " +
               (o.tetgen.empty() ? std::string(default_tetgen_switches) : o.tetgen) + ")");
@@ -1015,6 +1041,8 @@ Deformation_result deform_through_volume(const Options& o, Surface_input& in)
   result.preprocess_seconds = report.preprocess_seconds;
   result.deform_seconds = (std::max)(0.0, report.deform_seconds - report.preprocess_seconds);
   result.factorization = report.factorization;
+  result.weights = report.weights;
+  report_weights(o, result);
   result.tet_vertices = report.tet_vertices;
   result.tets = report.tets;
   result.tetgen_switches = report.tetgen_switches;
@@ -1066,7 +1094,9 @@ int run(const Options& o)
 
 } // namespace
 
-int main(int argc, char** argv)
+// The whole tool behind one function, so that test/fuzz/fuzz_arap_deform.cpp can run its input path
+// in process; it returns the exit status and never calls exit().
+int arap_deform_main(int argc, char** argv)
 {
   Options options;
   try
@@ -1094,3 +1124,10 @@ int main(int argc, char** argv)
     return exit_internal;
   }
 }
+
+#if !defined(ARAP_DEFORM_NO_MAIN)
+int main(int argc, char** argv)
+{
+  return arap_deform_main(argc, argv);
+}
+#endif

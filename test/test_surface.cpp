@@ -370,7 +370,7 @@ TEST(Invariants, uniform_scale_gives_the_scaled_result)
   for(ARAP::Acceleration acceleration : {ARAP::Acceleration::none})
   {
     std::vector<Point> reference;
-    for(double scale : {1.0, 1e6, 1e-6})
+    for(double scale : {1.0, 1e6, 1e-6, 1e30, 1e-30})
     {
       Mesh g = m.mesh;
       for(auto v : vertices(g))
@@ -502,6 +502,46 @@ TEST(Solver, detects_an_unconstrained_component)
   EXPECT_TRUE(r.index == 2 || r.index == 3);
 }
 
+TEST(Solver, negative_weights_are_counted_and_an_indefinite_laplacian_falls_back_to_lu)
+{
+  // Point 0 fixed, 1 and 2 free; the free-free weight -5 makes the reduced Laplacian
+  // [[1 - 5, 5], [5, 1 - 5]] indefinite: Cholesky must refuse it, and the solver says so.
+  ARAP::Energy_terms terms;
+  terms.num_points = 3;
+  terms.edges = {{1, 0, 1.0}, {1, 2, -5.0}, {2, 0, 1.0}, {2, 1, -5.0}};
+  terms.cell_offsets = {0, 0, 2, 4};
+  ARAP::Local_global_solver<>::Positions rest{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+  ARAP::Local_global_solver<> keep;
+  ASSERT_TRUE(keep.factor(terms, rest, {0, 1, 1}));
+  EXPECT_TRUE(keep.fell_back_to_lu());
+  EXPECT_STREQ(keep.factorization(), "eigen-sparse-lu");
+  EXPECT_EQ(keep.weights().terms, 4u);
+  EXPECT_EQ(keep.weights().negative, 2u);
+  EXPECT_EQ(keep.weights().clamped, 0u);
+  EXPECT_EQ(keep.weights().most_negative, -5.0);
+  // The LU solve still solves the system: the rest pose with identity rotations stays put.
+  ARAP::Local_global_solver<>::Positions q = rest;
+  ARAP::Local_global_solver<>::Rotations rotations(3, Eigen::Matrix3d::Identity());
+  ASSERT_TRUE(keep.global_step(q, rotations));
+  for(int i = 0; i < 3; ++i)
+    EXPECT_LE((q[i] - rest[i]).norm(), 1e-12);
+
+  // Clamped, the free points hang on their positive edges only: Cholesky again.
+  ARAP::Solver_options options;
+  options.negative_weights = ARAP::Negative_weights::clamp;
+  ARAP::Local_global_solver<> clamp(options);
+  ASSERT_TRUE(clamp.factor(terms, rest, {0, 1, 1}));
+  EXPECT_FALSE(clamp.fell_back_to_lu());
+  EXPECT_EQ(clamp.weights().negative, 2u);
+  EXPECT_EQ(clamp.weights().clamped, 2u);
+  // Clamping can cut a free point off: then it is an unconstrained region, not a silent solve.
+  ARAP::Energy_terms cut;
+  cut.num_points = 3;
+  cut.edges = {{1, 0, 1.0}, {2, 1, -1.0}};
+  cut.cell_offsets = {0, 0, 1, 2};
+  EXPECT_EQ(clamp.factor(cut, rest, {0, 1, 1}).status, ARAP::Deformation_status::unconstrained_region);
+}
+
 TEST(Solver, accepts_a_cgal_closest_rotation_traits_model)
 {
   // The same problem with CGAL's SVD traits (its Matrix is Eigen's, through the generic path too).
@@ -582,6 +622,59 @@ Mesh grid(std::size_t n = 6)
   Mesh g;
   CGAL::make_grid(n, n, g, [](std::size_t i, std::size_t j) { return Point(double(i), double(j), 0.1 * double(i * j % 3)); }, true);
   return g;
+}
+
+TEST(Weights, obtuse_triangles_give_negative_spokes_and_rims_weights_which_clamp_removes)
+{
+  // A grid of right isosceles triangles has no obtuse angle; pushing one interior vertex towards a
+  // neighbour makes obtuse angles around it.
+  for(bool obtuse : {false, true})
+  {
+    Mesh g;
+    CGAL::make_grid(6, 6, g, [](std::size_t i, std::size_t j) { return Point(double(i), double(j), 0); }, true);
+    if(obtuse)
+      g.point(interior_vertex()) = g.point(interior_vertex()) + K::Vector_3(0.45, 0.4, 0.3);
+    for(ARAP::Negative_weights mode : {ARAP::Negative_weights::keep, ARAP::Negative_weights::clamp})
+    {
+      Mesh h = g;
+      ARAP::Surface_deformation_3<Mesh> d(h, ARAP::parameters::negative_weights(mode));
+      for(auto v : vertices(h))
+        if(!is_border(v, h))
+          d.insert_roi_vertex(v);
+      d.insert_control_vertex(Mesh::Vertex_index(24));
+      d.set_target_position(Mesh::Vertex_index(24), Point(3, 3, 1));
+      ASSERT_TRUE(d.deform(20, 0)) << d.last_report().message;
+      EXPECT_TRUE(all_finite(h));
+      const ARAP::Weight_summary& w = d.solver().weights();
+      EXPECT_GT(w.terms, 0u);
+      if(!obtuse)
+        EXPECT_EQ(w.negative, 0u);
+      else
+      {
+        EXPECT_GT(w.negative, 0u);
+        EXPECT_LT(w.most_negative, 0.0);
+      }
+      EXPECT_EQ(w.clamped, mode == ARAP::Negative_weights::clamp ? w.negative : 0u);
+    }
+  }
+  // Changing the mode refactors: the clamped energy gives another shape.
+  Mesh g;
+  CGAL::make_grid(6, 6, g, [](std::size_t i, std::size_t j) { return Point(double(i), double(j), 0); }, true);
+  g.point(interior_vertex()) = g.point(interior_vertex()) + K::Vector_3(0.45, 0.4, 0.3);
+  ARAP::Surface_deformation_3<Mesh> d(g);
+  for(auto v : vertices(g))
+    if(!is_border(v, g))
+      d.insert_roi_vertex(v);
+  d.insert_control_vertex(Mesh::Vertex_index(24));
+  d.set_target_position(Mesh::Vertex_index(24), Point(3, 3, 1));
+  ASSERT_TRUE(d.deform(20, 0));
+  const std::vector<Point> kept = positions(g);
+  d.reset();
+  d.set_negative_weights(ARAP::Negative_weights::clamp);
+  d.set_target_position(Mesh::Vertex_index(24), Point(3, 3, 1));
+  ASSERT_TRUE(d.deform(20, 0));
+  EXPECT_GT(d.solver().weights().clamped, 0u);
+  EXPECT_GT(max_deviation(kept, positions(g)), 1e-6);
 }
 
 TEST(Bad_input, non_triangle_face)
@@ -695,6 +788,108 @@ TEST(Bad_input, control_outside_roi_is_inserted_in_roi)
   d.set_target_position(v, Point(1, 2, 3));
   ASSERT_TRUE(d.deform(3, 0));
   EXPECT_EQ(g.point(v), Point(1, 2, 3));
+}
+
+// --- Strong guarantee: a failing preprocess() or deform() after a successful deform() leaves the mesh
+// as that deform() left it, and the object usable once the cause is undone.
+
+template <class Break, class Repair>
+void expect_strong_guarantee(ARAP::Surface_deformation_3<Mesh>& d, const Mesh& g, ARAP::Deformation_status status,
+                             const Break& break_it, const Repair& repair, bool preprocess_fails = true)
+{
+  ASSERT_TRUE(d.deform(5, 0)) << d.last_report().message;
+  const std::vector<Point> deformed = positions(g);
+  break_it();
+  EXPECT_FALSE(d.deform(5, 0));
+  EXPECT_EQ(d.last_report().status, status) << d.last_report().message;
+  EXPECT_TRUE(same_bits(deformed, positions(g)));
+  EXPECT_EQ(d.preprocess(), !preprocess_fails); // a target is not part of preprocessing
+  EXPECT_TRUE(same_bits(deformed, positions(g)));
+  repair();
+  EXPECT_TRUE(d.deform(5, 0)) << d.last_report().message;
+  EXPECT_TRUE(all_finite(g));
+}
+
+// The ROI: the interior vertices with x < 3 of a 7 x 7 grid; the handle: vertex 16 (row 2, column 2).
+void left_roi(ARAP::Surface_deformation_3<Mesh>& d, const Mesh& g)
+{
+  for(auto v : vertices(g))
+    if(!is_border(v, g) && g.point(v).x() < 3)
+      d.insert_roi_vertex(v);
+  d.insert_control_vertex(interior_vertex());
+  d.set_target_position(interior_vertex(), Point(2, 2, 1));
+}
+
+TEST(Strong_guarantee, degenerate_triangle_entering_the_roi)
+{
+  Mesh g = grid();
+  // Vertex 33 (row 4, column 5) on the segment of two neighbours: its triangles are flat.
+  const Mesh::Vertex_index flat(33);
+  const auto h = halfedge(flat, g);
+  g.point(flat) = CGAL::midpoint(g.point(source(h, g)), g.point(target(next(h, g), g)));
+  ARAP::Surface_deformation_3<Mesh> d(g);
+  left_roi(d, g);
+  expect_strong_guarantee(d, g, ARAP::Deformation_status::degenerate_element,
+                          [&] { d.insert_roi_vertex(flat); }, [&] { d.erase_roi_vertex(flat); });
+}
+
+TEST(Strong_guarantee, quad_entering_the_roi)
+{
+  // A 6 x 6 grid of quads, triangulated where x < 3 only.
+  Mesh g;
+  CGAL::make_grid(6, 6, g, [](std::size_t i, std::size_t j) { return Point(double(i), double(j), 0.1 * double(i * j % 3)); }, false);
+  std::vector<Mesh::Face_index> left;
+  for(auto f : faces(g))
+  {
+    bool all_left = true;
+    for(auto v : CGAL::vertices_around_face(halfedge(f, g), g))
+      all_left = all_left && g.point(v).x() < 4.5;
+    if(all_left)
+      left.push_back(f);
+  }
+  for(auto f : left)
+    CGAL::Euler::split_face(halfedge(f, g), next(next(halfedge(f, g), g), g), g);
+  ARAP::Surface_deformation_3<Mesh> d(g);
+  left_roi(d, g);
+  const Mesh::Vertex_index right(33);
+  expect_strong_guarantee(d, g, ARAP::Deformation_status::non_triangle_face,
+                          [&] { d.insert_roi_vertex(right); }, [&] { d.erase_roi_vertex(right); });
+}
+
+TEST(Strong_guarantee, last_control_erased_from_an_unpinned_region)
+{
+  // The whole grid in the ROI: the handle is all that pins it.
+  Mesh g = grid();
+  ARAP::Surface_deformation_3<Mesh> d(g);
+  for(auto v : vertices(g))
+    d.insert_roi_vertex(v);
+  d.insert_control_vertex(Mesh::Vertex_index(0));
+  d.set_target_position(Mesh::Vertex_index(0), Point(0, 0, 1));
+  expect_strong_guarantee(d, g, ARAP::Deformation_status::unconstrained_region,
+                          [&] { d.erase_control_vertex(Mesh::Vertex_index(0)); },
+                          [&] {
+                            d.insert_control_vertex(Mesh::Vertex_index(0));
+                            d.set_target_position(Mesh::Vertex_index(0), Point(0, 0, 1));
+                          });
+}
+
+TEST(Strong_guarantee, roi_cleared)
+{
+  Mesh g = grid();
+  ARAP::Surface_deformation_3<Mesh> d(g);
+  left_roi(d, g);
+  expect_strong_guarantee(d, g, ARAP::Deformation_status::empty_roi, [&] { d.clear_roi_vertices(); },
+                          [&] { left_roi(d, g); });
+}
+
+TEST(Strong_guarantee, non_finite_target)
+{
+  Mesh g = grid();
+  ARAP::Surface_deformation_3<Mesh> d(g);
+  left_roi(d, g);
+  expect_strong_guarantee(d, g, ARAP::Deformation_status::non_finite_input,
+                          [&] { d.set_target_position(interior_vertex(), Point(0, std::numeric_limits<double>::infinity(), 0)); },
+                          [&] { d.set_target_position(interior_vertex(), Point(2, 2, 1)); }, false);
 }
 
 // --- The one-off function ---------------------------------------------------------------------------

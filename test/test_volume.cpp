@@ -309,12 +309,12 @@ Tet_mesh kuhn_grid(int n)
 }
 
 template <class Tag>
-double rigid_motion_error(Tet_mesh mesh)
+double rigid_motion_error(Tet_mesh mesh, ARAP::Negative_weights negative_weights = ARAP::Negative_weights::keep)
 {
   const std::vector<Point> rest = mesh.points();
   const Eigen::Matrix3d R = Eigen::AngleAxisd(0.6, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
   const Eigen::Vector3d t(0.4, -1.0, 2.5);
-  ARAP::Volume_deformation_3<Tet_mesh, Tag> deformation(mesh);
+  ARAP::Volume_deformation_3<Tet_mesh, Tag> deformation(mesh, ARAP::parameters::negative_weights(negative_weights));
   for(std::size_t v = 0; v < mesh.number_of_vertices(); ++v)
   {
     deformation.insert_roi_vertex(v);
@@ -346,6 +346,70 @@ TYPED_TEST(VolumeEnergy, RigidMotionOfAllConstraintsIsFollowedByEveryVertex)
   if(!std::is_same<TypeParam, ARAP::Tet_spokes_tag>::value)
   {
     EXPECT_LT(rigid_motion_error<TypeParam>(quality_cube(0.003)), 1e-8) << TypeParam::name() << " on a TetGen mesh";
+  }
+  // Clamped, every term is non-negative: the rigid motion is the minimum for tet spokes too.
+  EXPECT_LT(rigid_motion_error<TypeParam>(quality_cube(0.003), ARAP::Negative_weights::clamp), 1e-8)
+    << TypeParam::name() << " on a TetGen mesh, negative weights clamped";
+}
+
+// The TetGen mesh has obtuse dihedral angles: the weights say so, and clamping zeroes them.
+TYPED_TEST(VolumeEnergy, NegativeWeightsAreReportedAndClamped)
+{
+  Tet_mesh mesh = quality_cube(0.003);
+  for(ARAP::Negative_weights mode : {ARAP::Negative_weights::keep, ARAP::Negative_weights::clamp})
+  {
+    ARAP::Volume_deformation_3<Tet_mesh, TypeParam> deformation(mesh, ARAP::parameters::negative_weights(mode));
+    for(std::size_t v = 0; v < mesh.number_of_vertices(); ++v)
+    {
+      deformation.insert_roi_vertex(v);
+      if(mesh.point(v).x() < 0.25)
+        deformation.insert_control_vertex(v);
+    }
+    ASSERT_TRUE(deformation.preprocess()) << deformation.last_report().message;
+    const ARAP::Weight_summary& w = deformation.solver().weights();
+    EXPECT_GT(w.negative, 0u) << TypeParam::name();
+    EXPECT_LT(w.negative, w.terms);
+    EXPECT_LT(w.most_negative, 0.0);
+    EXPECT_EQ(w.clamped, mode == ARAP::Negative_weights::clamp ? w.negative : 0u);
+  }
+}
+
+// Every threshold is relative: a uniformly scaled mesh and targets give the scaled result (plain
+// iteration, 30 rounds), from 1e-30 to 1e30.
+TYPED_TEST(VolumeEnergy, UniformScaleGivesTheScaledResult)
+{
+  const Tet_mesh base = quality_cube(0.01);
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(0.8, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  std::vector<Point> reference;
+  for(double scale : {1.0, 1e6, 1e-6, 1e30, 1e-30})
+  {
+    Tet_mesh mesh = base;
+    for(std::size_t v = 0; v < mesh.number_of_vertices(); ++v)
+      mesh.points()[v] = pt(scale * vec(base.point(v)));
+    ARAP::Volume_deformation_3<Tet_mesh, TypeParam> deformation(mesh);
+    for(std::size_t v = 0; v < mesh.number_of_vertices(); ++v)
+    {
+      deformation.insert_roi_vertex(v);
+      if(base.point(v).x() < 0.2 || base.point(v).x() > 0.8)
+        deformation.insert_control_vertex(v);
+    }
+    for(std::size_t v = 0; v < mesh.number_of_vertices(); ++v)
+      if(base.point(v).x() > 0.8)
+        deformation.set_target_position(v, pt(scale * (R * (vec(base.point(v)) - Eigen::Vector3d(1, 0.5, 0.5)) +
+                                                       Eigen::Vector3d(1.2, 0.5, 0.5))));
+    ASSERT_TRUE(deformation.deform(30, 0)) << deformation.last_report().message;
+    std::vector<Point> unscaled;
+    for(std::size_t v = 0; v < mesh.number_of_vertices(); ++v)
+      unscaled.push_back(pt(vec(mesh.point(v)) / scale));
+    if(scale == 1.0)
+    {
+      reference = unscaled;
+      continue;
+    }
+    double worst = 0;
+    for(std::size_t v = 0; v < unscaled.size(); ++v)
+      worst = (std::max)(worst, (vec(unscaled[v]) - vec(reference[v])).norm());
+    EXPECT_LE(worst / std::sqrt(3.0), 1e-9) << TypeParam::name() << " at scale " << scale;
   }
 }
 
@@ -699,6 +763,96 @@ TEST(VolumeDeformationErrors, UnconstrainedRegionAndEmptyRoi)
   EXPECT_TRUE(deformation.preprocess()) << deformation.last_report().message;
 }
 
+// A failing deform() after a successful one leaves the mesh as that one left it, and the object
+// usable once the cause is undone: for each failure path of the volume front.
+TEST(VolumeDeformationErrors, StrongGuaranteeOnEveryFailurePath)
+{
+  Tet_mesh mesh = quality_cube(0.01);
+  // One extra vertex in the plane of a boundary face of the cube, with a cell on that face: a
+  // zero-volume tetrahedron, outside the first region.
+  std::size_t a = 0, b = 0, c = 0;
+  bool found = false;
+  for(const auto& cell : mesh.cells())
+  {
+    std::vector<std::size_t> on_top;
+    for(std::size_t v : cell)
+      if(mesh.point(v).z() == 1.0 && mesh.point(v).x() > 0.7)
+        on_top.push_back(v);
+    if(on_top.size() == 3)
+    {
+      a = on_top[0], b = on_top[1], c = on_top[2];
+      found = true;
+      break;
+    }
+  }
+  ASSERT_TRUE(found);
+  const Eigen::Vector3d centroid = (vec(mesh.point(a)) + vec(mesh.point(b)) + vec(mesh.point(c))) / 3;
+  const std::size_t flat = mesh.add_vertex(pt(centroid));
+  mesh.add_cell(a, b, c, flat);
+
+  ARAP::Volume_deformation_3<Tet_mesh, ARAP::Tet_spokes_and_rims_tag> d(mesh);
+  std::vector<std::size_t> left, handles;
+  for(std::size_t v = 0; v < flat; ++v)
+    if(mesh.point(v).x() < 0.3 && mesh.point(v).x() > 0)
+      left.push_back(v);
+  std::size_t handle = left.front();
+  for(std::size_t v : left)
+    if(mesh.point(v).x() > mesh.point(handle).x())
+      handle = v;
+  auto select_left = [&] {
+    for(std::size_t v : left)
+      d.insert_roi_vertex(v);
+    d.insert_control_vertex(handle);
+    d.set_target_position(handle, pt(vec(mesh.point(handle)) + Eigen::Vector3d(0, 0, 0.2)));
+  };
+  select_left();
+  ASSERT_TRUE(d.deform(5, 0)) << d.last_report().message;
+  const Point handle_target = mesh.point(handle);
+
+  auto expect_kept = [&](ARAP::Deformation_status status, bool preprocess_fails) {
+    const std::vector<Point> deformed = mesh.points();
+    EXPECT_FALSE(d.deform(5, 0));
+    EXPECT_EQ(d.last_report().status, status) << d.last_report().message;
+    EXPECT_TRUE(mesh.points() == deformed);
+    EXPECT_EQ(d.preprocess(), !preprocess_fails);
+    EXPECT_TRUE(mesh.points() == deformed);
+  };
+  // A degenerate tetrahedron entering the region.
+  d.insert_roi_vertex(flat);
+  expect_kept(ARAP::Deformation_status::degenerate_element, true);
+  d.erase_roi_vertex(flat);
+  EXPECT_TRUE(d.deform(5, 0)) << d.last_report().message;
+  // A non-finite target.
+  d.set_target_position(handle, Point(std::numeric_limits<double>::quiet_NaN(), 0, 0));
+  expect_kept(ARAP::Deformation_status::non_finite_input, false);
+  d.set_target_position(handle, handle_target);
+  EXPECT_TRUE(d.deform(5, 0)) << d.last_report().message;
+  // An empty region.
+  d.clear_roi_vertices();
+  expect_kept(ARAP::Deformation_status::empty_roi, true);
+  select_left();
+  EXPECT_TRUE(d.deform(5, 0)) << d.last_report().message;
+  for(const Point& p : mesh.points())
+    EXPECT_TRUE(std::isfinite(p.x()) && std::isfinite(p.y()) && std::isfinite(p.z()));
+
+  // The whole cube free but for the handle, which is then erased: nothing pins it.
+  Tet_mesh cube = quality_cube(0.01);
+  ARAP::Volume_deformation_3<Tet_mesh, ARAP::Tet_elements_tag> free_cube(cube);
+  for(std::size_t v = 0; v < cube.number_of_vertices(); ++v)
+    free_cube.insert_roi_vertex(v);
+  free_cube.insert_control_vertex(0);
+  free_cube.set_target_position(0, Point(-0.3, 0, 0));
+  ASSERT_TRUE(free_cube.deform(5, 0)) << free_cube.last_report().message;
+  const std::vector<Point> moved = cube.points();
+  free_cube.erase_control_vertex(0);
+  EXPECT_FALSE(free_cube.deform(5, 0));
+  EXPECT_EQ(free_cube.last_report().status, ARAP::Deformation_status::unconstrained_region);
+  EXPECT_TRUE(cube.points() == moved);
+  free_cube.insert_control_vertex(0);
+  free_cube.set_target_position(0, Point(-0.3, 0, 0));
+  EXPECT_TRUE(free_cube.deform(5, 0)) << free_cube.last_report().message;
+}
+
 // ---------------------------------------------------------------------------------------------------
 // TetGen
 
@@ -827,9 +981,25 @@ TEST(Tetrahedralize, BadInputGivesAClearErrorAndNoCrash)
   nan_cube.point(*vertices(nan_cube).begin()) = Point(std::numeric_limits<double>::infinity(), 0, 0);
   expect_reason(nan_cube, ARAP::Tetrahedralization_error::non_finite, "non-finite");
 
-  expect_reason(unit_cube(), ARAP::Tetrahedralization_error::tetgen_failed, "'p'", "zQ");
-  // TetGen refuses -r (refine a mesh) without an input mesh: it throws, and we report it.
-  expect_reason(unit_cube(), ARAP::Tetrahedralization_error::tetgen_failed, "TetGen", "prQ");
+  // Found by fuzz_arap_deform: an octahedron with one vertex at 6.7e31. TetGen 1.5 cannot tell
+  // unit-length edges apart at that size, fails, and crashed in its clean-up: refused before.
+  Surface spike;
+  CGAL::make_tetrahedron(Point(0, 0, 0), Point(1, 0, 0), Point(0, 1, 0), Point(6.7e31, 0, 1), spike);
+  expect_reason(spike, ARAP::Tetrahedralization_error::below_tolerance, "TetGen's tolerance");
+  // Switches TetGen would abort on (a0: assertion), exit on (h, v), loop on (q below 1), or that do
+  // not tetrahedralize the surface (r, c, ...): refused before TetGen runs, the process survives.
+  expect_reason(unit_cube(), ARAP::Tetrahedralization_error::invalid_switches, "'p'", "zQ");
+  expect_reason(unit_cube(), ARAP::Tetrahedralization_error::invalid_switches, "after 'a' must be greater than 0",
+                "pa0Q");
+  expect_reason(unit_cube(), ARAP::Tetrahedralization_error::invalid_switches, "after 'q' must be at least 1",
+                "pq0.5Q");
+  for(const char* s : {"prQ", "phQ", "pvQ", "pcQ", "pdQ", "pRQ", "pkQ", "pgQ", "pwQ", "po2Q", "pmQ", "piQ"})
+    expect_reason(unit_cube(), ARAP::Tetrahedralization_error::invalid_switches,
+                  std::string("switch '") + s[1] + "' cannot be used here", s);
+  expect_reason(unit_cube(), ARAP::Tetrahedralization_error::invalid_switches, "without spaces", "p q2Q");
+  // Numbers with exponents are numbers, not switches: a1e-3 is a volume bound.
+  EXPECT_EQ(ARAP::tetgen_switches_problem("pzJYq1.5a1e-3Q"), "");
+  EXPECT_EQ(ARAP::tetgen_switches_problem("pzJYq2Q"), "");
 
   // Through the volume: the same error, and the surface untouched.
   Surface plane = read_surface("plane");

@@ -33,8 +33,12 @@ set(ARAP_TOOL_TEST_CASES
     non_finite_homogeneous truncated_off extra_data_off fractional_index index_out_of_range quad_face repeated_vertex
     non_manifold_edge non_manifold_vertex nan_obj obj_bad_index garbled_ply missing_selection selection_count
     selection_status missing_transform transform_count transform_values
+    ply_property_before_element truncated_ply ply_huge_count truncated_obj infinite_coordinate selection_negative
+    transform_non_finite
     # exit 4: the deformation fails
-    empty_roi unconstrained degenerate_triangle
+    empty_roi unconstrained degenerate_triangle isolated_vertex component_without_constraint
+    # finite results from unusual but valid input
+    duplicated_vertices huge_coordinates tiny_coordinates
     # exit 5: unwritable output
     out_directory_missing out_is_directory stats_unwritable)
 # The tet-* energies deform through the volume when the tool links ARAP::TetGen_support

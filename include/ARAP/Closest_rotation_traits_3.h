@@ -5,7 +5,7 @@
 #define ARAP_CLOSEST_ROTATION_TRAITS_3_H
 
 /// \file Closest_rotation_traits_3.h
-/// The default closest-rotation computer, a model of CGAL's `DeformationClosestRotationTraits_3`.
+/// \brief The default closest-rotation computer, a model of CGAL's `DeformationClosestRotationTraits_3`.
 
 #include <Eigen/Core>
 #include <Eigen/Eigenvalues>
@@ -17,7 +17,7 @@
 namespace ARAP {
 
 /// \ingroup PkgARAPRef
-/// Model of CGAL's `DeformationClosestRotationTraits_3` on `Eigen::Matrix3d`.
+/// \brief Model of CGAL's `DeformationClosestRotationTraits_3` on `Eigen::Matrix3d`.
 ///
 /// `compute_close_rotation(m, R)` returns the rotation `R` (det +1) maximising `trace(R m)`, that is the
 /// minimiser of `sum w |q - R p|^2` for `m = sum w p q^T`.
@@ -29,42 +29,107 @@ namespace ARAP {
 /// cells, reflections (s3 flipped) and flat one-rings (s3 = 0, as on the Botsch08 plane) all take the same
 /// path, about five times cheaper than a 3x3 SVD. Only rank-one covariances (collinear cells, where the
 /// rotation is not unique) and ill-conditioned ones fall back to a full SVD.
+///
+/// It has no state: one object may be used from several threads at once.
+///
+/// \cgalModels @ref DeformationClosestRotationTraits_3
 class Closest_rotation_traits_3
 {
 public:
-  typedef Eigen::Matrix3d Matrix;
-  typedef Eigen::Vector3d Vector;
+  typedef Eigen::Matrix3d Matrix; ///< a 3x3 matrix: covariances and rotations
+  typedef Eigen::Vector3d Vector; ///< a 3-vector
 
+  /// \name Linear algebra of the concept
+  /// The operations CGAL's `Surface_mesh_deformation` performs through the traits. The package's
+  /// solver works on `Eigen::Matrix3d` directly and calls only `compute_close_rotation()` (and
+  /// `compute_close_rotation_from()`) of this model.
+  /// @{
+
+  /// \brief `result += w v1 v2^T`.
+  /// \param result the matrix added to.
+  /// \param w the weight.
+  /// \param v1 the column vector.
+  /// \param v2 the row vector (transposed).
   void add_scalar_t_vector_t_vector_transpose(Matrix& result, double w, const Vector& v1, const Vector& v2) const
   { result.noalias() += w * (v1 * v2.transpose()); }
 
+  /// \brief `result += (w1 m1 + w2 m2) v`.
+  /// \param result the vector added to.
+  /// \param w1 the weight of `m1`.
+  /// \param m1 the first matrix.
+  /// \param w2 the weight of `m2`.
+  /// \param m2 the second matrix.
+  /// \param v the vector multiplied.
   void add__scalar_t_matrix_p_scalar_t_matrix__t_vector(Vector& result, double w1, const Matrix& m1,
                                                         double w2, const Matrix& m2, const Vector& v) const
   { result.noalias() += (w1 * m1 + w2 * m2) * v; }
 
+  /// \brief `result += w (m1 + m2 + m3) v`.
+  /// \param result the vector added to.
+  /// \param w the weight.
+  /// \param m1 the first matrix of the sum.
+  /// \param m2 the second matrix of the sum.
+  /// \param m3 the third matrix of the sum.
+  /// \param v the vector multiplied.
   void add_scalar_t_matrix_sum_t_vector(Vector& result, double w, const Matrix& m1, const Matrix& m2,
                                         const Matrix& m3, const Vector& v) const
   { result.noalias() += w * (m1 + m2 + m3) * v; }
 
+  /// \brief The squared norm `|v1 - m v2|^2`.
+  /// \param v1 the vector subtracted from.
+  /// \param m the matrix.
+  /// \param v2 the vector multiplied by `m`.
+  /// \return `|v1 - m v2|^2`.
   double squared_norm_vector_scalar_vector_subs(const Vector& v1, const Matrix& m, const Vector& v2) const
   { return (v1 - m * v2).squaredNorm(); }
 
+  /// \brief The identity.
+  /// \return the 3x3 identity matrix.
   Matrix identity_matrix() const { return Matrix::Identity(); }
+  /// \brief The zero matrix.
+  /// \return the 3x3 zero matrix.
   Matrix zero_matrix() const { return Matrix::Zero(); }
+  /// \brief A vector from its coordinates.
+  /// \param x the first coordinate.
+  /// \param y the second coordinate.
+  /// \param z the third coordinate.
+  /// \return the vector `(x, y, z)`.
   Vector vector(double x, double y, double z) const { return Vector(x, y, z); }
+  /// \brief One coordinate of a vector.
+  /// \param v the vector.
+  /// \param i the coordinate, 0, 1 or 2.
+  /// \return coordinate `i` of `v`.
   double vector_coordinate(const Vector& v, int i) const { return v(i); }
+  /// @}
 
+  /// \name Closest rotation
+  /// @{
+
+  /// \brief The rotation closest to the covariance `m`: what the local step computes for every cell.
+  ///
+  /// `R` is the rotation (orthogonal, det +1) maximising `trace(R m)`, that is the minimiser of
+  /// `sum w |q - R p|^2` for `m = sum w p q^T`. It comes from the two dominant eigenvectors of
+  /// `m^T m`, polished by one Newton step; rank-one and ill-conditioned `m` take a full SVD instead.
+  /// \param m the covariance of the cell.
+  /// \param R receives the rotation; its value on entry is not read.
   void compute_close_rotation(const Matrix& m, Matrix& R) const
   {
     if(!from_dominant_pair(m, R))
       svd(m, R);
   }
 
-  /// The same rotation, found by Newton's method on `f(w) = trace(exp([w]) R m)` from the rotation
-  /// that `R` holds on entry (the cell's rotation of the previous iteration, which is usually within a
-  /// few degrees of the new one): two or three steps of a few dozen flops each. The iterate is accepted
-  /// only once the step is below 1e-10 and the Hessian is positive definite, which certifies the
-  /// global maximum; anything else (a far or a rank-one start) takes `compute_close_rotation`.
+  /// \brief The same rotation as `compute_close_rotation()`, warm-started from the rotation that `R`
+  /// holds on entry.
+  ///
+  /// `Local_global_solver` calls it instead of `compute_close_rotation()` because it exists (an
+  /// extension of CGAL's concept). Newton's method on `f(w) = trace(exp([w]) R m)` from the rotation
+  /// that `R` holds on entry (the cell's rotation of the previous iteration, which is usually within
+  /// a few degrees of the new one): two or three steps of a few dozen flops each. The iterate is
+  /// accepted only once the step is below 1e-10 and the Hessian is positive definite, which certifies
+  /// the global maximum; anything else (a far or a rank-one start) takes `compute_close_rotation`.
+  /// \param m the covariance of the cell.
+  /// \param R on entry, a rotation to start from (e.g. the cell's previous rotation); on exit, the
+  /// closest rotation to `m`.
   void compute_close_rotation_from(const Matrix& m, Matrix& R) const
   {
     Matrix X = R;
@@ -83,6 +148,7 @@ public:
     }
     compute_close_rotation(m, R);
   }
+  /// @}
 
 private:
   // Newton step w of f(w) = trace(exp([w]) R m) at w = 0: with C = R m, the gradient is the axial vector

@@ -5,7 +5,7 @@
 #define ARAP_ENERGY_TERMS_H
 
 /// \file Energy_terms.h
-/// The plain-array description of an ARAP energy that every builder produces and the solver consumes.
+/// \brief The plain-array description of an ARAP energy that every builder produces and the solver consumes.
 
 #include <cstddef>
 #include <cstdint>
@@ -13,23 +13,26 @@
 
 namespace ARAP {
 
-/// One weighted edge of a rotation cell: the term `w |(q_i - q_j) - R_c (p_i - p_j)|^2`.
+/// \brief One weighted edge of a rotation cell: the term `w |(q_i - q_j) - R_c (p_i - p_j)|^2`.
 /// `i` and `j` are dense point indices in `[0, Energy_terms::num_points)`.
 struct Weighted_edge
 {
-  std::uint32_t i;
-  std::uint32_t j;
-  double w;
+  std::uint32_t i; ///< dense index of the first point of the edge
+  std::uint32_t j; ///< dense index of the second point of the edge
+  double w;        ///< the weight of the term; may be negative (obtuse cotangent weights)
 };
 
 /// A neighbouring cell in the rotation smoothness term `w |R_c - R_d|_F^2`.
 struct Cell_neighbor
 {
-  std::uint32_t cell;
-  double w;
+  std::uint32_t cell; ///< the neighbouring cell `d`, a cell index in `[0, Energy_terms::num_cells())`
+  double w;           ///< the weight `w` of `|R_c - R_d|_F^2`
 };
 
-/// The energy
+/// \brief The energy of a deformation as plain arrays: weighted edges per rotation cell, and optional
+/// rotation smoothness neighbours.
+///
+/// The energy is
 ///
 ///     E(q, R) = sum_c sum_{(i,j,w) in cell c} w |(q_i - q_j) - R_c (p_i - p_j)|^2
 ///             + sum_c sum_{(d,w) in neighbors of c} w |R_c - R_d|_F^2
@@ -41,15 +44,29 @@ struct Cell_neighbor
 ///
 /// A smoothness neighbour list is one-sided: cell `c` lists the cells whose rotations pull on its own,
 /// which is how CGAL's SRE_ARAP defines the term. A symmetric term lists each pair in both cells.
+///
+/// A builder fills it cell by cell: push the cell's edges to `edges`, then call `close_cell()`; for a
+/// smoothness term, fill `neighbors` and `neighbor_offsets` the same way (see @ref ARAPEnergyBuilder).
+/// `Local_global_solver::factor()` then takes it.
 struct Energy_terms
 {
+  /// Number of points: every `Weighted_edge::i` and `Weighted_edge::j` is below it.
   std::size_t num_points = 0;
+  /// Start of the edges of each cell in `edges`, plus the end: `num_cells() + 1` entries, starting at 0.
   std::vector<std::size_t> cell_offsets{0};
+  /// The weighted edges of all cells, cell after cell.
   std::vector<Weighted_edge> edges;
+  /// \brief Start of the smoothness neighbours of each cell in `neighbors`, plus the end (`num_cells() + 1`
+  /// entries, starting at 0); empty when the energy has no smoothness term.
   std::vector<std::size_t> neighbor_offsets;
+  /// The smoothness neighbours of all cells, cell after cell.
   std::vector<Cell_neighbor> neighbors;
 
+  /// \brief Number of rotation cells, i.e. of cells closed so far.
+  /// \return `cell_offsets.size() - 1`.
   std::size_t num_cells() const { return cell_offsets.size() - 1; }
+  /// \brief Whether the energy has a rotation smoothness term.
+  /// \return `true` if `neighbor_offsets` is not empty.
   bool has_smoothness() const { return !neighbor_offsets.empty(); }
 
   /// Closes the current cell: the edges pushed since the last call belong to it.

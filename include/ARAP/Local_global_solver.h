@@ -5,7 +5,7 @@
 #define ARAP_LOCAL_GLOBAL_SOLVER_H
 
 /// \file Local_global_solver.h
-/// The mesh-agnostic alternating solver: it sees `Energy_terms` and dense arrays, never a mesh.
+/// \brief The mesh-agnostic alternating solver: it sees `Energy_terms` and dense arrays, never a mesh.
 
 #include <ARAP/Closest_rotation_traits_3.h>
 #include <ARAP/Deformation_status.h>
@@ -17,6 +17,7 @@
 #include <Eigen/SparseCore>
 #include <Eigen/SparseLU>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <functional>
@@ -41,21 +42,43 @@ struct Has_warm_start<Traits, std::void_t<decltype(std::declval<const Traits&>()
 
 } // namespace internal
 
-/// How the smoothness term of smooth-rotation energies reads the neighbours' rotations in a local step.
+/// \brief How the smoothness term of smooth-rotation energies reads the neighbours' rotations in a
+/// local step.
 enum class Smooth_rotation_update
 {
   jacobi,      ///< neighbours' rotations of the previous iteration: order-independent, parallel
   gauss_seidel ///< in place, in cell order, sequential: CGAL's SRE_ARAP
 };
 
-/// How `Local_global_solver::run()` iterates.
+/// \brief How `Local_global_solver::run()` iterates.
 enum class Acceleration
 {
   none,    ///< plain local-global rounds: CGAL's iteration, equal to it
   anderson ///< Anderson acceleration of the local-global map with an energy safeguard (Peng et al. 2018)
 };
 
-/// Options of `Local_global_solver`, with their defaults.
+/// \brief What `Local_global_solver::factor()` does with energy terms of negative weight.
+///
+/// Cotangent weights are negative at obtuse angles (spokes-and-rims on obtuse triangles; every volume
+/// energy at obtuse dihedral angles); the Laplacian usually stays positive definite, but a cell whose
+/// terms are not all non-negative has an energy that is not bounded below, so the iteration can fold
+/// it.
+enum class Negative_weights
+{
+  keep, ///< use the weights as the builder made them (CGAL's behaviour, and the default)
+  clamp ///< replace each negative term weight by 0 before factoring (robust, no longer CGAL-equal)
+};
+
+/// \brief The term weights `Local_global_solver::factor()` saw; `Local_global_solver::weights()`.
+struct Weight_summary
+{
+  std::size_t terms = 0;    ///< weighted-edge terms (an edge counts once per cell that has it)
+  std::size_t negative = 0; ///< terms whose weight the builder made negative
+  std::size_t clamped = 0;  ///< of those, set to 0 (`Negative_weights::clamp`)
+  double most_negative = 0; ///< the smallest weight, 0 if none is negative
+};
+
+/// \brief Options of `Local_global_solver`, with their defaults.
 struct Solver_options
 {
   /// Plain rounds (CGAL's iteration) or Anderson-accelerated ones.
@@ -67,9 +90,11 @@ struct Solver_options
   unsigned threads = 0;
   /// Update order of the smooth-rotation term (ignored by energies without one).
   Smooth_rotation_update smooth_update = Smooth_rotation_update::jacobi;
+  /// What `factor()` does with negative term weights; read by `factor()` only.
+  Negative_weights negative_weights = Negative_weights::keep;
 };
 
-/// What `Local_global_solver::run()` did.
+/// \brief What `Local_global_solver::run()` did.
 struct Run_report
 {
   unsigned iterations = 0;          ///< local-global rounds run
@@ -80,7 +105,10 @@ struct Run_report
 };
 
 /// \ingroup PkgARAPRef
-/// Alternating minimisation of an `Energy_terms` energy.
+/// \brief Alternating minimisation of an `Energy_terms` energy.
+///
+/// The fronts (`Surface_deformation_3`, `Volume_deformation_3`) own one and expose it, read-only, as
+/// `solver()`; use it directly to minimise an energy of your own builder (@ref ARAPEnergyBuilder).
 ///
 /// `factor()` takes the terms, the rest positions `p` (one per point) and which points are free; it
 /// assembles the weighted Laplacian restricted to the free points and factors it once (SPD Cholesky
@@ -103,30 +131,82 @@ public:
   typedef Eigen::Matrix3d Matrix3;                                           ///< a rotation
   typedef std::vector<Vector3> Positions;                                    ///< one position per point
   typedef std::vector<Matrix3, Eigen::aligned_allocator<Matrix3>> Rotations; ///< one rotation per cell
-  /// Called after each round with its number and the energy after it (NaN when not computed).
+  /// \brief Called by `run()` after each round with its number (from 1) and the full energy
+  /// (`energy()`: fitting plus smoothness) after it.
+  ///
+  /// A callback makes every round compute that energy, so the value it receives is always computed,
+  /// never a placeholder.
   typedef std::function<void(unsigned iteration, double energy)> Progress;
 
-  /// A solver with the given options; `factor()` must be called before `run()`.
+  /// \brief A solver with the given options; `factor()` must be called before `run()`.
+  /// \param options the options, kept and changeable through `options()`.
   explicit Local_global_solver(Solver_options options = Solver_options()) : m_options(options) {}
 
-  /// The options; they may change between runs without a new `factor()`.
+  /// \brief The options, to change.
+  ///
+  /// They may change between runs without a new `factor()`, except `Solver_options::negative_weights`,
+  /// which only the next `factor()` reads.
+  /// \return a reference to the solver's options.
   Solver_options& options() { return m_options; }
-  /// The options.
+  /// \brief The options.
+  /// \return the solver's options.
   const Solver_options& options() const { return m_options; }
 
-  /// Whether the last `factor()` succeeded.
+  /// \brief Whether the last `factor()` succeeded, so that `run()` may be called.
+  /// \return true after a successful `factor()`; false before any, or after a failed one.
   bool is_factored() const { return m_factored; }
-  /// Number of free points (unknowns) of the last `factor()`.
+  /// \brief Number of free points (unknowns) of the last `factor()`.
+  /// \return the number of points `factor()` was told are free.
   std::size_t num_free() const { return m_free_points.size(); }
-  /// Which factorization `factor()` ended up with: a Cholesky ("cholmod-supernodal" or
-  /// "eigen-simplicial-llt"), or "eigen-sparse-lu" when the matrix was not positive definite.
+  /// \brief Which factorization `factor()` ended up with, e.g. for a report.
+  ///
+  /// It describes the last `factor()` that reached the factorization: a `factor()` that fails with
+  /// `Deformation_status::unconstrained_region` leaves it as it was.
+  /// \return a Cholesky ("cholmod-supernodal" or "eigen-simplicial-llt"), or "eigen-sparse-lu" when
+  /// the matrix was not positive definite.
   const char* factorization() const { return m_use_lu ? "eigen-sparse-lu" : internal::Spd_factorization::name(); }
+  /// \brief Whether the last `factor()` fell back to sparse LU.
+  ///
+  /// As `factorization()`, a `factor()` that fails with `Deformation_status::unconstrained_region`
+  /// leaves it as it was.
+  /// \return true if the Cholesky factorization found the reduced Laplacian not positive definite
+  /// (negative weights can make it so), so that sparse LU replaced it; false otherwise.
+  bool fell_back_to_lu() const { return m_use_lu; }
+  /// \brief The negative term weights the last `factor()` found, and how many it clamped.
+  /// \return the counts of the last `factor()`, also when it failed.
+  const Weight_summary& weights() const { return m_weights; }
 
-  /// Assembles and factors. `rest` has `terms.num_points` entries, `is_free` too (non-zero: unknown).
+  /// \brief Assembles the weighted Laplacian of `terms` restricted to the free points, and factors it.
+  ///
+  /// Call it once per region and constraint set; `run()` then reuses the factorization for any
+  /// targets. Negative term weights are counted in `weights()` and, with
+  /// `Negative_weights::clamp` in `options()`, set to 0 first. The factorization is Cholesky, or sparse
+  /// LU if the matrix is not positive definite (`fell_back_to_lu()`).
+  /// \param terms the energy; the solver keeps it.
+  /// \param rest the rest positions `p`, one per point (`terms.num_points` entries).
+  /// \param is_free per point (`terms.num_points` entries), non-zero for an unknown, 0 for a point
+  /// whose position `run()` reads from `q` (a constraint).
+  /// \return success, or the failure: `Deformation_status::unconstrained_region` (with `index` one of
+  /// its points) if a set of free points connected by edges of non-zero weight reaches no constrained
+  /// point, `Deformation_status::factorization_failed` if sparse LU fails too. `is_factored()` is
+  /// false after a failure.
   Deformation_report factor(Energy_terms terms, const Positions& rest, const std::vector<char>& is_free)
   {
     m_factored = false;
     m_terms = std::move(terms);
+    m_weights = Weight_summary();
+    m_weights.terms = m_terms.edges.size();
+    for(Weighted_edge& e : m_terms.edges)
+      if(e.w < 0)
+      {
+        ++m_weights.negative;
+        m_weights.most_negative = std::min(m_weights.most_negative, e.w);
+        if(m_options.negative_weights == Negative_weights::clamp)
+        {
+          e.w = 0;
+          ++m_weights.clamped;
+        }
+      }
     const Energy_terms& t = m_terms;
     const std::size_t n = t.num_points;
     const std::size_t m = t.edges.size();
@@ -176,8 +256,14 @@ public:
     return Deformation_report::ok();
   }
 
-  /// One global step: the free entries of `q` are replaced by the solution for the rotations `R`.
-  /// Returns false (and leaves `q` as it was) if the solve produced a non-finite value.
+  /// \brief One global step: the free entries of `q` are replaced by the solution for the rotations `R`.
+  ///
+  /// `run()` alternates it with `local_step()`; call it directly to drive the iteration yourself.
+  /// \param q the positions, one per point: the constrained entries are read, the free ones replaced.
+  /// \param R the rotations, one per cell.
+  /// \return true on success (also when there is no free point); false, leaving `q` as it was, if the
+  /// solve produced a non-finite value.
+  /// \pre `is_factored()`.
   bool global_step(Positions& q, const Rotations& R) const
   {
     const std::size_t nf = m_free_points.size();
@@ -203,13 +289,26 @@ public:
     return true;
   }
 
-  /// One local step: every cell's rotation becomes the closest rotation to its covariance.
+  /// \brief One local step: every cell's rotation becomes the closest rotation to its covariance.
+  ///
+  /// With a smoothness term the covariance includes the neighbours' rotations, read as
+  /// `Solver_options::smooth_update` says.
+  /// \param q the positions, one per point.
+  /// \param R the rotations, one per cell: read (as the neighbours of the smoothness term, and as the
+  /// starting point of traits with `compute_close_rotation_from()`, such as `Closest_rotation_traits_3`)
+  /// and replaced.
   void local_step(const Positions& q, Rotations& R) const { local_step(q, R, nullptr); }
 
-  /// A local step that also returns, through `fitting`, the fitting energy of `q` with the new
-  /// rotations, at no extra pass over the edges: per cell, sum w |q_ij - R p_ij|^2 =
-  /// sum w |q_ij|^2 + sum w |p_ij|^2 - 2 trace(R S). The cancellation costs digits when the energy is
-  /// tiny against the edge lengths, so the CGAL-equal stopping rule keeps `fitting_energy()`.
+  /// \brief A local step that also returns, through `fitting`, the fitting energy of `q` with the new
+  /// rotations, at no extra pass over the edges.
+  ///
+  /// Per cell, sum w |q_ij - R p_ij|^2 = sum w |q_ij|^2 + sum w |p_ij|^2 - 2 trace(R S). The
+  /// cancellation costs digits when the energy is tiny against the edge lengths, so the CGAL-equal
+  /// stopping rule keeps `fitting_energy()`.
+  /// \param q the positions, one per point.
+  /// \param R the rotations, one per cell, read and replaced as by `local_step(q, R)`.
+  /// \param fitting if not null, receives the fitting energy of `q` with the new rotations; null makes
+  /// it `local_step(q, R)`.
   void local_step(const Positions& q, Rotations& R, double* fitting) const
   {
     const std::size_t nc = m_terms.num_cells();
@@ -245,7 +344,10 @@ public:
       *fitting = std::accumulate(per_cell.begin(), per_cell.end(), 0.0);
   }
 
-  /// The fitting part `sum_c sum w |(q_i - q_j) - R_c (p_i - p_j)|^2`: what CGAL's stopping rule uses.
+  /// \brief The fitting part `sum_c sum w |(q_i - q_j) - R_c (p_i - p_j)|^2`: what CGAL's stopping rule uses.
+  /// \param q the positions, one per point.
+  /// \param R the rotations, one per cell.
+  /// \return the fitting energy, summed in cell order (the same whatever the number of threads).
   double fitting_energy(const Positions& q, const Rotations& R) const
   {
     return sum_per_cell([&](std::size_t c) {
@@ -259,7 +361,9 @@ public:
     });
   }
 
-  /// The smoothness part `sum_c sum w_cd |R_c - R_d|_F^2` (0 without a smoothness term).
+  /// \brief The smoothness part `sum_c sum w_cd |R_c - R_d|_F^2`.
+  /// \param R the rotations, one per cell.
+  /// \return the smoothness energy, summed in cell order; 0 without a smoothness term.
   double smoothness_energy(const Rotations& R) const
   {
     if(!m_terms.has_smoothness())
@@ -272,13 +376,38 @@ public:
     });
   }
 
+  /// \brief The full energy of `Energy_terms`: `fitting_energy(q, R) + smoothness_energy(R)`.
+  ///
+  /// It is what `Run_report::energy_trace` records and a `Progress` callback receives (with Anderson
+  /// acceleration their fitting part comes from `local_step(q, R, fitting)`'s formula).
+  /// \param q the positions, one per point.
+  /// \param R the rotations, one per cell.
+  /// \return the energy.
   double energy(const Positions& q, const Rotations& R) const { return fitting_energy(q, R) + smoothness_energy(R); }
 
-  /// Up to `iterations` rounds of global then local step, from `q` and `R`, with CGAL's stopping rule:
-  /// after each round but the first and the last, stop when the relative change of the energy is below
-  /// `tolerance` (no energy is computed when `tolerance <= 0`). The energy of the rule is the fitting
-  /// energy when smooth rotations are updated Gauss-Seidel (as CGAL), the full energy otherwise.
-  /// On failure `q` and `R` are left as they were.
+  /// \brief Up to `iterations` rounds of global then local step, from `q` and `R`, with CGAL's stopping
+  /// rule: after each round but the first and the last, stop when the relative change of the energy is
+  /// below `tolerance`.
+  ///
+  /// This is the deformation itself; the fronts' `deform()` calls it. With `Acceleration::anderson` in
+  /// `options()`, more than one round and at least one free point, it is `run_anderson()`; otherwise the
+  /// rounds are plain, and the energy of the rule is the fitting energy when smooth rotations are
+  /// updated Gauss-Seidel (as CGAL), the full energy otherwise. A plain round computes the energy only
+  /// when the rule, `record_trace` or `progress` needs it (no energy is computed when `tolerance <= 0`,
+  /// `record_trace` is false and `progress` is empty).
+  /// \param q the positions, one per point, the constrained ones at their targets; on success, the
+  /// positions after the last round.
+  /// \param R the rotations, one per cell, from which the first global step starts; on success, those
+  /// after the last round.
+  /// \param iterations the maximum number of rounds; 0 leaves `q` and `R` as they are.
+  /// \param tolerance the relative energy change below which the rounds stop; 0 (or less) runs every round.
+  /// \param record_trace whether to record the full energy after every round in `Run_report::energy_trace`.
+  /// \param progress if not empty, called after every round (see `Progress`).
+  /// \return the number of rounds run, whether the rule stopped them, the Anderson fallbacks, the trace
+  /// if asked, and the status: `Deformation_status::non_finite_result` if a global step produced a
+  /// non-finite position, in which case `q` and `R` are left as they were.
+  /// \pre `is_factored()`; `q` has `num_points` entries and `R` has `num_cells()` entries of the
+  /// factored terms.
   Run_report run(Positions& q, Rotations& R, unsigned iterations, double tolerance, bool record_trace = false,
                  const Progress& progress = Progress()) const
   {
@@ -329,12 +458,30 @@ public:
     return report;
   }
 
-  /// Anderson-accelerated rounds (Peng et al. 2018, "Anderson Acceleration for Geometry Optimization
-  /// and Physics Simulation"). The fixed-point map is G(x) = global step with the rotations of x; each
+  /// \brief Anderson-accelerated rounds (Peng et al. 2018, "Anderson Acceleration for Geometry Optimization
+  /// and Physics Simulation"): what `run()` does with `Acceleration::anderson`.
+  ///
+  /// The fixed-point map is G(x) = global step with the rotations of x; each
   /// round extrapolates from the last `anderson_depth` rounds, and the extrapolated positions are kept
   /// only if their energy (after their local step) does not exceed the last accepted energy; otherwise
-  /// the round falls back to the plain step, whose energy never rises, and the history restarts. The
-  /// accepted energies therefore never rise. The stopping rule is CGAL's, on the full energy.
+  /// the round falls back to the plain step, which is kept whatever its energy, and the history
+  /// restarts. The accepted energies therefore never rise when the plain steps' do not: when the
+  /// Laplacian is positive definite (no `fell_back_to_lu()`) and the energy has no smoothness term,
+  /// the global and the local step are exact minimisations. The first round is a plain one. The
+  /// stopping rule is CGAL's, on the full energy, which every round computes.
+  ///
+  /// `run()` calls it only for more than one round and at least one free point; called directly it
+  /// always runs the first round, even for `iterations` 0.
+  /// \param q the positions, one per point, the constrained ones at their targets; on success, the
+  /// positions after the last round.
+  /// \param R the rotations, one per cell, from which the first global step starts; on success, those
+  /// after the last round.
+  /// \param iterations the maximum number of rounds.
+  /// \param tolerance the relative energy change below which the rounds stop; 0 (or less) runs every round.
+  /// \param record_trace whether to record the full energy after every round in `Run_report::energy_trace`.
+  /// \param progress if not empty, called after every round (see `Progress`).
+  /// \return as `run()`; `Run_report::fallbacks` counts the rounds whose extrapolation was rejected.
+  /// \pre as `run()`.
   Run_report run_anderson(Positions& q, Rotations& R, unsigned iterations, double tolerance, bool record_trace,
                           const Progress& progress) const
   {
@@ -727,6 +874,7 @@ private:
   std::unique_ptr<Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>>> m_lu;
   bool m_use_lu = false;
   bool m_factored = false;
+  Weight_summary m_weights;
 };
 
 } // namespace ARAP

@@ -5,7 +5,7 @@
 #define ARAP_SURFACE_ENERGY_BUILDERS_H
 
 /// \file Surface_energy_builders.h
-/// Builders: a triangle mesh, its rest positions and an energy tag in, `Energy_terms` out.
+/// \brief Builders: a triangle mesh, its rest positions and an energy tag in, `Energy_terms` out.
 /// Every cotangent of the surface energies is computed here and nowhere else.
 
 #include <ARAP/Deformation_status.h>
@@ -31,10 +31,17 @@
 
 namespace ARAP {
 
-/// Weight calculator giving every halfedge the weight 1 (the uniform, "umbrella" Laplacian).
-/// Models CGAL's `SurfaceMeshDeformationWeights`.
+/// \brief Weight calculator giving every halfedge the weight 1 (the uniform, "umbrella" Laplacian).
+///
+/// Make it the `Weight_calculator` of a traits class derived from `Surface_deformation_traits` for
+/// weights that do not depend on the geometry.
+/// \cgalModels CGAL's `SurfaceMeshDeformationWeights`.
 struct Uniform_weight
 {
+  /// \brief The weight of a halfedge.
+  /// \tparam TriangleMesh the mesh type.
+  /// \tparam VertexPointMap the point map type.
+  /// \return 1, whatever the halfedge, the mesh and the point map.
   template <class TriangleMesh, class VertexPointMap>
   double operator()(typename boost::graph_traits<TriangleMesh>::halfedge_descriptor, const TriangleMesh&,
                     const VertexPointMap&) const
@@ -43,17 +50,30 @@ struct Uniform_weight
   }
 };
 
-/// Weight calculator reading the weight of each halfedge from a user property map.
-/// Models CGAL's `SurfaceMeshDeformationWeights`.
-/// \tparam HalfedgeWeightMap a readable property map from halfedge descriptors to `double`.
+/// \brief Weight calculator reading the weight of each halfedge from a user property map.
+///
+/// Make it the `Weight_calculator` of a traits class derived from `Surface_deformation_traits`, and
+/// pass the object with `CGAL::parameters::weight_calculator(Weight_map_calculator<Map>(map))`, for
+/// weights computed elsewhere (e.g. ported from another library).
+/// \cgalModels CGAL's `SurfaceMeshDeformationWeights`.
+/// \tparam HalfedgeWeightMap a readable property map from halfedge descriptors to a value
+/// convertible to `double`.
 template <class HalfedgeWeightMap>
 struct Weight_map_calculator
 {
-  HalfedgeWeightMap map;
+  HalfedgeWeightMap map; ///< the weights, read per halfedge
 
+  /// \brief A calculator with a default-constructed map.
   Weight_map_calculator() = default;
+  /// \brief A calculator reading `m`.
+  /// \param m the map of the halfedge weights, copied.
   explicit Weight_map_calculator(HalfedgeWeightMap m) : map(m) {}
 
+  /// \brief The weight of a halfedge.
+  /// \tparam TriangleMesh the mesh type.
+  /// \tparam VertexPointMap the point map type.
+  /// \param h the halfedge; the mesh and the point map are not read.
+  /// \return `get(map, h)`, converted to `double`.
   template <class TriangleMesh, class VertexPointMap>
   double operator()(typename boost::graph_traits<TriangleMesh>::halfedge_descriptor h, const TriangleMesh&,
                     const VertexPointMap&) const
@@ -62,18 +82,28 @@ struct Weight_map_calculator
   }
 };
 
-/// The weights CGAL's `Surface_mesh_deformation` uses for each energy: per halfedge, half the sum of the
-/// two (clamped) opposite cotangents for spokes and SR-ARAP, the cotangent of the opposite angle in the
-/// halfedge's own triangle for spokes and rims.
+/// \brief The weights CGAL's `Surface_mesh_deformation` uses for each energy: per halfedge, half the
+/// sum of the two (clamped) opposite cotangents for spokes and SR-ARAP, the cotangent of the opposite
+/// angle in the halfedge's own triangle for spokes and rims.
+///
+/// `Surface_deformation_traits` takes its `Weight_calculator` from here.
+/// \tparam TriangleMesh the mesh type.
+/// \tparam EnergyTag the energy; every tag but `Spokes_and_rims_tag` gets the two-sided weight.
 template <class TriangleMesh, class EnergyTag>
 struct Default_weight_calculator
 {
+  /// `CGAL::Weights::Cotangent_weight`: half the sum of the cotangents of the two angles opposite the
+  /// halfedge's edge, each clamped below at 0 (one angle on a border edge).
   typedef CGAL::Weights::Cotangent_weight<TriangleMesh> type;
 };
 
+/// \brief The weights of spokes and rims, as CGAL's `SPOKES_AND_RIMS`: one cotangent per halfedge.
+/// \tparam TriangleMesh the mesh type.
 template <class TriangleMesh>
 struct Default_weight_calculator<TriangleMesh, Spokes_and_rims_tag>
 {
+  /// `CGAL::Weights::Single_cotangent_weight`: the cotangent of the angle opposite the halfedge in its
+  /// own triangle, not clamped (negative at an obtuse angle); 0 for a border halfedge.
   typedef CGAL::Weights::Single_cotangent_weight<TriangleMesh> type;
 };
 
@@ -159,7 +189,17 @@ Deformation_report check_cell_faces(const TriangleMesh& tm, const Region& region
 
 } // namespace internal
 
-/// Total area of a triangle mesh, as CGAL's SRE_ARAP scales its smoothness term.
+/// \brief Total area of a triangle mesh, as CGAL's SRE_ARAP scales its smoothness term.
+///
+/// `Surface_deformation_3` computes it once, at construction, for `SR_ARAP_tag`: it is the `area`
+/// argument of `build_surface_energy()`.
+/// \tparam TriangleMesh a model of CGAL's `FaceListGraph`.
+/// \tparam VertexPointMap a readable property map from vertices to points with `p[0]`, `p[1]`, `p[2]`
+/// convertible by `CGAL::to_double`.
+/// \param tm the mesh; each face counts as the triangle of its halfedge `halfedge(f, tm)`, its target
+/// and the next target, so a face with more than three vertices counts only that triangle.
+/// \param vpm the positions of the vertices of `tm`.
+/// \return the sum of the areas of the faces, in double precision; 0 for a mesh without faces.
 template <class TriangleMesh, class VertexPointMap>
 double surface_area(const TriangleMesh& tm, const VertexPointMap& vpm)
 {
@@ -177,14 +217,45 @@ double surface_area(const TriangleMesh& tm, const VertexPointMap& vpm)
   return area;
 }
 
-/// Builds the terms of a surface energy over `region`. Fails on a non-triangle or zero-area face
+/// \brief Builds the terms of a surface energy over `region`. Fails on a non-triangle or zero-area face
 /// around a cell.
+///
+/// `Surface_deformation_3::preprocess()` calls it; it is the reference for a new surface energy
+/// (@ref ARAPEnergyBuilder). Cell c is the vertex `(*region.points)[c]`, i.e. dense point c, for c
+/// below `region.num_cells`:
 ///
 /// - spokes: cell of vertex i, every halfedge h = (j -> i): edge (i, j), weight w(h);
 /// - spokes and rims: cell of vertex i, every halfedge g = (s -> t) of every triangle around i:
 ///   edge (t, s), weight w(g);
 /// - SR-ARAP: spokes, plus the smoothness neighbours of CGAL's SRE_ARAP: every cell j adjacent to i,
 ///   weight `alpha * area / (number of edges at i)`.
+///
+/// The weights w are those of `weight`, called with a point map of the rest positions: `region.rest`
+/// for the region's points, `vpm` for any other vertex.
+/// \tparam EnergyTag `Spokes_tag`, `Spokes_and_rims_tag` or `SR_ARAP_tag`; any other tag builds spokes.
+/// \tparam TriangleMesh a model of CGAL's `FaceGraph`.
+/// \tparam Region a type with the members `points` (a pointer to the `std::vector` of the vertices of
+/// the dense points), `num_cells` (the first `num_cells` points are the cells), `rest` (a pointer to a
+/// `std::vector<Eigen::Vector3d>` of their rest positions), `local` (a function from a vertex to its
+/// dense index as `std::uint32_t`, its maximum for a vertex that is not a point) and `user_index` (a
+/// function from a vertex to the index that messages show), as `Surface_deformation_3` makes it.
+/// \tparam VertexPointMap a readable property map from vertices to points with `p[0]`, `p[1]`, `p[2]`
+/// convertible by `CGAL::to_double`.
+/// \tparam WeightCalculator a model of CGAL's `SurfaceMeshDeformationWeights`.
+/// \param tm the mesh.
+/// \param region the dense points and the cells.
+/// \param vpm the mesh's positions, which `weight` sees as the rest positions of the vertices that are
+/// not points of `region`.
+/// \param weight the halfedge weights.
+/// \param alpha the weight of the smoothness term (`SR_ARAP_tag` only; ignored otherwise).
+/// \param area the area that scales the smoothness term, `surface_area()` of the mesh (`SR_ARAP_tag`
+/// only; ignored otherwise).
+/// \param terms receives the energy, replacing its content; unchanged on failure.
+/// \return success, or the failure: `Deformation_status::non_triangle_face` if a face around a cell is
+/// not a triangle, `Deformation_status::degenerate_element` if one has zero area at the rest positions
+/// (twice its area is at most 1e-12 times the square of its longest edge), with a message naming the vertex
+/// or the face by `region.user_index`.
+/// \pre every neighbour of a cell's vertex is a point of `region`.
 template <class EnergyTag, class TriangleMesh, class Region, class VertexPointMap, class WeightCalculator>
 Deformation_report build_surface_energy(const TriangleMesh& tm, const Region& region, const VertexPointMap& vpm,
                                         const WeightCalculator& weight, double alpha, double area, Energy_terms& terms)

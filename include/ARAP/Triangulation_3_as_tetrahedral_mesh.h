@@ -5,7 +5,7 @@
 #define ARAP_TRIANGULATION_3_AS_TETRAHEDRAL_MESH_H
 
 /// \file Triangulation_3_as_tetrahedral_mesh.h
-/// `CGAL::Triangulation_3` and its usual derived classes as models of `TetrahedralMesh`: the finite
+/// \brief `CGAL::Triangulation_3` and its usual derived classes as models of `TetrahedralMesh`: the finite
 /// vertices and the finite cells.
 
 #include <ARAP/Tetrahedral_mesh_traits.h>
@@ -71,26 +71,65 @@ struct Triangulation_vertex_index_map
 
 } // namespace internal
 
-/// \cgalModels `TetrahedralMesh`: vertices are the finite vertices, cells the finite cells. A
-/// triangulation of dimension lower than 3 has no cell.
+/// \brief Makes `CGAL::Triangulation_3` a model of @ref TetrahedralMesh, on its finite vertices and
+/// finite cells.
+///
+/// A triangulation of dimension lower than 3 has no cell.
+/// The point map reads and writes the bare point (`GT::Point_3`): for a regular triangulation `put`
+/// keeps the vertex's weight, so a deformation moves points and never changes weights. Moving points
+/// does not update the triangulation: after a deformation it is a tetrahedral mesh whose cells may no
+/// longer be Delaunay (or even positively oriented if the deformation inverts some); re-insert the
+/// points to get a triangulation again.
+///
+/// \cgalModels `TetrahedralMesh`
+/// \tparam GT,TDS,LDS the template parameters of the triangulation.
 template <class GT, class TDS, class LDS>
 struct Tetrahedral_mesh_traits<CGAL::Triangulation_3<GT, TDS, LDS>>
 {
-  typedef CGAL::Triangulation_3<GT, TDS, LDS> Triangulation;
-  typedef typename Triangulation::Vertex_handle vertex_descriptor;
-  typedef typename Triangulation::Cell_handle cell_descriptor;
-  typedef typename GT::Point_3 Point_3;
-  typedef typename Triangulation::Finite_vertex_handles Vertex_range;
-  typedef typename Triangulation::Finite_cell_handles Cell_range;
+  typedef CGAL::Triangulation_3<GT, TDS, LDS> Triangulation;            ///< the model
+  typedef typename Triangulation::Vertex_handle vertex_descriptor;      ///< a finite vertex handle
+  typedef typename Triangulation::Cell_handle cell_descriptor;          ///< a finite cell handle
+  typedef typename GT::Point_3 Point_3;                                 ///< the bare point, without weight
+  typedef typename Triangulation::Finite_vertex_handles Vertex_range;   ///< the finite vertices
+  typedef typename Triangulation::Finite_cell_handles Cell_range;       ///< the finite cells
+
+  /// \brief A read-write property map from vertex handles to `Point_3`; `put` keeps a regular
+  /// triangulation's weights.
   typedef internal::Triangulation_point_map<Triangulation> Vertex_point_map;
+  /// \brief A readable property map from vertex handles to `std::size_t`, numbering the finite
+  /// vertices in iteration order when it is made; copies share one table.
   typedef internal::Triangulation_vertex_index_map<Triangulation> Vertex_index_map;
 
+  /// \brief The finite vertices.
+  /// \param tr the triangulation.
+  /// \return `tr.finite_vertex_handles()`.
   static Vertex_range vertices(const Triangulation& tr) { return tr.finite_vertex_handles(); }
+  /// \brief The finite cells.
+  /// \param tr the triangulation.
+  /// \return `tr.finite_cell_handles()`.
   static Cell_range cells(const Triangulation& tr) { return tr.finite_cell_handles(); }
+  /// \brief The number of finite vertices.
+  /// \param tr the triangulation.
+  /// \return `tr.number_of_vertices()`.
   static std::size_t num_vertices(const Triangulation& tr) { return tr.number_of_vertices(); }
+  /// \brief The number of finite cells.
+  /// \param tr the triangulation.
+  /// \return `tr.number_of_finite_cells()`, or 0 if `tr.dimension() < 3`.
   static std::size_t num_cells(const Triangulation& tr) { return tr.dimension() < 3 ? 0 : tr.number_of_finite_cells(); }
+  /// \brief Vertex `i` of cell `c`.
+  /// \param c a finite cell.
+  /// \param i 0..3.
+  /// \return `c->vertex(i)`.
   static vertex_descriptor vertex(cell_descriptor c, int i, const Triangulation&) { return c->vertex(i); }
+  /// \brief The point map; it needs no triangulation, the points are in the vertices.
+  /// \return a `Vertex_point_map`.
   static Vertex_point_map vertex_point_map(const Triangulation&) { return Vertex_point_map(); }
+  /// \brief A new index map, numbering the finite vertices of `tr` in iteration order, in O(n).
+  ///
+  /// Vertices inserted after the call have no index in it: make the map after the triangulation
+  /// is complete (`Volume_deformation_3` makes it once, in its constructor).
+  /// \param tr the triangulation.
+  /// \return the map.
   static Vertex_index_map vertex_index_map(const Triangulation& tr)
   {
     auto index = std::make_shared<std::unordered_map<const void*, std::size_t>>();
@@ -103,7 +142,8 @@ struct Tetrahedral_mesh_traits<CGAL::Triangulation_3<GT, TDS, LDS>>
 
 } // namespace ARAP
 
-// The derived classes model TetrahedralMesh through their Triangulation_3 base.
+// The derived classes model TetrahedralMesh through their Triangulation_3 base:
+// CGAL::Delaunay_triangulation_3<GT, TDS, CGAL::Default, LDS> and CGAL::Regular_triangulation_3<GT, TDS, LDS>.
 #define ARAP_TETRAHEDRAL_MESH_INHERITANCE_TEMPLATE_PARAMS class GT, class TDS, class LDS
 #define ARAP_TETRAHEDRAL_MESH_INHERITANCE_CLASS_NAME CGAL::Delaunay_triangulation_3<GT, TDS, CGAL::Default, LDS>
 #define ARAP_TETRAHEDRAL_MESH_INHERITANCE_BASE_CLASS_NAME \

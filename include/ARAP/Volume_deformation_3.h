@@ -5,12 +5,13 @@
 #define ARAP_VOLUME_DEFORMATION_3_H
 
 /// \file Volume_deformation_3.h
-/// The stateful volume front: the API and meaning of `Surface_deformation_3` (hence of
+/// \brief The stateful volume front: the API and meaning of `Surface_deformation_3` (hence of
 /// `CGAL::Surface_mesh_deformation`), on any `TetrahedralMesh`, on the package's solver.
 
 #include <ARAP/Closest_rotation_traits_3.h>
 #include <ARAP/Deformation_status.h>
 #include <ARAP/Local_global_solver.h>
+#include <ARAP/internal/Pending_resets.h>
 #include <ARAP/Tetrahedral_mesh_traits.h>
 #include <ARAP/Volume_energy_builders.h>
 #include <ARAP/parameters.h>
@@ -33,7 +34,14 @@
 
 namespace ARAP {
 
-/// The types `Volume_deformation_3` takes from its `Traits` parameter; derive from it to change one.
+/// \brief The types `Volume_deformation_3` takes from its `Traits` parameter; derive from it to change
+/// one.
+///
+/// For instance CGAL's SVD-based closest rotation:
+/// `struct My_traits : Volume_deformation_traits<TM, Tag> { typedef
+/// CGAL::Deformation_Eigen_closest_rotation_traits_3 Closest_rotation_traits; };`.
+/// \tparam TetrahedralMesh the mesh type of the deformation.
+/// \tparam EnergyTag the energy of the deformation.
 template <class TetrahedralMesh, class EnergyTag>
 struct Volume_deformation_traits
 {
@@ -42,9 +50,11 @@ struct Volume_deformation_traits
 };
 
 /// \ingroup PkgARAPRef
-/// As-rigid-as-possible deformation of a tetrahedral mesh, with the interface and the region
-/// semantics of `Surface_deformation_3`: the region of interest (ROI) is free except its control
-/// vertices, the vertices sharing a tetrahedron with the ROI are fixed, the rest is untouched.
+/// \brief As-rigid-as-possible deformation of a tetrahedral mesh, with the interface and the region
+/// semantics of `Surface_deformation_3`.
+///
+/// The region of interest (ROI) is free except its control vertices, the vertices sharing a
+/// tetrahedron with the ROI are fixed, the rest is untouched.
 ///
 /// Rotation cells: for the vertex energies, the ROI and its fixed ring, whose cells read the ring
 /// around it (as CGAL does on surfaces); for `Tet_elements_tag`, the tetrahedra with an ROI vertex.
@@ -67,6 +77,7 @@ public:
   /// @{
   typedef TetrahedralMesh Tetrahedral_mesh; ///< the mesh type
   typedef EnergyTag Energy_tag;             ///< the energy
+
   /// the vertex point map: `VertexPointMap`, or the mesh's own
   typedef typename CGAL::Default::Get<VertexPointMap, typename Mesh_traits::Vertex_point_map>::type Vertex_point_map;
   /// the traits: `Traits`, or `Volume_deformation_traits<TetrahedralMesh, EnergyTag>`
@@ -81,16 +92,24 @@ public:
   typedef std::vector<vertex_descriptor> Roi_vertex_range;                     ///< the ROI, in insertion order
   /// @}
 
-  /// Prepares the deformation of `tm`, which must outlive this object; reads its connectivity once.
+  /// \brief Prepares the deformation of `tm`, with an empty region of interest.
+  ///
+  /// Reads the connectivity of `tm` (its cells and its vertex index map) once, and for
+  /// `Tet_SR_ARAP_tag` its total rest volume. Then insert ROI and control vertices, call
+  /// `preprocess()` (or let `deform()` do it), set the targets, and `deform()`.
   /// \param tm the tetrahedral mesh, read and written through the vertex point map.
   /// \param np optional named parameters:
-  /// | name | type | default |
-  /// |---|---|---|
-  /// | `CGAL::parameters::vertex_point_map` | `Vertex_point_map` | `get(ARAP::tet_vertex_point, tm)` |
-  /// | `ARAP::parameters::sr_alpha` | `double` | 0.02 |
-  /// | `ARAP::parameters::threads` | `unsigned` | 0 (every core) |
-  /// | `ARAP::parameters::smooth_rotation_update` | `Smooth_rotation_update` | `jacobi` |
-  /// | `ARAP::parameters::acceleration` | `Acceleration` | `none` |
+  /// | name | type | default | meaning |
+  /// |---|---|---|---|
+  /// | `CGAL::parameters::vertex_point_map` | `Vertex_point_map` | `get(ARAP::tet_vertex_point, tm)` | the positions the deformation reads and writes |
+  /// | `ARAP::parameters::sr_alpha` | `double` | 0.02 | weight of the rotation smoothness term (`Tet_SR_ARAP_tag` only), as `set_sre_arap_alpha()` |
+  /// | `ARAP::parameters::threads` | `unsigned` | 0 (every core) | threads of the local step, as `set_threads()`; the result does not depend on it |
+  /// | `ARAP::parameters::smooth_rotation_update` | `Smooth_rotation_update` | `jacobi` | tet SR-ARAP's update order, as `set_smooth_rotation_update()` |
+  /// | `ARAP::parameters::acceleration` | `Acceleration` | `none` | plain or Anderson-accelerated iteration, as `set_acceleration()` |
+  /// | `ARAP::parameters::negative_weights` | `Negative_weights` | `keep` | keep or clamp negative term weights, as `set_negative_weights()` |
+  ///
+  /// \pre `tm` outlives this object, and its connectivity (vertices and cells) does not change while
+  /// this object lives.
   template <class NamedParameters = CGAL::parameters::Default_named_parameters>
   explicit Volume_deformation_3(TetrahedralMesh& tm, const NamedParameters& np = CGAL::parameters::default_values())
     : m_tm(tm),
@@ -105,16 +124,28 @@ public:
       CGAL::parameters::get_parameter(np, internal_np::smooth_rotation_update), Smooth_rotation_update::jacobi);
     options.acceleration = CGAL::parameters::choose_parameter(
       CGAL::parameters::get_parameter(np, internal_np::acceleration), Acceleration::none);
+    options.negative_weights = CGAL::parameters::choose_parameter(
+      CGAL::parameters::get_parameter(np, internal_np::negative_weights), Negative_weights::keep);
     read_connectivity();
     if constexpr(std::is_same<EnergyTag, Tet_SR_ARAP_tag>::value)
       m_volume = tetrahedral_mesh_volume(tm, m_vpm);
   }
 
+  /// Not copyable: the object refers to the mesh and holds the factorization of its region.
   Volume_deformation_3(const Volume_deformation_3&) = delete;
+  /// Not assignable, for the same reason.
   Volume_deformation_3& operator=(const Volume_deformation_3&) = delete;
 
   /// \name Region of interest and control vertices
+  /// The region of interest (ROI) is free but for its control vertices, whose positions are their
+  /// targets; the vertices sharing a tetrahedron with the ROI are fixed at their rest positions; the
+  /// rest of the mesh is untouched. A change here takes effect at the next `preprocess()` (or
+  /// `deform()`), which rebuilds the region and refactors the system.
   /// @{
+
+  /// \brief Empties the ROI and the control set.
+  ///
+  /// The vertices that leave the ROI go back to their rest positions when the region is next rebuilt.
   void clear_roi_vertices()
   {
     need_preprocess_both();
@@ -123,14 +154,19 @@ public:
     m_is_ctrl.assign(m_num_vertices, false);
   }
 
-  /// Empties the control set; the ROI stays.
+  /// \brief Empties the control set; the ROI stays, and its former control vertices become free.
   void clear_control_vertices()
   {
     m_need_factorization = true;
     m_is_ctrl.assign(m_num_vertices, false);
   }
 
-  /// Makes `vd` a control vertex, inserting it in the ROI if needed. False if it already was one.
+  /// \brief Makes `vd` a control vertex, inserting it in the ROI if needed.
+  ///
+  /// Its target is its current position in the deformation until `set_target_position()`,
+  /// `translate()` or `rotate()` moves it.
+  /// \param vd a vertex of the mesh.
+  /// \return false if `vd` already was a control vertex (nothing changes then), true otherwise.
   bool insert_control_vertex(vertex_descriptor vd)
   {
     if(is_control_vertex(vd))
@@ -141,6 +177,10 @@ public:
     return true;
   }
 
+  /// \brief `insert_control_vertex(v)` for every vertex `v` of the range.
+  /// \tparam InputIterator an input iterator whose value type is `vertex_descriptor`.
+  /// \param begin the first vertex.
+  /// \param end past the last vertex.
   template <class InputIterator>
   void insert_control_vertices(InputIterator begin, InputIterator end)
   {
@@ -148,7 +188,9 @@ public:
       insert_control_vertex(*begin);
   }
 
-  /// Makes control vertex `vd` a free ROI vertex again. False if it was not a control vertex.
+  /// \brief Makes control vertex `vd` a free ROI vertex again; it stays in the ROI.
+  /// \param vd a vertex of the mesh.
+  /// \return false if `vd` was not a control vertex (nothing changes then), true otherwise.
   bool erase_control_vertex(vertex_descriptor vd)
   {
     if(!is_control_vertex(vd))
@@ -158,6 +200,10 @@ public:
     return true;
   }
 
+  /// \brief `insert_roi_vertex(v)` for every vertex `v` of the range.
+  /// \tparam InputIterator an input iterator whose value type is `vertex_descriptor`.
+  /// \param begin the first vertex.
+  /// \param end past the last vertex.
   template <class InputIterator>
   void insert_roi_vertices(InputIterator begin, InputIterator end)
   {
@@ -165,7 +211,9 @@ public:
       insert_roi_vertex(*begin);
   }
 
-  /// Inserts `vd` in the ROI (free unless it is or becomes a control vertex). False if it already was.
+  /// \brief Inserts `vd` in the ROI, free unless it is or becomes a control vertex.
+  /// \param vd a vertex of the mesh.
+  /// \return false if `vd` already was in the ROI (nothing changes then), true otherwise.
   bool insert_roi_vertex(vertex_descriptor vd)
   {
     if(is_roi_vertex(vd))
@@ -176,7 +224,11 @@ public:
     return true;
   }
 
-  /// Removes `vd` from the ROI (and from the control vertices). False if it was not in the ROI.
+  /// \brief Removes `vd` from the ROI, and from the control vertices if it was one.
+  ///
+  /// The vertex goes back to its rest position when the region is next rebuilt.
+  /// \param vd a vertex of the mesh.
+  /// \return false if `vd` was not in the ROI (nothing changes then), true otherwise.
   bool erase_roi_vertex(vertex_descriptor vd)
   {
     if(!is_roi_vertex(vd))
@@ -188,19 +240,30 @@ public:
     return true;
   }
 
-  /// The ROI vertices, in insertion order.
+  /// \brief The ROI vertices, control vertices included.
+  /// \return the vertices in insertion order.
   const Roi_vertex_range& roi_vertices() const { return m_roi; }
-  /// Whether `vd` is in the ROI (control vertices are).
+  /// \brief Whether `vd` is in the ROI (control vertices are).
+  /// \param vd a vertex of the mesh.
+  /// \return true if `vd` is in the ROI.
   bool is_roi_vertex(vertex_descriptor vd) const { return m_is_roi[id(vd)]; }
-  /// Whether `vd` is a control vertex.
+  /// \brief Whether `vd` is a control vertex.
+  /// \param vd a vertex of the mesh.
+  /// \return true if `vd` is a control vertex.
   bool is_control_vertex(vertex_descriptor vd) const { return m_is_ctrl[id(vd)]; }
   /// @}
 
   /// \name Deformation
   /// @{
 
-  /// Builds the energy of the current region and factors its system, if the region or the controls
-  /// changed since the last call. Returns false on failure; `last_report()` says why.
+  /// \brief Builds the energy of the current region and factors its system, if the region, the
+  /// controls, the rest geometry or tet SR-ARAP's alpha changed since the last call.
+  ///
+  /// `deform()` calls it; call it yourself to pay for the factorization before the first move, or to
+  /// check the input early. Otherwise it returns the result of the last computation at no cost.
+  /// \return true on success; false on failure (empty ROI, degenerate tetrahedron, non-finite
+  /// coordinate, free region without a fixed or control vertex, failed factorization), and then
+  /// `last_report()` says why.
   bool preprocess()
   {
     region_of_solution();
@@ -210,10 +273,16 @@ public:
       m_report = build_and_factor();
       m_last_preprocess_successful = bool(m_report);
     }
+    if(m_last_preprocess_successful)
+      apply_pending_resets();
     return m_last_preprocess_successful;
   }
 
-  /// Target of control vertex `vd` (ignored for any other vertex).
+  /// \brief Sets the target of control vertex `vd`: where the next `deform()` puts it.
+  ///
+  /// Targets need no new factorization, so moving them between `deform()` calls is cheap.
+  /// \param vd a vertex; the call is ignored unless it is a control vertex.
+  /// \param target the target position.
   void set_target_position(vertex_descriptor vd, const Point& target)
   {
     region_of_solution();
@@ -222,7 +291,15 @@ public:
     m_solution[ros_id(vd)] = to_vector(target);
   }
 
-  /// Moves the target of `vd` by `t` (any type with `t[0]`, `t[1]`, `t[2]`).
+  /// \brief Moves the target of control vertex `vd` by `t`.
+  ///
+  /// As `Surface_deformation_3::translate()`, it does not check that `vd` is a control vertex: for
+  /// another vertex of the region it moves the position the deformation holds for it (where the
+  /// iteration starts for a free vertex, the constraint for a fixed one); for a vertex away from the
+  /// ROI it does nothing.
+  /// \tparam Vect any type with `t[0]`, `t[1]`, `t[2]` convertible by `CGAL::to_double`.
+  /// \param vd a control vertex.
+  /// \param t the translation.
   template <class Vect>
   void translate(vertex_descriptor vd, const Vect& t)
   {
@@ -231,6 +308,12 @@ public:
       m_solution[ros_id(vd)] += Eigen::Vector3d(CGAL::to_double(t[0]), CGAL::to_double(t[1]), CGAL::to_double(t[2]));
   }
 
+  /// \brief `translate(v, t)` for every vertex `v` of the range.
+  /// \tparam InputIterator an input iterator whose value type is `vertex_descriptor`.
+  /// \tparam Vect as for the single-vertex `translate()`.
+  /// \param begin the first vertex.
+  /// \param end past the last vertex.
+  /// \param t the translation.
   template <class InputIterator, class Vect>
   void translate(InputIterator begin, InputIterator end, const Vect& t)
   {
@@ -238,8 +321,15 @@ public:
       translate(*begin, t);
   }
 
-  /// Rotates the target of `vd` by `quat` about `center`; `quat * Vect` must give a `Vect`
-  /// (e.g. `Eigen::Quaterniond` and `Eigen::Vector3d`).
+  /// \brief Rotates the target of control vertex `vd` by `quat` about `center`.
+  ///
+  /// Like `translate()`, it does not check that `vd` is a control vertex.
+  /// \tparam Quaternion a rotation such that `quat * v` gives a `Vect`, e.g. `Eigen::Quaterniond`.
+  /// \tparam Vect a vector type constructible from three coordinates, with `v[0]`, `v[1]`, `v[2]`,
+  /// e.g. `Eigen::Vector3d`.
+  /// \param vd a control vertex.
+  /// \param center the center of the rotation.
+  /// \param quat the rotation.
   template <class Quaternion, class Vect>
   void rotate(vertex_descriptor vd, const Vect& center, const Quaternion& quat)
   {
@@ -253,6 +343,13 @@ public:
                                     CGAL::to_double(center[2] + v[2]));
   }
 
+  /// \brief `rotate(v, center, quat)` for every vertex `v` of the range.
+  /// \tparam InputIterator an input iterator whose value type is `vertex_descriptor`.
+  /// \tparam Vect,Quaternion as for the single-vertex `rotate()`.
+  /// \param begin the first vertex.
+  /// \param end past the last vertex.
+  /// \param center the center of the rotation.
+  /// \param quat the rotation.
   template <class InputIterator, class Vect, class Quaternion>
   void rotate(InputIterator begin, InputIterator end, const Vect& center, const Quaternion& quat)
   {
@@ -260,20 +357,33 @@ public:
       rotate(*begin, center, quat);
   }
 
-  /// The current target of control vertex `vd`.
+  /// \brief The current target of control vertex `vd`.
+  /// \param vd a control vertex.
+  /// \pre `vd` is a control vertex (for a free ROI vertex the result is its current position in the
+  /// deformation; for a vertex outside the region it is not defined).
+  /// \return the target.
   Point target_position(vertex_descriptor vd)
   {
     region_of_solution();
     return to_point(m_solution[ros_id(vd)]);
   }
 
-  /// `deform(iterations(), tolerance())`.
+  /// \brief `deform(iterations(), tolerance())`.
+  /// \return true on success, false on failure (`last_report()` says why).
   bool deform() { return deform(m_iterations, m_tolerance); }
 
-  /// At most `iterations` local-global rounds from the last solution, stopping when the relative
-  /// energy change falls below `tolerance` (never at the first round; `tolerance <= 0` runs them all),
-  /// then writes the ROI positions to the mesh. Returns false, with the mesh and the state untouched,
-  /// if preprocessing fails or the iteration produces a non-finite position.
+  /// \brief Deforms the ROI towards the targets and writes its new positions to the mesh.
+  ///
+  /// Runs `preprocess()`, then at most `iterations` local-global rounds from the last solution (so
+  /// that repeated calls continue the iteration), stopping when the relative energy change falls
+  /// below `tolerance` (never at the first round nor after the last; `tolerance <= 0` runs them all),
+  /// the rule of `Surface_deformation_3::deform()`. `last_run()` then says how many rounds ran and
+  /// whether the rule was met.
+  /// \param iterations the maximum number of rounds; 0 only places the control vertices.
+  /// \param tolerance the relative energy change below which the iteration stops.
+  /// \return true on success; false, with the mesh and the state untouched, if preprocessing fails,
+  /// a target is not finite, or the iteration produces a non-finite position (`last_report()` says
+  /// which).
   bool deform(unsigned int iterations, double tolerance)
   {
     if(!preprocess())
@@ -299,10 +409,12 @@ public:
     return true;
   }
 
-  /// Puts the ROI back to its rest positions, targets included, and the rotations to identity.
+  /// \brief Puts the ROI back to its rest positions, in the mesh too, targets included, and the
+  /// rotations to identity. The factorization is kept.
   void reset()
   {
     region_of_solution();
+    apply_pending_resets();
     for(vertex_descriptor vd : m_roi)
     {
       const std::size_t i = ros_id(vd);
@@ -312,12 +424,18 @@ public:
     std::fill(m_rotations.begin(), m_rotations.end(), Eigen::Matrix3d::Identity());
   }
 
-  /// Makes the current positions of the ROI its rest positions.
+  /// \brief Makes the current positions of the ROI (read through the vertex point map) its rest
+  /// positions, and the rotations identity.
+  ///
+  /// Every weight of the region is recomputed from the new rest positions at the next `preprocess()`.
+  /// The total rest volume of tet SR-ARAP (`rest_volume()`) stays the one computed at construction.
+  /// Does nothing when the ROI is empty.
   void overwrite_initial_geometry()
   {
     if(m_roi.empty())
       return;
     region_of_solution();
+    apply_pending_resets();
     for(vertex_descriptor vd : m_roi)
       m_original[ros_id(vd)] = to_vector(get(m_vpm, vd));
     std::fill(m_rotations.begin(), m_rotations.end(), Eigen::Matrix3d::Identity());
@@ -326,16 +444,27 @@ public:
   /// @}
 
   /// \name Parameters
+  /// None of them needs a new factorization, except `set_sre_arap_alpha()` for tet SR-ARAP.
   /// @{
+
+  /// \brief The maximum number of rounds of `deform()` without arguments.
+  /// \return the number of rounds (default 5).
   unsigned int iterations() const { return m_iterations; }
-  /// Relative energy change below which `deform()` stops (default 1e-4).
+  /// \brief The tolerance of `deform()` without arguments: the relative energy change below which it stops.
+  /// \return the tolerance (default 1e-4).
   double tolerance() const { return m_tolerance; }
-  /// Sets `iterations()`.
+  /// \brief Sets `iterations()`.
+  /// \param iterations the maximum number of rounds.
   void set_iterations(unsigned int iterations) { m_iterations = iterations; }
-  /// Sets `tolerance()`.
+  /// \brief Sets `tolerance()`.
+  /// \param tolerance the relative energy change below which `deform()` stops; 0 or less runs every round.
   void set_tolerance(double tolerance) { m_tolerance = tolerance; }
 
-  /// Weight of the rotation smoothness term (tet SR-ARAP only; ignored by the other energies).
+  /// \brief Sets the weight alpha of the rotation smoothness term of tet SR-ARAP.
+  ///
+  /// With `Tet_SR_ARAP_tag`, a new value refactors the system at the next `preprocess()` or
+  /// `deform()`; the other energies ignore it.
+  /// \param a alpha, 0.02 by default (`ARAP::parameters::sr_alpha`).
   void set_sre_arap_alpha(double a)
   {
     if(a == m_alpha)
@@ -344,42 +473,84 @@ public:
     if(std::is_same<EnergyTag, Tet_SR_ARAP_tag>::value)
       m_need_factorization = true;
   }
+  /// \brief The weight alpha of the rotation smoothness term of tet SR-ARAP.
+  /// \return alpha (default 0.02), whatever the energy.
   double sre_arap_alpha() const { return m_alpha; }
 
-  /// Threads of the local step (0: every core). The result does not depend on it.
+  /// \brief Sets the number of threads of the local step and of the right-hand side
+  /// (`Solver_options::threads`).
+  /// \param threads 0 (default) for every core, 1 for the calling thread only; the result does not
+  /// depend on it.
   void set_threads(unsigned threads) { m_solver.options().threads = threads; }
-  /// Tet SR-ARAP's update order: `jacobi` (default) or `gauss_seidel`.
+  /// \brief Sets how tet SR-ARAP's local step reads the neighbours' rotations
+  /// (`Solver_options::smooth_update`).
+  /// \param u `Smooth_rotation_update::jacobi` (default: order-independent, parallel) or
+  /// `Smooth_rotation_update::gauss_seidel` (sequential, in cell order). Ignored by the other energies.
   void set_smooth_rotation_update(Smooth_rotation_update u) { m_solver.options().smooth_update = u; }
-  /// `Acceleration::none` (default) is the plain local-global iteration; `Acceleration::anderson`
-  /// reaches the converged shape in far fewer rounds (no longer equal to the plain one round by round).
+  /// \brief Sets how `deform()` iterates (`Solver_options::acceleration`; see
+  /// @ref acceleration "the acceleration page").
+  /// \param a `Acceleration::none` (default) is the plain local-global iteration;
+  /// `Acceleration::anderson` reaches the converged shape in far fewer rounds (no longer equal to the
+  /// plain one round by round).
   void set_acceleration(Acceleration a) { m_solver.options().acceleration = a; }
+  /// \brief Sets what the next `preprocess()` does with negative term weights
+  /// (`Solver_options::negative_weights`, `ARAP::parameters::negative_weights`).
+  /// \param w `Negative_weights::keep` (default, CGAL's weights) or `Negative_weights::clamp` (each
+  /// negative term weight becomes 0). A new value refactors the system at the next `preprocess()` or
+  /// `deform()`.
+  void set_negative_weights(Negative_weights w)
+  {
+    if(w == m_solver.options().negative_weights)
+      return;
+    m_solver.options().negative_weights = w;
+    m_need_factorization = true;
+  }
 
-  /// Record the energy after every iteration in `last_run().energy_trace` (costs about a local step).
+  /// \brief Whether `deform()` records the energy after every round in `last_run().energy_trace`.
+  /// \param on true to record (it costs about a local step per round); false (default) not to.
   void set_record_energy(bool on) { m_record_energy = on; }
-  /// Called after every iteration with its number and, when computed, the energy (NaN otherwise).
+  /// \brief A function `deform()` calls after every round, e.g. to show progress or to log the energy.
+  /// \param progress called with the round number (from 1) and the energy after the round; a callback
+  /// makes `deform()` evaluate the energy at every round (about a local step each). An empty function
+  /// (the default) is not called.
   void set_progress(typename Solver::Progress progress) { m_progress = std::move(progress); }
   /// @}
 
   /// \name Results and diagnostics
   /// @{
+
+  /// \brief Why the last `preprocess()` or `deform()` failed.
+  /// \return the report: its status, a message naming the vertex or the tetrahedron and what to do,
+  /// and the vertex index when there is one; `status == Deformation_status::success` if nothing failed.
   const Deformation_report& last_report() const { return m_report; }
+  /// \brief What the last `deform()` that reached the iteration did.
+  /// \return its rounds, whether it converged, its Anderson fallbacks and, with
+  /// `set_record_energy(true)`, its energy trace.
   const Run_report& last_run() const { return m_run; }
-  /// The solver, for its options and `factorization()`.
+  /// \brief The solver, for its options and `factorization()`.
+  /// \return the solver of this deformation.
   const Solver& solver() const { return m_solver; }
-  /// Vertices in the region of solution: the ROI, then the fixed ring around it.
+  /// \brief The vertices in the region of solution, rebuilding the region if it changed.
+  /// \return the ROI (in insertion order), then the fixed vertices around it.
   const std::vector<vertex_descriptor>& region_of_solution_vertices()
   {
     region_of_solution();
     return m_ros;
   }
-  /// Rotation cells of the current region: vertex cells or region tetrahedra.
+  /// \brief The number of rotation cells of the current region, rebuilding the region if it changed.
+  /// \return for the vertex energies, the number of vertices of the region of solution (one cell
+  /// each); for `Tet_elements_tag`, the number of tetrahedra with an ROI vertex.
   std::size_t number_of_rotation_cells()
   {
     region_of_solution();
     return m_rotations.size();
   }
+  /// \brief The deformed mesh.
+  /// \return the mesh given to the constructor.
   const Tetrahedral_mesh& tetrahedral_mesh() const { return m_tm; }
-  /// Total rest volume used by the smoothness weight of tet SR-ARAP (0 for the other energies).
+  /// \brief The total rest volume that scales the smoothness weight of tet SR-ARAP, computed at
+  /// construction.
+  /// \return the sum of the unsigned volumes of the tetrahedra, or 0 for the other energies.
   double rest_volume() const { return m_volume; }
   /// @}
 
@@ -473,9 +644,11 @@ private:
     const typename Solver::Rotations old_rotations = m_rotations;
     const typename Solver::Positions old_solution = m_solution, old_original = m_original;
 
+    // Vertices that leave the ROI go back to their rest positions (as in CGAL), once a preprocess()
+    // of the new region succeeds: a failing one leaves the mesh as it was.
     for(vertex_descriptor vd : m_ros)
       if(!is_roi_vertex(vd))
-        put(m_vpm, vd, to_point(old_original[old_ros_id[id(vd)]]));
+        defer_reset(vd, old_original[old_ros_id[id(vd)]]);
 
     m_ros.assign(m_roi.begin(), m_roi.end());
     m_ros_id.assign(m_num_vertices, no_id);
@@ -533,8 +706,25 @@ private:
         m_solution[i] = old_solution[old];
       }
       else
-        m_original[i] = m_solution[i] = to_vector(get(m_vpm, vd));
+        m_original[i] = m_solution[i] = rest_or_current(vd);
     }
+  }
+
+  // The rest position of a vertex waiting for its reset, else its current position.
+  Eigen::Vector3d rest_or_current(vertex_descriptor vd) const
+  {
+    return m_pending_resets.rest_or(id(vd), to_vector(get(m_vpm, vd)));
+  }
+
+  void defer_reset(vertex_descriptor vd, const Eigen::Vector3d& rest)
+  {
+    m_pending_resets.defer(id(vd), m_num_vertices, vd, rest);
+  }
+
+  void apply_pending_resets()
+  {
+    m_pending_resets.apply([this](vertex_descriptor vd, const Eigen::Vector3d& p) { put(m_vpm, vd, to_point(p)); },
+                           [this](vertex_descriptor vd) { return id(vd); });
   }
 
   Deformation_report build_and_factor()
@@ -617,6 +807,7 @@ private:
   bool m_need_factorization = true;
   bool m_need_region = true;
   bool m_last_preprocess_successful = false;
+  internal::Pending_resets<vertex_descriptor> m_pending_resets; // vertices that left the ROI
   bool m_record_energy = false;
   typename Solver::Progress m_progress;
   Deformation_report m_report;

@@ -5,7 +5,7 @@
 #define ARAP_VOLUME_ENERGY_BUILDERS_H
 
 /// \file Volume_energy_builders.h
-/// Builders of the volume energies: tetrahedra, their rest positions and an energy tag in,
+/// \brief Builders of the volume energies: tetrahedra, their rest positions and an energy tag in,
 /// `Energy_terms` out. Every tetrahedral cotangent weight is computed here and nowhere else.
 
 #include <ARAP/Deformation_status.h>
@@ -30,25 +30,40 @@
 
 namespace ARAP {
 
-/// The six edges of a tetrahedron (v0, v1, v2, v3), in the order of `tet_cotangent_weights`.
+/// \brief The six edges of a tetrahedron (v0, v1, v2, v3), in the order of `tet_cotangent_weights()`:
+/// (0, 1), (0, 2), (0, 3), (1, 2), (1, 3), (2, 3).
 constexpr int tet_edge_vertices[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
 
-/// Index in `tet_edge_vertices` of the edge (a, b), a != b, in 0..3.
+/// \brief Index in `tet_edge_vertices` of the edge (a, b), e.g. to read the weight of an edge in the
+/// array of `tet_cotangent_weights()`.
+/// \param a a local vertex of the tetrahedron, in 0..3.
+/// \param b another local vertex, in 0..3; the order of `a` and `b` does not matter.
+/// \return the index e in 0..5 with `tet_edge_vertices[e]` = {min(a, b), max(a, b)}.
+/// \pre `a != b`, both in 0..3.
 constexpr int tet_edge_index(int a, int b)
 {
   return a > b ? tet_edge_index(b, a) : (a == 0 ? b - 1 : (a == 1 ? b + 1 : 5));
 }
 
-/// The per-tetrahedron cotangent weights of the six edges of (p0, p1, p2, p3), in the order of
-/// `tet_edge_vertices`: for edge (i, j), `w_ij = (1/6) l_kl cot(theta_kl)`, with (k, l) the opposite
-/// edge, `l_kl` its length and `theta_kl` the interior dihedral angle at it. They are the
-/// off-diagonal entries, negated, of the linear finite-element stiffness matrix of the tetrahedron,
-/// computed as `w_ij = -V grad(phi_i) . grad(phi_j)` (phi the barycentric coordinates, V the volume),
-/// which needs no angle. A weight is negative when its dihedral angle is obtuse; units: length.
+/// \brief The per-tetrahedron cotangent weights of the six edges of (p0, p1, p2, p3), in the order of
+/// `tet_edge_vertices`.
 ///
-/// \returns false, leaving `w` unspecified, when the tetrahedron is degenerate: its volume is at most
-/// 1e-12 times the cube of its longest edge (so the test does not depend on the model's scale), or a
-/// coordinate is not finite. `volume`, if given, receives the unsigned volume.
+/// `build_tet_energy()` takes every weight of the volume energies from here. For edge (i, j),
+/// `w_ij = (1/6) l_kl cot(theta_kl)`, with (k, l) the opposite edge, `l_kl` its length and
+/// `theta_kl` the interior dihedral angle at it. They are the off-diagonal entries, negated, of the linear finite-element stiffness matrix of the tetrahedron,
+/// computed as `w_ij = -V grad(phi_i) . grad(phi_j)` (phi the barycentric coordinates, V the volume),
+/// which needs no angle. A weight is negative when its dihedral angle is obtuse; units: length. The
+/// weights do not depend on the orientation of the tetrahedron.
+///
+/// \param p0 the first vertex.
+/// \param p1 the second vertex.
+/// \param p2 the third vertex.
+/// \param p3 the fourth vertex.
+/// \param w receives the six weights, `w[e]` for the edge `tet_edge_vertices[e]`.
+/// \param volume if not null, receives the unsigned volume, also when the function returns false.
+/// \returns true; false, leaving `w` unspecified, when the tetrahedron is degenerate: six times its
+/// volume is at most 1e-12 times the cube of its longest edge (so the test does not depend on the
+/// model's scale), or a coordinate is not finite.
 inline bool tet_cotangent_weights(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, const Eigen::Vector3d& p2,
                                   const Eigen::Vector3d& p3, std::array<double, 6>& w, double* volume = nullptr)
 {
@@ -76,7 +91,17 @@ inline bool tet_cotangent_weights(const Eigen::Vector3d& p0, const Eigen::Vector
   return true;
 }
 
-/// Total unsigned volume of the tetrahedra of `tm`, as tet SR-ARAP scales its smoothness term.
+/// \brief Total unsigned volume of the tetrahedra of `tm`, as tet SR-ARAP scales its smoothness term.
+///
+/// `Volume_deformation_3` computes it once, at construction, for `Tet_SR_ARAP_tag`: it is the `volume`
+/// argument of `build_tet_energy()`.
+/// \tparam TetrahedralMesh a model of @ref TetrahedralMesh.
+/// \tparam VertexPointMap a readable property map from the mesh's vertices to points with `p[0]`,
+/// `p[1]`, `p[2]` convertible by `CGAL::to_double`.
+/// \param tm the tetrahedral mesh.
+/// \param vpm the positions of its vertices.
+/// \return the sum over the cells of `|det(p1 - p0, p2 - p0, p3 - p0)| / 6`, in double precision;
+/// inverted tetrahedra count positively.
 template <class TetrahedralMesh, class VertexPointMap>
 double tetrahedral_mesh_volume(const TetrahedralMesh& tm, const VertexPointMap& vpm)
 {
@@ -94,20 +119,33 @@ double tetrahedral_mesh_volume(const TetrahedralMesh& tm, const VertexPointMap& 
   return volume;
 }
 
-/// What a volume builder reads, in dense point indices: the tetrahedra of the region (those the
+/// \brief What a volume builder reads, in dense point indices: the tetrahedra of the region (those the
 /// energy's cells touch), and for vertex-cell energies the first `num_vertex_cells` points as cells,
 /// with the region tetrahedra around each (`incident[incident_offsets[c] .. incident_offsets[c+1])`).
+///
 /// Tetrahedron-cell energies use every region tetrahedron as a cell, in order, and ignore the rest.
+/// `Volume_deformation_3` fills one at preprocess time for `build_tet_energy()`; fill one yourself to
+/// build a volume energy for `Local_global_solver` without the front.
 struct Tet_region
 {
+  /// Number of dense points: every index in `tets` is below it.
   std::size_t num_points = 0;
+  /// The rest positions of the points, `num_points` of them; the weights are computed from them.
   const std::vector<Eigen::Vector3d>* rest = nullptr;
+  /// The region tetrahedra, as four dense point indices each.
   std::vector<std::array<std::uint32_t, 4>> tets;
+  /// Vertex-cell energies: the number of cells, points 0 to `num_vertex_cells - 1`.
   std::size_t num_vertex_cells = 0;
+  /// Vertex-cell energies: start of the tetrahedra of each cell in `incident`, plus the end
+  /// (`num_vertex_cells + 1` entries, starting at 0).
   std::vector<std::size_t> incident_offsets{0};
+  /// Vertex-cell energies: the indices in `tets` of the tetrahedra around each cell, cell after cell;
+  /// each contains its cell's point.
   std::vector<std::uint32_t> incident;
-  /// For messages: the user-facing index of a point, and of a region tetrahedron.
+  /// For messages: the user-facing index of a point; if empty, messages show the dense index.
   std::function<std::size_t(std::uint32_t)> user_vertex;
+  /// For messages: the user-facing index of a region tetrahedron (given by its index in `tets`); if
+  /// empty, messages show the index in `tets`.
   std::function<std::size_t(std::size_t)> user_tet;
 };
 
@@ -146,8 +184,12 @@ inline int local_position(const std::array<std::uint32_t, 4>& tet, std::uint32_t
 
 } // namespace internal
 
-/// Builds the terms of a volume energy over `region`; fails with `degenerate_element` on a zero-volume
+/// \brief Builds the terms of a volume energy over `region`; fails with `degenerate_element` on a zero-volume
 /// region tetrahedron.
+///
+/// `Volume_deformation_3::preprocess()` calls it; it is the reference for a new volume energy
+/// (@ref ARAPEnergyBuilder). Every weight is a `tet_cotangent_weights()` weight of a region
+/// tetrahedron at the rest positions `region.rest`:
 ///
 /// - tet spokes: cell of vertex i, one edge (i, j) per neighbour j, weight the sum over the tetrahedra
 ///   containing (i, j) of their cotangent weight of (i, j);
@@ -156,6 +198,19 @@ inline int local_position(const std::array<std::uint32_t, 4>& tet, std::uint32_t
 /// - tet elements: one cell per region tetrahedron, its six edges with its cotangent weights;
 /// - tet SR-ARAP: tet spokes and rims, plus smoothness towards every neighbouring vertex cell j of
 ///   cell i, weight `alpha * volume / (number of neighbours of i)` (doc/volume.md explains the scale).
+///
+/// \tparam EnergyTag `Tet_spokes_tag`, `Tet_spokes_and_rims_tag`, `Tet_elements_tag` or
+/// `Tet_SR_ARAP_tag`; any other tag builds tet spokes.
+/// \param region the points, their rest positions, the region tetrahedra and, for vertex cells, the
+/// tetrahedra around each cell.
+/// \param alpha the weight of the smoothness term (`Tet_SR_ARAP_tag` only; ignored otherwise).
+/// \param volume the volume that scales the smoothness term, `tetrahedral_mesh_volume()` of the mesh
+/// (`Tet_SR_ARAP_tag` only; ignored otherwise).
+/// \param terms receives the energy, replacing its content; unchanged on failure.
+/// \return success, or `Deformation_status::degenerate_element` with a message naming the first
+/// degenerate tetrahedron (as `tet_cotangent_weights()` decides) and its vertices, through
+/// `region.user_tet` and `region.user_vertex`.
+/// \pre for vertex-cell energies, every tetrahedron listed for cell c contains point c.
 template <class EnergyTag>
 Deformation_report build_tet_energy(const Tet_region& region, double alpha, double volume, Energy_terms& terms)
 {

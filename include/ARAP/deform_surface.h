@@ -5,7 +5,7 @@
 #define ARAP_DEFORM_SURFACE_H
 
 /// \file deform_surface.h
-/// One call, one deformation: for a user who does not need the stateful `Surface_deformation_3`.
+/// \brief One call, one deformation: for a user who does not need the stateful `Surface_deformation_3`.
 
 #include <ARAP/Surface_deformation_3.h>
 
@@ -15,18 +15,43 @@
 namespace ARAP {
 
 /// \ingroup PkgARAPRef
-/// Deforms `tm` in place: the vertices of `roi` are free, those of `controls` go to `targets` (same
-/// order and length), the vertices around the ROI stay fixed.
+/// \brief Deforms `tm` in place, in one call: the vertices of `roi` are free, those of `controls` go to
+/// `targets` (same order and length), the vertices around the ROI stay fixed.
+///
+/// It is `Surface_deformation_3` used once: insert the ROI and the controls, `preprocess()`, set the
+/// targets, `deform(iterations, tolerance)`. Use the class instead to move the targets several times
+/// on one factorization (interactive editing).
 ///
 /// \tparam EnergyTag `Spokes_tag`, `Spokes_and_rims_tag` (default) or `SR_ARAP_tag`.
-/// \param np the named parameters of the `Surface_deformation_3` constructor, plus
-/// | name | type | default |
-/// |---|---|---|
-/// | `CGAL::parameters::number_of_iterations` | `unsigned` | 5 |
-/// | `ARAP::parameters::tolerance` | `double` | 1e-4 |
-/// \returns what the iteration did.
+/// \tparam TriangleMesh a model of `FaceGraph` and `HalfedgeListGraph` with triangle faces.
+/// \tparam VertexRange a range of vertex descriptors of `TriangleMesh`.
+/// \tparam ControlRange a range of vertex descriptors of `TriangleMesh`.
+/// \tparam PointRange a range of points of the vertex point map's value type.
+/// \tparam NamedParameters a sequence of named parameters (deduced).
+/// \param tm the mesh, deformed in place through the vertex point map.
+/// \param roi the free vertices of the region of interest.
+/// \param controls the control vertices; they are in the region of interest whether `roi` has them or not.
+/// \param targets the target of each control vertex, in the order of `controls`.
+/// \param np optional named parameters:
+/// | name | type | default | meaning |
+/// |---|---|---|---|
+/// | `CGAL::parameters::vertex_point_map` | read-write property map vertex -> point | `get(CGAL::vertex_point, tm)` | the positions read and written |
+/// | `CGAL::parameters::vertex_index_map` | readable map vertex -> `std::size_t` in `[0, num_vertices(tm))` | the mesh's, initialized if needed | distinct indices of the vertices |
+/// | `CGAL::parameters::geom_traits` | a kernel whose `construct_point_3_object()(x, y, z)` makes a point | none: `Point(x, y, z)` | how deformed positions are made |
+/// | `CGAL::parameters::weight_calculator` | the `Weight_calculator` of `Surface_deformation_traits<TriangleMesh, EnergyTag>` | default-constructed | the halfedge weights |
+/// | `CGAL::parameters::number_of_iterations` | `unsigned` | 5 | the maximum number of local-global rounds |
+/// | `ARAP::parameters::tolerance` | `double` | 1e-4 | stop when the relative energy change is below it; 0: run every round |
+/// | `ARAP::parameters::sr_alpha` | `double` | 0.02 | weight of the rotation smoothness term (`SR_ARAP_tag` only) |
+/// | `ARAP::parameters::threads` | `unsigned` | 0 (every core) | threads of the local step; the result does not depend on it |
+/// | `ARAP::parameters::smooth_rotation_update` | `Smooth_rotation_update` | `jacobi` | SR-ARAP's update order |
+/// | `ARAP::parameters::acceleration` | `Acceleration` | `none` | plain or Anderson-accelerated iteration |
+/// | `ARAP::parameters::negative_weights` | `Negative_weights` | `keep` | keep or clamp negative cotangent term weights |
+///
+/// \returns what the iteration did: rounds run, whether the stopping rule was met, Anderson fallbacks.
+/// \throws std::invalid_argument if `controls` and `targets` differ in length.
 /// \throws Deformation_error if the input cannot be deformed (empty ROI, non-finite coordinates,
-/// non-triangle or degenerate faces, a free region with no constraint, ...); `tm` is then unchanged.
+/// non-triangle or degenerate faces, a free region with no constraint, a non-finite result, ...);
+/// `tm` is then unchanged.
 template <class EnergyTag = Spokes_and_rims_tag, class TriangleMesh, class VertexRange, class ControlRange,
           class PointRange, class NamedParameters = CGAL::parameters::Default_named_parameters>
 Run_report deform_surface(TriangleMesh& tm, const VertexRange& roi, const ControlRange& controls,

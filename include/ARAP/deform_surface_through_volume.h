@@ -5,7 +5,7 @@
 #define ARAP_DEFORM_SURFACE_THROUGH_VOLUME_H
 
 /// \file deform_surface_through_volume.h
-/// One call: a closed surface deformed as the boundary of an as-rigid-as-possible volume. Needs
+/// \brief One call: a closed surface deformed as the boundary of an as-rigid-as-possible volume. Needs
 /// TetGen (link `ARAP::TetGen_support`).
 
 #include <ARAP/parameters.h>
@@ -32,23 +32,48 @@ enum progress_t { progress };
 enum record_energy_t { record_energy };
 } // namespace internal_np
 
-/// Called after every local-global round with its number and the energy after it (NaN when the
-/// energy was not computed), as `Volume_deformation_3::set_progress()`.
+/// \brief Called after every local-global round with its number (from 1) and the energy after it, as
+/// the function given to `Volume_deformation_3::set_progress()`; the type of `ARAP::parameters::progress`.
 typedef std::function<void(unsigned iteration, double energy)> Progress_callback;
 
 namespace parameters {
 
 
-/// Progress of `deform_surface_through_volume()`: called after every round (none by default).
+/// \brief The progress callback of `deform_surface_through_volume()` (none by default).
+///
+/// It is called after every round with its number and the energy after it, e.g. to show progress on a
+/// long deformation. A callback makes every round evaluate the energy (about the cost of a local step).
+/// \param v the callback.
+/// \return a named-parameter pack holding `v`.
 ARAP_NAMED_PARAMETER(progress, Progress_callback)
-/// Whether `deform_surface_through_volume()` evaluates the energy after every round for
-/// `Through_volume_report::energy_trace` (default true; costs about a local step per round).
+/// \brief Whether `deform_surface_through_volume()` records the energy after every round (default true).
+///
+/// The energies go to `Through_volume_report::energy_trace`; evaluating them costs about a local step
+/// per round.
+/// \param v false to skip the trace and its cost.
+/// \return a named-parameter pack holding `v`.
 ARAP_NAMED_PARAMETER(record_energy, bool)
+
+/// \fn template <class T, class Tag, class Base> CGAL::Named_function_parameters<Progress_callback, internal_np::progress_t, CGAL::Named_function_parameters<T, Tag, Base> > progress(Progress_callback v, const CGAL::Named_function_parameters<T, Tag, Base>& np)
+/// \brief Appends `progress` to the named-parameter pack `np`: `progress(v, np)` is `np` plus `progress(v)`.
+/// \tparam T,Tag,Base the type of the pack `np` (deduced).
+/// \param v the callback; see the single-argument overload.
+/// \param np the parameters `progress` is added to.
+/// \return the pack of `np`'s parameters and `progress`.
+
+/// \fn template <class T, class Tag, class Base> CGAL::Named_function_parameters<bool, internal_np::record_energy_t, CGAL::Named_function_parameters<T, Tag, Base> > record_energy(bool v, const CGAL::Named_function_parameters<T, Tag, Base>& np)
+/// \brief Appends `record_energy` to the named-parameter pack `np`: `record_energy(v, np)` is `np` plus
+/// `record_energy(v)`.
+/// \tparam T,Tag,Base the type of the pack `np` (deduced).
+/// \param v whether to record the energy; see the single-argument overload.
+/// \param np the parameters `record_energy` is added to.
+/// \return the pack of `np`'s parameters and `record_energy`.
 
 
 } // namespace parameters
 
-/// What `deform_surface_through_volume()` did.
+/// \brief What `deform_surface_through_volume()` did: the tetrahedral mesh it made, the time it took,
+/// and the iteration's outcome.
 struct Through_volume_report
 {
   std::size_t tet_vertices = 0;     ///< vertices of the tetrahedral mesh, surface ones first
@@ -58,6 +83,7 @@ struct Through_volume_report
   double deform_seconds = 0;        ///< wall time in preprocessing and iterations
   double preprocess_seconds = 0;    ///< the part of `deform_seconds` spent building and factoring
   std::string factorization;        ///< the sparse factorization the solver chose
+  Weight_summary weights;           ///< the negative term weights of the volume energy, and how many were clamped
   unsigned iterations = 0;          ///< local-global rounds run
   bool converged = false;           ///< the relative-energy stopping rule was met
   unsigned fallbacks = 0;           ///< Anderson rounds that fell back to the plain step (`Run_report::fallbacks`)
@@ -65,9 +91,10 @@ struct Through_volume_report
 };
 
 /// \ingroup PkgARAPRef
-/// Deforms the closed triangle surface `surface` in place as the boundary of its inside: TetGen
-/// tetrahedralizes the inside (surface vertices are tetrahedral vertices, nothing is added on the
-/// surface by default), `Volume_deformation_3` deforms the volume, the surface vertices take the
+/// \brief Deforms the closed triangle surface `surface` in place as the boundary of its inside.
+///
+/// TetGen tetrahedralizes the inside (surface vertices are tetrahedral vertices, nothing is added on
+/// the surface by default), `Volume_deformation_3` deforms the volume, the surface vertices take the
 /// positions of their tetrahedral vertices.
 ///
 /// Roles, with the conventions of `deform_surface()`: a surface vertex of `roi` is free, of
@@ -78,20 +105,39 @@ struct Through_volume_report
 /// vertices stays in place anyway, since fitting its fixed neighbours is what costs no energy. The
 /// price is that the whole volume is solved even for a small ROI.
 ///
+/// Use it for a closed surface that should behave as a solid (it keeps its volume better than the
+/// surface energies, see @ref volume "the volume page"); deform open surfaces with `deform_surface()`.
+///
 /// \tparam EnergyTag `Tet_spokes_tag`, `Tet_spokes_and_rims_tag` (default), `Tet_elements_tag` or
 /// `Tet_SR_ARAP_tag`.
-/// \param np the surface's `CGAL::parameters::vertex_point_map` and `vertex_index_map`, the TetGen
-/// parameters of `tetrahedralize()`, and
-/// | name | type | default |
-/// |---|---|---|
-/// | `CGAL::parameters::number_of_iterations` | `unsigned` | 5 |
-/// | `ARAP::parameters::tolerance` | `double` | 1e-4 |
-/// | `ARAP::parameters::sr_alpha` | `double` | 0.02 |
-/// | `ARAP::parameters::threads` | `unsigned` | 0 (every core) |
-/// | `ARAP::parameters::smooth_rotation_update` | `Smooth_rotation_update` | `jacobi` |
-/// | `ARAP::parameters::acceleration` | `Acceleration` | `none` |
-/// | `ARAP::parameters::record_energy` | `bool` | true |
-/// | `ARAP::parameters::progress` | `Progress_callback` | none |
+/// \tparam TriangleMesh the surface's type, as `tetrahedralize()` takes it: a model of CGAL's
+/// `FaceListGraph` with triangle faces, e.g. `CGAL::Surface_mesh`.
+/// \tparam VertexRange a range of vertex descriptors of `TriangleMesh`.
+/// \tparam ControlRange a range of vertex descriptors of `TriangleMesh`.
+/// \tparam PointRange a range of points with `p[0]`, `p[1]`, `p[2]` convertible by `CGAL::to_double`.
+/// \tparam NamedParameters a sequence of named parameters (deduced).
+/// \param surface the closed surface, deformed in place through its vertex point map.
+/// \param roi the free surface vertices.
+/// \param controls the control surface vertices.
+/// \param targets the target of each control vertex, in the order of `controls`.
+/// \param np optional named parameters:
+/// | name | type | default | meaning |
+/// |---|---|---|---|
+/// | `CGAL::parameters::vertex_point_map` | read-write property map vertex -> point (a point type constructible from three doubles) | `get(CGAL::vertex_point, surface)` | the surface's positions, read by TetGen and written back |
+/// | `CGAL::parameters::vertex_index_map` | readable map vertex -> `std::size_t` in `[0, num_vertices(surface))` | the mesh's, initialized if needed | surface vertex `v` is tetrahedral vertex `get(vertex_index_map, v)` |
+/// | `ARAP::parameters::radius_edge_ratio`, `maximum_volume`, `preserve_surface`, `tetgen_quiet`, `tetgen_switches` | | as `tetrahedralize()` | the TetGen switches |
+/// | `CGAL::parameters::number_of_iterations` | `unsigned` | 5 | the maximum number of local-global rounds |
+/// | `ARAP::parameters::tolerance` | `double` | 1e-4 | stop when the relative energy change is below it; 0: run every round |
+/// | `ARAP::parameters::sr_alpha` | `double` | 0.02 | weight of the rotation smoothness term (`Tet_SR_ARAP_tag` only) |
+/// | `ARAP::parameters::threads` | `unsigned` | 0 (every core) | threads of the local step; the result does not depend on it |
+/// | `ARAP::parameters::smooth_rotation_update` | `Smooth_rotation_update` | `jacobi` | tet SR-ARAP's update order |
+/// | `ARAP::parameters::acceleration` | `Acceleration` | `none` | plain or Anderson-accelerated iteration |
+/// | `ARAP::parameters::negative_weights` | `Negative_weights` | `keep` | keep or clamp negative term weights (obtuse dihedral angles) |
+/// | `ARAP::parameters::record_energy` | `bool` | true | fill `Through_volume_report::energy_trace` (about a local step per round) |
+/// | `ARAP::parameters::progress` | `Progress_callback` | none | called after every round |
+///
+/// \returns the sizes of the tetrahedral mesh, the TetGen switches, the time spent, the factorization,
+/// and the rounds, convergence and energy trace of the iteration.
 /// \throws Tetrahedralization_error if the surface cannot be tetrahedralized (open, self-intersecting,
 /// non-triangle, ...), Deformation_error if the volume cannot be deformed, std::invalid_argument if
 /// `controls` and `targets` differ in length. `surface` is unchanged on any failure.
@@ -130,7 +176,10 @@ Through_volume_report deform_surface_through_volume(TriangleMesh& surface, const
         choose_parameter(get_parameter(np, internal_np::sr_alpha), 0.02),
         parameters::smooth_rotation_update(
           choose_parameter(get_parameter(np, internal_np::smooth_rotation_update), Smooth_rotation_update::jacobi),
-          parameters::acceleration(choose_parameter(get_parameter(np, internal_np::acceleration), Acceleration::none))))));
+          parameters::acceleration(
+            choose_parameter(get_parameter(np, internal_np::acceleration), Acceleration::none),
+            parameters::negative_weights(
+              choose_parameter(get_parameter(np, internal_np::negative_weights), Negative_weights::keep)))))));
   for(auto v : roi)
     deformation.insert_roi_vertex(static_cast<std::size_t>(get(vim, v)));
   for(std::size_t i = meshing.surface_vertices; i < volume.number_of_vertices(); ++i)
@@ -141,6 +190,7 @@ Through_volume_report deform_surface_through_volume(TriangleMesh& surface, const
     throw Deformation_error(deformation.last_report());
   report.preprocess_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   report.factorization = deformation.solver().factorization();
+  report.weights = deformation.solver().weights();
   auto t = std::begin(targets);
   for(auto c = std::begin(controls); c != std::end(controls); ++c, ++t)
     deformation.set_target_position(static_cast<std::size_t>(get(vim, *c)),

@@ -5,8 +5,10 @@
 #define ARAP_PARAMETERS_H
 
 /// \file parameters.h
-/// The package's own named parameters. They combine with CGAL's (`CGAL::parameters::...`): every
-/// function below has a second overload that appends to an existing parameter pack, e.g.
+/// \brief The package's own named parameters.
+///
+/// They combine with CGAL's (`CGAL::parameters::...`): every function below has a second overload
+/// that appends to an existing parameter pack, e.g.
 /// `ARAP::parameters::tolerance(1e-6, CGAL::parameters::vertex_point_map(vpm))`, and a pack started
 /// here takes CGAL's member functions, e.g. `ARAP::parameters::tolerance(1e-6).number_of_iterations(50)`.
 
@@ -21,6 +23,7 @@ enum sr_alpha_t { sr_alpha };
 enum threads_t { threads };
 enum smooth_rotation_update_t { smooth_rotation_update };
 enum acceleration_t { acceleration };
+enum negative_weights_t { negative_weights };
 } // namespace internal_np
 
 namespace parameters {
@@ -40,17 +43,136 @@ namespace parameters {
       v, np);                                                                                                      \
   }
 
-/// Relative energy change below which `deform` stops (CGAL's `tolerance`); 0 runs every iteration.
+/// \brief The stopping tolerance of the one-off functions (default 1e-4, as CGAL).
+///
+/// At most `number_of_iterations` rounds run, and they stop early once the relative energy change
+/// `|E_last - E| / E` between two rounds is below the tolerance (CGAL's `tolerance` of
+/// `deform(iterations, tolerance)`; never tested after the first or the last round). 0 (or less) runs
+/// every round.
+///
+/// Read by `deform_surface()` and `deform_surface_through_volume()`. The stateful
+/// fronts take it as an argument of `deform()` or through `set_tolerance()` instead.
+/// \param v the tolerance, dimensionless.
+/// \return a named-parameter pack holding `v`, to pass as is or to extend with CGAL's member
+/// functions (`.number_of_iterations(n)`, ...) or another named parameter.
 ARAP_NAMED_PARAMETER(tolerance, double)
-/// Weight alpha of the rotation smoothness term of SR-ARAP (default 0.02, CGAL's).
+
+/// \brief The weight alpha of the rotation smoothness term of SR-ARAP (default 0.02, CGAL's).
+///
+/// Used by `SR_ARAP_tag` and `Tet_SR_ARAP_tag`; the other energies ignore it. 0 removes the term;
+/// larger values make the rotations vary more slowly from cell to cell, so bends and twists spread out
+/// (@ref sr_arap "the SR-ARAP page").
+///
+/// Read by the constructors of `Surface_deformation_3` and `Volume_deformation_3`, by
+/// `deform_surface()` and by `deform_surface_through_volume()`.
+/// \param v alpha, dimensionless: a neighbour's smoothness weight is `alpha * A / deg`, with A the
+/// rest area (surface) or volume (tetrahedra) and deg the number of neighbours of the cell.
+/// \return a named-parameter pack holding `v`, to pass as is or to extend with CGAL's member
+/// functions (`.number_of_iterations(n)`, ...) or another named parameter.
 ARAP_NAMED_PARAMETER(sr_alpha, double)
-/// Threads of the local step: 0 every core (default), 1 sequential. The result does not depend on it.
+
+/// \brief The number of threads of the local step and of the right-hand side (default 0: every core).
+///
+/// 1 runs on the calling thread only. The result does not depend on it, bit for bit; without TBB
+/// (`ARAP_HAS_TBB`) everything runs on the calling thread.
+///
+/// Read by the constructors of `Surface_deformation_3` and `Volume_deformation_3`, by
+/// `deform_surface()` and by `deform_surface_through_volume()` (it sets `Solver_options::threads`).
+/// \param v the number of threads, 0 for every core.
+/// \return a named-parameter pack holding `v`, to pass as is or to extend with CGAL's member
+/// functions (`.number_of_iterations(n)`, ...) or another named parameter.
 ARAP_NAMED_PARAMETER(threads, unsigned)
-/// Update order of smooth rotations (`Smooth_rotation_update::jacobi` by default).
+
+/// \brief How smooth-rotation energies read the neighbours' rotations in a local step (default
+/// `Smooth_rotation_update::jacobi`).
+///
+/// `Smooth_rotation_update::jacobi` reads those of the previous iteration, in parallel, independent of
+/// the cell order; `Smooth_rotation_update::gauss_seidel` updates them in place, in cell order, on one
+/// thread, as CGAL's `SRE_ARAP`. Only `SR_ARAP_tag` and `Tet_SR_ARAP_tag` use it.
+///
+/// Read by the constructors of `Surface_deformation_3` and `Volume_deformation_3`, by
+/// `deform_surface()` and by `deform_surface_through_volume()` (it sets `Solver_options::smooth_update`).
+/// \param v the update order.
+/// \return a named-parameter pack holding `v`, to pass as is or to extend with CGAL's member
+/// functions (`.number_of_iterations(n)`, ...) or another named parameter.
 ARAP_NAMED_PARAMETER(smooth_rotation_update, Smooth_rotation_update)
-/// `Acceleration::none` (CGAL's plain iteration, default) or `Acceleration::anderson`.
+
+/// \brief How the local-global iteration runs (default `Acceleration::none`).
+///
+/// `Acceleration::none` is CGAL's plain iteration, equal to it round by round;
+/// `Acceleration::anderson` is Anderson acceleration with an energy safeguard: the same converged
+/// shape in far fewer rounds (@ref acceleration "the acceleration page").
+///
+/// Read by the constructors of `Surface_deformation_3` and `Volume_deformation_3`, by
+/// `deform_surface()` and by `deform_surface_through_volume()` (it sets `Solver_options::acceleration`).
+/// \param v the iteration mode.
+/// \return a named-parameter pack holding `v`, to pass as is or to extend with CGAL's member
+/// functions (`.number_of_iterations(n)`, ...) or another named parameter.
 ARAP_NAMED_PARAMETER(acceleration, Acceleration)
 
+/// \brief What to do with energy terms of negative weight (default `Negative_weights::keep`).
+///
+/// Cotangent weights are negative at obtuse angles: the single cotangents of spokes-and-rims on
+/// obtuse triangles, and the weights of every volume energy at obtuse dihedral angles. `keep` uses
+/// them as built (CGAL's behaviour: its results, and an energy that may not be bounded below on such
+/// cells); `clamp` sets each negative term weight to 0 before factoring (a robust, no longer
+/// CGAL-equal energy). Either way `solver().weights()` counts them, and `solver().fell_back_to_lu()`
+/// says whether the Laplacian was not positive definite (then sparse LU replaces Cholesky).
+///
+/// Read by the constructors of `Surface_deformation_3` and `Volume_deformation_3`, by
+/// `deform_surface()` and by `deform_surface_through_volume()` (it sets
+/// `Solver_options::negative_weights`).
+/// \param v keep or clamp.
+/// \return a named-parameter pack holding `v`, to pass as is or to extend with CGAL's member
+/// functions (`.number_of_iterations(n)`, ...) or another named parameter.
+ARAP_NAMED_PARAMETER(negative_weights, Negative_weights)
+
+// The overloads that append to a pack, defined by the same ARAP_NAMED_PARAMETER lines above.
+
+/// \fn template <class T, class Tag, class Base> CGAL::Named_function_parameters<double, internal_np::tolerance_t, CGAL::Named_function_parameters<T, Tag, Base> > tolerance(double v, const CGAL::Named_function_parameters<T, Tag, Base>& np)
+/// \brief Appends `tolerance` to the named-parameter pack `np`: `tolerance(v, np)` is `np` plus `tolerance(v)`.
+/// \tparam T,Tag,Base the type of the pack `np` (deduced).
+/// \param v the tolerance, dimensionless; see the single-argument overload.
+/// \param np the parameters `tolerance` is added to.
+/// \return the pack of `np`'s parameters and `tolerance`.
+
+/// \fn template <class T, class Tag, class Base> CGAL::Named_function_parameters<double, internal_np::sr_alpha_t, CGAL::Named_function_parameters<T, Tag, Base> > sr_alpha(double v, const CGAL::Named_function_parameters<T, Tag, Base>& np)
+/// \brief Appends `sr_alpha` to the named-parameter pack `np`: `sr_alpha(v, np)` is `np` plus `sr_alpha(v)`.
+/// \tparam T,Tag,Base the type of the pack `np` (deduced).
+/// \param v alpha; see the single-argument overload.
+/// \param np the parameters `sr_alpha` is added to.
+/// \return the pack of `np`'s parameters and `sr_alpha`.
+
+/// \fn template <class T, class Tag, class Base> CGAL::Named_function_parameters<unsigned, internal_np::threads_t, CGAL::Named_function_parameters<T, Tag, Base> > threads(unsigned v, const CGAL::Named_function_parameters<T, Tag, Base>& np)
+/// \brief Appends `threads` to the named-parameter pack `np`: `threads(v, np)` is `np` plus `threads(v)`.
+/// \tparam T,Tag,Base the type of the pack `np` (deduced).
+/// \param v the number of threads, 0 for every core; see the single-argument overload.
+/// \param np the parameters `threads` is added to.
+/// \return the pack of `np`'s parameters and `threads`.
+
+/// \fn template <class T, class Tag, class Base> CGAL::Named_function_parameters<Smooth_rotation_update, internal_np::smooth_rotation_update_t, CGAL::Named_function_parameters<T, Tag, Base> > smooth_rotation_update(Smooth_rotation_update v, const CGAL::Named_function_parameters<T, Tag, Base>& np)
+/// \brief Appends `smooth_rotation_update` to the named-parameter pack `np`:
+/// `smooth_rotation_update(v, np)` is `np` plus `smooth_rotation_update(v)`.
+/// \tparam T,Tag,Base the type of the pack `np` (deduced).
+/// \param v the update order; see the single-argument overload.
+/// \param np the parameters `smooth_rotation_update` is added to.
+/// \return the pack of `np`'s parameters and `smooth_rotation_update`.
+
+/// \fn template <class T, class Tag, class Base> CGAL::Named_function_parameters<Acceleration, internal_np::acceleration_t, CGAL::Named_function_parameters<T, Tag, Base> > acceleration(Acceleration v, const CGAL::Named_function_parameters<T, Tag, Base>& np)
+/// \brief Appends `acceleration` to the named-parameter pack `np`: `acceleration(v, np)` is `np` plus
+/// `acceleration(v)`.
+/// \tparam T,Tag,Base the type of the pack `np` (deduced).
+/// \param v the iteration mode; see the single-argument overload.
+/// \param np the parameters `acceleration` is added to.
+/// \return the pack of `np`'s parameters and `acceleration`.
+
+/// \fn template <class T, class Tag, class Base> CGAL::Named_function_parameters<Negative_weights, internal_np::negative_weights_t, CGAL::Named_function_parameters<T, Tag, Base> > negative_weights(Negative_weights v, const CGAL::Named_function_parameters<T, Tag, Base>& np)
+/// \brief Appends `negative_weights` to the named-parameter pack `np`: `negative_weights(v, np)` is
+/// `np` plus `negative_weights(v)`.
+/// \tparam T,Tag,Base the type of the pack `np` (deduced).
+/// \param v keep or clamp; see the single-argument overload.
+/// \param np the parameters `negative_weights` is added to.
+/// \return the pack of `np`'s parameters and `negative_weights`.
 
 } // namespace parameters
 } // namespace ARAP

@@ -5,7 +5,7 @@
 #define ARAP_TETRAHEDRALIZE_H
 
 /// \file tetrahedralize.h
-/// The TetGen bridge: a closed triangle surface in, a `Tetrahedral_mesh_3` of its inside out, with
+/// \brief The TetGen bridge: a closed triangle surface in, a `Tetrahedral_mesh_3` of its inside out, with
 /// surface vertex i as tetrahedral vertex i. TetGen is AGPL, so this header is usable only through
 /// the CMake target `ARAP::TetGen_support`.
 
@@ -22,6 +22,8 @@
 #include <ARAP/Tetrahedral_mesh_3.h>
 
 #include <CGAL/Named_function_parameters.h>
+#include <ARAP/tetgen_switches.h>
+
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
 #include <CGAL/boost/graph/helpers.h>
@@ -29,10 +31,13 @@
 
 #include <tetgen.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <cstddef>
 #include <iomanip>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -41,10 +46,16 @@
 
 namespace ARAP {
 
-/// Why `tetrahedralize()` could not mesh a surface; `what()` says what was wrong and what to do.
+/// \brief Why `tetrahedralize()` could not mesh a surface; `what()` says what was wrong and what to do.
+///
+/// `tetrahedralize()` and `deform_surface_through_volume()` throw it; catch it to tell a user which
+/// repair the surface needs (`reason()`), or to report TetGen's own code (`tetgen_code()`).
 class Tetrahedralization_error : public std::runtime_error
 {
 public:
+  /// \brief What was wrong. `tetrahedralize()` checks `too_small`, `not_triangle_mesh`, `non_finite`,
+  /// `not_closed`, `self_intersecting`, `invalid_switches` and `below_tolerance` in this order before
+  /// TetGen runs, and throws the first that applies.
   enum Reason
   {
     not_triangle_mesh, ///< a face is not a triangle
@@ -52,15 +63,28 @@ public:
     self_intersecting, ///< two faces intersect, or a face is degenerate
     non_finite,        ///< a coordinate is NaN or infinite
     too_small,         ///< fewer than 4 vertices or no face
-    tetgen_failed,     ///< TetGen rejected the switches or gave up; `tetgen_code()` is its code
+    invalid_switches,  ///< `tetgen_switches_problem()` refused the switches; TetGen did not run
+    below_tolerance,   ///< an edge is shorter than TetGen's tolerance (`-T`, 1e-8 by default) times the
+                       ///< size of the bounding box: TetGen 1.5 cannot tell its ends apart, and can crash
+    tetgen_failed,     ///< TetGen rejected the switches, gave up or returned an unusable mesh; `tetgen_code()`
+                       ///< is its code
     surface_changed    ///< TetGen's output does not keep surface vertex i as vertex i
   };
 
+  /// \brief An error of the given reason, as `tetrahedralize()` makes them.
+  /// \param r what was wrong.
+  /// \param message the sentence for the user, returned by `what()`.
+  /// \param tetgen_code TetGen's error code, 0 (default) if there is none.
   Tetrahedralization_error(Reason r, const std::string& message, int tetgen_code = 0)
     : std::runtime_error(message), m_reason(r), m_code(tetgen_code)
   {}
+  /// \brief What was wrong, to choose a repair without parsing `what()`.
+  /// \return the reason given at construction.
   Reason reason() const { return m_reason; }
-  /// The integer TetGen threw (see `tetgen_error_message`), 0 if the failure is ours.
+  /// \brief TetGen's error code, for a `tetgen_failed` error.
+  /// \return the integer TetGen threw (see `tetgen_error_message()`), or 10 (TetGen's input-error
+  /// code) when TetGen's parser rejected the switches; 0 if TetGen reported no code (every other
+  /// failure).
   int tetgen_code() const { return m_code; }
 
 private:
@@ -68,13 +92,13 @@ private:
   int m_code;
 };
 
-/// What `tetrahedralize()` did.
+/// \brief What `tetrahedralize()` did.
 struct Tetrahedralization_report
 {
   std::string switches;             ///< the TetGen switches used
   std::size_t surface_vertices = 0; ///< vertices 0..surface_vertices-1 are the surface's
-  std::size_t vertices = 0;
-  std::size_t cells = 0;
+  std::size_t vertices = 0;         ///< vertices of the mesh: the surface's, then TetGen's Steiner points
+  std::size_t cells = 0;            ///< tetrahedra of the tetrahedral mesh
   double seconds = 0; ///< wall time inside TetGen
 };
 
@@ -89,25 +113,123 @@ enum tetgen_switches_t { tetgen_switches };
 namespace parameters {
 
 
-/// Upper bound on the radius-edge ratio of the tetrahedra (TetGen `-q`); 0 asks for no quality
-/// (no Steiner point inside, slivers allowed). Default 2, TetGen's own `-q` default.
+/// \brief Upper bound on the radius-edge ratio of the tetrahedra (TetGen `-q`). Default 2, TetGen's own
+/// `-q` default.
+///
+/// A lower bound asks TetGen for better-shaped tetrahedra, which it gets by adding Steiner points.
+/// 0 (or less) adds no `q` switch: no
+/// quality refinement, slivers allowed. A value between 0 and 1 is refused (`Tetrahedralization_error`
+/// with reason `invalid_switches`), as TetGen may not terminate on it.
+///
+/// Read by `tetrahedralize()` and by `deform_surface_through_volume()`, which passes its named
+/// parameters on to it; ignored when `tetgen_switches` is given.
+/// \param v the bound, dimensionless; at least 1, or 0 for none.
+/// \return a named-parameter pack holding `v`, to pass as is or to extend with CGAL's member
+/// functions (`.vertex_point_map(vpm)`, ...) or another named parameter.
 ARAP_NAMED_PARAMETER(radius_edge_ratio, double)
-/// Upper bound on the volume of a tetrahedron (TetGen `-a`), in the surface's units cubed; 0: none.
+
+/// \brief Upper bound on the volume of a tetrahedron (TetGen `-a`). Default 0: none.
+///
+/// Use it for a finer mesh of the inside: TetGen adds Steiner points until no tetrahedron is larger.
+/// 0 (or less) adds no `a` switch.
+///
+/// Read by `tetrahedralize()` and by `deform_surface_through_volume()`, which passes its named
+/// parameters on to it; ignored when `tetgen_switches` is given.
+/// \param v the bound, in the surface's units cubed; 0 for none.
+/// \return a named-parameter pack holding `v`, to pass as is or to extend with CGAL's member
+/// functions (`.vertex_point_map(vpm)`, ...) or another named parameter.
 ARAP_NAMED_PARAMETER(maximum_volume, double)
-/// No Steiner point on the surface (TetGen `-Y`), so that its triangles are faces of the mesh and it
-/// has no vertex but the surface's on it. Default true; false lets TetGen split surface triangles,
-/// the surface vertices still come first.
+
+/// \brief No Steiner point on the surface (TetGen `-Y`). Default true.
+///
+/// With it the surface's triangles are faces of the mesh and it has no vertex but the surface's on
+/// it; false lets TetGen split surface triangles, the surface vertices still come first.
+///
+/// Read by `tetrahedralize()` and by `deform_surface_through_volume()`, which passes its named
+/// parameters on to it; ignored when `tetgen_switches` is given.
+/// \param v true to preserve the surface (add `Y`), false not to.
+/// \return a named-parameter pack holding `v`, to pass as is or to extend with CGAL's member
+/// functions (`.vertex_point_map(vpm)`, ...) or another named parameter.
 ARAP_NAMED_PARAMETER(preserve_surface, bool)
-/// No TetGen output on stdout (TetGen `-Q`). Default true.
+
+/// \brief No TetGen output on stdout (TetGen `-Q`). Default true.
+///
+/// Read by `tetrahedralize()` and by `deform_surface_through_volume()`, which passes its named
+/// parameters on to it; ignored when `tetgen_switches` is given.
+/// \param v true to silence TetGen (add `Q`), false to let it print its progress.
+/// \return a named-parameter pack holding `v`, to pass as is or to extend with CGAL's member
+/// functions (`.vertex_point_map(vpm)`, ...) or another named parameter.
 ARAP_NAMED_PARAMETER(tetgen_quiet, bool)
-/// TetGen's switches as one string, replacing all of the above (the tool's `--tetgen SWITCHES`),
-/// e.g. "pq1.2a0.001YQ". Must tetrahedralize a PLC (`p`); output-file switches have no effect.
+
+/// \brief TetGen's switches as one string, used as is instead of those the four parameters above build
+/// (the tool's `--tetgen SWITCHES`), e.g. "pq1.2a0.001YQ".
+///
+/// For TetGen switches the other parameters do not offer. Nothing is added to them (not even the
+/// `pzJ` of the built switches), and an empty string counts as not given. `tetgen_switches_problem()`
+/// checks them before TetGen runs: switches it refuses (without `p`, with `r`, `d`, `c`, `g`, `k`,
+/// `h`, ..., a volume bound of 0 or a radius-edge bound below 1) throw a `Tetrahedralization_error`
+/// with reason `invalid_switches`.
+///
+/// Read by `tetrahedralize()` and by `deform_surface_through_volume()`, which passes its named
+/// parameters on to it.
+/// \param v the switches, without a leading `-`.
+/// \return a named-parameter pack holding `v`, to pass as is or to extend with CGAL's member
+/// functions (`.vertex_point_map(vpm)`, ...) or another named parameter.
 ARAP_NAMED_PARAMETER(tetgen_switches, std::string)
+
+// The overloads that append to a pack, defined by the same ARAP_NAMED_PARAMETER lines above.
+
+/// \fn template <class T, class Tag, class Base> CGAL::Named_function_parameters<double, internal_np::radius_edge_ratio_t, CGAL::Named_function_parameters<T, Tag, Base> > radius_edge_ratio(double v, const CGAL::Named_function_parameters<T, Tag, Base>& np)
+/// \brief Appends `radius_edge_ratio` to the named-parameter pack `np`: `radius_edge_ratio(v, np)` is
+/// `np` plus `radius_edge_ratio(v)`.
+/// \tparam T,Tag,Base the type of the pack `np` (deduced).
+/// \param v the bound, dimensionless; see the single-argument overload.
+/// \param np the parameters `radius_edge_ratio` is added to.
+/// \return the pack of `np`'s parameters and `radius_edge_ratio`.
+
+/// \fn template <class T, class Tag, class Base> CGAL::Named_function_parameters<double, internal_np::maximum_volume_t, CGAL::Named_function_parameters<T, Tag, Base> > maximum_volume(double v, const CGAL::Named_function_parameters<T, Tag, Base>& np)
+/// \brief Appends `maximum_volume` to the named-parameter pack `np`: `maximum_volume(v, np)` is `np`
+/// plus `maximum_volume(v)`.
+/// \tparam T,Tag,Base the type of the pack `np` (deduced).
+/// \param v the bound, in the surface's units cubed; see the single-argument overload.
+/// \param np the parameters `maximum_volume` is added to.
+/// \return the pack of `np`'s parameters and `maximum_volume`.
+
+/// \fn template <class T, class Tag, class Base> CGAL::Named_function_parameters<bool, internal_np::preserve_surface_t, CGAL::Named_function_parameters<T, Tag, Base> > preserve_surface(bool v, const CGAL::Named_function_parameters<T, Tag, Base>& np)
+/// \brief Appends `preserve_surface` to the named-parameter pack `np`: `preserve_surface(v, np)` is
+/// `np` plus `preserve_surface(v)`.
+/// \tparam T,Tag,Base the type of the pack `np` (deduced).
+/// \param v whether to preserve the surface; see the single-argument overload.
+/// \param np the parameters `preserve_surface` is added to.
+/// \return the pack of `np`'s parameters and `preserve_surface`.
+
+/// \fn template <class T, class Tag, class Base> CGAL::Named_function_parameters<bool, internal_np::tetgen_quiet_t, CGAL::Named_function_parameters<T, Tag, Base> > tetgen_quiet(bool v, const CGAL::Named_function_parameters<T, Tag, Base>& np)
+/// \brief Appends `tetgen_quiet` to the named-parameter pack `np`: `tetgen_quiet(v, np)` is `np` plus
+/// `tetgen_quiet(v)`.
+/// \tparam T,Tag,Base the type of the pack `np` (deduced).
+/// \param v whether to silence TetGen; see the single-argument overload.
+/// \param np the parameters `tetgen_quiet` is added to.
+/// \return the pack of `np`'s parameters and `tetgen_quiet`.
+
+/// \fn template <class T, class Tag, class Base> CGAL::Named_function_parameters<std::string, internal_np::tetgen_switches_t, CGAL::Named_function_parameters<T, Tag, Base> > tetgen_switches(std::string v, const CGAL::Named_function_parameters<T, Tag, Base>& np)
+/// \brief Appends `tetgen_switches` to the named-parameter pack `np`: `tetgen_switches(v, np)` is
+/// `np` plus `tetgen_switches(v)`.
+/// \tparam T,Tag,Base the type of the pack `np` (deduced).
+/// \param v the switches; see the single-argument overload.
+/// \param np the parameters `tetgen_switches` is added to.
+/// \return the pack of `np`'s parameters and `tetgen_switches`.
 
 
 } // namespace parameters
 
-/// The sentence for an integer thrown by TetGen 1.5 (its `terminatetetgen` codes).
+/// \brief The sentence for an integer thrown by TetGen 1.5 (its `terminatetetgen` codes).
+///
+/// `tetrahedralize()` puts it in the message of a `tetgen_failed` error; call it to explain a
+/// `Tetrahedralization_error::tetgen_code()` yourself.
+/// \param code TetGen's code: 1 out of memory, 2 internal error, 3 self-intersection, 4 very small
+/// input feature, 5 very close facets, 10 input error.
+/// \return what the code means and, for codes 1 to 5, what to do; "TetGen failed with code N" for
+/// any other code.
 inline std::string tetgen_error_message(int code)
 {
   switch(code)
@@ -142,25 +264,44 @@ struct Epick_point_map
 } // namespace internal
 
 /// \ingroup PkgARAPRef
-/// Tetrahedralizes the inside of the closed triangle surface `surface` with TetGen into `out`.
-/// Surface vertex `v` is tetrahedral vertex `get(vertex_index_map, v)` (the vertex's position in
-/// `vertices(surface)` for the default index map), with the same coordinates; TetGen's Steiner
-/// points follow.
+/// \brief Tetrahedralizes the inside of the closed triangle surface `surface` with TetGen into `out`.
 ///
-/// The surface is checked first (triangles only, finite coordinates, closed, no self-intersection or
-/// degenerate face, with CGAL), so that TetGen never sees an input it is known to fail on; what TetGen
-/// still throws becomes a `Tetrahedralization_error`, never an exit of the process (the library build
-/// of TetGen 1.5 throws an int where the program would call `exit`).
+/// Call it to deform a closed surface as a solid: the result is a mesh for `Volume_deformation_3`
+/// whose first vertices are the surface's (`deform_surface_through_volume()` does all of it in one
+/// call). Surface vertex `v` is tetrahedral vertex `get(vertex_index_map, v)` (the vertex's position
+/// in `vertices(surface)` for the default index map), with the same coordinates (converted to
+/// `double`); TetGen's Steiner points follow.
 ///
-/// \param np the surface's `CGAL::parameters::vertex_point_map` and `vertex_index_map`, and
-/// | name | type | default |
-/// |---|---|---|
-/// | `ARAP::parameters::radius_edge_ratio` | `double` | 2 (TetGen `-q`), 0: no bound |
-/// | `ARAP::parameters::maximum_volume` | `double` | 0: no bound (TetGen `-a`) |
-/// | `ARAP::parameters::preserve_surface` | `bool` | true (TetGen `-Y`) |
-/// | `ARAP::parameters::tetgen_quiet` | `bool` | true (TetGen `-Q`) |
-/// | `ARAP::parameters::tetgen_switches` | `std::string` | built from the above, plus `pzJ` |
-/// \throws Tetrahedralization_error on an unmeshable surface or a TetGen failure; `out` is then unchanged.
+/// The surface is checked first (at least 4 vertices and a face, triangles only, finite coordinates,
+/// closed, no self-intersection or degenerate face, with CGAL), so that TetGen never sees an input it
+/// is known to fail on, and so are the switches (`tetgen_switches_problem()`); what TetGen still
+/// throws becomes a `Tetrahedralization_error`, never an exit of the process (the library build of
+/// TetGen 1.5 throws an int where the program would call `exit`). TetGen's output is checked too: it
+/// must keep every surface vertex at its index, unmoved, and in at least one tetrahedron
+/// (`surface_changed` otherwise).
+///
+/// \tparam TriangleMesh a model of CGAL's `VertexListGraph`, `HalfedgeListGraph` and `FaceListGraph`,
+/// e.g. `CGAL::Surface_mesh`; it is checked to have triangle faces.
+/// \tparam Point the point type of the tetrahedral mesh, constructible from three `double`s.
+/// \tparam NamedParameters a sequence of named parameters (deduced).
+/// \param surface the closed triangle surface; it is only read.
+/// \param out receives the tetrahedral mesh, replacing its content; unchanged if an exception is thrown.
+/// \param np optional named parameters:
+/// | name | type | default | meaning |
+/// |---|---|---|---|
+/// | `CGAL::parameters::vertex_point_map` | readable map vertex -> point, with `p[0]`, `p[1]`, `p[2]` convertible by `CGAL::to_double` | `get(CGAL::vertex_point, surface)` | the surface's positions |
+/// | `CGAL::parameters::vertex_index_map` | readable map vertex -> `std::size_t` in `[0, num_vertices(surface))` | the mesh's, initialized if needed | surface vertex `v` is tetrahedral vertex `get(vertex_index_map, v)` |
+/// | `ARAP::parameters::radius_edge_ratio` | `double` | 2 | TetGen `-q`: bound on the radius-edge ratio; 0: none |
+/// | `ARAP::parameters::maximum_volume` | `double` | 0 (none) | TetGen `-a`: bound on the volume of a tetrahedron |
+/// | `ARAP::parameters::preserve_surface` | `bool` | true | TetGen `-Y`: no Steiner point on the surface |
+/// | `ARAP::parameters::tetgen_quiet` | `bool` | true | TetGen `-Q`: no output on stdout |
+/// | `ARAP::parameters::tetgen_switches` | `std::string` | built from the above: `pzJ`, then `Y`, `q<ratio>`, `a<volume>`, `Q` as they apply (`pzJYq2Q` by default) | the whole switch string, used as is instead |
+///
+/// \return the switches used, the number of surface vertices, of vertices and of tetrahedra of `out`,
+/// and the time TetGen took.
+/// \pre the vertex index map gives the vertices distinct indices in `[0, num_vertices(surface))`.
+/// \throws Tetrahedralization_error on an unmeshable surface, refused switches or a TetGen failure
+/// (`Tetrahedralization_error::reason()` says which); `out` is then unchanged.
 template <class TriangleMesh, class Point, class NamedParameters = CGAL::parameters::Default_named_parameters>
 Tetrahedralization_report tetrahedralize(const TriangleMesh& surface, Tetrahedral_mesh_3<Point>& out,
                                          const NamedParameters& np = CGAL::parameters::default_values())
@@ -233,6 +374,58 @@ Tetrahedralization_report tetrahedralize(const TriangleMesh& surface, Tetrahedra
     if(choose_parameter(get_parameter(np, internal_np::tetgen_quiet), true))
       s << 'Q';
     switches = s.str();
+  }
+
+  // Checked before the surface's coordinates are copied: some switch strings abort TetGen's process.
+  if(const std::string problem = tetgen_switches_problem(switches); !problem.empty())
+    throw Error(Error::invalid_switches, "tetrahedralize: " + problem);
+
+  // TetGen 1.5 merges points closer than its tolerance times the longest side of the bounding box;
+  // a shorter edge makes it fail, and its clean-up after that failure can crash the process (seen
+  // on a surface spanning 1e31 with unit edges). Refused here, with the numbers.
+  {
+    double epsilon = 1e-8;
+    const std::size_t t = switches.find('T');
+    if(t != std::string::npos && t + 1 < switches.size())
+    {
+      const double given = std::strtod(switches.c_str() + t + 1, nullptr);
+      if(given > 0)
+        epsilon = given;
+    }
+    double lo[3], hi[3];
+    for(int k = 0; k < 3; ++k)
+      lo[k] = hi[k] = coordinates[std::size_t(k)];
+    for(std::size_t i = 0; i < n; ++i)
+      for(std::size_t k = 0; k < 3; ++k)
+      {
+        lo[k] = (std::min)(lo[k], coordinates[3 * i + k]);
+        hi[k] = (std::max)(hi[k], coordinates[3 * i + k]);
+      }
+    const double longest = (std::max)({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]});
+    double shortest = std::numeric_limits<double>::infinity();
+    std::size_t a = 0, b = 0;
+    for(halfedge_descriptor h : halfedges(surface))
+    {
+      const std::size_t i = static_cast<std::size_t>(get(vim, source(h, surface)));
+      const std::size_t j = static_cast<std::size_t>(get(vim, target(h, surface)));
+      double d2 = 0;
+      for(std::size_t k = 0; k < 3; ++k)
+        d2 += (coordinates[3 * i + k] - coordinates[3 * j + k]) * (coordinates[3 * i + k] - coordinates[3 * j + k]);
+      if(std::sqrt(d2) < shortest)
+      {
+        shortest = std::sqrt(d2);
+        a = i;
+        b = j;
+      }
+    }
+    if(!(shortest > epsilon * longest))
+    {
+      std::ostringstream m;
+      m << "tetrahedralize: the edge from vertex " << a << " to vertex " << b << " is " << shortest
+        << " long, not more than TetGen's tolerance " << epsilon << " times the bounding box's longest side "
+        << longest << "; TetGen cannot mesh it: remove the tiny edges or the far-away vertices";
+      throw Error(Error::below_tolerance, m.str());
+    }
   }
 
   tetgenio in, result;

@@ -22,6 +22,12 @@ class Spd_factorization
 public:
   typedef Eigen::SparseMatrix<double> Matrix;
 
+#if defined(ARAP_HAS_CHOLMOD)
+  // A matrix that is not positive definite is an answer here (the solver falls back to LU and
+  // reports it), not something for CHOLMOD to print on stderr.
+  Spd_factorization() { m_cholmod.cholmod().print = 0; }
+#endif
+
   /// `A`: the upper triangle of the matrix. False if it is not (numerically) positive definite.
   bool compute(const Matrix& A)
   {
