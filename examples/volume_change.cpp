@@ -4,7 +4,8 @@
 // How much each energy changes the enclosed volume of a closed surface: the Botsch & Sorkine 2008
 // cactus and cylinder, deformed by their handle transform with the three surface energies
 // (Surface_deformation_3) and the four volume energies (deform_surface_through_volume), all with
-// the same stopping rule. Prints a markdown table, as in doc/volume.md.
+// the same stopping rule; tet spokes and tet spokes-and-rims also with their negative weights
+// clamped (ARAP::Negative_weights::clamp). Prints a markdown table, as in doc/volume.md.
 //
 //   volume_change [data_dir] [max_iterations=2000] [tolerance=1e-4]
 
@@ -91,11 +92,13 @@ static Row surface_row(Problem p, unsigned iterations, double tolerance)
 }
 
 template <class EnergyTag>
-static Row volume_row(Problem p, unsigned iterations, double tolerance)
+static Row volume_row(Problem p, unsigned iterations, double tolerance,
+                      ARAP::Negative_weights negative_weights = ARAP::Negative_weights::keep)
 {
   const ARAP::Through_volume_report r = ARAP::deform_surface_through_volume<EnergyTag>(
     p.surface, p.roi, p.controls, p.targets,
-    ARAP::parameters::tolerance(tolerance, CGAL::parameters::number_of_iterations(iterations)));
+    ARAP::parameters::negative_weights(
+      negative_weights, ARAP::parameters::tolerance(tolerance, CGAL::parameters::number_of_iterations(iterations))));
   Row row;
   row.seconds = r.tetgen_seconds + r.deform_seconds;
   row.volume = CGAL::Polygon_mesh_processing::volume(p.surface);
@@ -126,7 +129,11 @@ int main(int argc, char** argv)
     print(ARAP::Spokes_and_rims_tag::name(), surface_row<ARAP::Spokes_and_rims_tag>(problem, iterations, tolerance));
     print(ARAP::SR_ARAP_tag::name(), surface_row<ARAP::SR_ARAP_tag>(problem, iterations, tolerance));
     print(ARAP::Tet_spokes_tag::name(), volume_row<ARAP::Tet_spokes_tag>(problem, iterations, tolerance));
+    print("tet-spokes, clamped weights",
+          volume_row<ARAP::Tet_spokes_tag>(problem, iterations, tolerance, ARAP::Negative_weights::clamp));
     print(ARAP::Tet_spokes_and_rims_tag::name(), volume_row<ARAP::Tet_spokes_and_rims_tag>(problem, iterations, tolerance));
+    print("tet-spokes-and-rims, clamped weights",
+          volume_row<ARAP::Tet_spokes_and_rims_tag>(problem, iterations, tolerance, ARAP::Negative_weights::clamp));
     print(ARAP::Tet_elements_tag::name(), volume_row<ARAP::Tet_elements_tag>(problem, iterations, tolerance));
     print(ARAP::Tet_SR_ARAP_tag::name(), volume_row<ARAP::Tet_SR_ARAP_tag>(problem, iterations, tolerance));
   }

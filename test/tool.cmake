@@ -58,3 +58,25 @@ foreach(case IN LISTS ARAP_TOOL_TEST_CASES)
                    -P ${CMAKE_CURRENT_LIST_DIR}/tool/tool_test.cmake)
   set_tests_properties(tool_${case} PROPERTIES LABELS tool TIMEOUT 60)
 endforeach()
+
+# The tool under valgrind's memcheck (test/tool/memcheck.cmake): a surface run, a run through the
+# volume, a run that fails on its input. Labelled memcheck; a few minutes in all.
+find_program(ARAP_VALGRIND valgrind)
+function(arap_add_memcheck name status)
+  string(JOIN "|" arguments ${ARGN}) # a list separator that survives the command line
+  add_test(NAME tool_memcheck_${name}
+           COMMAND ${CMAKE_COMMAND} -DVALGRIND=${ARAP_VALGRIND} -DTOOL=$<TARGET_FILE:arap_deform>
+                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/memcheck/${name} -DEXPECT=${status} "-DARGS=${arguments}"
+                   -P ${CMAKE_CURRENT_LIST_DIR}/tool/memcheck.cmake)
+  set_tests_properties(tool_memcheck_${name} PROPERTIES LABELS "tool;memcheck" TIMEOUT 900)
+endfunction()
+if(ARAP_VALGRIND)
+  set(cactus ${PROJECT_SOURCE_DIR}/data/botsch08/cactus)
+  arap_add_memcheck(surface 0 ${cactus}.off --iterations 5 --out out.off --stats out.json --quiet)
+  arap_add_memcheck(failure 3 ${cactus}.off --sel ${PROJECT_SOURCE_DIR}/data/botsch08/bar.sel --out out.off --quiet)
+  if(TARGET ARAP::TetGen_support)
+    arap_add_memcheck(volume 0 ${cactus}.off --energy tet-spokes-and-rims --iterations 5 --out out.off --quiet)
+  endif()
+else()
+  message(STATUS "valgrind not found: no memcheck tests of arap_deform")
+endif()
