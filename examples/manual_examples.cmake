@@ -21,6 +21,6 @@ foreach(example ${ARAP_MANUAL_EXAMPLES})
   target_compile_definitions(${example} PRIVATE ARAP_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
   if(BUILD_TESTING OR ARAP_BUILD_TESTS)
     add_test(NAME example_${example} COMMAND ${example})
-    set_tests_properties(example_${example} PROPERTIES TIMEOUT 60 LABELS example)
+    set_tests_properties(example_${example} PROPERTIES TIMEOUT 900 LABELS example) # generous: sanitizer builds run 10-20x slower
   endif()
 endforeach()

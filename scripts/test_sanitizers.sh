@@ -2,7 +2,10 @@
 # The whole test suite built with AddressSanitizer and UndefinedBehaviorSanitizer (g++), in
 # build-sanitize/ (or $ARAP_SANITIZE_BUILD_DIR). Any sanitizer report fails the test that caused it.
 # Arguments go to CTest. The manual and the install test build no project code, and valgrind cannot
-# run instrumented binaries: those are left out.
+# run instrumented binaries: those are left out. So are, unless ARAP_SANITIZE_ALL=1, the
+# CGAL-equality tests on the four Botsch08 models (Botsch08/...): they spend their time in CGAL's own
+# deformation, which runs 10-20x slower instrumented (over an hour in all on 2 cores), and the code of
+# ours they run is run here by the Session, Sre_arap, Invariants and tool tests on the same models.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${ARAP_SANITIZE_BUILD_DIR:-$root/build-sanitize}"
@@ -18,4 +21,6 @@ cmake --build "$build" -j "$jobs"
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1${ASAN_OPTIONS:+:$ASAN_OPTIONS}"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1${UBSAN_OPTIONS:+:$UBSAN_OPTIONS}"
 export LSAN_OPTIONS="suppressions=$root/test/sanitizers/lsan.supp${LSAN_OPTIONS:+:$LSAN_OPTIONS}"
-ctest --test-dir "$build" -j "$jobs" --output-on-failure -E "^(install_and_consume|manual)$" -LE memcheck "$@"
+exclude="^(install_and_consume|manual)$"
+[ "${ARAP_SANITIZE_ALL:-0}" = 1 ] || exclude="^(install_and_consume|manual)$|^Botsch08/"
+ctest --test-dir "$build" -j "$jobs" --output-on-failure -E "$exclude" -LE memcheck "$@"

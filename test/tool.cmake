@@ -15,7 +15,7 @@ if(nlohmann_json_FOUND)
   target_compile_definitions(test_arap_deform_io PRIVATE ARAP_TOOL_WITH_NLOHMANN_JSON)
 endif()
 gtest_discover_tests(test_arap_deform_io TEST_PREFIX "tool_io." DISCOVERY_TIMEOUT 60
-                     PROPERTIES LABELS tool TIMEOUT 60)
+                     PROPERTIES LABELS tool TIMEOUT 300)
 
 # The tool itself, one process per case; tool/tool_test.cmake writes each case's fixtures.
 if(CMAKE_VERSION VERSION_LESS 3.19)
@@ -56,7 +56,7 @@ foreach(case IN LISTS ARAP_TOOL_TEST_CASES)
            COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:arap_deform> -DDATA=${PROJECT_SOURCE_DIR}/data
                    -DWORK=${CMAKE_CURRENT_BINARY_DIR}/tool/${case} -DCASE=${case}
                    -P ${CMAKE_CURRENT_LIST_DIR}/tool/tool_test.cmake)
-  set_tests_properties(tool_${case} PROPERTIES LABELS tool TIMEOUT 60)
+  set_tests_properties(tool_${case} PROPERTIES LABELS tool TIMEOUT 600) # sanitizer builds run 10-20x slower
 endforeach()
 
 # The tool under valgrind's memcheck (test/tool/memcheck.cmake): a surface run, a run through the
