@@ -892,6 +892,37 @@ TEST(Strong_guarantee, non_finite_target)
                           [&] { d.set_target_position(interior_vertex(), Point(2, 2, 1)); }, false);
 }
 
+TEST(Strong_guarantee, roi_shrink_with_a_non_finite_target)
+{
+  // The ROI loses its x = 2 column while the target becomes NaN: the failing deform() moves nothing,
+  // not even the vertices that left the ROI (they go back to rest once a deform() succeeds).
+  Mesh g = grid();
+  const std::vector<Point> rest = positions(g);
+  ARAP::Surface_deformation_3<Mesh> d(g);
+  left_roi(d, g);
+  ASSERT_TRUE(d.deform(5, 0));
+  const std::vector<Point> deformed = positions(g);
+  std::vector<Mesh::Vertex_index> leaving;
+  for(auto v : vertices(g))
+    if(d.is_roi_vertex(v) && rest[v.idx()].x() == 2 && v != interior_vertex())
+      leaving.push_back(v);
+  ASSERT_FALSE(leaving.empty());
+  bool moved = false;
+  for(auto v : leaving)
+  {
+    moved = moved || deformed[v.idx()] != rest[v.idx()];
+    d.erase_roi_vertex(v);
+  }
+  ASSERT_TRUE(moved);
+  d.set_target_position(interior_vertex(), Point(std::numeric_limits<double>::quiet_NaN(), 0, 0));
+  EXPECT_FALSE(d.deform(5, 0));
+  EXPECT_TRUE(same_bits(deformed, positions(g)));
+  d.set_target_position(interior_vertex(), Point(2, 2, 1));
+  ASSERT_TRUE(d.deform(5, 0)) << d.last_report().message;
+  for(auto v : leaving)
+    EXPECT_EQ(g.point(v), rest[v.idx()]);
+}
+
 // --- The one-off function ---------------------------------------------------------------------------
 
 TEST(One_off, equals_the_stateful_class_and_throws_on_bad_input)

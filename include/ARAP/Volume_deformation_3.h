@@ -266,16 +266,10 @@ public:
   /// `last_report()` says why.
   bool preprocess()
   {
-    region_of_solution();
-    if(m_need_factorization)
-    {
-      m_need_factorization = false;
-      m_report = build_and_factor();
-      m_last_preprocess_successful = bool(m_report);
-    }
-    if(m_last_preprocess_successful)
-      apply_pending_resets();
-    return m_last_preprocess_successful;
+    if(!prepare())
+      return false;
+    apply_pending_resets();
+    return true;
   }
 
   /// \brief Sets the target of control vertex `vd`: where the next `deform()` puts it.
@@ -386,7 +380,8 @@ public:
   /// which).
   bool deform(unsigned int iterations, double tolerance)
   {
-    if(!preprocess())
+    // The vertices that left the ROI go back to rest only if the whole call succeeds.
+    if(!prepare())
       return false;
     for(std::size_t i = 0; i < m_ros.size(); ++i)
       if(!m_solution[i].allFinite())
@@ -403,6 +398,7 @@ public:
       return false;
     }
     m_report = Deformation_report::ok();
+    apply_pending_resets();
     for(std::size_t i = 0; i < m_ros.size(); ++i)
       if(m_is_roi[id(m_ros[i])])
         put(m_vpm, m_ros[i], to_point(m_solution[i]));
@@ -708,6 +704,19 @@ private:
       else
         m_original[i] = m_solution[i] = rest_or_current(vd);
     }
+  }
+
+  // preprocess() but for the pending resets: the region, and the factorization if it is out of date.
+  bool prepare()
+  {
+    region_of_solution();
+    if(m_need_factorization)
+    {
+      m_need_factorization = false;
+      m_report = build_and_factor();
+      m_last_preprocess_successful = bool(m_report);
+    }
+    return m_last_preprocess_successful;
   }
 
   // The rest position of a vertex waiting for its reset, else its current position.
