@@ -564,6 +564,106 @@ TEST(Solver, accepts_a_cgal_closest_rotation_traits_model)
   EXPECT_LE(max_deviation(positions(a), positions(b)) / bbox_diagonal(m.mesh), 1e-9);
 }
 
+TEST(Solver, parallel_triangular_solves_solve_the_system_and_do_not_depend_on_the_thread_count)
+{
+  // A triangulated 150 x 150 grid Laplacian, plus a small diagonal shift: large enough for the
+  // elimination tree to be split into parallel bins.
+  const int N = 150, n = N * N;
+  std::vector<Eigen::Triplet<double>> t;
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> weight(0.5, 2.0);
+  std::vector<double> diagonal(std::size_t(n), 1e-3);
+  const int steps[3][2] = {{1, 0}, {0, 1}, {1, 1}};
+  for(int i = 0; i < N; ++i)
+    for(int j = 0; j < N; ++j)
+      for(const auto& s : steps)
+        if(i + s[0] < N && j + s[1] < N)
+        {
+          const int a = i * N + j, b = (i + s[0]) * N + j + s[1];
+          const double w = weight(random);
+          t.emplace_back(a, b, -w);
+          diagonal[std::size_t(a)] += w;
+          diagonal[std::size_t(b)] += w;
+        }
+  for(int a = 0; a < n; ++a)
+    t.emplace_back(a, a, diagonal[std::size_t(a)]);
+  Eigen::SparseMatrix<double> U(n, n);
+  U.setFromTriplets(t.begin(), t.end());
+  const Eigen::SparseMatrix<double> A = U.selfadjointView<Eigen::Upper>();
+  const Eigen::MatrixXd b = Eigen::MatrixXd::Random(n, 3);
+
+  std::vector<std::vector<ARAP::internal::Padded_row3>> solutions;
+  for(unsigned threads : {1u, 2u, 3u, 0u})
+  {
+    ARAP::internal::Spd_factorization f;
+    ASSERT_TRUE(f.compute(U, threads));
+    if(threads != 1 && ARAP::internal::default_thread_count() > 1)
+    {
+      EXPECT_GE(f.parallel_bins(), 2u) << threads << " threads";
+    }
+    std::vector<ARAP::internal::Padded_row3> x(static_cast<std::size_t>(n));
+    for(int u = 0; u < n; ++u)
+      x[f.position()[std::size_t(u)]] = {{b(u, 0), b(u, 1), b(u, 2), 0.0}};
+    f.solve_in_place(x);
+    Eigen::MatrixXd X(n, 3);
+    for(int u = 0; u < n; ++u)
+      for(int c = 0; c < 3; ++c)
+        X(u, c) = x[f.position()[std::size_t(u)]].v[c];
+    EXPECT_LE((A * X - b).norm() / b.norm(), 1e-12) << threads << " threads";
+    solutions.push_back(x);
+  }
+  // Every row is computed by the same operations whichever thread runs it.
+  for(std::size_t s = 1; s < solutions.size(); ++s)
+    for(int k = 0; k < n; ++k)
+      for(int c = 0; c < 3; ++c)
+        ASSERT_EQ(solutions[s][std::size_t(k)].v[c], solutions[0][std::size_t(k)].v[c]);
+
+  // A 3D grid (27-point neighbourhood, 8,000 unknowns): a dense factor as tetrahedral meshes give,
+  // which the CHOLMOD build keeps and solves with CHOLMOD.
+  {
+    const int M = 20, m3 = M * M * M;
+    std::vector<Eigen::Triplet<double>> t3;
+    std::vector<double> d3(std::size_t(m3), 1e-3);
+    for(int i = 0; i < M; ++i)
+      for(int j = 0; j < M; ++j)
+        for(int k = 0; k < M; ++k)
+          for(int s = 1; s < 8; ++s)
+          {
+            const int di = s & 1, dj = (s >> 1) & 1, dk = (s >> 2) & 1;
+            if(i + di >= M || j + dj >= M || k + dk >= M)
+              continue;
+            const int a = (i * M + j) * M + k, c = ((i + di) * M + j + dj) * M + k + dk;
+            const double w = weight(random);
+            t3.emplace_back(a, c, -w);
+            d3[std::size_t(a)] += w;
+            d3[std::size_t(c)] += w;
+          }
+    for(int a = 0; a < m3; ++a)
+      t3.emplace_back(a, a, d3[std::size_t(a)]);
+    Eigen::SparseMatrix<double> U3(m3, m3);
+    U3.setFromTriplets(t3.begin(), t3.end());
+    const Eigen::SparseMatrix<double> A3 = U3.selfadjointView<Eigen::Upper>();
+    const Eigen::MatrixXd b3 = Eigen::MatrixXd::Random(m3, 3);
+    ARAP::internal::Spd_factorization f3;
+    ASSERT_TRUE(f3.compute(U3, 0));
+    std::vector<ARAP::internal::Padded_row3> x(static_cast<std::size_t>(m3));
+    for(int u = 0; u < m3; ++u)
+      x[f3.position()[std::size_t(u)]] = {{b3(u, 0), b3(u, 1), b3(u, 2), 0.0}};
+    f3.solve_in_place(x);
+    Eigen::MatrixXd X(m3, 3);
+    for(int u = 0; u < m3; ++u)
+      for(int c = 0; c < 3; ++c)
+        X(u, c) = x[f3.position()[std::size_t(u)]].v[c];
+    EXPECT_LE((A3 * X - b3).norm() / b3.norm(), 1e-12);
+  }
+
+  // Not positive definite: refused, so that the solver can fall back to LU.
+  Eigen::SparseMatrix<double> indefinite = U;
+  indefinite.coeffRef(n / 2, n / 2) = -1.0;
+  ARAP::internal::Spd_factorization f;
+  EXPECT_FALSE(f.compute(indefinite, 0));
+}
+
 // --- Weights ----------------------------------------------------------------------------------------
 
 TEST(Weights, user_weight_map_with_cotangents_equals_default_and_uniform_differs)

@@ -85,7 +85,8 @@ struct Solver_options
   Acceleration acceleration = Acceleration::none;
   /// Number of previous rounds Anderson acceleration combines.
   unsigned anderson_depth = 5;
-  /// Threads of the local step and of the right-hand side: 0 uses every core, 1 the calling thread.
+  /// Threads of the local step, the right-hand side and the triangular solves: 0 uses every core, 1
+  /// the calling thread.
   /// The result does not depend on it.
   unsigned threads = 0;
   /// Update order of the smooth-rotation term (ignored by energies without one).
@@ -239,7 +240,7 @@ public:
     if(!m_free_points.empty())
     {
       m_llt = std::make_unique<internal::Spd_factorization>();
-      if(!m_llt->compute(U))
+      if(!m_llt->compute(U, m_options.threads))
       {
         m_llt.reset();
         m_use_lu = true;
@@ -266,27 +267,8 @@ public:
   /// \pre `is_factored()`.
   bool global_step(Positions& q, const Rotations& R) const
   {
-    const std::size_t nf = m_free_points.size();
-    if(nf == 0)
-      return true;
-    Eigen::MatrixXd b(static_cast<Eigen::Index>(nf), 3);
-    internal::parallel_chunks(nf, m_options.threads, [&](std::size_t begin, std::size_t end) {
-      for(std::size_t f = begin; f < end; ++f)
-      {
-        Vector3 acc = Vector3::Zero();
-        for(std::size_t t = m_gather_offsets[f]; t < m_gather_offsets[f + 1]; ++t)
-          acc.noalias() += R[m_gather[t].cell] * m_gather[t].rest;
-        for(Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(m_coupling, Eigen::Index(f)); it; ++it)
-          acc.noalias() += it.value() * q[std::size_t(it.col())];
-        b.row(Eigen::Index(f)) = acc.transpose();
-      }
-    });
-    const Eigen::MatrixXd x = m_use_lu ? Eigen::MatrixXd(m_lu->solve(b)) : Eigen::MatrixXd(m_llt->solve(b));
-    if(!x.allFinite())
-      return false;
-    for(std::size_t f = 0; f < nf; ++f)
-      q[m_free_points[f]] = x.row(Eigen::Index(f)).transpose();
-    return true;
+    std::vector<internal::Padded_row3> work;
+    return solve_positions(q, R, work);
   }
 
   /// \brief One local step: every cell's rotation becomes the closest rotation to its covariance.
@@ -416,11 +398,12 @@ public:
     Run_report report;
     Positions work_q = q;
     Rotations work_R = R;
+    std::vector<internal::Padded_row3> work;
     const bool cgal_rule = m_options.smooth_update == Smooth_rotation_update::gauss_seidel;
     double energy_this = 0, energy_last = 0;
     for(unsigned ite = 0; ite < iterations; ++ite)
     {
-      if(!global_step(work_q, work_R))
+      if(!solve_positions(work_q, work_R, work))
       {
         report.status = Deformation_report::failure(Deformation_status::non_finite_result,
                                                     "the linear solve produced a non-finite position at iteration " +
@@ -488,6 +471,7 @@ public:
     Run_report report;
     Positions work_q = q;
     Rotations work_R = R;
+    std::vector<internal::Padded_row3> work;
     auto fail = [&](unsigned ite) {
       report.status = Deformation_report::failure(Deformation_status::non_finite_result,
                                                   "the linear solve produced a non-finite position at iteration " +
@@ -503,7 +487,7 @@ public:
     };
 
     // A plain first round: the rotations then belong to the positions.
-    if(!global_step(work_q, work_R))
+    if(!solve_positions(work_q, work_R, work))
       return fail(1);
     double fitting = 0;
     local_step(work_q, work_R, &fitting);
@@ -532,7 +516,7 @@ public:
     for(unsigned ite = 1; ite < iterations; ++ite)
     {
       candidate_q = work_q;
-      if(!global_step(candidate_q, work_R))
+      if(!solve_positions(candidate_q, work_R, work))
         return fail(ite + 1);
       const Eigen::VectorXd g = gather(candidate_q);
       const Eigen::VectorXd f = g - x;
@@ -602,6 +586,67 @@ private:
     std::uint32_t cell;
     Vector3 rest;
   };
+
+  // global_step() with a work buffer owned by the caller, so that the rounds of run() do not allocate.
+  bool solve_positions(Positions& q, const Rotations& R, std::vector<internal::Padded_row3>& work) const
+  {
+    const std::size_t nf = m_free_points.size();
+    if(nf == 0)
+      return true;
+    if(m_use_lu)
+      return global_step_lu(q, R);
+    work.resize(nf);
+    const std::vector<std::uint32_t>& row_of = m_llt->position();
+    internal::parallel_chunks(nf, m_options.threads, [&](std::size_t begin, std::size_t end) {
+      for(std::size_t f = begin; f < end; ++f)
+      {
+        const Vector3 acc = right_hand_side(f, q, R);
+        internal::Padded_row3& b = work[row_of[f]];
+        b.v[0] = acc.x();
+        b.v[1] = acc.y();
+        b.v[2] = acc.z();
+        b.v[3] = 0.0;
+      }
+    });
+    m_llt->solve_in_place(work);
+    for(const internal::Padded_row3& x : work)
+      if(!(std::isfinite(x.v[0]) && std::isfinite(x.v[1]) && std::isfinite(x.v[2])))
+        return false;
+    for(std::size_t f = 0; f < nf; ++f)
+    {
+      const internal::Padded_row3& x = work[row_of[f]];
+      q[m_free_points[f]] = Vector3(x.v[0], x.v[1], x.v[2]);
+    }
+    return true;
+  }
+
+  // Row f of the right-hand side: sum_c R_c v_fc plus the coupling to the constrained points.
+  Vector3 right_hand_side(std::size_t f, const Positions& q, const Rotations& R) const
+  {
+    Vector3 acc = Vector3::Zero();
+    for(std::size_t t = m_gather_offsets[f]; t < m_gather_offsets[f + 1]; ++t)
+      acc.noalias() += R[m_gather[t].cell] * m_gather[t].rest;
+    for(Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(m_coupling, Eigen::Index(f)); it; ++it)
+      acc.noalias() += it.value() * q[std::size_t(it.col())];
+    return acc;
+  }
+
+  // The global step through the LU factorization of an indefinite Laplacian.
+  bool global_step_lu(Positions& q, const Rotations& R) const
+  {
+    const std::size_t nf = m_free_points.size();
+    Eigen::MatrixXd b(static_cast<Eigen::Index>(nf), 3);
+    internal::parallel_chunks(nf, m_options.threads, [&](std::size_t begin, std::size_t end) {
+      for(std::size_t f = begin; f < end; ++f)
+        b.row(Eigen::Index(f)) = right_hand_side(f, q, R).transpose();
+    });
+    const Eigen::MatrixXd x = m_lu->solve(b);
+    if(!x.allFinite())
+      return false;
+    for(std::size_t f = 0; f < nf; ++f)
+      q[m_free_points[f]] = x.row(Eigen::Index(f)).transpose();
+    return true;
+  }
 
   template <class F>
   double sum_per_cell(const F& f) const

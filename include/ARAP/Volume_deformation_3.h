@@ -783,7 +783,7 @@ private:
     std::vector<char> is_free(m_points.size(), 0);
     for(std::size_t i = 0; i < m_ros.size(); ++i)
       is_free[i] = is_roi_vertex(m_ros[i]) && !is_control_vertex(m_ros[i]);
-    Deformation_report r = m_solver.factor(terms, m_original, is_free);
+    Deformation_report r = m_solver.factor(std::move(terms), m_original, is_free);
     if(!r && r.status == Deformation_status::unconstrained_region)
     {
       r.index = id(m_points[r.index]);

@@ -4,50 +4,141 @@
 #ifndef ARAP_INTERNAL_SPD_FACTORIZATION_H
 #define ARAP_INTERNAL_SPD_FACTORIZATION_H
 
+#include <ARAP/internal/parallel.h>
+
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 
 #if defined(ARAP_HAS_CHOLMOD)
-#include <Eigen/CholmodSupport>
+#include <cholmod.h>
 #endif
+
+#include <algorithm>
+#include <cmath>
+#include <new>
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <vector>
 
 namespace ARAP {
 namespace internal {
 
-/// Cholesky factorization of the reduced Laplacian: CHOLMOD's supernodal factorization when the
-/// package was built with it (dense kernels on the supernodes, all three coordinates solved in one
-/// pass over the factor), Eigen's simplicial LLT with AMD ordering otherwise.
+/// One row of a three-column right-hand side, padded to four doubles: the triangular solves move it
+/// with two SSE (or one AVX) operations instead of three scalar ones.
+struct alignas(32) Padded_row3
+{
+  double v[4];
+};
+
+/// \brief Cholesky factorization `P A P^T = L L^T` of the reduced Laplacian, with triangular solves of
+/// our own that run on several threads.
+///
+/// The factorization is CHOLMOD's supernodal one when the package was built with it (dense kernels on
+/// the supernodes), Eigen's simplicial LLT with AMD ordering otherwise. The factor is then kept as two
+/// plain arrays: its columns (for the backward solve) and its rows (for the forward solve), without the
+/// diagonal, so that both solves only gather, never scatter. Rows in disjoint subtrees of the
+/// elimination tree do not read each other, so the solves run the subtrees of a few "bins" in
+/// parallel and the remaining top of the tree (the last separators) after, or before, them.
+///
+/// CHOLMOD's own solve runs on one thread and goes through a BLAS call per supernode, which for the
+/// small supernodes of surface meshes costs more than the arithmetic.
 class Spd_factorization
 {
 public:
   typedef Eigen::SparseMatrix<double> Matrix;
 
-#if defined(ARAP_HAS_CHOLMOD)
-  // A matrix that is not positive definite is an answer here (the solver falls back to LU and
-  // reports it), not something for CHOLMOD to print on stderr.
-  Spd_factorization() { m_cholmod.cholmod().print = 0; }
-#endif
-
-  /// `A`: the upper triangle of the matrix. False if it is not (numerically) positive definite.
-  bool compute(const Matrix& A)
+  /// Factors `A`, given by its upper triangle, and plans solves on `threads` threads (0: all the
+  /// machine has). False if `A` is not (numerically) positive definite.
+  bool compute(const Matrix& A, unsigned threads)
   {
-#if defined(ARAP_HAS_CHOLMOD)
-    m_cholmod.compute(A);
-    return m_cholmod.info() == Eigen::Success;
-#else
-    m_llt.compute(A);
-    return m_llt.info() == Eigen::Success;
-#endif
+    clear();
+    m_threads = threads;
+    Matrix U = A;
+    U.makeCompressed();
+    const std::size_t n = std::size_t(U.rows());
+    m_size = n;
+    if(n == 0)
+      return true;
+    if(!factorize(U))
+    {
+      clear();
+      return false;
+    }
+    if(!kept_cholmod_factor())
+    {
+      if(m_row_offsets.empty())
+        transpose();
+      plan();
+    }
+    return true;
   }
 
-  Eigen::MatrixXd solve(const Eigen::MatrixXd& b) const
+  Spd_factorization() = default;
+  Spd_factorization(const Spd_factorization&) = delete;
+  Spd_factorization& operator=(const Spd_factorization&) = delete;
+  ~Spd_factorization() { clear(); }
+
+  /// Number of unknowns.
+  std::size_t size() const { return m_size; }
+
+  /// Nonzeros of `L`, diagonal included (in the solves' own arrays; 0 when CHOLMOD's factor is kept).
+  std::size_t factor_nonzeros() const
   {
-#if defined(ARAP_HAS_CHOLMOD)
-    return m_cholmod.solve(b);
-#else
-    return m_llt.solve(b);
-#endif
+    std::size_t nnz = m_inv_diagonal.size();
+    for(const Column_view& c : m_columns)
+      nnz += c.count;
+    return nnz;
   }
+
+  /// `position()[f]`: the row of unknown `f` in the permuted system that `solve_in_place()` solves.
+  const std::vector<std::uint32_t>& position() const { return m_position; }
+
+  /// Solves `L L^T x = b` in place: `x` holds `P b` (row `position()[f]` for unknown `f`) on entry and
+  /// `P x` on exit. Lane 3 of each row is carried along and never read by the caller.
+  void solve_in_place(std::vector<Padded_row3>& x) const
+  {
+    typedef Eigen::Map<Eigen::Vector4d, Eigen::Aligned32> Row;
+    typedef Eigen::Map<const Eigen::Vector4d, Eigen::Aligned32> Const_row;
+#if defined(ARAP_HAS_CHOLMOD)
+    if(kept_cholmod_factor())
+    {
+      solve_with_cholmod(x);
+      return;
+    }
+#endif
+    Padded_row3* const X = x.data();
+    auto forward = [&](std::uint32_t i) {
+      Eigen::Vector4d a = Const_row(X[i].v);
+      for(std::size_t t = m_row_offsets[i], end = m_row_offsets[i + 1]; t < end; ++t)
+        a.noalias() -= m_row_values[t] * Const_row(X[m_row_columns[t]].v);
+      Row(X[i].v) = a * m_inv_diagonal[i];
+    };
+    auto backward = [&](std::uint32_t j) {
+      const Column_view& c = m_columns[j];
+      Eigen::Vector4d a = Const_row(X[j].v);
+      for(std::uint32_t t = 0; t < c.count; ++t)
+        a.noalias() -= c.values[t] * Const_row(X[c.rows[t]].v);
+      Row(X[j].v) = a * m_inv_diagonal[j];
+    };
+    // Forward: every row reads rows of its own subtree only, so the bins go first and in parallel.
+    run_bins([&](const std::vector<std::uint32_t>& rows) {
+      for(std::uint32_t i : rows)
+        forward(i);
+    });
+    for(std::uint32_t i : m_top)
+      forward(i);
+    // Backward: every column reads its ancestors only, so the top goes first.
+    for(auto it = m_top.rbegin(); it != m_top.rend(); ++it)
+      backward(*it);
+    run_bins([&](const std::vector<std::uint32_t>& columns) {
+      for(auto it = columns.rbegin(); it != columns.rend(); ++it)
+        backward(*it);
+    });
+  }
+
+  /// Number of subtree groups solved in parallel (1: the solves are sequential).
+  std::size_t parallel_bins() const { return m_bins.size(); }
 
   static const char* name()
   {
@@ -59,11 +150,408 @@ public:
   }
 
 private:
+  bool kept_cholmod_factor() const
+  {
 #if defined(ARAP_HAS_CHOLMOD)
-  mutable Eigen::CholmodSupernodalLLT<Matrix, Eigen::Upper> m_cholmod;
+    return m_factor != nullptr && m_columns.empty();
 #else
-  Eigen::SimplicialLLT<Matrix, Eigen::Upper, Eigen::AMDOrdering<int>> m_llt;
+    return false;
 #endif
+  }
+
+  void clear()
+  {
+#if defined(ARAP_HAS_CHOLMOD)
+    if(m_factor)
+    {
+      cholmod_free_factor(&m_factor, &m_common);
+      cholmod_finish(&m_common);
+      m_factor = nullptr;
+    }
+#endif
+    m_size = 0;
+    m_position.clear();
+    m_inv_diagonal.clear();
+    m_columns.clear();
+    m_row_offsets.clear();
+    m_own_rows.clear();
+    m_row_columns.clear();
+    m_own_values.clear();
+    m_row_values.clear();
+    m_bins.clear();
+    m_top.clear();
+  }
+
+#if defined(ARAP_HAS_CHOLMOD)
+  void solve_with_cholmod(std::vector<Padded_row3>& x) const
+  {
+    const std::size_t n = m_size;
+    cholmod_dense* b = cholmod_allocate_dense(n, 3, n, CHOLMOD_REAL, &m_common);
+    if(!b)
+      throw std::bad_alloc();
+    double* bx = static_cast<double*>(b->x);
+    for(std::size_t k = 0; k < n; ++k)
+      for(std::size_t c = 0; c < 3; ++c)
+        bx[c * n + k] = x[k].v[c];
+    cholmod_dense* r = cholmod_solve(CHOLMOD_A, m_factor, b, &m_common);
+    cholmod_free_dense(&b, &m_common);
+    if(!r)
+      throw std::bad_alloc();
+    const double* rx = static_cast<const double*>(r->x);
+    for(std::size_t k = 0; k < n; ++k)
+      for(std::size_t c = 0; c < 3; ++c)
+        x[k].v[c] = rx[c * n + k];
+    cholmod_free_dense(&r, &m_common);
+  }
+#endif
+
+  template <class Body>
+  void run_bins(const Body& body) const
+  {
+    if(m_bins.size() == 1)
+      body(m_bins.front());
+    else if(!m_bins.empty())
+      parallel_tasks(m_bins.size(), m_threads, [&](std::size_t b) { body(m_bins[b]); });
+  }
+
+  // Fills the columns of L (without the diagonal), the inverted diagonal and the permutation.
+  bool factorize(const Matrix& U)
+  {
+    const std::size_t n = std::size_t(U.rows());
+#if defined(ARAP_HAS_CHOLMOD)
+    cholmod_common& c = m_common;
+    cholmod_start(&c);
+    c.print = 0; // a matrix that is not positive definite is an answer here, not a message on stderr
+    c.supernodal = CHOLMOD_SUPERNODAL;
+    // AMD only: CHOLMOD's default also tries METIS when AMD's fill is high, as it is on every surface
+    // mesh, which costs more time than it saves (see doc/benchmarks.md).
+    c.nmethods = 1;
+    c.method[0].ordering = CHOLMOD_AMD;
+    c.postorder = 1;
+    cholmod_sparse a{};
+    a.nrow = a.ncol = n;
+    a.nzmax = std::size_t(U.nonZeros());
+    a.p = const_cast<int*>(U.outerIndexPtr());
+    a.i = const_cast<int*>(U.innerIndexPtr());
+    a.x = const_cast<double*>(U.valuePtr());
+    a.stype = 1; // upper triangle stored
+    a.itype = CHOLMOD_INT;
+    a.xtype = CHOLMOD_REAL;
+    a.dtype = CHOLMOD_DOUBLE;
+    a.sorted = 1;
+    a.packed = 1;
+    cholmod_factor* L = cholmod_analyze(&a, &c);
+    bool ok = L != nullptr && cholmod_factorize(&a, L, &c) && c.status == CHOLMOD_OK && L->minor == n &&
+              L->is_super && L->xtype == CHOLMOD_REAL;
+    // Dense factors (tetrahedral meshes: hundreds of entries per column, in wide supernodes) stay
+    // CHOLMOD's; surface meshes give narrow supernodes, where the solves below are faster.
+    if(ok && c.lnz > 100.0 * double(n))
+    {
+      m_factor = L;
+      m_position.resize(n);
+      for(std::size_t k = 0; k < n; ++k)
+        m_position[k] = std::uint32_t(k);
+      return true;
+    }
+    if(ok)
+    {
+      // Supernode k: columns super[k] .. super[k+1]-1, rows s[pi[k] .. pi[k+1]) (its own columns
+      // first), values a dense column-major block at x + px[k]. Relaxed supernodes carry explicit zeros:
+      // the columns keep them, the rows drop them.
+      const int* super = static_cast<const int*>(L->super);
+      const int* pi = static_cast<const int*>(L->pi);
+      const int* px = static_cast<const int*>(L->px);
+      const int* rows = static_cast<const int*>(L->s);
+      const double* x = static_cast<const double*>(L->x);
+      const int* Perm = static_cast<const int*>(L->Perm);
+      // Visits the off-diagonal nonzeros (row, column, value) column after column.
+      auto for_each_entry = [&](const auto& visit) {
+        for(std::size_t k = 0; k < L->nsuper; ++k)
+        {
+          const int nrows = pi[k + 1] - pi[k];
+          for(int col = super[k]; col < super[k + 1]; ++col)
+          {
+            const int c0 = col - super[k];
+            const double* v = x + px[k] + std::size_t(c0) * std::size_t(nrows);
+            for(int r = c0 + 1; r < nrows; ++r)
+              if(v[r] != 0.0)
+                visit(std::uint32_t(rows[pi[k] + r]), std::uint32_t(col), v[r]);
+          }
+        }
+      };
+      // The backward solve reads the columns where they are; the forward solve needs the rows.
+      m_position.assign(n, 0);
+      m_inv_diagonal.assign(n, 0.0);
+      m_columns.resize(n);
+      for(std::size_t k = 0; k < L->nsuper; ++k)
+      {
+        const int nrows = pi[k + 1] - pi[k];
+        for(int col = super[k]; col < super[k + 1]; ++col)
+        {
+          const int c0 = col - super[k];
+          const double* v = x + px[k] + std::size_t(c0) * std::size_t(nrows);
+          m_inv_diagonal[std::size_t(col)] = 1.0 / v[c0];
+          m_columns[std::size_t(col)] = Column_view{v + c0 + 1, rows + pi[k] + c0 + 1, std::uint32_t(nrows - c0 - 1)};
+        }
+      }
+      m_row_offsets.assign(n + 1, 0);
+      for_each_entry([&](std::uint32_t i, std::uint32_t, double) { ++m_row_offsets[std::size_t(i) + 1]; });
+      for(std::size_t k = 0; k < n; ++k)
+        m_row_offsets[k + 1] += m_row_offsets[k];
+      m_row_columns.resize(m_row_offsets[n]);
+      m_row_values.resize(m_row_offsets[n]);
+      std::vector<std::size_t> fill(m_row_offsets.begin(), m_row_offsets.end() - 1);
+      for_each_entry([&](std::uint32_t i, std::uint32_t j, double v) {
+        const std::size_t t = fill[i]++;
+        m_row_columns[t] = j;
+        m_row_values[t] = v;
+      });
+      for(std::size_t k = 0; k < n; ++k)
+        m_position[std::size_t(Perm[k])] = std::uint32_t(k);
+    }
+    if(ok)
+    {
+      m_factor = L;
+      return true;
+    }
+    if(L)
+      cholmod_free_factor(&L, &c);
+    cholmod_finish(&c);
+    return false;
+#else
+    Eigen::SimplicialLLT<Matrix, Eigen::Upper, Eigen::AMDOrdering<int>> llt(U);
+    if(llt.info() != Eigen::Success)
+      return false;
+    const Matrix& L = llt.matrixL().nestedExpression();
+    m_position.assign(n, 0);
+    m_inv_diagonal.assign(n, 0.0);
+    std::vector<std::size_t> offsets(n + 1, 0);
+    m_own_rows.reserve(std::size_t(L.nonZeros()));
+    m_own_values.reserve(std::size_t(L.nonZeros()));
+    for(std::size_t j = 0; j < n; ++j)
+    {
+      for(Matrix::InnerIterator it(L, Eigen::Index(j)); it; ++it)
+        if(std::size_t(it.row()) == j)
+          m_inv_diagonal[j] = 1.0 / it.value();
+        else
+        {
+          m_own_rows.push_back(int(it.row()));
+          m_own_values.push_back(it.value());
+        }
+      offsets[j + 1] = m_own_rows.size();
+    }
+    m_columns.resize(n);
+    for(std::size_t j = 0; j < n; ++j)
+      m_columns[j] = Column_view{m_own_values.data() + offsets[j], m_own_rows.data() + offsets[j],
+                                 std::uint32_t(offsets[j + 1] - offsets[j])};
+    // Eigen's P maps an unknown to its row, as position() does.
+    for(std::size_t u = 0; u < n; ++u)
+      m_position[u] = std::uint32_t(llt.permutationP().indices()[Eigen::Index(u)]);
+    return true;
+#endif
+  }
+
+  // The rows of L from its columns.
+  void transpose()
+  {
+    const std::size_t n = size();
+    m_row_offsets.assign(n + 1, 0);
+    for(const Column_view& c : m_columns)
+      for(std::uint32_t t = 0; t < c.count; ++t)
+        ++m_row_offsets[std::size_t(c.rows[t]) + 1];
+    for(std::size_t k = 0; k < n; ++k)
+      m_row_offsets[k + 1] += m_row_offsets[k];
+    m_row_columns.resize(m_row_offsets[n]);
+    m_row_values.resize(m_row_offsets[n]);
+    std::vector<std::size_t> fill(m_row_offsets.begin(), m_row_offsets.end() - 1);
+    for(std::size_t j = 0; j < n; ++j)
+      for(std::uint32_t t = 0; t < m_columns[j].count; ++t)
+      {
+        const std::size_t r = fill[std::size_t(m_columns[j].rows[t])]++;
+        m_row_columns[r] = std::uint32_t(j);
+        m_row_values[r] = m_columns[j].values[t];
+      }
+  }
+
+  // Splits the elimination tree into a top part, solved sequentially, and subtrees grouped into bins
+  // of about equal work, one per thread. The top grows from the roots, always by the heaviest subtree,
+  // for as long as that lowers the estimated solve time (top work + heaviest bin).
+  void plan()
+  {
+    const std::size_t n = size();
+    const std::size_t threads = m_threads == 0 ? default_thread_count() : m_threads;
+    m_bins.clear();
+    m_top.clear();
+    // Below this many factor entries a solve takes microseconds: not worth a thread.
+    const std::size_t min_parallel_work = 20000;
+    const std::size_t total_work = factor_nonzeros();
+    if(threads <= 1 || total_work < min_parallel_work)
+    {
+      m_bins.emplace_back(n);
+      for(std::size_t k = 0; k < n; ++k)
+        m_bins.front()[k] = std::uint32_t(k);
+      return;
+    }
+    // The parent of a column is its first off-diagonal row; children come before parents.
+    const std::uint32_t none = std::uint32_t(-1);
+    std::vector<std::uint32_t> parent(n, none);
+    for(std::size_t j = 0; j < n; ++j)
+      for(std::uint32_t t = 0; t < m_columns[j].count; ++t)
+        parent[j] = std::min(parent[j], std::uint32_t(m_columns[j].rows[t]));
+    std::vector<std::size_t> subtree(n);
+    for(std::size_t j = 0; j < n; ++j)
+      subtree[j] = 1 + m_columns[j].count;
+    for(std::size_t j = 0; j < n; ++j)
+      if(parent[j] != none)
+        subtree[parent[j]] += subtree[j];
+    std::vector<std::size_t> child_offsets(n + 1, 0);
+    for(std::size_t j = 0; j < n; ++j)
+      if(parent[j] != none)
+        ++child_offsets[parent[j] + 1];
+    for(std::size_t k = 0; k < n; ++k)
+      child_offsets[k + 1] += child_offsets[k];
+    std::vector<std::uint32_t> children(child_offsets[n]);
+    {
+      std::vector<std::size_t> fill(child_offsets.begin(), child_offsets.end() - 1);
+      for(std::size_t j = 0; j < n; ++j)
+        if(parent[j] != none)
+          children[fill[parent[j]]++] = std::uint32_t(j);
+    }
+
+    auto heavier = [&](std::uint32_t a, std::uint32_t b) { return subtree[a] < subtree[b]; };
+    std::vector<std::uint32_t> frontier; // a max-heap on subtree work
+    for(std::size_t j = 0; j < n; ++j)
+      if(parent[j] == none)
+        frontier.push_back(std::uint32_t(j));
+    std::make_heap(frontier.begin(), frontier.end(), heavier);
+
+    // Longest-processing-time assignment of the frontier to the bins; returns the heaviest bin.
+    std::vector<std::uint32_t> sorted;
+    std::vector<std::size_t> load(threads);
+    std::vector<std::size_t> bin_of_root;
+    auto assign = [&](bool keep) {
+      sorted = frontier;
+      std::sort(sorted.begin(), sorted.end(), [&](std::uint32_t a, std::uint32_t b) { return heavier(b, a); });
+      std::fill(load.begin(), load.end(), 0);
+      if(keep)
+        bin_of_root.resize(sorted.size());
+      for(std::size_t k = 0; k < sorted.size(); ++k)
+      {
+        const std::size_t b = std::size_t(std::min_element(load.begin(), load.end()) - load.begin());
+        load[b] += subtree[sorted[k]];
+        if(keep)
+          bin_of_root[k] = b;
+      }
+      return *std::max_element(load.begin(), load.end());
+    };
+
+    std::vector<std::uint32_t> top;
+    std::size_t top_work = 0, best_time = assign(false), best_top = 0;
+    const std::size_t max_expansions = 512, patience = 64;
+    for(std::size_t e = 0; e < max_expansions && !frontier.empty(); ++e)
+    {
+      std::pop_heap(frontier.begin(), frontier.end(), heavier);
+      std::uint32_t r = frontier.back();
+      frontier.pop_back();
+      // A chain (the dense last columns of a minimum-degree ordering) is sequential anyway: one step.
+      while(child_offsets[r + 1] - child_offsets[r] == 1)
+      {
+        top.push_back(r);
+        top_work += subtree[r] - subtree[children[child_offsets[r]]];
+        r = children[child_offsets[r]];
+      }
+      top.push_back(r);
+      top_work += subtree[r] - subtree_children_work(r, subtree, child_offsets, children);
+      for(std::size_t t = child_offsets[r]; t < child_offsets[r + 1]; ++t)
+      {
+        frontier.push_back(children[t]);
+        std::push_heap(frontier.begin(), frontier.end(), heavier);
+      }
+      const std::size_t time = top_work + assign(false);
+      if(time < best_time)
+      {
+        best_time = time;
+        best_top = top.size();
+      }
+      else if(top.size() - best_top > patience)
+        break;
+    }
+    // Rebuild the frontier of the best top found.
+    top.resize(best_top);
+    std::vector<char> in_top(n, 0);
+    for(std::uint32_t r : top)
+      in_top[r] = 1;
+    frontier.clear();
+    for(std::size_t j = 0; j < n; ++j)
+      if(!in_top[j] && (parent[j] == none || in_top[parent[j]]))
+        frontier.push_back(std::uint32_t(j));
+    assign(true);
+    if(best_time * 10 > total_work * 9)
+    {
+      // Not worth it (a tree that is mostly one chain): one sequential bin.
+      m_bins.emplace_back(n);
+      for(std::size_t k = 0; k < n; ++k)
+        m_bins.front()[k] = std::uint32_t(k);
+      return;
+    }
+    // Label every column with its bin (top: threads), then list each bin's columns in order.
+    std::vector<std::uint32_t> label(n, std::uint32_t(threads));
+    std::vector<std::uint32_t> stack;
+    for(std::size_t k = 0; k < sorted.size(); ++k)
+    {
+      stack.push_back(sorted[k]);
+      while(!stack.empty())
+      {
+        const std::uint32_t j = stack.back();
+        stack.pop_back();
+        label[j] = std::uint32_t(bin_of_root[k]);
+        for(std::size_t t = child_offsets[j]; t < child_offsets[j + 1]; ++t)
+          stack.push_back(children[t]);
+      }
+    }
+    m_bins.assign(threads, {});
+    for(std::size_t j = 0; j < n; ++j)
+      (label[j] == threads ? m_top : m_bins[label[j]]).push_back(std::uint32_t(j));
+    m_bins.erase(std::remove_if(m_bins.begin(), m_bins.end(), [](const auto& b) { return b.empty(); }), m_bins.end());
+  }
+
+  static std::size_t subtree_children_work(std::uint32_t r, const std::vector<std::size_t>& subtree,
+                                           const std::vector<std::size_t>& child_offsets,
+                                           const std::vector<std::uint32_t>& children)
+  {
+    std::size_t w = 0;
+    for(std::size_t t = child_offsets[r]; t < child_offsets[r + 1]; ++t)
+      w += subtree[children[t]];
+    return w;
+  }
+
+  unsigned m_threads = 0;
+  std::size_t m_size = 0;
+#if defined(ARAP_HAS_CHOLMOD)
+  // Kept for factors with dense supernodes (tetrahedral meshes), whose solves CHOLMOD's BLAS kernels
+  // do well; copying them into the arrays below would double the largest allocation of the run.
+  mutable cholmod_common m_common;
+  cholmod_factor* m_factor = nullptr;
+#endif
+  std::vector<std::uint32_t> m_position;
+  std::vector<double> m_inv_diagonal;
+  // Column j of L below the diagonal: `count` values and their rows, in CHOLMOD's supernodes (explicit
+  // zeros of relaxed supernodes included) or in m_own_* (Eigen's factor).
+  struct Column_view
+  {
+    const double* values;
+    const int* rows;
+    std::uint32_t count;
+  };
+  std::vector<Column_view> m_columns;
+  std::vector<int> m_own_rows;
+  std::vector<double> m_own_values;
+  // Row i of L left of the diagonal, without zeros.
+  std::vector<std::size_t> m_row_offsets;
+  std::vector<std::uint32_t> m_row_columns;
+  std::vector<double> m_row_values;
+  std::vector<std::vector<std::uint32_t>> m_bins; // columns of each bin, increasing
+  std::vector<std::uint32_t> m_top;               // the rest, increasing
 };
 
 } // namespace internal
