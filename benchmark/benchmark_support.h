@@ -10,6 +10,9 @@
 #include <CGAL/Subdivision_method_3/subdivision_methods_3.h>
 #include <CGAL/Surface_mesh.h>
 
+#include <sys/resource.h>
+
+#include <chrono>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -105,6 +108,20 @@ inline double max_distance(const Mesh& a, const Mesh& b)
   for(auto v : vertices(a))
     d = std::max(d, std::sqrt(CGAL::squared_distance(a.point(v), b.point(v))));
   return d;
+}
+
+/// Wall time since `t0`, in seconds.
+inline double seconds_since(std::chrono::steady_clock::time_point t0)
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+/// The process's peak resident memory so far (its high-water mark, never lowered), in GiB.
+inline double peak_rss_gib()
+{
+  rusage u;
+  getrusage(RUSAGE_SELF, &u);
+  return double(u.ru_maxrss) / (1024.0 * 1024.0);
 }
 
 inline std::vector<std::string> split(const std::string& s)

@@ -13,8 +13,6 @@
 
 #include <CGAL/Surface_mesh_deformation.h>
 
-#include <sys/resource.h>
-
 #include <chrono>
 #include <cstdio>
 #include <string>
@@ -23,18 +21,6 @@
 using namespace arap_benchmark;
 
 namespace {
-
-double seconds_since(std::chrono::steady_clock::time_point t0)
-{
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
-double peak_rss_gib()
-{
-  rusage u;
-  getrusage(RUSAGE_SELF, &u);
-  return double(u.ru_maxrss) / (1024.0 * 1024.0);
-}
 
 struct Timing
 {

@@ -223,8 +223,8 @@ private:
     cholmod_start(&c);
     c.print = 0; // a matrix that is not positive definite is an answer here, not a message on stderr
     c.supernodal = CHOLMOD_SUPERNODAL;
-    // AMD only: CHOLMOD's default also tries METIS when AMD's fill is high, as it is on every surface
-    // mesh, which costs more time than it saves (see doc/benchmarks.md).
+    // AMD first: CHOLMOD's default also tries METIS when AMD's fill is high, as it is on every surface
+    // mesh, which costs more time than it saves there (see doc/benchmarks.md).
     c.nmethods = 1;
     c.method[0].ordering = CHOLMOD_AMD;
     c.postorder = 1;
@@ -241,6 +241,14 @@ private:
     a.sorted = 1;
     a.packed = 1;
     cholmod_factor* L = cholmod_analyze(&a, &c);
+    if(L != nullptr && c.lnz > 100.0 * double(n))
+    {
+      // A dense factor (a tetrahedral mesh): there nested dissection gives far less fill than AMD,
+      // enough to pay for trying it, as CHOLMOD's default does.
+      cholmod_free_factor(&L, &c);
+      c.nmethods = 0;
+      L = cholmod_analyze(&a, &c);
+    }
     bool ok = L != nullptr && cholmod_factorize(&a, L, &c) && c.status == CHOLMOD_OK && L->minor == n &&
               L->is_super && L->xtype == CHOLMOD_REAL;
     // Dense factors (tetrahedral meshes: hundreds of entries per column, in wide supernodes) stay
