@@ -22,6 +22,7 @@
 #include <Eigen/Geometry>
 
 #include <fstream>
+#include <limits>
 #include <random>
 #include <sstream>
 
@@ -564,6 +565,136 @@ TEST(Solver, accepts_a_cgal_closest_rotation_traits_model)
   EXPECT_LE(max_deviation(positions(a), positions(b)) / bbox_diagonal(m.mesh), 1e-9);
 }
 
+// --- Closest rotations --------------------------------------------------------------------------------
+
+namespace {
+
+// The rotation maximising trace(R m), from a full SVD: the reference.
+Eigen::Matrix3d svd_rotation(const Eigen::Matrix3d& m)
+{
+  Eigen::JacobiSVD<Eigen::Matrix3d> svd(m, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  Eigen::Matrix3d u = svd.matrixU();
+  if((svd.matrixV() * u.transpose()).determinant() < 0)
+    u.col(2) *= -1;
+  return svd.matrixV() * u.transpose();
+}
+
+Eigen::Matrix3d random_rotation(std::mt19937& random, double max_angle)
+{
+  std::normal_distribution<double> normal;
+  std::uniform_real_distribution<double> angle(0, max_angle);
+  const Eigen::Vector3d axis = Eigen::Vector3d(normal(random), normal(random), normal(random)).normalized();
+  return Eigen::AngleAxisd(angle(random), axis).toRotationMatrix();
+}
+
+} // namespace
+
+TEST(Rotations, warm_started_and_batched_rotations_are_the_closest_rotation)
+{
+  // Covariances of every kind the local step meets: generic, reflected (det < 0), flat (rank two, as
+  // on a planar one-ring), nearly flat, and rank one (collinear, no unique answer: only a rotation is
+  // asked for).
+  const double pi = std::acos(-1.0);
+  std::mt19937 random(11);
+  std::uniform_real_distribution<double> uniform(-1, 1), log_scale(-3, 3);
+  std::vector<Eigen::Matrix3d> m, starts;
+  std::vector<bool> unique;
+  for(int k = 0; k < 400; ++k)
+  {
+    const Eigen::Matrix3d U = random_rotation(random, pi), V = random_rotation(random, pi);
+    Eigen::Vector3d s(1.0, 0.2 + 0.8 * std::abs(uniform(random)), std::abs(uniform(random)));
+    const int kind = k % 5;
+    if(kind == 1)
+      s.z() = -s.z();
+    if(kind == 2)
+      s.z() = 0;
+    if(kind == 3)
+      s.z() = 1e-9;
+    if(kind == 4)
+      s.y() = s.z() = 0;
+    m.push_back(std::pow(10.0, log_scale(random)) * U * s.asDiagonal() * V.transpose());
+    unique.push_back(kind != 4);
+    // Starts near the answer (the local step's case), far from it, and the identity.
+    const Eigen::Matrix3d answer = svd_rotation(m.back());
+    const int start = (k / 5) % 3;
+    starts.push_back(start == 0 ? Eigen::Matrix3d(random_rotation(random, 0.1) * answer)
+                                : start == 1 ? random_rotation(random, pi) : Eigen::Matrix3d::Identity());
+  }
+  const ARAP::Closest_rotation_traits_3 traits;
+  auto expect_rotation = [](const Eigen::Matrix3d& R, std::size_t k) {
+    EXPECT_LE((R.transpose() * R - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff(), 1e-14) << k;
+    EXPECT_NEAR(R.determinant(), 1.0, 1e-14) << k;
+  };
+  std::vector<Eigen::Matrix3d> warm(m.size());
+  for(std::size_t k = 0; k < m.size(); ++k)
+  {
+    Eigen::Matrix3d R;
+    traits.compute_close_rotation(m[k], R);
+    warm[k] = starts[k];
+    traits.compute_close_rotation_from(m[k], warm[k]);
+    expect_rotation(R, k);
+    expect_rotation(warm[k], k);
+    if(unique[k])
+    {
+      const Eigen::Matrix3d reference = svd_rotation(m[k]);
+      EXPECT_LE((R - reference).cwiseAbs().maxCoeff(), 1e-12) << k;
+      EXPECT_LE((warm[k] - reference).cwiseAbs().maxCoeff(), 1e-12) << k;
+    }
+    else
+    {
+      // Any rotation taking the one direction of m to its image is a maximiser.
+      const Eigen::Matrix3d reference = svd_rotation(m[k]);
+      EXPECT_NEAR((warm[k] * m[k]).trace(), (reference * m[k]).trace(), 1e-12 * m[k].norm()) << k;
+    }
+  }
+  // Batched: the same rotations as one cell at a time, and bitwise the same however the cells are
+  // grouped (the local step splits them among threads).
+  std::vector<Eigen::Matrix3d> whole = starts;
+  traits.compute_close_rotations_from(m.size(), m.data(), whole.data());
+  for(std::size_t k = 0; k < m.size(); ++k)
+  {
+    expect_rotation(whole[k], k);
+    EXPECT_LE((whole[k] - warm[k]).cwiseAbs().maxCoeff(), 1e-14) << k;
+  }
+  for(std::size_t group : {1u, 3u, 5u, 7u, 32u})
+  {
+    std::vector<Eigen::Matrix3d> pieces = starts;
+    for(std::size_t first = 1; first < m.size(); first += group)
+      traits.compute_close_rotations_from(std::min(group, m.size() - first), m.data() + first, pieces.data() + first);
+    traits.compute_close_rotations_from(1, m.data(), pieces.data());
+    for(std::size_t k = 0; k < m.size(); ++k)
+      for(int e = 0; e < 9; ++e)
+        ASSERT_EQ(pieces[k].data()[e], whole[k].data()[e]) << "group " << group << ", cell " << k;
+  }
+}
+
+namespace {
+
+// Solves U x = b (U given by its upper triangle) with the parallel solves on `threads` threads;
+// returns the relative residual and, through `rows`, the solution in the factor's row order.
+double solve_and_residual(const Eigen::SparseMatrix<double>& U, const Eigen::MatrixXd& b, unsigned threads,
+                          std::vector<ARAP::internal::Padded_row3>& rows, std::size_t* bins = nullptr)
+{
+  const Eigen::Index n = U.rows();
+  ARAP::internal::Spd_factorization f;
+  if(!f.compute(U, threads))
+    return std::numeric_limits<double>::infinity();
+  if(bins)
+    *bins = f.parallel_bins();
+  rows.assign(std::size_t(n), {});
+  for(Eigen::Index u = 0; u < n; ++u)
+    rows[f.position()[std::size_t(u)]] = {{b(u, 0), b(u, 1), b(u, 2), 0.0}};
+  f.solve_in_place(rows);
+  Eigen::MatrixXd X(n, 3);
+  for(Eigen::Index u = 0; u < n; ++u)
+    for(int c = 0; c < 3; ++c)
+      X(u, c) = rows[f.position()[std::size_t(u)]].v[c];
+  const Eigen::SparseMatrix<double> A = U.selfadjointView<Eigen::Upper>();
+  return (A * X - b).norm() / b.norm();
+}
+
+} // namespace
+
 TEST(Solver, parallel_triangular_solves_solve_the_system_and_do_not_depend_on_the_thread_count)
 {
   // A triangulated 150 x 150 grid Laplacian, plus a small diagonal shift: large enough for the
@@ -589,27 +720,18 @@ TEST(Solver, parallel_triangular_solves_solve_the_system_and_do_not_depend_on_th
     t.emplace_back(a, a, diagonal[std::size_t(a)]);
   Eigen::SparseMatrix<double> U(n, n);
   U.setFromTriplets(t.begin(), t.end());
-  const Eigen::SparseMatrix<double> A = U.selfadjointView<Eigen::Upper>();
   const Eigen::MatrixXd b = Eigen::MatrixXd::Random(n, 3);
 
   std::vector<std::vector<ARAP::internal::Padded_row3>> solutions;
   for(unsigned threads : {1u, 2u, 3u, 0u})
   {
-    ARAP::internal::Spd_factorization f;
-    ASSERT_TRUE(f.compute(U, threads));
+    std::vector<ARAP::internal::Padded_row3> x;
+    std::size_t bins = 0;
+    EXPECT_LE(solve_and_residual(U, b, threads, x, &bins), 1e-12) << threads << " threads";
     if(threads != 1 && ARAP::internal::default_thread_count() > 1)
     {
-      EXPECT_GE(f.parallel_bins(), 2u) << threads << " threads";
+      EXPECT_GE(bins, 2u) << threads << " threads";
     }
-    std::vector<ARAP::internal::Padded_row3> x(static_cast<std::size_t>(n));
-    for(int u = 0; u < n; ++u)
-      x[f.position()[std::size_t(u)]] = {{b(u, 0), b(u, 1), b(u, 2), 0.0}};
-    f.solve_in_place(x);
-    Eigen::MatrixXd X(n, 3);
-    for(int u = 0; u < n; ++u)
-      for(int c = 0; c < 3; ++c)
-        X(u, c) = x[f.position()[std::size_t(u)]].v[c];
-    EXPECT_LE((A * X - b).norm() / b.norm(), 1e-12) << threads << " threads";
     solutions.push_back(x);
   }
   // Every row is computed by the same operations whichever thread runs it.
@@ -642,19 +764,9 @@ TEST(Solver, parallel_triangular_solves_solve_the_system_and_do_not_depend_on_th
       t3.emplace_back(a, a, d3[std::size_t(a)]);
     Eigen::SparseMatrix<double> U3(m3, m3);
     U3.setFromTriplets(t3.begin(), t3.end());
-    const Eigen::SparseMatrix<double> A3 = U3.selfadjointView<Eigen::Upper>();
     const Eigen::MatrixXd b3 = Eigen::MatrixXd::Random(m3, 3);
-    ARAP::internal::Spd_factorization f3;
-    ASSERT_TRUE(f3.compute(U3, 0));
-    std::vector<ARAP::internal::Padded_row3> x(static_cast<std::size_t>(m3));
-    for(int u = 0; u < m3; ++u)
-      x[f3.position()[std::size_t(u)]] = {{b3(u, 0), b3(u, 1), b3(u, 2), 0.0}};
-    f3.solve_in_place(x);
-    Eigen::MatrixXd X(m3, 3);
-    for(int u = 0; u < m3; ++u)
-      for(int c = 0; c < 3; ++c)
-        X(u, c) = x[f3.position()[std::size_t(u)]].v[c];
-    EXPECT_LE((A3 * X - b3).norm() / b3.norm(), 1e-12);
+    std::vector<ARAP::internal::Padded_row3> x;
+    EXPECT_LE(solve_and_residual(U3, b3, 0, x), 1e-12);
   }
 
   // Not positive definite: refused, so that the solver can fall back to LU.

@@ -12,9 +12,37 @@
 #include <Eigen/Geometry>
 #include <Eigen/SVD>
 
+#include <algorithm>
 #include <cmath>
+#include <cstddef>
+#include <limits>
 
 namespace ARAP {
+namespace internal {
+
+// Lane operations shared by the scalar Newton steps (double, with bool masks) and the ones that run
+// four cells at once (Lanes4, with Lane_mask4 masks), so that both run one implementation. Masks
+// combine with & | ^; vectors go by reference, since a 32-byte vector passed or returned by value
+// has another ABI with -mavx than without (GCC warns about it).
+inline bool lane_any(const bool& a) { return a; }
+inline void lane_select(const bool& m, const double& a, double& b) { b = m ? a : b; }
+inline void lane_inverse_sqrt(double& x) { x = 1.0 / std::sqrt(x); }
+
+#if defined(__GNUC__)
+// GCC's and Clang's vector extensions: one AVX operation, or two SSE2 ones without -mavx.
+typedef double Lanes4 __attribute__((vector_size(32)));
+typedef decltype(Lanes4() > Lanes4()) Lane_mask4; // each lane all ones (true) or all zeros
+inline bool lane_any(const Lane_mask4& a) { return (a[0] | a[1] | a[2] | a[3]) != 0; }
+inline void lane_select(const Lane_mask4& m, const Lanes4& a, Lanes4& b)
+{ b = (Lanes4)(((Lane_mask4)a & m) | ((Lane_mask4)b & ~m)); }
+inline void lane_inverse_sqrt(Lanes4& x)
+{
+  for(int l = 0; l < 4; ++l)
+    x[l] = 1.0 / std::sqrt(x[l]);
+}
+#endif
+
+} // namespace internal
 
 /// \ingroup PkgARAPRef
 /// \brief Model of CGAL's `DeformationClosestRotationTraits_3` on `Eigen::Matrix3d`.
@@ -124,7 +152,7 @@ public:
   /// `Local_global_solver` calls it instead of `compute_close_rotation()` because it exists (an
   /// extension of CGAL's concept). Newton's method on `f(w) = trace(exp([w]) R m)` from the rotation
   /// that `R` holds on entry (the cell's rotation of the previous iteration, which is usually within
-  /// a few degrees of the new one): two or three steps of a few dozen flops each. The iterate is
+  /// a few degrees of the new one): two to four steps of about a hundred flops each. The iterate is
   /// accepted only once the step is below 1e-10 and the Hessian is positive definite, which certifies
   /// the global maximum; anything else (a far or a rank-one start) takes `compute_close_rotation`.
   /// \param m the covariance of the cell.
@@ -132,52 +160,129 @@ public:
   /// closest rotation to `m`.
   void compute_close_rotation_from(const Matrix& m, Matrix& R) const
   {
-    Matrix X = R;
-    for(int step = 0; step < 4; ++step)
+    double X[9];
+    std::copy(R.data(), R.data() + 9, X);
+    bool done;
+    newton_from(m.data(), X, done);
+    if(done)
+      std::copy(X, X + 9, R.data());
+    else
+      compute_close_rotation(m, R);
+  }
+
+  /// \brief `compute_close_rotation_from()` on `count` cells at once: `R[k]` becomes the closest
+  /// rotation to `m[k]`, warm-started from its value on entry.
+  ///
+  /// The same Newton steps, run on four cells side by side in vector registers when the compiler has
+  /// vector extensions (GCC, Clang): two SSE2 operations per step of the four cells without `-mavx`,
+  /// one with it. On the Botsch08 plane that is 2.3 times as fast as one cell after the other at
+  /// `-O3`, 5 times with `-march=native`. A cell stops changing once it has converged, so its
+  /// rotation does not depend on the cells it was grouped with: callers may split the cells among
+  /// threads anyhow. The rotations equal `compute_close_rotation_from()`'s up to rounding. Cells whose
+  /// steps do not converge take `compute_close_rotation()`.
+  /// \param count the number of cells.
+  /// \param m the covariances, `count` of them.
+  /// \param R `count` rotations: on entry the starting points, on exit the closest rotations.
+  void compute_close_rotations_from(std::size_t count, const Matrix* m, Matrix* R) const
+  {
+#if defined(__GNUC__)
+    typedef internal::Lanes4 V;
+    for(std::size_t first = 0; first < count; first += 4)
     {
-      Vector w;
-      if(!newton_step(m, X, w) || w.squaredNorm() > 0.25)
-        break;
-      const Eigen::Quaterniond q(1.0, 0.5 * w.x(), 0.5 * w.y(), 0.5 * w.z());
-      X = q.normalized().toRotationMatrix() * X;
-      if(w.squaredNorm() < 1e-20)
+      // A short last group repeats its last cell in the unused lanes.
+      V mv[9], X[9];
+      for(std::size_t l = 0; l < 4; ++l)
       {
-        R = X;
-        return;
+        const std::size_t c = std::min(first + l, count - 1);
+        for(int k = 0; k < 9; ++k)
+        {
+          mv[k][l] = m[c].data()[k];
+          X[k][l] = R[c].data()[k];
+        }
+      }
+      internal::Lane_mask4 done;
+      newton_from(mv, X, done);
+      for(std::size_t l = 0; l < 4 && first + l < count; ++l)
+      {
+        if(done[l])
+          for(int k = 0; k < 9; ++k)
+            R[first + l].data()[k] = X[k][l];
+        else
+          compute_close_rotation(m[first + l], R[first + l]);
       }
     }
-    compute_close_rotation(m, R);
+#else
+    for(std::size_t c = 0; c < count; ++c)
+      compute_close_rotation_from(m[c], R[c]);
+#endif
   }
   /// @}
 
 private:
-  // Newton step w of f(w) = trace(exp([w]) R m) at w = 0: with C = R m, the gradient is the axial vector
-  // of C - C^T and the Hessian trace(C) I - sym(C). False if the Hessian is not positive definite (R is
-  // then not near the maximum, or the maximum is not unique).
-  static bool newton_step(const Matrix& m, const Matrix& R, Vector& w)
+  // One Newton step of f(w) = trace(exp([w]) X m) at w = 0, on scalars (T = double) or on four cells
+  // at once (T = internal::Lanes4), all matrices column-major. With C = X m, the gradient is the axial
+  // vector of C - C^T and the Hessian H = trace(C) I - sym(C); w = H^-1 g through H's adjugate, and Y
+  // = exp([w]) X through the unit quaternion (1, w/2), orthogonal to rounding and exact to O(|w|^3).
+  // `ok` is false where H is not positive definite (X is not near the maximum, or the maximum is not
+  // unique: relative thresholds) or w is not finite; `ww` = |w|^2.
+  template <class T, class Mask>
+  static void newton_step(const T m[9], const T X[9], T Y[9], Mask& ok, T& ww)
   {
-    const Matrix C = R * m;
-    const Vector g(C(1, 2) - C(2, 1), C(2, 0) - C(0, 2), C(0, 1) - C(1, 0));
-    const Matrix H = C.trace() * Matrix::Identity() - 0.5 * (C + C.transpose());
-    // H is symmetric 3x3: its adjugate solves the system in a few dozen flops, and its leading minors
-    // (H00, adj22, det) tell positive definiteness.
-    Matrix adj;
-    adj(0, 0) = H(1, 1) * H(2, 2) - H(1, 2) * H(1, 2);
-    adj(0, 1) = H(0, 2) * H(1, 2) - H(0, 1) * H(2, 2);
-    adj(0, 2) = H(0, 1) * H(1, 2) - H(0, 2) * H(1, 1);
-    adj(1, 1) = H(0, 0) * H(2, 2) - H(0, 2) * H(0, 2);
-    adj(1, 2) = H(0, 1) * H(0, 2) - H(0, 0) * H(1, 2);
-    adj(2, 2) = H(0, 0) * H(1, 1) - H(0, 1) * H(0, 1);
-    adj(1, 0) = adj(0, 1);
-    adj(2, 0) = adj(0, 2);
-    adj(2, 1) = adj(1, 2);
-    const double det = H(0, 0) * adj(0, 0) + H(0, 1) * adj(1, 0) + H(0, 2) * adj(2, 0);
-    // Relative thresholds: a Hessian this close to singular means a non-unique rotation.
-    const double scale = H.trace();
-    if(!(H(0, 0) > 0) || !(adj(2, 2) > 1e-12 * scale * scale) || !(det > 1e-12 * scale * scale * scale))
-      return false;
-    w = adj * g / det;
-    return w.allFinite();
+    T C[9];
+    for(int j = 0; j < 3; ++j)
+      for(int i = 0; i < 3; ++i)
+        C[i + 3 * j] = X[i] * m[3 * j] + X[i + 3] * m[1 + 3 * j] + X[i + 6] * m[2 + 3 * j];
+    const T g0 = C[7] - C[5], g1 = C[2] - C[6], g2 = C[3] - C[1];
+    const T t = C[0] + C[4] + C[8];
+    const T h00 = t - C[0], h11 = t - C[4], h22 = t - C[8];
+    const T h01 = -0.5 * (C[3] + C[1]), h02 = -0.5 * (C[6] + C[2]), h12 = -0.5 * (C[7] + C[5]);
+    const T a00 = h11 * h22 - h12 * h12, a01 = h02 * h12 - h01 * h22, a02 = h01 * h12 - h02 * h11;
+    const T a11 = h00 * h22 - h02 * h02, a12 = h01 * h02 - h00 * h12, a22 = h00 * h11 - h01 * h01;
+    const T det = h00 * a00 + h01 * a01 + h02 * a02;
+    const T scale = h00 + h11 + h22;
+    const T scale2 = 1e-12 * scale * scale;
+    // The leading minors h00, a22 and det tell positive definiteness.
+    ok = (h00 > 0.0) & (a22 > scale2) & (det > scale2 * scale);
+    const T inv = 1.0 / det;
+    const T w0 = (a00 * g0 + a01 * g1 + a02 * g2) * inv;
+    const T w1 = (a01 * g0 + a11 * g1 + a12 * g2) * inv;
+    const T w2 = (a02 * g0 + a12 * g1 + a22 * g2) * inv;
+    ww = w0 * w0 + w1 * w1 + w2 * w2;
+    ok = ok & (ww < std::numeric_limits<double>::infinity()); // false for NaN too
+    T r = 1.0 + 0.25 * ww;
+    internal::lane_inverse_sqrt(r);
+    const T qx = 0.5 * w0 * r, qy = 0.5 * w1 * r, qz = 0.5 * w2 * r;
+    const T tx = 2.0 * qx, ty = 2.0 * qy, tz = 2.0 * qz;
+    const T twx = tx * r, twy = ty * r, twz = tz * r;
+    const T txx = tx * qx, txy = ty * qx, txz = tz * qx;
+    const T tyy = ty * qy, tyz = tz * qy, tzz = tz * qz;
+    const T Q[9] = {1.0 - (tyy + tzz), txy + twz, txz - twy, txy - twz, 1.0 - (txx + tzz),
+                    tyz + twx, txz + twy, tyz - twx, 1.0 - (txx + tyy)};
+    for(int j = 0; j < 3; ++j)
+      for(int i = 0; i < 3; ++i)
+        Y[i + 3 * j] = Q[i] * X[3 * j] + Q[i + 3] * X[1 + 3 * j] + Q[i + 6] * X[2 + 3 * j];
+  }
+
+  // Up to four Newton steps from X; true (per cell) once a step below 1e-10 was taken, with X the
+  // rotation; false if a step failed or was too long (|w| > 1/2), or the steps ran out.
+  template <class T, class Mask>
+  static void newton_from(const T m[9], T X[9], Mask& done)
+  {
+    const Mask yes = (T() == T()); // true in every lane
+    Mask active = yes;
+    done = yes ^ yes;
+    for(int step = 0; step < 4 && internal::lane_any(active); ++step)
+    {
+      T Y[9], ww;
+      Mask ok;
+      newton_step(m, X, Y, ok, ww);
+      active = active & ok & (ww <= 0.25);
+      for(int k = 0; k < 9; ++k)
+        internal::lane_select(active, Y[k], X[k]);
+      const Mask converged = active & (ww < 1e-20);
+      done = done | converged;
+      active = active & (converged ^ yes);
+    }
   }
 
   static bool from_dominant_pair(const Matrix& m, Matrix& R)
@@ -211,12 +316,11 @@ private:
   // squares that error away.
   static void newton_polish(const Matrix& m, Matrix& R)
   {
-    Vector w;
-    if(!newton_step(m, R, w) || w.squaredNorm() > 1e-6)
-      return;
-    // exp([w]) through the unit quaternion (1, w/2): orthogonal to rounding, exact to O(|w|^3).
-    const Eigen::Quaterniond q(1.0, 0.5 * w.x(), 0.5 * w.y(), 0.5 * w.z());
-    R = q.normalized().toRotationMatrix() * R;
+    double Y[9], ww;
+    bool ok;
+    newton_step(m.data(), R.data(), Y, ok, ww);
+    if(ok && ww <= 1e-6)
+      std::copy(Y, Y + 9, R.data());
   }
 
   static void svd(const Matrix& m, Matrix& R)

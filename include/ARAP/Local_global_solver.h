@@ -40,6 +40,15 @@ struct Has_warm_start<Traits, std::void_t<decltype(std::declval<const Traits&>()
   : std::true_type
 {};
 
+template <class Traits, class = void>
+struct Has_batch_warm_start : std::false_type
+{};
+template <class Traits>
+struct Has_batch_warm_start<Traits, std::void_t<decltype(std::declval<const Traits&>().compute_close_rotations_from(
+                                      std::size_t(), std::declval<const Eigen::Matrix3d*>(),
+                                      std::declval<Eigen::Matrix3d*>()))>> : std::true_type
+{};
+
 } // namespace internal
 
 /// \brief How the smoothness term of smooth-rotation energies reads the neighbours' rotations in a
@@ -232,7 +241,7 @@ public:
     if(Deformation_report r = check_constrained(); !r)
       return r;
 
-    build_rhs_gather();
+    build_gathers();
     const Eigen::SparseMatrix<double> U = assemble();
     m_use_lu = false;
     m_llt.reset();
@@ -318,8 +327,31 @@ public:
       const Rotations& neighbours = m_terms.has_smoothness() ? previous : R;
       internal::parallel_chunks(nc, m_options.threads, [&](std::size_t begin, std::size_t end) {
         ClosestRotationTraits traits;
-        for(std::size_t c = begin; c < end; ++c)
-          update(traits, c, neighbours);
+        if constexpr(internal::Has_batch_warm_start<ClosestRotationTraits>::value)
+        {
+          // Covariances of a block of cells, then their rotations in one call (vectorised in ours).
+          const std::size_t block = 32;
+          Matrix3 fit[block], total[block];
+          double moving[block];
+          const Matrix3* covariance = m_terms.has_smoothness() ? total : fit;
+          for(std::size_t first = begin; first < end; first += block)
+          {
+            const std::size_t count = std::min(block, end - first);
+            for(std::size_t k = 0; k < count; ++k)
+            {
+              fit[k] = fitting_covariance(first + k, q, fitting ? &moving[k] : nullptr);
+              if(m_terms.has_smoothness())
+                total[k] = fit[k] + smoothness_covariance(first + k, neighbours);
+            }
+            traits.compute_close_rotations_from(count, covariance, &R[first]);
+            if(fitting)
+              for(std::size_t k = 0; k < count; ++k)
+                per_cell[first + k] = moving[k] + m_rest_energy[first + k] - 2.0 * (R[first + k] * fit[k]).trace();
+          }
+        }
+        else
+          for(std::size_t c = begin; c < end; ++c)
+            update(traits, c, neighbours);
       });
     }
     if(fitting)
@@ -586,6 +618,11 @@ private:
     std::uint32_t cell;
     Vector3 rest;
   };
+  struct Cell_point
+  {
+    std::uint32_t point;
+    Vector3 rest;
+  };
 
   // global_step() with a work buffer owned by the caller, so that the rounds of run() do not allocate.
   bool solve_positions(Positions& q, const Rotations& R, std::vector<internal::Padded_row3>& work) const
@@ -661,20 +698,24 @@ private:
     return std::accumulate(per_cell.begin(), per_cell.end(), 0.0);
   }
 
-  // S_c = sum w p_ij q_ij^T over the cell's edges; `moving` receives sum w |q_ij|^2 when asked.
+  // S_c = sum w p_ij q_ij^T over the cell's edges, through the per-point form of build_gathers();
+  // `moving` receives sum w |q_ij|^2 when asked, which needs the edges.
   Matrix3 fitting_covariance(std::size_t c, const Positions& q, double* moving) const
   {
     Matrix3 S = Matrix3::Zero();
-    double a = 0;
-    for(std::size_t k = m_terms.cell_offsets[c]; k < m_terms.cell_offsets[c + 1]; ++k)
-    {
-      const Weighted_edge& t = m_terms.edges[k];
-      const Vector3 d = q[t.i] - q[t.j];
-      S.noalias() += t.w * (m_rest_edges[k] * d.transpose());
-      a += t.w * d.squaredNorm();
-    }
+    const Vector3& r = q[m_cell_reference[c]];
+    for(std::size_t k = m_cell_point_offsets[c]; k < m_cell_point_offsets[c + 1]; ++k)
+      S.noalias() += m_cell_points[k].rest * (q[m_cell_points[k].point] - r).transpose();
     if(moving)
+    {
+      double a = 0;
+      for(std::size_t k = m_terms.cell_offsets[c]; k < m_terms.cell_offsets[c + 1]; ++k)
+      {
+        const Weighted_edge& t = m_terms.edges[k];
+        a += t.w * (q[t.i] - q[t.j]).squaredNorm();
+      }
       *moving = a;
+    }
     return S;
   }
 
@@ -867,34 +908,48 @@ private:
                                                        outer.data(), inner.data(), values.data());
   }
 
-  void build_rhs_gather()
+  // Per cell, the contribution a_v = sum_edges +-w (p_i - p_j) of each of its points v (+ for i, - for
+  // j), so that S_c = sum_v a_v q_v^T = sum_{v != r} a_v (q_v - q_r)^T (the a_v sum to zero; r is the
+  // cell's first point, and the differences keep the digits of meshes far from the origin), and the
+  // right-hand side row of a free point f is sum_c R_c a_f. One point per entry instead of one edge:
+  // 6 instead of 18 entries for a spokes-and-rims one-ring.
+  void build_gathers()
   {
-    const std::size_t nf = m_free_points.size();
-    // One pass per cell: merge the contributions of its edges per free point, then bucket by point.
+    const std::size_t nf = m_free_points.size(), nc = m_terms.num_cells();
     std::vector<std::pair<std::uint32_t, Gather>> entries; // (free index, contribution)
     std::vector<std::pair<std::uint32_t, Vector3>> cell_sum;
-    for(std::size_t c = 0; c < m_terms.num_cells(); ++c)
+    m_cell_reference.assign(nc, 0);
+    m_cell_point_offsets.assign(nc + 1, 0);
+    m_cell_points.clear();
+    for(std::size_t c = 0; c < nc; ++c)
     {
       cell_sum.clear();
-      auto add = [&](std::int64_t f, const Vector3& v) {
-        if(f < 0)
-          return;
+      auto add = [&](std::uint32_t point, const Vector3& v) {
         for(auto& e : cell_sum)
-          if(e.first == std::uint32_t(f))
+          if(e.first == point)
           {
             e.second += v;
             return;
           }
-        cell_sum.emplace_back(std::uint32_t(f), v);
+        cell_sum.emplace_back(point, v);
       };
       for(std::size_t k = m_terms.cell_offsets[c]; k < m_terms.cell_offsets[c + 1]; ++k)
       {
         const Weighted_edge& e = m_terms.edges[k];
-        add(m_free_index[e.i], e.w * m_rest_edges[k]);
-        add(m_free_index[e.j], -e.w * m_rest_edges[k]);
+        add(e.i, e.w * m_rest_edges[k]);
+        add(e.j, -e.w * m_rest_edges[k]);
       }
-      for(const auto& e : cell_sum)
-        entries.emplace_back(e.first, Gather{std::uint32_t(c), e.second});
+      for(std::size_t k = 0; k < cell_sum.size(); ++k)
+      {
+        const auto& e = cell_sum[k];
+        if(k == 0)
+          m_cell_reference[c] = e.first;
+        else
+          m_cell_points.push_back(Cell_point{e.first, e.second});
+        if(m_free_index[e.first] >= 0)
+          entries.emplace_back(std::uint32_t(m_free_index[e.first]), Gather{std::uint32_t(c), e.second});
+      }
+      m_cell_point_offsets[c + 1] = m_cell_points.size();
     }
     m_gather_offsets.assign(nf + 1, 0);
     for(const auto& e : entries)
@@ -914,6 +969,9 @@ private:
   std::vector<std::uint32_t> m_free_points;
   std::vector<std::size_t> m_gather_offsets;
   std::vector<Gather> m_gather;
+  std::vector<std::uint32_t> m_cell_reference; // per cell, the point r of the covariance
+  std::vector<std::size_t> m_cell_point_offsets;
+  std::vector<Cell_point> m_cell_points; // per cell, its other points v with their a_v
   Eigen::SparseMatrix<double, Eigen::RowMajor> m_coupling;
   std::unique_ptr<internal::Spd_factorization> m_llt;
   std::unique_ptr<Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>>> m_lu;
