@@ -237,6 +237,7 @@ public:
     for(std::size_t c = 0; c < t.num_cells(); ++c)
       for(std::size_t k = t.cell_offsets[c]; k < t.cell_offsets[c + 1]; ++k)
         m_rest_energy[c] += t.edges[k].w * m_rest_edges[k].squaredNorm();
+    build_gauss_seidel_levels();
 
     if(Deformation_report r = check_constrained(); !r)
       return r;
@@ -304,54 +305,75 @@ public:
   {
     const std::size_t nc = m_terms.num_cells();
     std::vector<double> per_cell(fitting ? nc : 0);
-    auto update = [&](ClosestRotationTraits& traits, std::size_t c, const Rotations& neighbours) {
-      double moving = 0;
-      const Matrix3 S = fitting_covariance(c, q, fitting ? &moving : nullptr);
-      if(m_terms.has_smoothness())
-        update_rotation(traits, S + smoothness_covariance(c, neighbours), R[c]);
-      else
-        update_rotation(traits, S, R[c]);
-      if(fitting)
-        per_cell[c] = moving + m_rest_energy[c] - 2.0 * (R[c] * S).trace();
-    };
     const bool sequential = m_terms.has_smoothness() && m_options.smooth_update == Smooth_rotation_update::gauss_seidel;
+    const std::size_t block = 32;
     if(sequential)
     {
-      ClosestRotationTraits traits;
-      for(std::size_t c = 0; c < nc; ++c)
-        update(traits, c, R);
+      // Gauss-Seidel, CGAL's order: cell c reads the new rotations of its neighbours d < c and the old
+      // ones of d > c. The fitting covariances do not depend on the rotations, so they come first, in
+      // parallel. Then the cells go level by level (build_gauss_seidel_levels()): the cells of a level
+      // do not read each other's rotations, so computing them together gives what computing them one
+      // after the other in cell order gives.
+      // Entry i of `fit` and `moving` belongs to cell m_level_cells[i]: the sweep reads them in order.
+      std::vector<Matrix3> fit(nc);
+      std::vector<double> moving(fitting ? nc : 0);
+      internal::parallel_chunks(nc, m_options.threads, [&](std::size_t begin, std::size_t end) {
+        for(std::size_t i = begin; i < end; ++i)
+          fit[i] = fitting_covariance(m_level_cells[i], q, fitting ? &moving[i] : nullptr);
+      });
+      for(std::size_t level = 0; level + 1 < m_level_offsets.size(); ++level)
+      {
+        const std::size_t level_begin = m_level_offsets[level];
+        internal::parallel_chunks(m_level_offsets[level + 1] - level_begin, m_options.threads,
+                                  [&](std::size_t begin, std::size_t end) {
+          ClosestRotationTraits traits;
+          Matrix3 total[block], rotation[block];
+          for(std::size_t first = level_begin + begin; first < level_begin + end; first += block)
+          {
+            const std::size_t count = std::min(block, level_begin + end - first);
+            for(std::size_t k = 0; k < count; ++k)
+            {
+              const std::size_t c = m_level_cells[first + k];
+              total[k] = fit[first + k] + smoothness_covariance(c, R);
+              rotation[k] = R[c];
+            }
+            update_rotations(traits, count, total, rotation);
+            for(std::size_t k = 0; k < count; ++k)
+              R[m_level_cells[first + k]] = rotation[k];
+          }
+        });
+      }
+      if(fitting)
+        for(std::size_t i = 0; i < nc; ++i)
+        {
+          const std::size_t c = m_level_cells[i];
+          per_cell[c] = moving[i] + m_rest_energy[c] - 2.0 * (R[c] * fit[i]).trace();
+        }
     }
     else
     {
       const Rotations previous = m_terms.has_smoothness() ? R : Rotations();
       const Rotations& neighbours = m_terms.has_smoothness() ? previous : R;
       internal::parallel_chunks(nc, m_options.threads, [&](std::size_t begin, std::size_t end) {
+        // Covariances of a block of cells, then their rotations in one call (vectorised in ours).
         ClosestRotationTraits traits;
-        if constexpr(internal::Has_batch_warm_start<ClosestRotationTraits>::value)
+        Matrix3 fit[block], total[block];
+        double moving[block];
+        const Matrix3* covariance = m_terms.has_smoothness() ? total : fit;
+        for(std::size_t first = begin; first < end; first += block)
         {
-          // Covariances of a block of cells, then their rotations in one call (vectorised in ours).
-          const std::size_t block = 32;
-          Matrix3 fit[block], total[block];
-          double moving[block];
-          const Matrix3* covariance = m_terms.has_smoothness() ? total : fit;
-          for(std::size_t first = begin; first < end; first += block)
+          const std::size_t count = std::min(block, end - first);
+          for(std::size_t k = 0; k < count; ++k)
           {
-            const std::size_t count = std::min(block, end - first);
-            for(std::size_t k = 0; k < count; ++k)
-            {
-              fit[k] = fitting_covariance(first + k, q, fitting ? &moving[k] : nullptr);
-              if(m_terms.has_smoothness())
-                total[k] = fit[k] + smoothness_covariance(first + k, neighbours);
-            }
-            traits.compute_close_rotations_from(count, covariance, &R[first]);
-            if(fitting)
-              for(std::size_t k = 0; k < count; ++k)
-                per_cell[first + k] = moving[k] + m_rest_energy[first + k] - 2.0 * (R[first + k] * fit[k]).trace();
+            fit[k] = fitting_covariance(first + k, q, fitting ? &moving[k] : nullptr);
+            if(m_terms.has_smoothness())
+              total[k] = fit[k] + smoothness_covariance(first + k, neighbours);
           }
+          update_rotations(traits, count, covariance, &R[first]);
+          if(fitting)
+            for(std::size_t k = 0; k < count; ++k)
+              per_cell[first + k] = moving[k] + m_rest_energy[first + k] - 2.0 * (R[first + k] * fit[k]).trace();
         }
-        else
-          for(std::size_t c = begin; c < end; ++c)
-            update(traits, c, neighbours);
       });
     }
     if(fitting)
@@ -737,6 +759,16 @@ private:
       R = closest_rotation(traits, S);
   }
 
+  // update_rotation() on `count` cells; traits that can do several at once (ours) do.
+  static void update_rotations(ClosestRotationTraits& traits, std::size_t count, const Matrix3* S, Matrix3* R)
+  {
+    if constexpr(internal::Has_batch_warm_start<ClosestRotationTraits>::value)
+      traits.compute_close_rotations_from(count, S, R);
+    else
+      for(std::size_t k = 0; k < count; ++k)
+        update_rotation(traits, S[k], R[k]);
+  }
+
   static Matrix3 closest_rotation(ClosestRotationTraits& traits, const Matrix3& S)
   {
     Matrix3 R;
@@ -908,6 +940,40 @@ private:
                                                        outer.data(), inner.data(), values.data());
   }
 
+  // Levels of the Gauss-Seidel order: for every cell c and smoothness neighbour d, the lower of the two
+  // is updated first (c reads d's new rotation if d < c, its old one if d > c). The level of a cell is
+  // one more than the highest level of the cells that must go before it, so each level's cells read
+  // none of each other's rotations. Cells are listed level after level, in increasing order within one.
+  void build_gauss_seidel_levels()
+  {
+    m_level_offsets.clear();
+    m_level_cells.clear();
+    if(!m_terms.has_smoothness())
+      return;
+    const std::size_t nc = m_terms.num_cells();
+    std::vector<std::uint32_t> level(nc, 0);
+    std::uint32_t levels = 0;
+    for(std::size_t c = 0; c < nc; ++c)
+    {
+      // The cells e < c that list c pushed to it already; c now pulls from those it lists below itself.
+      for(std::size_t k = m_terms.neighbor_offsets[c]; k < m_terms.neighbor_offsets[c + 1]; ++k)
+        if(const std::size_t d = m_terms.neighbors[k].cell; d < c)
+          level[c] = std::max(level[c], level[d] + 1);
+      for(std::size_t k = m_terms.neighbor_offsets[c]; k < m_terms.neighbor_offsets[c + 1]; ++k)
+        if(const std::size_t d = m_terms.neighbors[k].cell; d > c)
+          level[d] = std::max(level[d], level[c] + 1);
+      levels = std::max(levels, level[c] + 1);
+    }
+    m_level_offsets.assign(std::size_t(levels) + 1, 0);
+    for(std::uint32_t l : level)
+      ++m_level_offsets[std::size_t(l) + 1];
+    std::partial_sum(m_level_offsets.begin(), m_level_offsets.end(), m_level_offsets.begin());
+    m_level_cells.resize(nc);
+    std::vector<std::size_t> fill(m_level_offsets.begin(), m_level_offsets.end() - 1);
+    for(std::size_t c = 0; c < nc; ++c)
+      m_level_cells[fill[level[c]]++] = std::uint32_t(c);
+  }
+
   // Per cell, the contribution a_v = sum_edges +-w (p_i - p_j) of each of its points v (+ for i, - for
   // j), so that S_c = sum_v a_v q_v^T = sum_{v != r} a_v (q_v - q_r)^T (the a_v sum to zero; r is the
   // cell's first point, and the differences keep the digits of meshes far from the origin), and the
@@ -972,6 +1038,8 @@ private:
   std::vector<std::uint32_t> m_cell_reference; // per cell, the point r of the covariance
   std::vector<std::size_t> m_cell_point_offsets;
   std::vector<Cell_point> m_cell_points; // per cell, its other points v with their a_v
+  std::vector<std::size_t> m_level_offsets; // Gauss-Seidel levels (smoothness terms only)
+  std::vector<std::uint32_t> m_level_cells;
   Eigen::SparseMatrix<double, Eigen::RowMajor> m_coupling;
   std::unique_ptr<internal::Spd_factorization> m_llt;
   std::unique_ptr<Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>>> m_lu;
