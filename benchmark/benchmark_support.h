@@ -13,6 +13,7 @@
 #include <sys/resource.h>
 
 #include <chrono>
+#include <cstdio>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -132,6 +133,34 @@ inline std::vector<std::string> split(const std::string& s)
   while(std::getline(in, item, ','))
     out.push_back(item);
   return out;
+}
+
+// Calls handle(name, value) for every command-line argument, where value() reads the next argument as
+// the option's value. A missing or malformed value, or an argument handle does not know (it returns
+// false), is reported on stderr as "<tool>: <problem>", and the result is false.
+template <class Handle>
+bool parse_arguments(const char* tool, int argc, char** argv, const Handle& handle)
+{
+  try
+  {
+    for(int i = 1; i < argc; ++i)
+    {
+      const std::string a = argv[i];
+      auto value = [&]() -> std::string {
+        if(i + 1 >= argc)
+          throw std::runtime_error(a + " needs a value");
+        return argv[++i];
+      };
+      if(!handle(a, value))
+        throw std::runtime_error("unknown argument " + a);
+    }
+    return true;
+  }
+  catch(const std::exception& e)
+  {
+    std::fprintf(stderr, "%s: %s\n", tool, e.what());
+    return false;
+  }
 }
 
 } // namespace arap_benchmark

@@ -6,6 +6,8 @@
 //                     [--models bar,cactus,cylinder,plane] [--no-cgal] [--threads T]
 //   --levels L      also the cactus Loop-subdivided 1..L times (4 gives 1.35M vertices)
 //   --iterations K  iterations timed per run (tolerance 0); fewer are run above 500k vertices
+// Preprocessing is the best of 3 runs on fresh copies of the mesh (1 run above 500k vertices), for
+// CGAL and ours alike.
 //   --no-cgal       ours only (to measure our peak memory alone)
 #include "benchmark_support.h"
 
@@ -13,8 +15,10 @@
 
 #include <CGAL/Surface_mesh_deformation.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -27,6 +31,7 @@ struct Timing
   double preprocess = 0, per_iteration = 0;
 };
 
+// One run: preprocess, then `iterations` iterations (none if 0).
 template <class Deformation>
 Timing time_run(Deformation& d, const Problem& p, const Mesh& mesh, unsigned iterations)
 {
@@ -36,10 +41,30 @@ Timing time_run(Deformation& d, const Problem& p, const Mesh& mesh, unsigned ite
   if(!d.preprocess())
     throw std::runtime_error(p.name + ": preprocess failed");
   t.preprocess = seconds_since(t0);
+  if(iterations == 0)
+    return t;
   target(d, p, mesh);
   t0 = std::chrono::steady_clock::now();
   d.deform(iterations, 0);
   t.per_iteration = seconds_since(t0) / iterations;
+  return t;
+}
+
+// `repeats` runs of `run(mesh, iterations)` on fresh copies of the mesh: the preprocessing time is the
+// best of them (the first preprocessing of a process also pays for page faults and thread start-up),
+// the iterations are those of the last run, whose mesh is `result`.
+template <class Run>
+Timing best_of(const Run& run, const Problem& p, Mesh& result, unsigned iterations, unsigned repeats)
+{
+  double best = std::numeric_limits<double>::infinity();
+  for(unsigned r = 1; r < repeats; ++r)
+  {
+    Mesh m = p.mesh;
+    best = std::min(best, run(m, 0u).preprocess);
+  }
+  result = p.mesh;
+  Timing t = run(result, iterations);
+  t.preprocess = std::min(t.preprocess, best);
   return t;
 }
 
@@ -48,22 +73,28 @@ void compare(const Problem& p, unsigned iterations, bool with_cgal, unsigned thr
 {
   typedef typename ARAP::Energy_tag_of<tag>::type Tag;
   const std::size_t n = num_vertices(p.mesh);
+  const unsigned repeats = n > 500000 ? 1 : 3;
   if(n > 500000)
     iterations = std::max(2u, iterations / 5);
-  Mesh ours_mesh = p.mesh;
-  Timing ours, cgal;
-  {
-    ARAP::Surface_deformation_3<Mesh, Tag> d(ours_mesh, ARAP::parameters::threads(threads));
-    if(tag == CGAL::SRE_ARAP)
-      d.set_smooth_rotation_update(ARAP::Smooth_rotation_update::gauss_seidel);
-    ours = time_run(d, p, ours_mesh, iterations);
-  }
+  Mesh ours_mesh, cgal_mesh;
+  const Timing ours = best_of(
+    [&](Mesh& m, unsigned k) {
+      ARAP::Surface_deformation_3<Mesh, Tag> d(m, ARAP::parameters::threads(threads));
+      if(tag == CGAL::SRE_ARAP)
+        d.set_smooth_rotation_update(ARAP::Smooth_rotation_update::gauss_seidel);
+      return time_run(d, p, m, k);
+    },
+    p, ours_mesh, iterations, repeats);
+  Timing cgal;
   double deviation = std::nan("");
   if(with_cgal)
   {
-    Mesh cgal_mesh = p.mesh;
-    CGAL::Surface_mesh_deformation<Mesh, CGAL::Default, CGAL::Default, tag> d(cgal_mesh);
-    cgal = time_run(d, p, cgal_mesh, iterations);
+    cgal = best_of(
+      [&](Mesh& m, unsigned k) {
+        CGAL::Surface_mesh_deformation<Mesh, CGAL::Default, CGAL::Default, tag> d(m);
+        return time_run(d, p, m, k);
+      },
+      p, cgal_mesh, iterations, repeats);
     deviation = max_distance(ours_mesh, cgal_mesh) / p.diagonal();
   }
   std::printf("| %s | %s | %zu | %u | %.3f | %.3f | %.1f | %.4f | %.4f | %.1f | %.1e | %.2f |\n", p.name.c_str(),
@@ -81,32 +112,24 @@ int main(int argc, char** argv)
   bool with_cgal = true;
   std::vector<std::string> energies{"spokes", "spokes-and-rims", "sr-arap"};
   std::vector<std::string> models{"bar", "cactus", "cylinder", "plane"};
-  for(int i = 1; i < argc; ++i)
-  {
-    const std::string a = argv[i];
-    auto value = [&]() -> std::string {
-      if(i + 1 >= argc)
-        throw std::runtime_error(a + " needs a value");
-      return argv[++i];
-    };
-    if(a == "--levels")
-      levels = unsigned(std::stoul(value()));
-    else if(a == "--iterations")
-      iterations = unsigned(std::stoul(value()));
-    else if(a == "--threads")
-      threads = unsigned(std::stoul(value()));
-    else if(a == "--energies")
-      energies = split(value());
-    else if(a == "--models")
-      models = split(value());
-    else if(a == "--no-cgal")
-      with_cgal = false;
-    else
-    {
-      std::fprintf(stderr, "unknown argument %s\n", a.c_str());
-      return 2;
-    }
-  }
+  if(!parse_arguments("compare_cgal", argc, argv, [&](const std::string& a, const auto& value) {
+      if(a == "--levels")
+        levels = unsigned(std::stoul(value()));
+      else if(a == "--iterations")
+        iterations = unsigned(std::stoul(value()));
+      else if(a == "--threads")
+        threads = unsigned(std::stoul(value()));
+      else if(a == "--energies")
+        energies = split(value());
+      else if(a == "--models")
+        models = split(value());
+      else if(a == "--no-cgal")
+        with_cgal = false;
+      else
+        return false;
+      return true;
+    }))
+    return 2;
 
   std::vector<Problem> problems;
   for(const std::string& m : models)

@@ -219,16 +219,7 @@ int main(int argc, char** argv)
   std::vector<std::string> energies{ARAP::Tet_spokes_tag::name(), ARAP::Tet_spokes_and_rims_tag::name(),
                                     ARAP::Tet_elements_tag::name(), ARAP::Tet_SR_ARAP_tag::name()};
   std::vector<std::size_t> sizes{10000, 40000, 150000, 500000};
-  try
-  {
-    for(int i = 1; i < argc; ++i)
-    {
-      const std::string a = argv[i];
-      auto value = [&]() -> std::string {
-        if(i + 1 >= argc)
-          throw std::runtime_error(a + " needs a value");
-        return argv[++i];
-      };
+  if(!parse_arguments("volume_scaling", argc, argv, [&](const std::string& a, const auto& value) {
       if(a == "--iterations")
         iterations = unsigned(std::stoul(value()));
       else if(a == "--large-iterations")
@@ -246,14 +237,10 @@ int main(int argc, char** argv)
           sizes.push_back(std::stoul(s));
       }
       else
-        throw std::runtime_error("unknown argument " + a);
-    }
-  }
-  catch(const std::exception& e)
-  {
-    std::fprintf(stderr, "volume_scaling: %s\n", e.what());
+        return false;
+      return true;
+    }))
     return 2;
-  }
   for(const std::string& e : energies)
     if(e != ARAP::Tet_spokes_tag::name() && e != ARAP::Tet_spokes_and_rims_tag::name() &&
        e != ARAP::Tet_elements_tag::name() && e != ARAP::Tet_SR_ARAP_tag::name())

@@ -67,8 +67,7 @@ public:
     }
     if(!kept_cholmod_factor())
     {
-      if(m_row_offsets.empty())
-        transpose();
+      transpose();
       plan();
     }
     return true;
@@ -241,7 +240,7 @@ private:
     a.sorted = 1;
     a.packed = 1;
     cholmod_factor* L = cholmod_analyze(&a, &c);
-    if(L != nullptr && c.lnz > 100.0 * double(n))
+    if(L != nullptr && is_dense_factor(c.lnz, n))
     {
       // A dense factor (a tetrahedral mesh): there nested dissection gives far less fill than AMD,
       // enough to pay for trying it, as CHOLMOD's default does.
@@ -253,7 +252,7 @@ private:
               L->is_super && L->xtype == CHOLMOD_REAL;
     // Dense factors (tetrahedral meshes: hundreds of entries per column, in wide supernodes) stay
     // CHOLMOD's; surface meshes give narrow supernodes, where the solves below are faster.
-    if(ok && c.lnz > 100.0 * double(n))
+    if(ok && is_dense_factor(c.lnz, n))
     {
       m_factor = L;
       m_position.resize(n);
@@ -272,22 +271,7 @@ private:
       const int* rows = static_cast<const int*>(L->s);
       const double* x = static_cast<const double*>(L->x);
       const int* Perm = static_cast<const int*>(L->Perm);
-      // Visits the off-diagonal nonzeros (row, column, value) column after column.
-      auto for_each_entry = [&](const auto& visit) {
-        for(std::size_t k = 0; k < L->nsuper; ++k)
-        {
-          const int nrows = pi[k + 1] - pi[k];
-          for(int col = super[k]; col < super[k + 1]; ++col)
-          {
-            const int c0 = col - super[k];
-            const double* v = x + px[k] + std::size_t(c0) * std::size_t(nrows);
-            for(int r = c0 + 1; r < nrows; ++r)
-              if(v[r] != 0.0)
-                visit(std::uint32_t(rows[pi[k] + r]), std::uint32_t(col), v[r]);
-          }
-        }
-      };
-      // The backward solve reads the columns where they are; the forward solve needs the rows.
+      // The backward solve reads the columns where they are; transpose() copies the rows out.
       m_position.assign(n, 0);
       m_inv_diagonal.assign(n, 0.0);
       m_columns.resize(n);
@@ -302,18 +286,6 @@ private:
           m_columns[std::size_t(col)] = Column_view{v + c0 + 1, rows + pi[k] + c0 + 1, std::uint32_t(nrows - c0 - 1)};
         }
       }
-      m_row_offsets.assign(n + 1, 0);
-      for_each_entry([&](std::uint32_t i, std::uint32_t, double) { ++m_row_offsets[std::size_t(i) + 1]; });
-      for(std::size_t k = 0; k < n; ++k)
-        m_row_offsets[k + 1] += m_row_offsets[k];
-      m_row_columns.resize(m_row_offsets[n]);
-      m_row_values.resize(m_row_offsets[n]);
-      std::vector<std::size_t> fill(m_row_offsets.begin(), m_row_offsets.end() - 1);
-      for_each_entry([&](std::uint32_t i, std::uint32_t j, double v) {
-        const std::size_t t = fill[i]++;
-        m_row_columns[t] = j;
-        m_row_values[t] = v;
-      });
       for(std::size_t k = 0; k < n; ++k)
         m_position[std::size_t(Perm[k])] = std::uint32_t(k);
     }
@@ -359,14 +331,20 @@ private:
 #endif
   }
 
-  // The rows of L from its columns.
+#if defined(ARAP_HAS_CHOLMOD)
+  // Over 100 factor entries per column: a tetrahedral mesh's factor, with wide supernodes.
+  static bool is_dense_factor(double lnz, std::size_t n) { return lnz > 100.0 * double(n); }
+#endif
+
+  // The rows of L from its columns, without the explicit zeros of CHOLMOD's relaxed supernodes.
   void transpose()
   {
     const std::size_t n = size();
     m_row_offsets.assign(n + 1, 0);
     for(const Column_view& c : m_columns)
       for(std::uint32_t t = 0; t < c.count; ++t)
-        ++m_row_offsets[std::size_t(c.rows[t]) + 1];
+        if(c.values[t] != 0.0)
+          ++m_row_offsets[std::size_t(c.rows[t]) + 1];
     for(std::size_t k = 0; k < n; ++k)
       m_row_offsets[k + 1] += m_row_offsets[k];
     m_row_columns.resize(m_row_offsets[n]);
@@ -374,11 +352,12 @@ private:
     std::vector<std::size_t> fill(m_row_offsets.begin(), m_row_offsets.end() - 1);
     for(std::size_t j = 0; j < n; ++j)
       for(std::uint32_t t = 0; t < m_columns[j].count; ++t)
-      {
-        const std::size_t r = fill[std::size_t(m_columns[j].rows[t])]++;
-        m_row_columns[r] = std::uint32_t(j);
-        m_row_values[r] = m_columns[j].values[t];
-      }
+        if(const double v = m_columns[j].values[t]; v != 0.0)
+        {
+          const std::size_t r = fill[std::size_t(m_columns[j].rows[t])]++;
+          m_row_columns[r] = std::uint32_t(j);
+          m_row_values[r] = v;
+        }
   }
 
   // Splits the elimination tree into a top part, solved sequentially, and subtrees grouped into bins
