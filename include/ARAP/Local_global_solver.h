@@ -56,7 +56,7 @@ struct Has_batch_warm_start<Traits, std::void_t<decltype(std::declval<const Trai
 enum class Smooth_rotation_update
 {
   jacobi,      ///< neighbours' rotations of the previous iteration: order-independent, parallel
-  gauss_seidel ///< in place, in cell order, sequential: CGAL's SRE_ARAP
+  gauss_seidel ///< in place, in cell order: CGAL's SRE_ARAP (cells that do not read each other go together)
 };
 
 /// \brief How `Local_global_solver::run()` iterates.
@@ -233,36 +233,28 @@ public:
     m_rest_edges.resize(m);
     for(std::size_t k = 0; k < m; ++k)
       m_rest_edges[k] = rest[t.edges[k].i] - rest[t.edges[k].j];
-    m_rest_energy.assign(t.num_cells(), 0.0);
-    for(std::size_t c = 0; c < t.num_cells(); ++c)
-      for(std::size_t k = t.cell_offsets[c]; k < t.cell_offsets[c + 1]; ++k)
-        m_rest_energy[c] += t.edges[k].w * m_rest_edges[k].squaredNorm();
-    build_gauss_seidel_levels();
 
     if(Deformation_report r = check_constrained(); !r)
       return r;
 
-    build_gathers();
-    const Eigen::SparseMatrix<double> U = assemble();
-    m_use_lu = false;
-    m_llt.reset();
-    m_lu.reset();
-    if(!m_free_points.empty())
-    {
-      m_llt = std::make_unique<internal::Spd_factorization>();
-      if(!m_llt->compute(U, m_options.threads))
+    // What the local step and the right-hand side read does not depend on the factorization: it is
+    // built beside it, on another thread.
+    Deformation_report factored = Deformation_report::ok();
+    internal::parallel_tasks(2, m_options.threads, [&](std::size_t task) {
+      if(task == 1)
       {
-        m_llt.reset();
-        m_use_lu = true;
-        m_lu = std::make_unique<Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>>>();
-        const Eigen::SparseMatrix<double> L = U.selfadjointView<Eigen::Upper>();
-        m_lu->compute(L);
-        if(m_lu->info() != Eigen::Success)
-          return Deformation_report::failure(Deformation_status::factorization_failed,
-                                             "the sparse factorization of the Laplacian failed (" + m_lu->lastErrorMessage() +
-                                               "); check the mesh for degenerate or inverted elements");
+        factored = assemble_and_factor();
+        return;
       }
-    }
+      m_rest_energy.assign(t.num_cells(), 0.0);
+      for(std::size_t c = 0; c < t.num_cells(); ++c)
+        for(std::size_t k = t.cell_offsets[c]; k < t.cell_offsets[c + 1]; ++k)
+          m_rest_energy[c] += t.edges[k].w * m_rest_edges[k].squaredNorm();
+      build_gauss_seidel_levels();
+      build_gathers();
+    });
+    if(!factored)
+      return factored;
     m_factored = true;
     return Deformation_report::ok();
   }
@@ -831,6 +823,30 @@ private:
         return Deformation_report::failure(Deformation_status::unconstrained_region,
                                            unconstrained_message(p, "point"), p);
       }
+    return Deformation_report::ok();
+  }
+
+  // The reduced Laplacian and its factorization: Cholesky, or sparse LU if it is not positive definite.
+  Deformation_report assemble_and_factor()
+  {
+    const Eigen::SparseMatrix<double> U = assemble();
+    m_use_lu = false;
+    m_llt.reset();
+    m_lu.reset();
+    if(m_free_points.empty())
+      return Deformation_report::ok();
+    m_llt = std::make_unique<internal::Spd_factorization>();
+    if(m_llt->compute(U, m_options.threads))
+      return Deformation_report::ok();
+    m_llt.reset();
+    m_use_lu = true;
+    m_lu = std::make_unique<Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>>>();
+    const Eigen::SparseMatrix<double> L = U.selfadjointView<Eigen::Upper>();
+    m_lu->compute(L);
+    if(m_lu->info() != Eigen::Success)
+      return Deformation_report::failure(Deformation_status::factorization_failed,
+                                         "the sparse factorization of the Laplacian failed (" + m_lu->lastErrorMessage() +
+                                           "); check the mesh for degenerate or inverted elements");
     return Deformation_report::ok();
   }
 
