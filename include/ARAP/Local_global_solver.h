@@ -624,17 +624,13 @@ public:
   }
 
 private:
-  // The right-hand side of free point f is sum_c R_c v_fc, where v_fc = sum of +-w (p_i - p_j) over the
-  // edges of cell c at f (+ when f is the edge's i). v_fc depends on the rest shape only: one
-  // matrix-vector product per cell touching f instead of one per edge (3x fewer for spokes and rims).
-  struct Gather
+  // The contribution a_v = sum of +-w (p_i - p_j) of point v to cell c (build_gathers()), filed under
+  // the cell (m_cell_points: `index` is the point v) and under the free point (m_gather: `index` is
+  // the cell c). The right-hand side of free point f is sum_c R_c a_f: one matrix-vector product per
+  // cell touching f instead of one per edge (3x fewer for spokes and rims).
+  struct Contribution
   {
-    std::uint32_t cell;
-    Vector3 rest;
-  };
-  struct Cell_point
-  {
-    std::uint32_t point;
+    std::uint32_t index;
     Vector3 rest;
   };
 
@@ -676,7 +672,7 @@ private:
   {
     Vector3 acc = Vector3::Zero();
     for(std::size_t t = m_gather_offsets[f]; t < m_gather_offsets[f + 1]; ++t)
-      acc.noalias() += R[m_gather[t].cell] * m_gather[t].rest;
+      acc.noalias() += R[m_gather[t].index] * m_gather[t].rest;
     for(Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(m_coupling, Eigen::Index(f)); it; ++it)
       acc.noalias() += it.value() * q[std::size_t(it.col())];
     return acc;
@@ -719,7 +715,7 @@ private:
     Matrix3 S = Matrix3::Zero();
     const Vector3& r = q[m_cell_reference[c]];
     for(std::size_t k = m_cell_point_offsets[c]; k < m_cell_point_offsets[c + 1]; ++k)
-      S.noalias() += m_cell_points[k].rest * (q[m_cell_points[k].point] - r).transpose();
+      S.noalias() += m_cell_points[k].rest * (q[m_cell_points[k].index] - r).transpose();
     if(moving)
     {
       double a = 0;
@@ -998,7 +994,7 @@ private:
   void build_gathers()
   {
     const std::size_t nf = m_free_points.size(), nc = m_terms.num_cells();
-    std::vector<std::pair<std::uint32_t, Gather>> entries; // (free index, contribution)
+    std::vector<std::pair<std::uint32_t, Contribution>> entries; // (free index, contribution)
     std::vector<std::pair<std::uint32_t, Vector3>> cell_sum;
     m_cell_reference.assign(nc, 0);
     m_cell_point_offsets.assign(nc + 1, 0);
@@ -1027,9 +1023,9 @@ private:
         if(k == 0)
           m_cell_reference[c] = e.first;
         else
-          m_cell_points.push_back(Cell_point{e.first, e.second});
+          m_cell_points.push_back(Contribution{e.first, e.second});
         if(m_free_index[e.first] >= 0)
-          entries.emplace_back(std::uint32_t(m_free_index[e.first]), Gather{std::uint32_t(c), e.second});
+          entries.emplace_back(std::uint32_t(m_free_index[e.first]), Contribution{std::uint32_t(c), e.second});
       }
       m_cell_point_offsets[c + 1] = m_cell_points.size();
     }
@@ -1050,10 +1046,10 @@ private:
   std::vector<std::int64_t> m_free_index;
   std::vector<std::uint32_t> m_free_points;
   std::vector<std::size_t> m_gather_offsets;
-  std::vector<Gather> m_gather;
+  std::vector<Contribution> m_gather;
   std::vector<std::uint32_t> m_cell_reference; // per cell, the point r of the covariance
   std::vector<std::size_t> m_cell_point_offsets;
-  std::vector<Cell_point> m_cell_points; // per cell, its other points v with their a_v
+  std::vector<Contribution> m_cell_points; // per cell, its other points v with their a_v
   std::vector<std::size_t> m_level_offsets; // Gauss-Seidel levels (smoothness terms only)
   std::vector<std::uint32_t> m_level_cells;
   Eigen::SparseMatrix<double, Eigen::RowMajor> m_coupling;
