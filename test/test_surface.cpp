@@ -3,6 +3,7 @@
 #include "test_support.h"
 
 #include <ARAP/Local_global_solver.h>
+#include <ARAP/internal/Sweep_schedule.h>
 #include <ARAP/Surface_deformation_3.h>
 #include <ARAP/deform_surface.h>
 
@@ -21,6 +22,7 @@
 
 #include <Eigen/Geometry>
 
+#include <atomic>
 #include <fstream>
 #include <limits>
 #include <random>
@@ -396,21 +398,101 @@ TEST(Invariants, uniform_scale_gives_the_scaled_result)
   }
 }
 
+// Both orders of SR-ARAP's rotation update, on the plane: 40k cells, so the Gauss-Seidel sweep spans
+// several windows that threads take at once (internal::Sweep_schedule).
 TEST(Invariants, thread_count_does_not_change_the_result)
 {
-  const Model& m = model("cactus");
-  std::vector<std::vector<Point>> results;
-  for(unsigned threads : {1u, 2u, 0u})
+  const Model& m = model("plane");
+  for(ARAP::Smooth_rotation_update order : {ARAP::Smooth_rotation_update::jacobi, ARAP::Smooth_rotation_update::gauss_seidel})
   {
-    Mesh g = m.mesh;
-    ARAP::Surface_deformation_3<Mesh, ARAP::SR_ARAP_tag> d(g, ARAP::parameters::threads(threads));
-    select(d, m, g);
-    set_targets(d, m, g);
-    ASSERT_TRUE(d.deform(20, 1e-6));
-    results.push_back(positions(g));
+    std::vector<std::vector<Point>> results;
+    for(unsigned threads : {1u, 2u, 3u, 0u})
+    {
+      Mesh g = m.mesh;
+      ARAP::Surface_deformation_3<Mesh, ARAP::SR_ARAP_tag> d(g, ARAP::parameters::threads(threads));
+      d.set_smooth_rotation_update(order);
+      select(d, m, g);
+      set_targets(d, m, g);
+      ASSERT_TRUE(d.deform(10, 0));
+      results.push_back(positions(g));
+    }
+    for(std::size_t k = 1; k < results.size(); ++k)
+      EXPECT_TRUE(same_bits(results[0], results[k])) << int(order) << ", run " << k;
   }
-  EXPECT_TRUE(same_bits(results[0], results[1]));
-  EXPECT_TRUE(same_bits(results[0], results[2]));
+}
+
+// The sweep's order keeps every pair (a before b), a chunk holds no pair, and running it on threads
+// gives, bit for bit, the Gauss-Seidel sweep in index order: each item reads the new values of its
+// lower neighbours and the old ones of its higher neighbours.
+TEST(Solver, sweep_schedule_keeps_the_order_of_the_sweep_in_index_order)
+{
+  const std::size_t n = 20000, window = 1000, chunk = 16;
+  std::mt19937 random(7);
+  std::vector<std::vector<std::uint32_t>> neighbours(n);
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;
+  auto link = [&](std::size_t a, std::size_t b) {
+    neighbours[a].push_back(std::uint32_t(b));
+    neighbours[b].push_back(std::uint32_t(a));
+    pairs.emplace_back(std::uint32_t(std::min(a, b)), std::uint32_t(std::max(a, b)));
+  };
+  // A 100 x 200 grid in row order, plus long-range links back and forth across windows.
+  for(std::size_t i = 0; i < n; ++i)
+  {
+    if(i % 200 != 199)
+      link(i, i + 1);
+    if(i + 200 < n)
+      link(i, i + 200);
+    if(i % 97 == 0)
+      link(i, random() % n);
+  }
+  pairs.erase(std::remove_if(pairs.begin(), pairs.end(), [](const auto& p) { return p.first == p.second; }), pairs.end());
+  const ARAP::internal::Sweep_schedule schedule(n, pairs, window, chunk);
+  ASSERT_EQ(schedule.items().size(), n);
+  ASSERT_EQ(schedule.num_windows(), n / window);
+  std::vector<std::size_t> slot(n, n);
+  for(std::size_t s = 0; s < n; ++s)
+  {
+    ASSERT_EQ(slot[schedule.items()[s]], n) << "item listed twice";
+    slot[schedule.items()[s]] = s;
+  }
+  for(const auto& p : pairs)
+    EXPECT_LT(slot[p.first], slot[p.second]);
+
+  std::vector<double> start(n);
+  for(std::size_t i = 0; i < n; ++i)
+    start[i] = std::sin(double(i));
+  auto update = [&](std::size_t i, const std::vector<double>& x) {
+    double sum = 0.5 * x[i];
+    for(std::uint32_t j : neighbours[i])
+      sum += 0.1 * x[j];
+    return std::tanh(sum);
+  };
+  std::vector<double> expected = start;
+  for(std::size_t i = 0; i < n; ++i)
+    expected[i] = update(i, expected);
+  for(unsigned threads : {1u, 2u, 3u, 0u})
+  {
+    std::vector<double> x = start;
+    std::atomic<bool> chunk_has_a_pair{false}, chunk_too_long{false};
+    schedule.run(threads, [&](std::size_t begin, std::size_t end, const auto& wait) {
+      if(end - begin > chunk)
+        chunk_too_long = true;
+      const auto first = schedule.items().begin() + std::ptrdiff_t(begin), last = schedule.items().begin() + std::ptrdiff_t(end);
+      for(auto i = first; i != last; ++i)
+        for(std::uint32_t j : neighbours[*i])
+          if(std::find(first, last, j) != last)
+            chunk_has_a_pair = true;
+      wait();
+      double value[64];
+      for(std::size_t s = begin; s < end; ++s)
+        value[s - begin] = update(schedule.items()[s], x);
+      for(std::size_t s = begin; s < end; ++s)
+        x[schedule.items()[s]] = value[s - begin];
+    });
+    EXPECT_FALSE(chunk_has_a_pair) << threads << " threads";
+    EXPECT_FALSE(chunk_too_long) << threads << " threads";
+    EXPECT_TRUE(std::equal(x.begin(), x.end(), expected.begin())) << threads << " threads";
+  }
 }
 
 // The cotangent Laplacian of the spokes-and-rims terms is zero on linear functions at interior vertices

@@ -11,6 +11,7 @@
 #include <ARAP/Deformation_status.h>
 #include <ARAP/Energy_terms.h>
 #include <ARAP/internal/Spd_factorization.h>
+#include <ARAP/internal/Sweep_schedule.h>
 #include <ARAP/internal/parallel.h>
 
 #include <Eigen/Core>
@@ -250,7 +251,7 @@ public:
       for(std::size_t c = 0; c < t.num_cells(); ++c)
         for(std::size_t k = t.cell_offsets[c]; k < t.cell_offsets[c + 1]; ++k)
           m_rest_energy[c] += t.edges[k].w * m_rest_edges[k].squaredNorm();
-      build_gauss_seidel_levels();
+      build_gauss_seidel_schedule();
       build_gathers();
     });
     if(!factored)
@@ -298,58 +299,53 @@ public:
     const std::size_t nc = m_terms.num_cells();
     std::vector<double> per_cell(fitting ? nc : 0);
     const bool sequential = m_terms.has_smoothness() && m_options.smooth_update == Smooth_rotation_update::gauss_seidel;
-    const std::size_t block = 32;
+    const std::size_t block = local_step_block;
     if(sequential)
     {
       // Gauss-Seidel, CGAL's order: cell c reads the new rotations of its neighbours d < c and the old
-      // ones of d > c. The fitting covariances do not depend on the rotations, so they come first, in
-      // parallel. Then the cells go level by level (build_gauss_seidel_levels()): the cells of a level
-      // do not read each other's rotations, so computing them together gives what computing them one
-      // after the other in cell order gives.
-      // Entry i of `fit` and `moving` belongs to cell m_level_cells[i]: the sweep reads them in order.
-      std::vector<Matrix3> fit(nc);
-      std::vector<double> moving(fitting ? nc : 0);
-      internal::parallel_chunks(nc, m_options.threads, [&](std::size_t begin, std::size_t end) {
-        for(std::size_t i = begin; i < end; ++i)
-          fit[i] = fitting_covariance(m_level_cells[i], q, fitting ? &moving[i] : nullptr);
-      });
-      for(std::size_t level = 0; level + 1 < m_level_offsets.size(); ++level)
-      {
-        const std::size_t level_begin = m_level_offsets[level];
-        internal::parallel_chunks(m_level_offsets[level + 1] - level_begin, m_options.threads,
-                                  [&](std::size_t begin, std::size_t end) {
-          ClosestRotationTraits traits;
-          Matrix3 total[block], rotation[block];
-          for(std::size_t first = level_begin + begin; first < level_begin + end; first += block)
-          {
-            const std::size_t count = std::min(block, level_begin + end - first);
-            for(std::size_t k = 0; k < count; ++k)
-            {
-              const std::size_t c = m_level_cells[first + k];
-              total[k] = fit[first + k] + smoothness_covariance(c, R);
-              rotation[k] = R[c];
-            }
-            update_rotations(traits, count, total, rotation);
-            for(std::size_t k = 0; k < count; ++k)
-              R[m_level_cells[first + k]] = rotation[k];
-          }
-        });
-      }
-      if(fitting)
-        for(std::size_t i = 0; i < nc; ++i)
+      // ones of d > c. m_sweep (build_gauss_seidel_schedule()) orders the cells so that this holds
+      // with batches of cells that read none of each other's rotations, which gives what computing
+      // them one after the other in cell order gives. A batch's fitting covariances do not depend
+      // on the rotations, so they are computed before waiting for the cells the batch reads.
+      const std::vector<std::uint32_t>& cells = m_sweep.items();
+      m_sweep.run(m_options.threads, [&](std::size_t first, std::size_t end, const auto& wait) {
+        ClosestRotationTraits traits;
+        Matrix3 fit[block], total[block], rotation[block];
+        double moving[block];
+        const std::size_t count = std::min(block, end - first); // the schedule's chunks hold `block` cells at most
+        if(count == 0)
+          return;
+        for(std::size_t k = 0; k < count; ++k)
+          fit[k] = fitting_covariance(first + k, cells[first + k], q, fitting ? &moving[k] : nullptr);
+        wait();
+        for(std::size_t k = 0; k < count; ++k)
         {
-          const std::size_t c = m_level_cells[i];
-          per_cell[c] = moving[i] + m_rest_energy[c] - 2.0 * (R[c] * fit[i]).trace();
+          const std::size_t c = cells[first + k];
+          total[k] = fit[k] + smoothness_covariance(c, R);
+          rotation[k] = R[c];
         }
+        update_rotations(traits, count, total, rotation);
+        for(std::size_t k = 0; k < count; ++k)
+        {
+          const std::size_t c = cells[first + k];
+          R[c] = rotation[k];
+          if(fitting)
+            per_cell[c] = moving[k] + m_rest_energy[c] - 2.0 * (rotation[k] * fit[k]).trace();
+        }
+      });
     }
     else
     {
       const Rotations previous = m_terms.has_smoothness() ? R : Rotations();
       const Rotations& neighbours = m_terms.has_smoothness() ? previous : R;
+      // With smoothness terms the cells' data is stored in the sweep's order (build_gathers()), and
+      // the cells go in that order here too: no cell reads another's new rotation, so the order does
+      // not change the result.
+      const bool by_sweep = m_terms.has_smoothness();
       internal::parallel_chunks(nc, m_options.threads, [&](std::size_t begin, std::size_t end) {
         // Covariances of a block of cells, then their rotations in one call (vectorised in ours).
         ClosestRotationTraits traits;
-        Matrix3 fit[block], total[block];
+        Matrix3 fit[block], total[block], rotation[block];
         double moving[block];
         const Matrix3* covariance = m_terms.has_smoothness() ? total : fit;
         for(std::size_t first = begin; first < end; first += block)
@@ -357,14 +353,23 @@ public:
           const std::size_t count = std::min(block, end - first);
           for(std::size_t k = 0; k < count; ++k)
           {
-            fit[k] = fitting_covariance(first + k, q, fitting ? &moving[k] : nullptr);
-            if(m_terms.has_smoothness())
-              total[k] = fit[k] + smoothness_covariance(first + k, neighbours);
+            const std::size_t c = cell_at(first + k);
+            fit[k] = fitting_covariance(first + k, c, q, fitting ? &moving[k] : nullptr);
+            if(by_sweep)
+            {
+              total[k] = fit[k] + smoothness_covariance(c, neighbours);
+              rotation[k] = R[c];
+            }
           }
-          update_rotations(traits, count, covariance, &R[first]);
-          if(fitting)
-            for(std::size_t k = 0; k < count; ++k)
-              per_cell[first + k] = moving[k] + m_rest_energy[first + k] - 2.0 * (R[first + k] * fit[k]).trace();
+          update_rotations(traits, count, covariance, by_sweep ? rotation : &R[first]);
+          for(std::size_t k = 0; k < count; ++k)
+          {
+            const std::size_t c = cell_at(first + k);
+            if(by_sweep)
+              R[c] = rotation[k];
+            if(fitting)
+              per_cell[c] = moving[k] + m_rest_energy[c] - 2.0 * (R[c] * fit[k]).trace();
+          }
         }
       });
     }
@@ -624,6 +629,9 @@ public:
   }
 
 private:
+  // Cells per call of the batched closest rotation in the local step.
+  static constexpr std::size_t local_step_block = 32;
+
   // The contribution a_v = sum of +-w (p_i - p_j) of point v to cell c (build_gathers()), filed under
   // the cell (m_cell_points: `index` is the point v) and under the free point (m_gather: `index` is
   // the cell c). The right-hand side of free point f is sum_c R_c a_f: one matrix-vector product per
@@ -708,13 +716,17 @@ private:
     return std::accumulate(per_cell.begin(), per_cell.end(), 0.0);
   }
 
-  // S_c = sum w p_ij q_ij^T over the cell's edges, through the per-point form of build_gathers();
-  // `moving` receives sum w |q_ij|^2 when asked, which needs the edges.
-  Matrix3 fitting_covariance(std::size_t c, const Positions& q, double* moving) const
+  // The cell the local step visits `slot`-th: with smoothness terms, the Gauss-Seidel sweep's order
+  // (build_gauss_seidel_schedule()), else cell order.
+  std::size_t cell_at(std::size_t slot) const { return m_terms.has_smoothness() ? m_sweep.items()[slot] : slot; }
+
+  // S_c = sum w p_ij q_ij^T over the edges of cell c = cell_at(slot), through the per-point form of
+  // build_gathers(); `moving` receives sum w |q_ij|^2 when asked, which needs the edges.
+  Matrix3 fitting_covariance(std::size_t slot, std::size_t c, const Positions& q, double* moving) const
   {
     Matrix3 S = Matrix3::Zero();
-    const Vector3& r = q[m_cell_reference[c]];
-    for(std::size_t k = m_cell_point_offsets[c]; k < m_cell_point_offsets[c + 1]; ++k)
+    const Vector3& r = q[m_cell_reference[slot]];
+    for(std::size_t k = m_cell_point_offsets[slot]; k < m_cell_point_offsets[slot + 1]; ++k)
       S.noalias() += m_cell_points[k].rest * (q[m_cell_points[k].index] - r).transpose();
     if(moving)
     {
@@ -952,38 +964,25 @@ private:
                                                        outer.data(), inner.data(), values.data());
   }
 
-  // Levels of the Gauss-Seidel order: for every cell c and smoothness neighbour d, the lower of the two
-  // is updated first (c reads d's new rotation if d < c, its old one if d > c). The level of a cell is
-  // one more than the highest level of the cells that must go before it, so each level's cells read
-  // none of each other's rotations. Cells are listed level after level, in increasing order within one.
-  void build_gauss_seidel_levels()
+  // The order of the Gauss-Seidel sweep: for every cell c and smoothness neighbour d, the lower of
+  // the two is updated first (c reads d's new rotation if d < c, its old one if d > c). Both sides
+  // count, as a cell may list a neighbour that does not list it back.
+  void build_gauss_seidel_schedule()
   {
-    m_level_offsets.clear();
-    m_level_cells.clear();
+    m_sweep = internal::Sweep_schedule();
     if(!m_terms.has_smoothness())
       return;
     const std::size_t nc = m_terms.num_cells();
-    std::vector<std::uint32_t> level(nc, 0);
-    std::uint32_t levels = 0;
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;
+    pairs.reserve(m_terms.neighbors.size());
     for(std::size_t c = 0; c < nc; ++c)
-    {
-      // The cells e < c that list c pushed to it already; c now pulls from those it lists below itself.
       for(std::size_t k = m_terms.neighbor_offsets[c]; k < m_terms.neighbor_offsets[c + 1]; ++k)
-        if(const std::size_t d = m_terms.neighbors[k].cell; d < c)
-          level[c] = std::max(level[c], level[d] + 1);
-      for(std::size_t k = m_terms.neighbor_offsets[c]; k < m_terms.neighbor_offsets[c + 1]; ++k)
-        if(const std::size_t d = m_terms.neighbors[k].cell; d > c)
-          level[d] = std::max(level[d], level[c] + 1);
-      levels = std::max(levels, level[c] + 1);
-    }
-    m_level_offsets.assign(std::size_t(levels) + 1, 0);
-    for(std::uint32_t l : level)
-      ++m_level_offsets[std::size_t(l) + 1];
-    std::partial_sum(m_level_offsets.begin(), m_level_offsets.end(), m_level_offsets.begin());
-    m_level_cells.resize(nc);
-    std::vector<std::size_t> fill(m_level_offsets.begin(), m_level_offsets.end() - 1);
-    for(std::size_t c = 0; c < nc; ++c)
-      m_level_cells[fill[level[c]]++] = std::uint32_t(c);
+        if(const std::size_t d = m_terms.neighbors[k].cell; d != c)
+          pairs.emplace_back(std::uint32_t(std::min(c, d)), std::uint32_t(std::max(c, d)));
+    // Windows of 4096 cells: their rotations and points stay in the second-level cache while a
+    // window's levels are swept, and a level holds enough cells to fill the batches.
+    const std::size_t window = 4096, chunk = local_step_block;
+    m_sweep = internal::Sweep_schedule(nc, pairs, window, chunk);
   }
 
   // Per cell, the contribution a_v = sum_edges +-w (p_i - p_j) of each of its points v (+ for i, - for
@@ -1037,6 +1036,25 @@ private:
     std::vector<std::size_t> fill(m_gather_offsets.begin(), m_gather_offsets.end() - 1);
     for(const auto& e : entries)
       m_gather[fill[e.first]++] = e.second;
+    if(!m_terms.has_smoothness())
+      return;
+    // The local step visits the cells in the sweep's order: their points go in that order, so that
+    // it reads them one after the other (the cells of a level lie apart).
+    std::vector<std::uint32_t> reference(nc);
+    std::vector<std::size_t> offsets(nc + 1, 0);
+    std::vector<Contribution> points;
+    points.reserve(m_cell_points.size());
+    for(std::size_t slot = 0; slot < nc; ++slot)
+    {
+      const std::size_t c = cell_at(slot);
+      reference[slot] = m_cell_reference[c];
+      points.insert(points.end(), m_cell_points.begin() + std::ptrdiff_t(m_cell_point_offsets[c]),
+                    m_cell_points.begin() + std::ptrdiff_t(m_cell_point_offsets[c + 1]));
+      offsets[slot + 1] = points.size();
+    }
+    m_cell_reference.swap(reference);
+    m_cell_point_offsets.swap(offsets);
+    m_cell_points.swap(points);
   }
 
   Solver_options m_options;
@@ -1047,11 +1065,12 @@ private:
   std::vector<std::uint32_t> m_free_points;
   std::vector<std::size_t> m_gather_offsets;
   std::vector<Contribution> m_gather;
-  std::vector<std::uint32_t> m_cell_reference; // per cell, the point r of the covariance
+  // Per cell, in the local step's order (cell_at()): the point r of the covariance, and the other
+  // points v with their a_v.
+  std::vector<std::uint32_t> m_cell_reference;
   std::vector<std::size_t> m_cell_point_offsets;
-  std::vector<Contribution> m_cell_points; // per cell, its other points v with their a_v
-  std::vector<std::size_t> m_level_offsets; // Gauss-Seidel levels (smoothness terms only)
-  std::vector<std::uint32_t> m_level_cells;
+  std::vector<Contribution> m_cell_points;
+  internal::Sweep_schedule m_sweep; // the Gauss-Seidel order (smoothness terms only)
   Eigen::SparseMatrix<double, Eigen::RowMajor> m_coupling;
   std::unique_ptr<internal::Spd_factorization> m_llt;
   std::unique_ptr<Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>>> m_lu;
