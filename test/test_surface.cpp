@@ -399,19 +399,25 @@ TEST(Invariants, uniform_scale_gives_the_scaled_result)
 }
 
 // Both orders of SR-ARAP's rotation update, on the plane: 40k cells, so the Gauss-Seidel sweep spans
-// several windows that threads take at once (internal::Sweep_schedule).
+// several windows that threads take at once (internal::Sweep_schedule). The last run of each order
+// sets it after preprocessing, so the cells' data is laid out for the other order.
 TEST(Invariants, thread_count_does_not_change_the_result)
 {
   const Model& m = model("plane");
-  for(ARAP::Smooth_rotation_update order : {ARAP::Smooth_rotation_update::jacobi, ARAP::Smooth_rotation_update::gauss_seidel})
+  const ARAP::Smooth_rotation_update jacobi = ARAP::Smooth_rotation_update::jacobi,
+                                     gauss_seidel = ARAP::Smooth_rotation_update::gauss_seidel;
+  for(ARAP::Smooth_rotation_update order : {jacobi, gauss_seidel})
   {
     std::vector<std::vector<Point>> results;
-    for(unsigned threads : {1u, 2u, 3u, 0u})
+    for(unsigned threads : {1u, 2u, 3u, 0u, 2u})
     {
+      const bool other_layout = results.size() == 4;
       Mesh g = m.mesh;
       ARAP::Surface_deformation_3<Mesh, ARAP::SR_ARAP_tag> d(g, ARAP::parameters::threads(threads));
-      d.set_smooth_rotation_update(order);
+      d.set_smooth_rotation_update(other_layout ? (order == jacobi ? gauss_seidel : jacobi) : order);
       select(d, m, g);
+      ASSERT_TRUE(d.preprocess());
+      d.set_smooth_rotation_update(order);
       set_targets(d, m, g);
       ASSERT_TRUE(d.deform(10, 0));
       results.push_back(positions(g));

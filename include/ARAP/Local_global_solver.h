@@ -316,7 +316,10 @@ public:
         if(count == 0)
           return;
         for(std::size_t k = 0; k < count; ++k)
-          fit[k] = fitting_covariance(first + k, cells[first + k], q, fitting ? &moving[k] : nullptr);
+        {
+          const std::size_t c = cells[first + k];
+          fit[k] = fitting_covariance(m_sweep_layout ? first + k : c, c, q, fitting ? &moving[k] : nullptr);
+        }
         wait();
         for(std::size_t k = 0; k < count; ++k)
         {
@@ -338,10 +341,9 @@ public:
     {
       const Rotations previous = m_terms.has_smoothness() ? R : Rotations();
       const Rotations& neighbours = m_terms.has_smoothness() ? previous : R;
-      // With smoothness terms the cells' data is stored in the sweep's order (build_gathers()), and
-      // the cells go in that order here too: no cell reads another's new rotation, so the order does
-      // not change the result.
-      const bool by_sweep = m_terms.has_smoothness();
+      // The cells go in the order their data is stored in (build_gathers()): no cell reads another's
+      // new rotation, so the order does not change the result.
+      const bool by_sweep = m_sweep_layout;
       internal::parallel_chunks(nc, m_options.threads, [&](std::size_t begin, std::size_t end) {
         // Covariances of a block of cells, then their rotations in one call (vectorised in ours).
         ClosestRotationTraits traits;
@@ -353,18 +355,17 @@ public:
           const std::size_t count = std::min(block, end - first);
           for(std::size_t k = 0; k < count; ++k)
           {
-            const std::size_t c = cell_at(first + k);
+            const std::size_t c = by_sweep ? m_sweep.items()[first + k] : first + k;
             fit[k] = fitting_covariance(first + k, c, q, fitting ? &moving[k] : nullptr);
-            if(by_sweep)
-            {
+            if(m_terms.has_smoothness())
               total[k] = fit[k] + smoothness_covariance(c, neighbours);
+            if(by_sweep)
               rotation[k] = R[c];
-            }
           }
           update_rotations(traits, count, covariance, by_sweep ? rotation : &R[first]);
           for(std::size_t k = 0; k < count; ++k)
           {
-            const std::size_t c = cell_at(first + k);
+            const std::size_t c = by_sweep ? m_sweep.items()[first + k] : first + k;
             if(by_sweep)
               R[c] = rotation[k];
             if(fitting)
@@ -716,17 +717,14 @@ private:
     return std::accumulate(per_cell.begin(), per_cell.end(), 0.0);
   }
 
-  // The cell the local step visits `slot`-th: with smoothness terms, the Gauss-Seidel sweep's order
-  // (build_gauss_seidel_schedule()), else cell order.
-  std::size_t cell_at(std::size_t slot) const { return m_terms.has_smoothness() ? m_sweep.items()[slot] : slot; }
-
-  // S_c = sum w p_ij q_ij^T over the edges of cell c = cell_at(slot), through the per-point form of
-  // build_gathers(); `moving` receives sum w |q_ij|^2 when asked, which needs the edges.
-  Matrix3 fitting_covariance(std::size_t slot, std::size_t c, const Positions& q, double* moving) const
+  // S_c = sum w p_ij q_ij^T over the edges of cell c, stored at `at` (c itself unless m_sweep_layout),
+  // through the per-point form of build_gathers(); `moving` receives sum w |q_ij|^2 when asked, which
+  // needs the edges.
+  Matrix3 fitting_covariance(std::size_t at, std::size_t c, const Positions& q, double* moving) const
   {
     Matrix3 S = Matrix3::Zero();
-    const Vector3& r = q[m_cell_reference[slot]];
-    for(std::size_t k = m_cell_point_offsets[slot]; k < m_cell_point_offsets[slot + 1]; ++k)
+    const Vector3& r = q[m_cell_reference[at]];
+    for(std::size_t k = m_cell_point_offsets[at]; k < m_cell_point_offsets[at + 1]; ++k)
       S.noalias() += m_cell_points[k].rest * (q[m_cell_points[k].index] - r).transpose();
     if(moving)
     {
@@ -1036,17 +1034,19 @@ private:
     std::vector<std::size_t> fill(m_gather_offsets.begin(), m_gather_offsets.end() - 1);
     for(const auto& e : entries)
       m_gather[fill[e.first]++] = e.second;
-    if(!m_terms.has_smoothness())
+    m_sweep_layout = m_terms.has_smoothness() && m_options.smooth_update == Smooth_rotation_update::gauss_seidel;
+    if(!m_sweep_layout)
       return;
-    // The local step visits the cells in the sweep's order: their points go in that order, so that
-    // it reads them one after the other (the cells of a level lie apart).
+    // Gauss-Seidel visits the cells in the sweep's order: their points go in that order, so that it
+    // reads them one after the other (the cells of a level lie apart). Jacobi then visits them in
+    // that order too; in cell order (the layout otherwise) it reads the mesh's neighbours together.
     std::vector<std::uint32_t> reference(nc);
     std::vector<std::size_t> offsets(nc + 1, 0);
     std::vector<Contribution> points;
     points.reserve(m_cell_points.size());
     for(std::size_t slot = 0; slot < nc; ++slot)
     {
-      const std::size_t c = cell_at(slot);
+      const std::size_t c = m_sweep.items()[slot];
       reference[slot] = m_cell_reference[c];
       points.insert(points.end(), m_cell_points.begin() + std::ptrdiff_t(m_cell_point_offsets[c]),
                     m_cell_points.begin() + std::ptrdiff_t(m_cell_point_offsets[c + 1]));
@@ -1065,8 +1065,10 @@ private:
   std::vector<std::uint32_t> m_free_points;
   std::vector<std::size_t> m_gather_offsets;
   std::vector<Contribution> m_gather;
-  // Per cell, in the local step's order (cell_at()): the point r of the covariance, and the other
-  // points v with their a_v.
+  // Per cell, the point r of the covariance, and the other points v with their a_v: in cell order,
+  // or in the sweep's order (m_sweep.items()) if m_sweep_layout, chosen by the smooth rotation
+  // update set when factoring (either layout serves either update, the other one more slowly).
+  bool m_sweep_layout = false;
   std::vector<std::uint32_t> m_cell_reference;
   std::vector<std::size_t> m_cell_point_offsets;
   std::vector<Contribution> m_cell_points;
