@@ -312,7 +312,9 @@ public:
         ClosestRotationTraits traits;
         Matrix3 fit[block], total[block], rotation[block];
         double moving[block];
-        const std::size_t count = std::min(block, end - first); // the schedule's chunks hold `block` cells at most
+        // The schedule's chunks hold 1 to `block` cells; saying so lets the compiler see that the
+        // rotation call reads only what was written.
+        const std::size_t count = std::min(block, end - first);
         if(count == 0)
           return;
         for(std::size_t k = 0; k < count; ++k)
@@ -1040,6 +1042,8 @@ private:
     // Gauss-Seidel visits the cells in the sweep's order: their points go in that order, so that it
     // reads them one after the other (the cells of a level lie apart). Jacobi then visits them in
     // that order too; in cell order (the layout otherwise) it reads the mesh's neighbours together.
+    // The cells' lists are moved after the loop above rather than built in this order there, so that
+    // the right-hand side's lists (m_gather) keep cell order, and the same sums, in both layouts.
     std::vector<std::uint32_t> reference(nc);
     std::vector<std::size_t> offsets(nc + 1, 0);
     std::vector<Contribution> points;
