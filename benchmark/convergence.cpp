@@ -1,10 +1,11 @@
-// Time to a converged shape: CGAL::Surface_mesh_deformation's plain iterations against ours (plain and
-// Anderson-accelerated), on the Botsch08 models. For each, the rounds and seconds needed to come within
-// 1e-3 and 1e-4 of the bounding-box diagonal of the converged shape. Prints a Markdown table.
+// Time to a converged shape: CGAL::Surface_mesh_deformation's plain iterations against ours (plain,
+// Anderson, L-BFGS and Newton), on the Botsch08 models. For each, the rounds and seconds needed to
+// come within 1e-3 and 1e-4 of the bounding-box diagonal of the converged shape. Prints two Markdown
+// tables (the rows also go to stderr as they are measured).
 //
-// The converged shape is ours with Anderson acceleration run until the relative energy change is
-// below 1e-13 (plain iterations, CGAL's included, would need tens of thousands of rounds to get
-// there); the table also gives how far plain iterations still are after the budget.
+// The converged shape is ours with Newton rounds (Acceleration::newton) run until the relative energy
+// change is below 1e-13 (plain iterations, CGAL's included, would need tens of thousands of rounds
+// to get there); the tables also give how far a method still is when its budget ran out.
 //
 // Usage: convergence [--models bar,cactus,cylinder,plane] [--energy spokes|spokes-and-rims]
 //                    [--budget SECONDS] [--max-rounds N]
@@ -69,16 +70,19 @@ Reach plain_trajectory(D& d, const Mesh& m, const Mesh& reference, double diagon
   return r;
 }
 
-// Anderson keeps a history within one deform call, so each budget is a fresh run from the rest shape;
-// budgets grow by 10% so that the reported rounds are within 10% of the least sufficient.
+// An accelerated run keeps a history within one deform call, so each budget is a fresh run from the
+// rest shape; budgets grow by 10% so that the reported rounds are within 10% of the least
+// sufficient. The runs stop once one takes longer than `budget` seconds, or all of them together
+// three times that.
 template <class Tag>
-Reach anderson_reach(const Problem& p, const Mesh& reference, long max_rounds)
+Reach accelerated_reach(const Problem& p, const Mesh& reference, ARAP::Acceleration a, double budget, long max_rounds)
 {
   Reach r;
+  double total = 0;
   for(long k = 5; k <= max_rounds; k = std::max(k + 1, long(k * 1.1)))
   {
     Mesh m = p.mesh;
-    ARAP::Surface_deformation_3<Mesh, Tag> d(m, ARAP::parameters::acceleration(ARAP::Acceleration::anderson));
+    ARAP::Surface_deformation_3<Mesh, Tag> d(m, ARAP::parameters::acceleration(a));
     setup(d, p, m);
     const auto t0 = std::chrono::steady_clock::now();
     d.deform(unsigned(k), 0);
@@ -92,7 +96,8 @@ Reach anderson_reach(const Problem& p, const Mesh& reference, long max_rounds)
         r.rounds[t] = k;
         r.seconds[t] = s;
       }
-    if(r.rounds[1] >= 0)
+    total += s;
+    if(r.rounds[1] >= 0 || s > budget || total > 3 * budget)
       break;
   }
   return r;
@@ -108,6 +113,19 @@ std::string cell(const Reach& r, int t)
   return buf;
 }
 
+// CGAL's time over ours, or "> budget" when only ours got there.
+std::string ratio(const Reach& cgal, const Reach& ours, int t)
+{
+  char buf[32];
+  if(cgal.rounds[t] < 0 || ours.rounds[t] < 0)
+    std::snprintf(buf, sizeof buf, "%s", cgal.rounds[t] < 0 && ours.rounds[t] >= 0 ? "> budget" : "n/a");
+  else
+    std::snprintf(buf, sizeof buf, "%.1f", cgal.seconds[t] / ours.seconds[t]);
+  return buf;
+}
+
+std::vector<std::string> rows[2];
+
 template <CGAL::Deformation_algorithm_tag tag>
 void run(const Problem& p, double budget, long max_rounds)
 {
@@ -115,7 +133,7 @@ void run(const Problem& p, double budget, long max_rounds)
   Mesh reference = p.mesh;
   long reference_rounds = 0;
   {
-    ARAP::Surface_deformation_3<Mesh, Tag> d(reference, ARAP::parameters::acceleration(ARAP::Acceleration::anderson));
+    ARAP::Surface_deformation_3<Mesh, Tag> d(reference, ARAP::parameters::acceleration(ARAP::Acceleration::newton));
     setup(d, p, reference);
     d.deform(200000, 1e-13);
     reference_rounds = long(d.last_run().iterations);
@@ -133,20 +151,19 @@ void run(const Problem& p, double budget, long max_rounds)
     setup(d, p, m);
     plain = plain_trajectory(d, m, reference, p.diagonal(), budget, max_rounds);
   }
-  const Reach anderson = anderson_reach<Tag>(p, reference, max_rounds);
-  auto ratio = [&](int t) {
-    char buf[32];
-    if(cgal.rounds[t] < 0 || anderson.rounds[t] < 0)
-      std::snprintf(buf, sizeof buf, "%s", cgal.rounds[t] < 0 && anderson.rounds[t] >= 0 ? "> budget" : "n/a");
-    else
-      std::snprintf(buf, sizeof buf, "%.1f", cgal.seconds[t] / anderson.seconds[t]);
-    return std::string(buf);
-  };
-  std::printf("| %s | %s | %zu | %ld | %s | %s | %s | %s | %s | %s | %s | %s |\n", p.name.c_str(), Tag::name(),
-              std::size_t(num_vertices(p.mesh)), reference_rounds, cell(cgal, 0).c_str(), cell(plain, 0).c_str(),
-              cell(anderson, 0).c_str(), ratio(0).c_str(), cell(cgal, 1).c_str(), cell(plain, 1).c_str(),
-              cell(anderson, 1).c_str(), ratio(1).c_str());
-  std::fflush(stdout);
+  const Reach anderson = accelerated_reach<Tag>(p, reference, ARAP::Acceleration::anderson, budget, max_rounds);
+  const Reach lbfgs = accelerated_reach<Tag>(p, reference, ARAP::Acceleration::lbfgs, budget, max_rounds);
+  const Reach newton = accelerated_reach<Tag>(p, reference, ARAP::Acceleration::newton, budget, max_rounds);
+  for(int t = 0; t < 2; ++t)
+  {
+    char buf[1024];
+    std::snprintf(buf, sizeof buf, "| %s | %s | %zu | %ld | %s | %s | %s | %s | %s | %s | %s | %s |", p.name.c_str(),
+                  Tag::name(), std::size_t(num_vertices(p.mesh)), reference_rounds, cell(cgal, t).c_str(),
+                  cell(plain, t).c_str(), cell(anderson, t).c_str(), cell(lbfgs, t).c_str(), cell(newton, t).c_str(),
+                  ratio(cgal, anderson, t).c_str(), ratio(cgal, lbfgs, t).c_str(), ratio(cgal, newton, t).c_str());
+    rows[t].push_back(buf);
+    std::fprintf(stderr, "%s\n", buf);
+  }
 }
 
 } // namespace
@@ -155,7 +172,7 @@ int main(int argc, char** argv)
 {
   std::vector<std::string> models{"bar", "cactus", "cylinder", "plane"};
   std::string energy = "spokes-and-rims";
-  double budget = 120;
+  double budget = 90;
   long max_rounds = 20000;
   for(int i = 1; i + 1 < argc; i += 2)
   {
@@ -174,9 +191,6 @@ int main(int argc, char** argv)
       return 2;
     }
   }
-  std::printf("| model | energy | vertices | reference rounds | CGAL to 1e-3 | ours plain to 1e-3 | ours Anderson to 1e-3 | "
-              "CGAL / Anderson time | CGAL to 1e-4 | ours plain to 1e-4 | ours Anderson to 1e-4 | CGAL / Anderson time |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   for(const std::string& name : models)
   {
     const Problem p = load(name);
@@ -184,6 +198,15 @@ int main(int argc, char** argv)
       run<CGAL::ORIGINAL_ARAP>(p, budget, max_rounds);
     else
       run<CGAL::SPOKES_AND_RIMS>(p, budget, max_rounds);
+  }
+  for(int t = 0; t < 2; ++t)
+  {
+    std::printf("\nTo %s of the diagonal (rounds / seconds):\n\n", t == 0 ? "1e-3" : "1e-4");
+    std::printf("| model | energy | vertices | reference rounds | CGAL | ours plain | ours Anderson | ours L-BFGS | "
+                "ours Newton | CGAL / Anderson | CGAL / L-BFGS | CGAL / Newton |\n");
+    std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+    for(const std::string& row : rows[t])
+      std::printf("%s\n", row.c_str());
   }
   return 0;
 }

@@ -242,7 +242,9 @@ std::optional<int> parse_command_line(int argc, char** argv, Options& o)
                  "keep (the cotangent weights as CGAL has them) or clamp (negative term weights become 0)")
     ->type_name("MODE")
     ->capture_default_str();
-  app.add_option("--accelerate", o.accelerate, "anderson, or none for the plain iteration (equal to CGAL's)")
+  app.add_option("--accelerate", o.accelerate,
+                 "anderson, lbfgs, newton (L-BFGS, then Newton near the minimum), or none for the plain "
+                 "iteration (equal to CGAL's); sr-arap and tet-sr-arap run anderson for lbfgs and newton")
     ->type_name("METHOD")
     ->capture_default_str();
   app.add_option("--tetgen", o.tetgen, std::string("TetGen switches for the tet-* energies (default ") +
@@ -313,8 +315,8 @@ void complete_options(Options& o)
   o.alpha = parse_non_negative(o.alpha_text, "--alpha");
   if(o.sr_update != "jacobi" && o.sr_update != "gauss-seidel")
     throw usage("unknown --sr-update '" + o.sr_update + "'; valid: jacobi, gauss-seidel");
-  if(o.accelerate != "none" && o.accelerate != "anderson")
-    throw usage("unknown --accelerate '" + o.accelerate + "'; valid: none, anderson");
+  if(o.accelerate != "none" && o.accelerate != "anderson" && o.accelerate != "lbfgs" && o.accelerate != "newton")
+    throw usage("unknown --accelerate '" + o.accelerate + "'; valid: anderson, lbfgs, newton, none");
   if(o.negative_weights != "keep" && o.negative_weights != "clamp")
     throw usage("unknown --negative-weights '" + o.negative_weights + "'; valid: keep, clamp");
 
@@ -652,6 +654,7 @@ struct Deformation_result
   unsigned iterations = 0;
   bool converged = false;
   unsigned fallbacks = 0;
+  unsigned newton_rounds = 0;
   std::vector<double> energy_trace;
   double preprocess_seconds = 0;
   double deform_seconds = 0;
@@ -665,7 +668,33 @@ struct Deformation_result
 
 ARAP::Acceleration acceleration(const Options& o)
 {
-  return o.accelerate == "anderson" ? ARAP::Acceleration::anderson : ARAP::Acceleration::none;
+  if(o.accelerate == "anderson")
+    return ARAP::Acceleration::anderson;
+  if(o.accelerate == "lbfgs")
+    return ARAP::Acceleration::lbfgs;
+  if(o.accelerate == "newton")
+    return ARAP::Acceleration::newton;
+  return ARAP::Acceleration::none;
+}
+
+// The method that runs: energies with smooth rotations run Anderson for L-BFGS and Newton, whose
+// gradient needs rotations with a closed-form minimiser.
+std::string acceleration_run(const Options& o)
+{
+  if((o.accelerate == "lbfgs" || o.accelerate == "newton") && find_energy(o.energy)->smooth_rotations)
+    return "anderson";
+  return o.accelerate;
+}
+
+std::string acceleration_notice(const Options& o)
+{
+  const std::string run = acceleration_run(o);
+  if(run == "none")
+    return "";
+  std::string notice = run == "anderson" ? ", Anderson acceleration" : run == "lbfgs" ? ", L-BFGS" : ", L-BFGS then Newton";
+  if(run != o.accelerate)
+    notice += " (--accelerate " + o.accelerate + " needs an energy without smooth rotations)";
+  return notice;
 }
 
 ARAP::Negative_weights negative_weights(const Options& o)
@@ -767,6 +796,7 @@ Deformation_result deform_with(const Options& o, Surface_input& in)
   result.iterations = deformation.last_run().iterations;
   result.converged = deformation.last_run().converged;
   result.fallbacks = deformation.last_run().fallbacks;
+  result.newton_rounds = deformation.last_run().newton_rounds;
   result.energy_trace = deformation.last_run().energy_trace;
   return result;
 }
@@ -792,9 +822,10 @@ arap_tool::Stats make_stats(const Options& o, const Surface_input& in, const Def
   // Keys the other energies do not use are null rather than absent: scripts read one schema.
   s.set("alpha", smooth ? arap_tool::Stat_value(o.alpha) : arap_tool::Stat_value(nullptr));
   s.set("sr_update", smooth ? arap_tool::Stat_value(o.sr_update) : arap_tool::Stat_value(nullptr));
-  s.set("accelerate", o.accelerate);
+  s.set("accelerate", acceleration_run(o));
   s.set("accelerate_requested", o.accelerate);
   s.set("fallbacks", r.fallbacks);
+  s.set("newton_rounds", r.newton_rounds);
   s.set("threads", o.threads);
 #if defined(ARAP_HAS_TBB)
   s.set("threads_used", o.threads == 0 ? ARAP::internal::default_thread_count() : o.threads);
@@ -873,7 +904,7 @@ Surface_input read_checked_input(const Options& o)
     notice(o, "note: " + o.selection + " has no handle (status 2) vertex; the region of interest stays at rest");
   notice(o, o.mesh + ": " + std::to_string(in.rest.size()) + " vertices, " + std::to_string(num_faces(in.mesh)) +
               " faces; region of interest " + std::to_string(in.roi) + " vertices, " + std::to_string(in.control) +
-              " handles; energy " + o.energy + (o.accelerate == "anderson" ? ", Anderson acceleration" : ""));
+              " handles; energy " + o.energy + acceleration_notice(o));
   return in;
 }
 
@@ -1037,6 +1068,7 @@ Deformation_result deform_through_volume(const Options& o, Surface_input& in)
   result.iterations = report.iterations;
   result.converged = report.converged;
   result.fallbacks = report.fallbacks;
+  result.newton_rounds = report.newton_rounds;
   result.energy_trace = report.energy_trace;
   result.preprocess_seconds = report.preprocess_seconds;
   result.deform_seconds = (std::max)(0.0, report.deform_seconds - report.preprocess_seconds);

@@ -10,11 +10,16 @@
 #include <ARAP/Closest_rotation_traits_3.h>
 #include <ARAP/Deformation_status.h>
 #include <ARAP/Energy_terms.h>
+#include <ARAP/internal/Block_hessian.h>
 #include <ARAP/internal/Spd_factorization.h>
 #include <ARAP/internal/Sweep_schedule.h>
 #include <ARAP/internal/parallel.h>
 
+#include <Eigen/Cholesky>
 #include <Eigen/Core>
+#include <Eigen/Eigenvalues>
+#include <Eigen/LU>
+#include <Eigen/SVD>
 #include <Eigen/SparseCore>
 #include <Eigen/SparseLU>
 
@@ -24,6 +29,7 @@
 #include <functional>
 #include <limits>
 #include <memory>
+#include <mutex>
 #include <numeric>
 #include <string>
 #include <type_traits>
@@ -63,8 +69,19 @@ enum class Smooth_rotation_update
 /// \brief How `Local_global_solver::run()` iterates.
 enum class Acceleration
 {
-  none,    ///< plain local-global rounds: CGAL's iteration, equal to it
-  anderson ///< Anderson acceleration of the local-global map with an energy safeguard (Peng et al. 2018)
+  none,     ///< plain local-global rounds: CGAL's iteration, equal to it
+  anderson, ///< Anderson acceleration of the local-global map with an energy safeguard (Peng et al. 2018)
+  /// L-BFGS on the energy with the rotations minimised out, the Laplacian as its initial Hessian and a
+  /// backtracking line search (Liu, Bouaziz and Kavan 2017, "Quasi-Newton Methods for Real-time
+  /// Simulation of Hyperelastic Materials"). Energies with a smoothness term run `anderson` instead:
+  /// their rotations have no closed-form minimiser, so the energy's gradient is not at hand.
+  lbfgs,
+  /// Newton's method on that energy: the exact Hessian (the Laplacian minus the rotations' curvature,
+  /// from each cell's singular values), damped toward the Laplacian until it is positive definite,
+  /// with a backtracking line search. Each round factors a matrix of 3x3 blocks over the free points
+  /// (about ten times a plain round's factorization), so it pays where plain rounds crawl, as on
+  /// flat surfaces bent out of their plane. Energies with a smoothness term run `anderson` instead.
+  newton
 };
 
 /// \brief What `Local_global_solver::factor()` does with energy terms of negative weight.
@@ -95,6 +112,8 @@ struct Solver_options
   Acceleration acceleration = Acceleration::none;
   /// Number of previous rounds Anderson acceleration combines.
   unsigned anderson_depth = 5;
+  /// Number of previous steps L-BFGS keeps (`Acceleration::lbfgs`).
+  unsigned lbfgs_depth = 5;
   /// Threads of the local step, the right-hand side and the triangular solves: 0 uses every core, 1
   /// the calling thread.
   /// The result does not depend on it.
@@ -110,7 +129,8 @@ struct Run_report
 {
   unsigned iterations = 0;          ///< local-global rounds run
   bool converged = false;           ///< the relative-energy stopping rule was met
-  unsigned fallbacks = 0;           ///< Anderson rounds whose extrapolation was rejected for the plain step
+  unsigned fallbacks = 0;           ///< accelerated rounds whose step was rejected for the plain one
+  unsigned newton_rounds = 0;       ///< rounds that took a Newton step (`Acceleration::newton`)
   std::vector<double> energy_trace; ///< full energy after each round (when requested)
   Deformation_report status;        ///< failure reason; on failure the state passed in is unchanged
 };
@@ -204,6 +224,7 @@ public:
   Deformation_report factor(Energy_terms terms, const Positions& rest, const std::vector<char>& is_free)
   {
     m_factored = false;
+    m_rows.reset();
     m_terms = std::move(terms);
     m_weights = Weight_summary();
     m_weights.terms = m_terms.edges.size();
@@ -426,7 +447,9 @@ public:
   /// below `tolerance`.
   ///
   /// This is the deformation itself; the fronts' `deform()` calls it. With `Acceleration::anderson` in
-  /// `options()`, more than one round and at least one free point, it is `run_anderson()`; otherwise the
+  /// `options()`, more than one round and at least one free point, it is `run_anderson()`; with
+  /// `Acceleration::lbfgs` or `Acceleration::newton`, `run_lbfgs()` or `run_newton()`
+  /// (`run_anderson()` for energies with a smoothness term); otherwise the
   /// rounds are plain, and the energy of the rule is the fitting energy when smooth rotations are
   /// updated Gauss-Seidel (as CGAL), the full energy otherwise. A plain round computes the energy only
   /// when the rule, `record_trace` or `progress` needs it (no energy is computed when `tolerance <= 0`,
@@ -447,8 +470,14 @@ public:
   Run_report run(Positions& q, Rotations& R, unsigned iterations, double tolerance, bool record_trace = false,
                  const Progress& progress = Progress()) const
   {
-    if(m_options.acceleration == Acceleration::anderson && iterations > 1 && !m_free_points.empty())
+    if(m_options.acceleration != Acceleration::none && iterations > 1 && !m_free_points.empty())
+    {
+      if(m_options.acceleration == Acceleration::lbfgs && !m_terms.has_smoothness())
+        return run_lbfgs(q, R, iterations, tolerance, record_trace, progress);
+      if(m_options.acceleration == Acceleration::newton && !m_terms.has_smoothness())
+        return run_newton(q, R, iterations, tolerance, record_trace, progress);
       return run_anderson(q, R, iterations, tolerance, record_trace, progress);
+    }
     Run_report report;
     Positions work_q = q;
     Rotations work_R = R;
@@ -526,19 +555,8 @@ public:
     Positions work_q = q;
     Rotations work_R = R;
     std::vector<internal::Padded_row3> work;
-    auto fail = [&](unsigned ite) {
-      report.status = Deformation_report::failure(Deformation_status::non_finite_result,
-                                                  "the linear solve produced a non-finite position at iteration " +
-                                                    std::to_string(ite) + "; the input was left unchanged");
-      return report;
-    };
-    auto record = [&](unsigned ite, double e) {
-      report.iterations = ite;
-      if(record_trace)
-        report.energy_trace.push_back(e);
-      if(progress)
-        progress(ite, e);
-    };
+    auto fail = [&](unsigned ite) { return failed_solve(report, ite); };
+    auto record = [&](unsigned ite, double e) { record_round(report, ite, e, record_trace, progress); };
 
     // A plain first round: the rotations then belong to the positions.
     if(!solve_positions(work_q, work_R, work))
@@ -550,16 +568,8 @@ public:
 
     const std::size_t nf = m_free_points.size(), dim = 3 * nf;
     const Eigen::Index depth = Eigen::Index((std::max)(1u, m_options.anderson_depth));
-    auto gather = [&](const Positions& p) {
-      Eigen::VectorXd x(static_cast<Eigen::Index>(dim));
-      for(std::size_t f = 0; f < nf; ++f)
-        x.segment<3>(Eigen::Index(3 * f)) = p[m_free_points[f]];
-      return x;
-    };
-    auto scatter = [&](const Eigen::VectorXd& x, Positions& p) {
-      for(std::size_t f = 0; f < nf; ++f)
-        p[m_free_points[f]] = x.segment<3>(Eigen::Index(3 * f));
-    };
+    auto gather = [&](const Positions& p) { return gather_free(p); };
+    auto scatter = [&](const Eigen::VectorXd& x, Positions& p) { scatter_free(x, p); };
 
     Eigen::MatrixXd dF(Eigen::Index(dim), depth), dG(Eigen::Index(dim), depth);
     Eigen::Index stored = 0, next_column = 0;
@@ -631,7 +641,440 @@ public:
     return report;
   }
 
+  /// \brief L-BFGS rounds on the energy with the rotations minimised out: what `run()` does with
+  /// `Acceleration::lbfgs` for energies without a smoothness term.
+  ///
+  /// With the rotations at their closest, E(x) = min_R E(x, R) has the gradient 2 (L x - b(R(x))) in
+  /// the free positions x (the rotations' own derivative vanishes at their minimum), and a plain
+  /// round is the step -L^-1 (L x - b): preconditioned gradient descent. Each round here takes the
+  /// L-BFGS direction of the last `lbfgs_depth` steps with L as the initial Hessian (one solve with
+  /// the factorization, as a plain round), halves the step until the energy falls by the Armijo
+  /// amount, and falls back to the plain step, which always does, when ten halvings do not (or the
+  /// direction does not descend); the history then restarts. The energies therefore never rise when
+  /// the Laplacian is positive definite. The first round is a plain one; the stopping rule is
+  /// CGAL's, on the energy, which every round computes. The Laplacian's rows, which the gradient
+  /// needs, are built at the first call after each `factor()` and kept.
+  ///
+  /// `run()` calls it only for more than one round, at least one free point and no smoothness term;
+  /// called directly it always runs the first round, even for `iterations` 0.
+  /// \param q the positions, one per point, the constrained ones at their targets; on success, the
+  /// positions after the last round.
+  /// \param R the rotations, one per cell, from which the first global step starts; on success, those
+  /// after the last round.
+  /// \param iterations the maximum number of rounds.
+  /// \param tolerance the relative energy change below which the rounds stop; 0 (or less) runs every round.
+  /// \param record_trace whether to record the energy after every round in `Run_report::energy_trace`.
+  /// \param progress if not empty, called after every round (see `Progress`).
+  /// \return as `run()`; `Run_report::fallbacks` counts the rounds that took the plain step.
+  /// \pre as `run()`, and the terms have no smoothness term.
+  Run_report run_lbfgs(Positions& q, Rotations& R, unsigned iterations, double tolerance, bool record_trace,
+                       const Progress& progress) const
+  {
+    return run_quasi_newton(q, R, iterations, tolerance, record_trace, progress, false);
+  }
+
+  /// \brief L-BFGS rounds that turn into Newton rounds once the energy's Hessian is positive definite:
+  /// what `run()` does with `Acceleration::newton` for energies without a smoothness term.
+  ///
+  /// Per cell, min_R -2 trace(R S) = -2 (s_1 + s_2 + s_3) with the singular values s of the
+  /// covariance S (the last one negative when det S < 0), whose second derivative along dS is
+  /// sum_{i<j} (u_i^T dS v_j - u_j^T dS v_i)^2 / (s_i + s_j). The Hessian of E(x) (`run_lbfgs()`) is
+  /// therefore 2 (L - N), N a sum of three rank-one terms per cell (a pair with s_i + s_j <= 0 is
+  /// left out). Far from the minimum L - N is indefinite (compressed cells curve down), so the rounds
+  /// start as `run_lbfgs()`'s. When a round lowers the energy by less than 1e-4 of it, the next one
+  /// factors L - N; if it is positive definite and its step, halved until the energy falls by the
+  /// Armijo amount (at most ten times), descends, that round is a Newton round, and so are the next
+  /// ones while this holds. Otherwise the round is an L-BFGS one, and the next try waits twice as
+  /// many rounds as the last (16 at first). A Newton round factors a matrix of 3x3 blocks over the
+  /// free points, two of them coupled when a cell holds both: several times a plain round's
+  /// factorization, once per round, in exchange for quadratic convergence near the minimum. The
+  /// sparsity is analysed once per call, at the first try. The energies never rise when the
+  /// Laplacian is positive definite.
+  ///
+  /// `run()` calls it only for more than one round, at least one free point and no smoothness term;
+  /// called directly it always runs the first round, even for `iterations` 0.
+  /// \param q the positions, one per point, the constrained ones at their targets; on success, the
+  /// positions after the last round.
+  /// \param R the rotations, one per cell, from which the first global step starts; on success, those
+  /// after the last round.
+  /// \param iterations the maximum number of rounds.
+  /// \param tolerance the relative energy change below which the rounds stop; 0 (or less) runs every round.
+  /// \param record_trace whether to record the energy after every round in `Run_report::energy_trace`.
+  /// \param progress if not empty, called after every round (see `Progress`).
+  /// \return as `run()`; `Run_report::newton_rounds` counts the Newton rounds, `Run_report::fallbacks`
+  /// the plain ones after the first.
+  /// \pre as `run()`, and the terms have no smoothness term.
+  Run_report run_newton(Positions& q, Rotations& R, unsigned iterations, double tolerance, bool record_trace,
+                        const Progress& progress) const
+  {
+    return run_quasi_newton(q, R, iterations, tolerance, record_trace, progress, true);
+  }
+
 private:
+  // run_lbfgs() and, with `newton`, run_newton().
+  Run_report run_quasi_newton(Positions& q, Rotations& R, unsigned iterations, double tolerance, bool record_trace,
+                              const Progress& progress, bool newton) const
+  {
+    Run_report report;
+    Positions work_q = q;
+    Rotations work_R = R;
+    std::vector<internal::Padded_row3> work;
+    if(!solve_positions(work_q, work_R, work))
+      return failed_solve(report, 1);
+    double energy = 0;
+    local_step(work_q, work_R, &energy);
+    record_round(report, 1, energy, record_trace, progress);
+
+    const Free_rows& rows = laplacian_rows();
+    const Eigen::Index depth = Eigen::Index((std::max)(1u, m_options.lbfgs_depth));
+    const Eigen::Index dim = Eigen::Index(3 * m_free_points.size());
+    Eigen::MatrixXd steps(dim, depth), changes(dim, depth); // s_k = x_k+1 - x_k, y_k = grad_k+1 - grad_k
+    Eigen::VectorXd rho(depth), alpha(depth);
+    Eigen::Index stored = 0, newest = -1;
+    Eigen::VectorXd x = gather_free(work_q), g = half_gradient(rows, work_q, work_R);
+    Positions candidate_q = work_q;
+    Rotations candidate_R = work_R;
+    double energy_next = energy;
+    // Tries `d` from x, halving it until the energy falls by the Armijo amount; `slope` is 2 g.d.
+    auto line_search = [&](const Eigen::VectorXd& d, double slope) {
+      if(!d.allFinite() || !(slope < 0))
+        return false;
+      for(double t = 1.0; t > 1e-3; t *= 0.5)
+      {
+        scatter_free(x + t * d, candidate_q);
+        candidate_R = work_R;
+        local_step(candidate_q, candidate_R, &energy_next);
+        if(energy_next <= energy + 1e-4 * t * slope)
+          return true;
+      }
+      return false;
+    };
+
+    std::unique_ptr<internal::Block_hessian> hessian;
+    bool newton_now = false;
+    unsigned wait = 0, backoff = 16;
+    for(unsigned ite = 1; ite < iterations; ++ite)
+    {
+      bool accepted = false;
+      if(newton && newton_now && wait == 0)
+      {
+        if(!hessian)
+          hessian = newton_pattern();
+        fill_hessian(*hessian, rows, work_q);
+        if(hessian->factorize())
+        {
+          Eigen::VectorXd d = -g;
+          hessian->solve(d);
+          accepted = line_search(d, 2.0 * g.dot(d));
+        }
+        if(accepted)
+          ++report.newton_rounds;
+        else
+        {
+          wait = backoff;
+          backoff *= 2;
+        }
+      }
+      if(!accepted)
+      {
+        // The two-loop recursion: d = -H g, H the L-BFGS inverse Hessian from H_0 = L^-1. The
+        // gradient is 2 g, so that H_0 (2 g) / 2 is a plain round's step.
+        Eigen::VectorXd d = -g;
+        for(Eigen::Index k = 0; k < stored; ++k)
+        {
+          const Eigen::Index i = (newest - k + depth) % depth;
+          alpha[i] = rho[i] * steps.col(i).dot(d);
+          d.noalias() -= alpha[i] * changes.col(i);
+        }
+        if(!apply_laplacian_inverse(d, work))
+          return failed_solve(report, ite + 1);
+        for(Eigen::Index k = stored - 1; k >= 0; --k)
+        {
+          const Eigen::Index i = (newest - k + depth) % depth;
+          const double beta = rho[i] * changes.col(i).dot(d);
+          d.noalias() += (alpha[i] - beta) * steps.col(i);
+        }
+        // With no history the direction is the plain round's, taken whole below.
+        if(stored > 0)
+          accepted = line_search(d, 2.0 * g.dot(d));
+        if(!accepted)
+        {
+          if(stored > 0)
+            ++report.fallbacks;
+          stored = 0;
+          candidate_q = work_q;
+          if(!solve_positions(candidate_q, work_R, work))
+            return failed_solve(report, ite + 1);
+          candidate_R = work_R;
+          local_step(candidate_q, candidate_R, &energy_next);
+        }
+        if(wait > 0)
+          --wait;
+      }
+      Eigen::VectorXd x_next = gather_free(candidate_q);
+      Eigen::VectorXd g_next = half_gradient(rows, candidate_q, candidate_R);
+      // Keep the step only if the curvature along it is positive, which keeps H positive definite.
+      const Eigen::VectorXd s = x_next - x, y = 2.0 * (g_next - g);
+      const double sy = s.dot(y);
+      if(sy > 1e-12 * s.norm() * y.norm())
+      {
+        newest = (newest + 1) % depth;
+        steps.col(newest) = s;
+        changes.col(newest) = y;
+        rho[newest] = 1.0 / sy;
+        stored = (std::min)(stored + 1, depth);
+      }
+      x.swap(x_next);
+      g.swap(g_next);
+      work_q.swap(candidate_q);
+      work_R.swap(candidate_R);
+      record_round(report, ite + 1, energy_next, record_trace, progress);
+      const double energy_last = energy;
+      energy = energy_next;
+      newton_now = energy_last - energy < 1e-4 * std::abs(energy);
+      if(tolerance > 0.0 && (ite + 1) < iterations && std::abs((energy_last - energy) / energy) < tolerance)
+      {
+        report.converged = true;
+        break;
+      }
+    }
+    q.swap(work_q);
+    R.swap(work_R);
+    return report;
+  }
+
+  // Per free point f, the points it shares terms with (f itself excluded) and the summed weights,
+  // and the sum of its terms' weights: row f of the Laplacian over all points is diagonal[f] at f and
+  // -weight at each of those points.
+  struct Free_rows
+  {
+    std::vector<std::size_t> offsets;
+    std::vector<std::uint32_t> point;
+    std::vector<double> weight;
+    std::vector<double> diagonal;
+  };
+
+  static Run_report& failed_solve(Run_report& report, unsigned ite)
+  {
+    report.status = Deformation_report::failure(Deformation_status::non_finite_result,
+                                                "the linear solve produced a non-finite position at iteration " +
+                                                  std::to_string(ite) + "; the input was left unchanged");
+    return report;
+  }
+
+  static void record_round(Run_report& report, unsigned ite, double energy, bool record_trace, const Progress& progress)
+  {
+    report.iterations = ite;
+    if(record_trace)
+      report.energy_trace.push_back(energy);
+    if(progress)
+      progress(ite, energy);
+  }
+
+  // The free positions as one vector (x, y, z of each free point in turn), and back.
+  Eigen::VectorXd gather_free(const Positions& p) const
+  {
+    Eigen::VectorXd x(Eigen::Index(3 * m_free_points.size()));
+    for(std::size_t f = 0; f < m_free_points.size(); ++f)
+      x.segment<3>(Eigen::Index(3 * f)) = p[m_free_points[f]];
+    return x;
+  }
+  void scatter_free(const Eigen::VectorXd& x, Positions& p) const
+  {
+    for(std::size_t f = 0; f < m_free_points.size(); ++f)
+      p[m_free_points[f]] = x.segment<3>(Eigen::Index(3 * f));
+  }
+
+  // Half the gradient of the fitting energy in the free positions for the rotations R: L q - b(R)
+  // per free point, the constrained points' share of L q included.
+  Eigen::VectorXd half_gradient(const Free_rows& rows, const Positions& q, const Rotations& R) const
+  {
+    Eigen::VectorXd g(Eigen::Index(3 * m_free_points.size()));
+    internal::parallel_chunks(m_free_points.size(), m_options.threads, [&](std::size_t begin, std::size_t end) {
+      for(std::size_t f = begin; f < end; ++f)
+      {
+        Vector3 acc = rows.diagonal[f] * q[m_free_points[f]] - rotated_rest(f, R);
+        for(std::size_t k = rows.offsets[f]; k < rows.offsets[f + 1]; ++k)
+          acc.noalias() -= rows.weight[k] * q[rows.point[k]];
+        g.segment<3>(Eigen::Index(3 * f)) = acc;
+      }
+    });
+    return g;
+  }
+
+  // d := L^-1 d, with the factorization (Cholesky or LU); false if the result is not finite.
+  bool apply_laplacian_inverse(Eigen::VectorXd& d, std::vector<internal::Padded_row3>& work) const
+  {
+    const std::size_t nf = m_free_points.size();
+    if(m_use_lu)
+    {
+      Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>> rows(d.data(), Eigen::Index(nf), 3);
+      const Eigen::MatrixXd x = m_lu->solve(Eigen::MatrixXd(rows));
+      rows = x;
+    }
+    else
+    {
+      work.resize(nf);
+      const std::vector<std::uint32_t>& row_of = m_llt->position();
+      for(std::size_t f = 0; f < nf; ++f)
+      {
+        internal::Padded_row3& b = work[row_of[f]];
+        for(int k = 0; k < 3; ++k)
+          b.v[k] = d[Eigen::Index(3 * f) + k];
+        b.v[3] = 0.0;
+      }
+      m_llt->solve_in_place(work);
+      for(std::size_t f = 0; f < nf; ++f)
+        for(int k = 0; k < 3; ++k)
+          d[Eigen::Index(3 * f) + k] = work[row_of[f]].v[k];
+    }
+    return d.allFinite();
+  }
+
+  // The pattern of Newton's Hessian: the points of each cell (its reference point first, then
+  // m_cell_points' order) as free indices.
+  std::unique_ptr<internal::Block_hessian> newton_pattern() const
+  {
+    const std::size_t nc = m_terms.num_cells();
+    std::vector<std::size_t> offsets(nc + 1, 0);
+    std::vector<std::int64_t> free;
+    free.reserve(nc + m_cell_points.size());
+    for(std::size_t c = 0; c < nc; ++c)
+    {
+      free.push_back(m_free_index[m_cell_reference[c]]);
+      for(std::size_t k = m_cell_point_offsets[c]; k < m_cell_point_offsets[c + 1]; ++k)
+        free.push_back(m_free_index[m_cell_points[k].index]);
+      offsets[c + 1] = free.size();
+    }
+    return std::make_unique<internal::Block_hessian>(m_free_points.size(), offsets, free);
+  }
+
+  // The Laplacian as Newton's base, and per cell the three rank-one terms of the rotations' curvature
+  // at q (run_newton()): the pair (i, j) of singular vectors gives the vector of
+  // d -> u_i^T dS v_j - u_j^T dS v_i over the cell's points, dS = sum_v a_v (d_v - d_r)^T.
+  void fill_hessian(internal::Block_hessian& hessian, const Free_rows& rows, const Positions& q) const
+  {
+    hessian.clear();
+    for(std::size_t f = 0; f < m_free_points.size(); ++f)
+    {
+      hessian.add_base_identity(f, f, rows.diagonal[f]);
+      for(std::size_t k = rows.offsets[f]; k < rows.offsets[f + 1]; ++k)
+        if(const std::int64_t g = m_free_index[rows.point[k]]; g > std::int64_t(f))
+          hessian.add_base_identity(f, std::size_t(g), -rows.weight[k]);
+    }
+    const int pairs[3][2] = {{0, 1}, {0, 2}, {1, 2}};
+    std::vector<Vector3> v;
+    for(std::size_t c = 0; c < m_terms.num_cells(); ++c)
+    {
+      const std::size_t first = m_cell_point_offsets[c], count = m_cell_point_offsets[c + 1] - first;
+      v.resize(count + 1);
+      const Eigen::JacobiSVD<Matrix3> svd(fitting_covariance(c, c, q, nullptr), Eigen::ComputeFullU | Eigen::ComputeFullV);
+      const Matrix3 U = svd.matrixU();
+      Matrix3 V = svd.matrixV();
+      Vector3 s = svd.singularValues();
+      if((V * U.transpose()).determinant() < 0)
+      {
+        s[2] = -s[2];
+        V.col(2) = -V.col(2);
+      }
+      // Per pair, the vector scaled by sqrt(1 / (s_i + s_j)), so that its outer product is the term.
+      for(const auto& [i, j] : pairs)
+      {
+        const double sum = s[i] + s[j];
+        if(!(sum > 1e-12 * s[0]))
+          continue;
+        const double scale = 1.0 / std::sqrt(sum);
+        v[0] = Vector3::Zero();
+        for(std::size_t k = 0; k < count; ++k)
+        {
+          const Vector3& a = m_cell_points[first + k].rest;
+          v[k + 1] = scale * (U.col(i).dot(a) * V.col(j) - U.col(j).dot(a) * V.col(i));
+          v[0] -= v[k + 1];
+        }
+        hessian.add_cell_outer(c, v.data());
+      }
+    }
+  }
+
+  // The rows of the Laplacian, built at the first call after factor() (L-BFGS and Newton read them).
+  const Free_rows& laplacian_rows() const
+  {
+    std::lock_guard<std::mutex> lock(*m_rows_mutex);
+    if(!m_rows)
+      m_rows = std::make_unique<const Free_rows>(free_rows());
+    return *m_rows;
+  }
+
+  // Per free point, its terms merged by the other point (free_rows()' description). Linear in the
+  // number of terms: a dense marker over the points replaces sorting.
+  Free_rows free_rows() const
+  {
+    const std::size_t n = m_terms.num_points, nf = m_free_points.size();
+    std::vector<std::size_t> offsets(nf + 1, 0);
+    for(const Weighted_edge& e : m_terms.edges)
+    {
+      if(m_free_index[e.i] >= 0)
+        ++offsets[std::size_t(m_free_index[e.i]) + 1];
+      if(m_free_index[e.j] >= 0)
+        ++offsets[std::size_t(m_free_index[e.j]) + 1];
+    }
+    std::partial_sum(offsets.begin(), offsets.end(), offsets.begin());
+    std::vector<std::uint32_t> other(offsets.back());
+    std::vector<double> weight(offsets.back());
+    {
+      std::vector<std::size_t> fill(offsets.begin(), offsets.end() - 1);
+      for(const Weighted_edge& e : m_terms.edges)
+      {
+        if(m_free_index[e.i] >= 0)
+        {
+          const std::size_t k = fill[std::size_t(m_free_index[e.i])]++;
+          other[k] = e.j;
+          weight[k] = e.w;
+        }
+        if(m_free_index[e.j] >= 0)
+        {
+          const std::size_t k = fill[std::size_t(m_free_index[e.j])]++;
+          other[k] = e.i;
+          weight[k] = e.w;
+        }
+      }
+    }
+    Free_rows rows;
+    rows.offsets.assign(nf + 1, 0);
+    rows.diagonal.assign(nf, 0.0);
+    rows.point.reserve(offsets.back() / 2 + nf);
+    rows.weight.reserve(offsets.back() / 2 + nf);
+    std::vector<std::int64_t> slot(n, -1); // where point p sits in the current row
+    for(std::size_t f = 0; f < nf; ++f)
+    {
+      const std::size_t first = rows.point.size();
+      double diagonal = 0;
+      for(std::size_t k = offsets[f]; k < offsets[f + 1]; ++k)
+      {
+        diagonal += weight[k];
+        const std::uint32_t p = other[k];
+        if(p == m_free_points[f])
+        {
+          diagonal -= weight[k]; // a term from a point to itself contributes nothing
+          continue;
+        }
+        if(slot[p] < 0)
+        {
+          slot[p] = std::int64_t(rows.point.size());
+          rows.point.push_back(p);
+          rows.weight.push_back(0.0);
+        }
+        rows.weight[std::size_t(slot[p])] += weight[k];
+      }
+      for(std::size_t k = first; k < rows.point.size(); ++k)
+        slot[rows.point[k]] = -1;
+      rows.diagonal[f] = diagonal;
+      rows.offsets[f + 1] = rows.point.size();
+    }
+    return rows;
+  }
+
+
   // Cells per call of the batched closest rotation in the local step.
   static constexpr std::size_t local_step_block = 32;
 
@@ -678,12 +1121,19 @@ private:
     return true;
   }
 
-  // Row f of the right-hand side: sum_c R_c v_fc plus the coupling to the constrained points.
-  Vector3 right_hand_side(std::size_t f, const Positions& q, const Rotations& R) const
+  // sum_c R_c a_fc over the cells c touching free point f: b(R) of row f.
+  Vector3 rotated_rest(std::size_t f, const Rotations& R) const
   {
     Vector3 acc = Vector3::Zero();
     for(std::size_t t = m_gather_offsets[f]; t < m_gather_offsets[f + 1]; ++t)
       acc.noalias() += R[m_gather[t].index] * m_gather[t].rest;
+    return acc;
+  }
+
+  // Row f of the right-hand side: sum_c R_c a_fc plus the coupling to the constrained points.
+  Vector3 right_hand_side(std::size_t f, const Positions& q, const Rotations& R) const
+  {
+    Vector3 acc = rotated_rest(f, R);
     for(Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(m_coupling, Eigen::Index(f)); it; ++it)
       acc.noalias() += it.value() * q[std::size_t(it.col())];
     return acc;
@@ -865,72 +1315,27 @@ private:
   Eigen::SparseMatrix<double> assemble()
   {
     const std::size_t n = m_terms.num_points, nf = m_free_points.size();
-    std::vector<std::size_t> offsets(nf + 1, 0);
-    for(const Weighted_edge& e : m_terms.edges)
-    {
-      if(m_free_index[e.i] >= 0)
-        ++offsets[std::size_t(m_free_index[e.i]) + 1];
-      if(m_free_index[e.j] >= 0)
-        ++offsets[std::size_t(m_free_index[e.j]) + 1];
-    }
-    std::partial_sum(offsets.begin(), offsets.end(), offsets.begin());
-    std::vector<std::uint32_t> other(offsets.back());
-    std::vector<double> weight(offsets.back());
-    {
-      std::vector<std::size_t> fill(offsets.begin(), offsets.end() - 1);
-      for(const Weighted_edge& e : m_terms.edges)
-      {
-        if(m_free_index[e.i] >= 0)
-        {
-          const std::size_t k = fill[std::size_t(m_free_index[e.i])]++;
-          other[k] = e.j;
-          weight[k] = e.w;
-        }
-        if(m_free_index[e.j] >= 0)
-        {
-          const std::size_t k = fill[std::size_t(m_free_index[e.j])]++;
-          other[k] = e.i;
-          weight[k] = e.w;
-        }
-      }
-    }
-
+    const Free_rows rows = free_rows();
     std::vector<int> outer(nf + 1, 0), inner;
     std::vector<double> values;
     std::vector<int> coupling_outer(nf + 1, 0), coupling_inner;
     std::vector<double> coupling_values;
-    inner.reserve(offsets.back() / 2 + nf);
-    values.reserve(offsets.back() / 2 + nf);
-    std::vector<std::int64_t> slot(n, -1); // where point p sits in the current row's accumulator
-    std::vector<std::pair<std::uint32_t, double>> row;
+    inner.reserve(rows.point.size() / 2 + nf);
+    values.reserve(rows.point.size() / 2 + nf);
+    std::vector<std::pair<int, double>> upper; // free columns g < f
     for(std::size_t f = 0; f < nf; ++f)
     {
-      row.clear();
-      double diagonal = 0;
-      for(std::size_t k = offsets[f]; k < offsets[f + 1]; ++k)
+      upper.clear();
+      for(std::size_t k = rows.offsets[f]; k < rows.offsets[f + 1]; ++k)
       {
-        diagonal += weight[k];
-        const std::uint32_t p = other[k];
-        if(slot[p] < 0)
-        {
-          slot[p] = std::int64_t(row.size());
-          row.emplace_back(p, 0.0);
-        }
-        row[std::size_t(slot[p])].second += weight[k];
-      }
-      std::vector<std::pair<int, double>> upper; // free columns g < f
-      for(const auto& [p, w] : row)
-      {
-        slot[p] = -1;
-        if(p == m_free_points[f])
-          diagonal -= w; // a term from a point to itself contributes nothing
-        else if(m_free_index[p] < 0)
+        const std::uint32_t p = rows.point[k];
+        if(m_free_index[p] < 0)
         {
           coupling_inner.push_back(int(p));
-          coupling_values.push_back(w);
+          coupling_values.push_back(rows.weight[k]);
         }
         else if(m_free_index[p] < std::int64_t(f))
-          upper.emplace_back(int(m_free_index[p]), -w);
+          upper.emplace_back(int(m_free_index[p]), -rows.weight[k]);
       }
       std::sort(upper.begin(), upper.end());
       for(const auto& [g, v] : upper)
@@ -939,7 +1344,7 @@ private:
         values.push_back(v);
       }
       inner.push_back(int(f));
-      values.push_back(diagonal);
+      values.push_back(rows.diagonal[f]);
       outer[f + 1] = int(inner.size());
       coupling_outer[f + 1] = int(coupling_inner.size());
     }
@@ -1079,6 +1484,8 @@ private:
   internal::Sweep_schedule m_sweep; // the Gauss-Seidel order (smoothness terms only)
   Eigen::SparseMatrix<double, Eigen::RowMajor> m_coupling;
   std::unique_ptr<internal::Spd_factorization> m_llt;
+  mutable std::unique_ptr<const Free_rows> m_rows; // laplacian_rows(), reset by factor()
+  mutable std::unique_ptr<std::mutex> m_rows_mutex = std::make_unique<std::mutex>();
   std::unique_ptr<Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>>> m_lu;
   bool m_use_lu = false;
   bool m_factored = false;

@@ -111,7 +111,7 @@ public:
   /// | `ARAP::parameters::sr_alpha` | `double` | 0.02 | weight of the rotation smoothness term (`SR_ARAP_tag` only), as `set_sre_arap_alpha()` |
   /// | `ARAP::parameters::threads` | `unsigned` | 0 (every core) | threads of the local step, as `set_threads()`; the result does not depend on it |
   /// | `ARAP::parameters::smooth_rotation_update` | `Smooth_rotation_update` | `jacobi` | SR-ARAP's update order, as `set_smooth_rotation_update()` |
-  /// | `ARAP::parameters::acceleration` | `Acceleration` | `none` | plain or Anderson-accelerated iteration, as `set_acceleration()` |
+  /// | `ARAP::parameters::acceleration` | `Acceleration` | `none` | plain, Anderson-accelerated, L-BFGS or Newton iteration, as `set_acceleration()` |
   /// | `ARAP::parameters::negative_weights` | `Negative_weights` | `keep` | keep or clamp negative term weights, as `set_negative_weights()` |
   ///
   /// \pre `tm` outlives this object, and no vertex is added to or removed from it while this object
@@ -509,6 +509,8 @@ public:
   /// @ref acceleration "the acceleration page").
   /// \param a `Acceleration::none` (default) is CGAL's plain iteration; `Acceleration::anderson`
   /// reaches the converged shape in far fewer rounds (no longer equal to CGAL round by round).
+  /// `Acceleration::lbfgs` and `Acceleration::newton` (L-BFGS, then Newton rounds near the minimum)
+  /// reach it too on energies without smooth rotations, and run `anderson` on those with them.
   void set_acceleration(Acceleration a) { m_solver.options().acceleration = a; }
   /// \brief Sets what the next `preprocess()` does with negative term weights
   /// (`Solver_options::negative_weights`, `ARAP::parameters::negative_weights`).
@@ -525,6 +527,9 @@ public:
   /// \brief Sets how many previous rounds Anderson acceleration combines (`Solver_options::anderson_depth`).
   /// \param m the depth, 5 by default; 0 acts as 1. Without `Acceleration::anderson` it has no effect.
   void set_anderson_depth(unsigned m) { m_solver.options().anderson_depth = m; }
+  /// \brief Sets how many previous steps L-BFGS keeps (`Solver_options::lbfgs_depth`).
+  /// \param m the depth, 5 by default; 0 acts as 1. Without `Acceleration::lbfgs` it has no effect.
+  void set_lbfgs_depth(unsigned m) { m_solver.options().lbfgs_depth = m; }
 
   /// \brief Whether `deform()` records the energy after every round in `last_run().energy_trace`.
   /// \param on true to record (it costs about a local step per round); false (default) not to.

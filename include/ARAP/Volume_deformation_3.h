@@ -105,7 +105,7 @@ public:
   /// | `ARAP::parameters::sr_alpha` | `double` | 0.02 | weight of the rotation smoothness term (`Tet_SR_ARAP_tag` only), as `set_sre_arap_alpha()` |
   /// | `ARAP::parameters::threads` | `unsigned` | 0 (every core) | threads of the local step, as `set_threads()`; the result does not depend on it |
   /// | `ARAP::parameters::smooth_rotation_update` | `Smooth_rotation_update` | `jacobi` | tet SR-ARAP's update order, as `set_smooth_rotation_update()` |
-  /// | `ARAP::parameters::acceleration` | `Acceleration` | `none` | plain or Anderson-accelerated iteration, as `set_acceleration()` |
+  /// | `ARAP::parameters::acceleration` | `Acceleration` | `none` | plain, Anderson-accelerated, L-BFGS or Newton iteration, as `set_acceleration()` |
   /// | `ARAP::parameters::negative_weights` | `Negative_weights` | `keep` | keep or clamp negative term weights, as `set_negative_weights()` |
   ///
   /// \pre `tm` outlives this object, and its connectivity (vertices and cells) does not change while
@@ -488,6 +488,8 @@ public:
   /// \param a `Acceleration::none` (default) is the plain local-global iteration;
   /// `Acceleration::anderson` reaches the converged shape in far fewer rounds (no longer equal to the
   /// plain one round by round).
+  /// `Acceleration::lbfgs` and `Acceleration::newton` (L-BFGS, then Newton rounds near the minimum)
+  /// reach it too on energies without smooth rotations, and run `anderson` on those with them.
   void set_acceleration(Acceleration a) { m_solver.options().acceleration = a; }
   /// \brief Sets what the next `preprocess()` does with negative term weights
   /// (`Solver_options::negative_weights`, `ARAP::parameters::negative_weights`).

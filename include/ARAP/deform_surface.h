@@ -44,7 +44,7 @@ namespace ARAP {
 /// | `ARAP::parameters::sr_alpha` | `double` | 0.02 | weight of the rotation smoothness term (`SR_ARAP_tag` only) |
 /// | `ARAP::parameters::threads` | `unsigned` | 0 (every core) | threads of the local step; the result does not depend on it |
 /// | `ARAP::parameters::smooth_rotation_update` | `Smooth_rotation_update` | `jacobi` | SR-ARAP's update order |
-/// | `ARAP::parameters::acceleration` | `Acceleration` | `none` | plain or Anderson-accelerated iteration |
+/// | `ARAP::parameters::acceleration` | `Acceleration` | `none` | plain, Anderson-accelerated, L-BFGS or Newton iteration |
 /// | `ARAP::parameters::negative_weights` | `Negative_weights` | `keep` | keep or clamp negative cotangent term weights |
 ///
 /// \returns what the iteration did: rounds run, whether the stopping rule was met, Anderson fallbacks.

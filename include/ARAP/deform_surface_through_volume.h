@@ -86,7 +86,8 @@ struct Through_volume_report
   Weight_summary weights;           ///< the negative term weights of the volume energy, and how many were clamped
   unsigned iterations = 0;          ///< local-global rounds run
   bool converged = false;           ///< the relative-energy stopping rule was met
-  unsigned fallbacks = 0;           ///< Anderson rounds that fell back to the plain step (`Run_report::fallbacks`)
+  unsigned fallbacks = 0;           ///< accelerated rounds that fell back to the plain step (`Run_report::fallbacks`)
+  unsigned newton_rounds = 0;       ///< rounds that took a Newton step (`Run_report::newton_rounds`)
   std::vector<double> energy_trace; ///< volume energy after each round (empty if `record_energy(false)`)
 };
 
@@ -131,7 +132,7 @@ struct Through_volume_report
 /// | `ARAP::parameters::sr_alpha` | `double` | 0.02 | weight of the rotation smoothness term (`Tet_SR_ARAP_tag` only) |
 /// | `ARAP::parameters::threads` | `unsigned` | 0 (every core) | threads of the local step; the result does not depend on it |
 /// | `ARAP::parameters::smooth_rotation_update` | `Smooth_rotation_update` | `jacobi` | tet SR-ARAP's update order |
-/// | `ARAP::parameters::acceleration` | `Acceleration` | `none` | plain or Anderson-accelerated iteration |
+/// | `ARAP::parameters::acceleration` | `Acceleration` | `none` | plain, Anderson-accelerated, L-BFGS or Newton iteration |
 /// | `ARAP::parameters::negative_weights` | `Negative_weights` | `keep` | keep or clamp negative term weights (obtuse dihedral angles) |
 /// | `ARAP::parameters::record_energy` | `bool` | true | fill `Through_volume_report::energy_trace` (about a local step per round) |
 /// | `ARAP::parameters::progress` | `Progress_callback` | none | called after every round |
@@ -205,6 +206,7 @@ Through_volume_report deform_surface_through_volume(TriangleMesh& surface, const
   report.iterations = deformation.last_run().iterations;
   report.converged = deformation.last_run().converged;
   report.fallbacks = deformation.last_run().fallbacks;
+  report.newton_rounds = deformation.last_run().newton_rounds;
   report.energy_trace = deformation.last_run().energy_trace;
 
   // Nothing can fail from here on: the surface changes only once the deformation has succeeded.

@@ -305,13 +305,19 @@ elseif(CASE STREQUAL "stats")
   expect_non_increasing_trace("${stats}")
   # Long enough for Anderson to extrapolate and to fall back: the accepted energies never increase
   # either.
-  foreach(method none anderson)
+  foreach(method none anderson lbfgs newton)
     expect_success(r "${CACTUS}.off" --iterations 40 --tolerance 0 --accelerate ${method} --out ${method}.off
                    --stats ${method}.json --quiet)
     expect_json("${WORK}/${method}.json" accelerate ${method})
     expect_non_increasing_trace("${WORK}/${method}.json")
   endforeach()
   expect_json("${WORK}/none.json" fallbacks 0)
+  expect_json("${WORK}/none.json" newton_rounds 0)
+  # Smooth rotations have no closed-form minimiser: L-BFGS and Newton run Anderson, and say so.
+  expect_success(r "${CACTUS}.off" --energy sr-arap --iterations 10 --tolerance 0 --accelerate newton
+                 --out sr_newton.off --stats sr_newton.json --quiet)
+  expect_json("${WORK}/sr_newton.json" accelerate anderson)
+  expect_json("${WORK}/sr_newton.json" accelerate_requested newton)
 
 elseif(CASE STREQUAL "zero_iterations")
   expect_success(r "${CACTUS}.off" --iterations 0 --out zero.off --stats zero.json --quiet)
@@ -613,7 +619,7 @@ elseif(CASE STREQUAL "bad_threads")
 elseif(CASE STREQUAL "bad_sr_update")
   expect_failure(2 "valid: jacobi, gauss-seidel" --energy sr-arap --sr-update gauss_seidel)
 elseif(CASE STREQUAL "bad_accelerate")
-  expect_failure(2 "valid: none, anderson" --accelerate fast)
+  expect_failure(2 "valid: anderson, lbfgs, newton, none" --accelerate fast)
 elseif(CASE STREQUAL "unknown_option")
   expect_failure(2 "--frobnicate" --frobnicate)
 elseif(CASE STREQUAL "two_meshes")
