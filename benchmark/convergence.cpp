@@ -8,7 +8,11 @@
 // to get there); the tables also give how far a method still is when its budget ran out.
 //
 // Usage: convergence [--models bar,cactus,cylinder,plane] [--energy spokes|spokes-and-rims]
-//                    [--budget SECONDS] [--max-rounds N]
+//                    [--budget SECONDS] [--max-rounds N] [--plain-budget SECONDS] [--plain-rounds N]
+//
+// --plain-budget and --plain-rounds (default: --budget and --max-rounds) let ours plain run further
+// than CGAL: its rounds equal CGAL's, so the rounds it needs are CGAL's too, and CGAL's time is
+// then those rounds at CGAL's measured seconds per round (the table prints that bound).
 #include "benchmark_support.h"
 
 #include <ARAP/Surface_deformation_3.h>
@@ -39,6 +43,7 @@ struct Reach
   double seconds[2] = {NAN, NAN};
   double final_distance = NAN;
   long rounds_run = 0;
+  double seconds_run = 0; // over the rounds run
 };
 
 const double thresholds[2] = {1e-3, 1e-4};
@@ -58,6 +63,7 @@ Reach plain_trajectory(D& d, const Mesh& m, const Mesh& reference, double diagon
     const double dist = max_distance(m, reference) / diagonal;
     r.final_distance = dist;
     r.rounds_run = k;
+    r.seconds_run = elapsed;
     for(int t = 0; t < 2; ++t)
       if(r.rounds[t] < 0 && dist <= thresholds[t])
       {
@@ -113,21 +119,30 @@ std::string cell(const Reach& r, int t)
   return buf;
 }
 
-// CGAL's time over ours, or "> budget" when only ours got there.
-std::string ratio(const Reach& cgal, const Reach& ours, int t)
+// CGAL's time over ours. When CGAL did not get there within its budget but ours did, CGAL's time is
+// taken from ours plain, whose rounds equal CGAL's: the rounds ours plain needed ("~") or, if it did
+// not get there either, the rounds it ran (">"), at CGAL's measured seconds per round.
+std::string ratio(const Reach& cgal, const Reach& plain, const Reach& ours, int t)
 {
-  char buf[32];
-  if(cgal.rounds[t] < 0 || ours.rounds[t] < 0)
-    std::snprintf(buf, sizeof buf, "%s", cgal.rounds[t] < 0 && ours.rounds[t] >= 0 ? "> budget" : "n/a");
-  else
+  char buf[48];
+  if(ours.rounds[t] < 0)
+    return "n/a";
+  if(cgal.rounds[t] >= 0)
     std::snprintf(buf, sizeof buf, "%.1f", cgal.seconds[t] / ours.seconds[t]);
+  else
+  {
+    const double per_round = cgal.seconds_run / double(cgal.rounds_run);
+    const bool reached = plain.rounds[t] >= 0;
+    const double rounds = double(reached ? plain.rounds[t] : plain.rounds_run);
+    std::snprintf(buf, sizeof buf, "%s%.0f", reached ? "~" : "> ", rounds * per_round / ours.seconds[t]);
+  }
   return buf;
 }
 
 std::vector<std::string> rows[2];
 
 template <CGAL::Deformation_algorithm_tag tag>
-void run(const Problem& p, double budget, long max_rounds)
+void run(const Problem& p, double budget, long max_rounds, double plain_budget, long plain_rounds)
 {
   typedef typename ARAP::Energy_tag_of<tag>::type Tag;
   Mesh reference = p.mesh;
@@ -149,7 +164,7 @@ void run(const Problem& p, double budget, long max_rounds)
     Mesh m = p.mesh;
     ARAP::Surface_deformation_3<Mesh, Tag> d(m);
     setup(d, p, m);
-    plain = plain_trajectory(d, m, reference, p.diagonal(), budget, max_rounds);
+    plain = plain_trajectory(d, m, reference, p.diagonal(), plain_budget, plain_rounds);
   }
   const Reach anderson = accelerated_reach<Tag>(p, reference, ARAP::Acceleration::anderson, budget, max_rounds);
   const Reach lbfgs = accelerated_reach<Tag>(p, reference, ARAP::Acceleration::lbfgs, budget, max_rounds);
@@ -160,7 +175,8 @@ void run(const Problem& p, double budget, long max_rounds)
     std::snprintf(buf, sizeof buf, "| %s | %s | %zu | %ld | %s | %s | %s | %s | %s | %s | %s | %s |", p.name.c_str(),
                   Tag::name(), std::size_t(num_vertices(p.mesh)), reference_rounds, cell(cgal, t).c_str(),
                   cell(plain, t).c_str(), cell(anderson, t).c_str(), cell(lbfgs, t).c_str(), cell(newton, t).c_str(),
-                  ratio(cgal, anderson, t).c_str(), ratio(cgal, lbfgs, t).c_str(), ratio(cgal, newton, t).c_str());
+                  ratio(cgal, plain, anderson, t).c_str(), ratio(cgal, plain, lbfgs, t).c_str(),
+                  ratio(cgal, plain, newton, t).c_str());
     rows[t].push_back(buf);
     std::fprintf(stderr, "%s\n", buf);
   }
@@ -174,6 +190,8 @@ int main(int argc, char** argv)
   std::string energy = "spokes-and-rims";
   double budget = 90;
   long max_rounds = 20000;
+  double plain_budget = -1;
+  long plain_rounds = -1;
   for(int i = 1; i + 1 < argc; i += 2)
   {
     const std::string a = argv[i], v = argv[i + 1];
@@ -185,19 +203,27 @@ int main(int argc, char** argv)
       budget = std::stod(v);
     else if(a == "--max-rounds")
       max_rounds = std::stol(v);
+    else if(a == "--plain-budget")
+      plain_budget = std::stod(v);
+    else if(a == "--plain-rounds")
+      plain_rounds = std::stol(v);
     else
     {
       std::fprintf(stderr, "unknown argument %s\n", a.c_str());
       return 2;
     }
   }
+  if(plain_budget < 0)
+    plain_budget = budget;
+  if(plain_rounds < 0)
+    plain_rounds = max_rounds;
   for(const std::string& name : models)
   {
     const Problem p = load(name);
     if(energy == "spokes")
-      run<CGAL::ORIGINAL_ARAP>(p, budget, max_rounds);
+      run<CGAL::ORIGINAL_ARAP>(p, budget, max_rounds, plain_budget, plain_rounds);
     else
-      run<CGAL::SPOKES_AND_RIMS>(p, budget, max_rounds);
+      run<CGAL::SPOKES_AND_RIMS>(p, budget, max_rounds, plain_budget, plain_rounds);
   }
   for(int t = 0; t < 2; ++t)
   {

@@ -683,8 +683,8 @@ public:
   /// left out). Far from the minimum L - N is indefinite (compressed cells curve down), so the rounds
   /// start as `run_lbfgs()`'s. When a round lowers the energy by less than 1e-4 of it, the next one
   /// factors L - N; if it is positive definite and its step, halved until the energy falls by the
-  /// Armijo amount (at most ten times), descends, that round is a Newton round, and so are the next
-  /// ones while this holds. Otherwise the round is an L-BFGS one, and the next try waits twice as
+  /// Armijo amount (at most ten times), descends, that round is a Newton round, and the next one tries
+  /// again. Otherwise the round is an L-BFGS one, and the next try waits twice as
   /// many rounds as the last (16 at first). A Newton round factors a matrix of 3x3 blocks over the
   /// free points, two of them coupled when a cell holds both: several times a plain round's
   /// factorization, once per round, in exchange for quadratic convergence near the minimum. The
@@ -702,7 +702,7 @@ public:
   /// \param record_trace whether to record the energy after every round in `Run_report::energy_trace`.
   /// \param progress if not empty, called after every round (see `Progress`).
   /// \return as `run()`; `Run_report::newton_rounds` counts the Newton rounds, `Run_report::fallbacks`
-  /// the plain ones after the first.
+  /// the L-BFGS rounds that took the plain step.
   /// \pre as `run()`, and the terms have no smoothness term.
   Run_report run_newton(Positions& q, Rotations& R, unsigned iterations, double tolerance, bool record_trace,
                         const Progress& progress) const
@@ -775,6 +775,7 @@ private:
           backoff *= 2;
         }
       }
+      const bool newton_round = accepted;
       if(!accepted)
       {
         // The two-loop recursion: d = -H g, H the L-BFGS inverse Hessian from H_0 = L^-1. The
@@ -831,7 +832,8 @@ private:
       record_round(report, ite + 1, energy_next, record_trace, progress);
       const double energy_last = energy;
       energy = energy_next;
-      newton_now = energy_last - energy < 1e-4 * std::abs(energy);
+      // A Newton round is followed by another; an L-BFGS round by a try once the energy stalls.
+      newton_now = newton_round || energy_last - energy < 1e-4 * std::abs(energy);
       if(tolerance > 0.0 && (ite + 1) < iterations && std::abs((energy_last - energy) / energy) < tolerance)
       {
         report.converged = true;
