@@ -114,6 +114,7 @@ public:
     m_factorization.cholmod().print = 0;
 #endif
     m_factorization.analyzePattern(m_matrix);
+    m_analysed = m_factorization.info() == Eigen::Success && factorization_status_ok();
   }
 
   std::size_t num_free() const { return m_num_free; }
@@ -162,14 +163,27 @@ public:
     double* values = m_matrix.valuePtr();
     for(std::size_t k = 0; k < m_base.size(); ++k)
       values[k] = m_base[k] - m_curvature[k];
+    if(!m_analysed)
+      return false;
     m_factorization.factorize(m_matrix);
-    return m_factorization.info() == Eigen::Success;
+    return m_factorization.info() == Eigen::Success && factorization_status_ok();
   }
 
   /// x := M^-1 x for the last successful factorize(), x holding 3 values per free point.
   void solve(Eigen::VectorXd& x) const { x = m_factorization.solve(x); }
 
 private:
+  // Whether the factorization reported no failure of its own (running out of memory, above all: the
+  // matrix has several times the entries of the Laplacian, and its factor more).
+  bool factorization_status_ok()
+  {
+#if defined(ARAP_HAS_CHOLMOD)
+    return m_factorization.cholmod().status == CHOLMOD_OK;
+#else
+    return true;
+#endif
+  }
+
   // The rank of block (f, g), f <= g: its place among the blocks above the diagonal (by column,
   // then row), or m_above.size() + g for the diagonal block.
   std::int64_t rank(std::size_t f, std::size_t g) const
@@ -202,6 +216,7 @@ private:
   Eigen::SparseMatrix<double> m_matrix;
   std::vector<double> m_base, m_curvature;
   Factorization m_factorization;
+  bool m_analysed = false;
 };
 
 } // namespace internal
