@@ -17,7 +17,6 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
-#include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 #include <Eigen/SVD>
 #include <Eigen/SparseCore>
@@ -76,11 +75,12 @@ enum class Acceleration
   /// Simulation of Hyperelastic Materials"). Energies with a smoothness term run `anderson` instead:
   /// their rotations have no closed-form minimiser, so the energy's gradient is not at hand.
   lbfgs,
-  /// Newton's method on that energy: the exact Hessian (the Laplacian minus the rotations' curvature,
-  /// from each cell's singular values), damped toward the Laplacian until it is positive definite,
-  /// with a backtracking line search. Each round factors a matrix of 3x3 blocks over the free points
-  /// (about ten times a plain round's factorization), so it pays where plain rounds crawl, as on
-  /// flat surfaces bent out of their plane. Energies with a smoothness term run `anderson` instead.
+  /// `lbfgs` rounds that turn into Newton rounds on that energy once its exact Hessian (the Laplacian
+  /// minus the rotations' curvature, from each cell's singular values) is positive definite, with a
+  /// backtracking line search. A Newton round factors a matrix of 3x3 blocks over the free points
+  /// (on a 40k-vertex surface about fifteen times a plain round's factorization, and 25 times its
+  /// memory), so it pays where the other rounds crawl, as on flat surfaces bent out of their plane.
+  /// Energies with a smoothness term run `anderson` instead.
   newton
 };
 
