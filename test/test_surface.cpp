@@ -833,10 +833,12 @@ TEST(Rotations, warm_started_and_batched_rotations_are_the_closest_rotation)
 
 namespace {
 
-// Solves U x = b (U given by its upper triangle) with the parallel solves on `threads` threads;
-// returns the relative residual and, through `rows`, the solution in the factor's row order.
+// Factors U (given by its upper triangle) and solves U x = b on `threads` threads; returns the relative
+// residual and, through `rows`, the solution in the factor's row order, through `method` the
+// factorization's name.
 double solve_and_residual(const Eigen::SparseMatrix<double>& U, const Eigen::MatrixXd& b, unsigned threads,
-                          std::vector<ARAP::internal::Padded_row3>& rows, std::size_t* bins = nullptr)
+                          std::vector<ARAP::internal::Padded_row3>& rows, std::size_t* bins = nullptr,
+                          std::string* method = nullptr)
 {
   const Eigen::Index n = U.rows();
   ARAP::internal::Spd_factorization f;
@@ -844,6 +846,8 @@ double solve_and_residual(const Eigen::SparseMatrix<double>& U, const Eigen::Mat
     return std::numeric_limits<double>::infinity();
   if(bins)
     *bins = f.parallel_bins();
+  if(method)
+    *method = f.name();
   rows.assign(std::size_t(n), {});
   for(Eigen::Index u = 0; u < n; ++u)
     rows[f.position()[std::size_t(u)]] = {{b(u, 0), b(u, 1), b(u, 2), 0.0}};
@@ -858,10 +862,10 @@ double solve_and_residual(const Eigen::SparseMatrix<double>& U, const Eigen::Mat
 
 } // namespace
 
-TEST(Solver, parallel_triangular_solves_solve_the_system_and_do_not_depend_on_the_thread_count)
+TEST(Solver, parallel_factorization_and_solves_solve_the_system_and_do_not_depend_on_the_thread_count)
 {
   // A triangulated 150 x 150 grid Laplacian, plus a small diagonal shift: large enough for the
-  // elimination tree to be split into parallel bins.
+  // elimination tree to be split into parallel bins, for the factorization and for the solves.
   const int N = 150, n = N * N;
   std::vector<Eigen::Triplet<double>> t;
   std::mt19937 random(7);
@@ -890,14 +894,17 @@ TEST(Solver, parallel_triangular_solves_solve_the_system_and_do_not_depend_on_th
   {
     std::vector<ARAP::internal::Padded_row3> x;
     std::size_t bins = 0;
-    EXPECT_LE(solve_and_residual(U, b, threads, x, &bins), 1e-12) << threads << " threads";
+    std::string method;
+    EXPECT_LE(solve_and_residual(U, b, threads, x, &bins, &method), 1e-12) << threads << " threads";
+    EXPECT_EQ(method, ARAP::internal::Spd_factorization::default_name());
     if(threads != 1 && ARAP::internal::default_thread_count() > 1)
     {
       EXPECT_GE(bins, 2u) << threads << " threads";
     }
     solutions.push_back(x);
   }
-  // Every row is computed by the same operations whichever thread runs it.
+  // Every row, of the factor and of the solution, is computed by the same operations whichever thread
+  // runs it.
   for(std::size_t s = 1; s < solutions.size(); ++s)
     for(int k = 0; k < n; ++k)
       for(int c = 0; c < 3; ++c)
@@ -929,7 +936,11 @@ TEST(Solver, parallel_triangular_solves_solve_the_system_and_do_not_depend_on_th
     U3.setFromTriplets(t3.begin(), t3.end());
     const Eigen::MatrixXd b3 = Eigen::MatrixXd::Random(m3, 3);
     std::vector<ARAP::internal::Padded_row3> x;
-    EXPECT_LE(solve_and_residual(U3, b3, 0, x), 1e-12);
+    std::string method;
+    EXPECT_LE(solve_and_residual(U3, b3, 0, x, nullptr, &method), 1e-12);
+#if defined(ARAP_HAS_CHOLMOD)
+    EXPECT_EQ(method, "cholmod-supernodal");
+#endif
   }
 
   // Not positive definite: refused, so that the solver can fall back to LU.

@@ -193,9 +193,16 @@ public:
   ///
   /// It describes the last `factor()` that reached the factorization: a `factor()` that fails with
   /// `Deformation_status::unconstrained_region` leaves it as it was.
-  /// \return a Cholesky ("cholmod-supernodal" or "eigen-simplicial-llt"), or "eigen-sparse-lu" when
-  /// the matrix was not positive definite.
-  const char* factorization() const { return m_use_lu ? "eigen-sparse-lu" : internal::Spd_factorization::name(); }
+  /// \return a Cholesky ("cholmod-amd-up-looking": CHOLMOD's AMD ordering and our parallel up-looking
+  /// factorization, for surface meshes; "cholmod-supernodal", for dense factors such as tetrahedral
+  /// meshes; "eigen-simplicial-llt" in builds without CHOLMOD), or "eigen-sparse-lu" when the matrix
+  /// was not positive definite.
+  const char* factorization() const
+  {
+    if(m_use_lu)
+      return "eigen-sparse-lu";
+    return m_llt ? m_llt->name() : internal::Spd_factorization::default_name();
+  }
   /// \brief Whether the last `factor()` fell back to sparse LU.
   ///
   /// As `factorization()`, a `factor()` that fails with `Deformation_status::unconstrained_region`
@@ -241,7 +248,6 @@ public:
       }
     const Energy_terms& t = m_terms;
     const std::size_t n = t.num_points;
-    const std::size_t m = t.edges.size();
 
     m_free_index.assign(n, -1);
     m_free_points.clear();
@@ -252,9 +258,9 @@ public:
         m_free_points.push_back(static_cast<std::uint32_t>(i));
       }
 
-    m_rest_edges.resize(m);
-    for(std::size_t k = 0; k < m; ++k)
-      m_rest_edges[k] = rest[t.edges[k].i] - rest[t.edges[k].j];
+    // The rest positions, not the rest edges: three times fewer to store (a spokes-and-rims cell has
+    // 18 terms over 7 points), and the same differences when they are taken.
+    m_rest = rest;
 
     if(Deformation_report r = check_constrained(); !r)
       return r;
@@ -271,7 +277,7 @@ public:
       m_rest_energy.assign(t.num_cells(), 0.0);
       for(std::size_t c = 0; c < t.num_cells(); ++c)
         for(std::size_t k = t.cell_offsets[c]; k < t.cell_offsets[c + 1]; ++k)
-          m_rest_energy[c] += t.edges[k].w * m_rest_edges[k].squaredNorm();
+          m_rest_energy[c] += t.edges[k].w * rest_edge(t.edges[k]).squaredNorm();
       build_gauss_seidel_schedule();
       build_gathers();
     });
@@ -412,7 +418,7 @@ public:
       for(std::size_t k = m_terms.cell_offsets[c]; k < m_terms.cell_offsets[c + 1]; ++k)
       {
         const Weighted_edge& t = m_terms.edges[k];
-        e += t.w * ((q[t.i] - q[t.j]) - R[c] * m_rest_edges[k]).squaredNorm();
+        e += t.w * ((q[t.i] - q[t.j]) - R[c] * rest_edge(t)).squaredNorm();
       }
       return e;
     });
@@ -1021,24 +1027,18 @@ private:
         ++offsets[std::size_t(m_free_index[e.j]) + 1];
     }
     std::partial_sum(offsets.begin(), offsets.end(), offsets.begin());
-    std::vector<std::uint32_t> other(offsets.back());
-    std::vector<double> weight(offsets.back());
+    // The terms at each free point, by index: a third of the memory of copying their other point and
+    // weight, and the terms of a point lie in a few nearby cells.
+    std::vector<std::uint32_t> incident(offsets.back());
     {
       std::vector<std::size_t> fill(offsets.begin(), offsets.end() - 1);
-      for(const Weighted_edge& e : m_terms.edges)
+      for(std::size_t t = 0; t < m_terms.edges.size(); ++t)
       {
+        const Weighted_edge& e = m_terms.edges[t];
         if(m_free_index[e.i] >= 0)
-        {
-          const std::size_t k = fill[std::size_t(m_free_index[e.i])]++;
-          other[k] = e.j;
-          weight[k] = e.w;
-        }
+          incident[fill[std::size_t(m_free_index[e.i])]++] = std::uint32_t(t);
         if(m_free_index[e.j] >= 0)
-        {
-          const std::size_t k = fill[std::size_t(m_free_index[e.j])]++;
-          other[k] = e.i;
-          weight[k] = e.w;
-        }
+          incident[fill[std::size_t(m_free_index[e.j])]++] = std::uint32_t(t);
       }
     }
     Free_rows rows;
@@ -1053,11 +1053,12 @@ private:
       double diagonal = 0;
       for(std::size_t k = offsets[f]; k < offsets[f + 1]; ++k)
       {
-        diagonal += weight[k];
-        const std::uint32_t p = other[k];
+        const Weighted_edge& e = m_terms.edges[incident[k]];
+        diagonal += e.w;
+        const std::uint32_t p = e.i == m_free_points[f] ? e.j : e.i;
         if(p == m_free_points[f])
         {
-          diagonal -= weight[k]; // a term from a point to itself contributes nothing
+          diagonal -= e.w; // a term from a point to itself contributes nothing
           continue;
         }
         if(slot[p] < 0)
@@ -1066,7 +1067,7 @@ private:
           rows.point.push_back(p);
           rows.weight.push_back(0.0);
         }
-        rows.weight[std::size_t(slot[p])] += weight[k];
+        rows.weight[std::size_t(slot[p])] += e.w;
       }
       for(std::size_t k = first; k < rows.point.size(); ++k)
         slot[rows.point[k]] = -1;
@@ -1400,13 +1401,22 @@ private:
   void build_gathers()
   {
     const std::size_t nf = m_free_points.size(), nc = m_terms.num_cells();
-    std::vector<std::pair<std::uint32_t, Contribution>> entries; // (free index, contribution)
-    std::vector<std::pair<std::uint32_t, Vector3>> cell_sum;
-    m_cell_reference.assign(nc, 0);
-    m_cell_point_offsets.assign(nc + 1, 0);
-    m_cell_points.clear();
-    for(std::size_t c = 0; c < nc; ++c)
+    // Gauss-Seidel visits the cells in the sweep's order: their points go in that order, so that it
+    // reads them one after the other (the cells of a level lie apart). Jacobi then visits them in
+    // that order too; in cell order (the layout otherwise) it reads the mesh's neighbours together.
+    // The right-hand side's lists (m_gather) keep cell order, and the same sums, in both layouts.
+    m_sweep_layout = m_terms.has_smoothness() && m_options.smooth_update == Smooth_rotation_update::gauss_seidel;
+    std::vector<std::uint32_t> slot_of;
+    if(m_sweep_layout)
     {
+      slot_of.resize(nc);
+      for(std::size_t slot = 0; slot < nc; ++slot)
+        slot_of[m_sweep.items()[slot]] = std::uint32_t(slot);
+    }
+    auto slot = [&](std::size_t c) { return m_sweep_layout ? std::size_t(slot_of[c]) : c; };
+    // Cell c's points with their a_v, the first being r.
+    std::vector<std::pair<std::uint32_t, Vector3>> cell_sum;
+    auto sum_cell = [&](std::size_t c) {
       cell_sum.clear();
       auto add = [&](std::uint32_t point, const Vector3& v) {
         for(auto& e : cell_sum)
@@ -1420,57 +1430,52 @@ private:
       for(std::size_t k = m_terms.cell_offsets[c]; k < m_terms.cell_offsets[c + 1]; ++k)
       {
         const Weighted_edge& e = m_terms.edges[k];
-        add(e.i, e.w * m_rest_edges[k]);
-        add(e.j, -e.w * m_rest_edges[k]);
+        const Vector3 d = rest_edge(e);
+        add(e.i, e.w * d);
+        add(e.j, -e.w * d);
       }
+    };
+    // Two passes over the cells, the first to count: the sums are cheap, and the lists are then
+    // written once where they stay rather than through a temporary as large as they are.
+    m_cell_point_offsets.assign(nc + 1, 0);
+    m_gather_offsets.assign(nf + 1, 0);
+    for(std::size_t c = 0; c < nc; ++c)
+    {
+      sum_cell(c);
+      m_cell_point_offsets[slot(c) + 1] = cell_sum.empty() ? 0 : cell_sum.size() - 1;
+      for(const auto& e : cell_sum)
+        if(m_free_index[e.first] >= 0)
+          ++m_gather_offsets[std::size_t(m_free_index[e.first]) + 1];
+    }
+    std::partial_sum(m_cell_point_offsets.begin(), m_cell_point_offsets.end(), m_cell_point_offsets.begin());
+    std::partial_sum(m_gather_offsets.begin(), m_gather_offsets.end(), m_gather_offsets.begin());
+    m_cell_reference.assign(nc, 0);
+    m_cell_points.resize(m_cell_point_offsets[nc]);
+    m_gather.resize(m_gather_offsets[nf]);
+    std::vector<std::size_t> fill(m_gather_offsets.begin(), m_gather_offsets.end() - 1);
+    for(std::size_t c = 0; c < nc; ++c)
+    {
+      sum_cell(c);
+      const std::size_t s = slot(c);
       for(std::size_t k = 0; k < cell_sum.size(); ++k)
       {
         const auto& e = cell_sum[k];
         if(k == 0)
-          m_cell_reference[c] = e.first;
+          m_cell_reference[s] = e.first;
         else
-          m_cell_points.push_back(Contribution{e.first, e.second});
+          m_cell_points[m_cell_point_offsets[s] + k - 1] = Contribution{e.first, e.second};
         if(m_free_index[e.first] >= 0)
-          entries.emplace_back(std::uint32_t(m_free_index[e.first]), Contribution{std::uint32_t(c), e.second});
+          m_gather[fill[std::size_t(m_free_index[e.first])]++] = Contribution{std::uint32_t(c), e.second};
       }
-      m_cell_point_offsets[c + 1] = m_cell_points.size();
     }
-    m_gather_offsets.assign(nf + 1, 0);
-    for(const auto& e : entries)
-      ++m_gather_offsets[e.first + 1];
-    std::partial_sum(m_gather_offsets.begin(), m_gather_offsets.end(), m_gather_offsets.begin());
-    m_gather.resize(entries.size());
-    std::vector<std::size_t> fill(m_gather_offsets.begin(), m_gather_offsets.end() - 1);
-    for(const auto& e : entries)
-      m_gather[fill[e.first]++] = e.second;
-    m_sweep_layout = m_terms.has_smoothness() && m_options.smooth_update == Smooth_rotation_update::gauss_seidel;
-    if(!m_sweep_layout)
-      return;
-    // Gauss-Seidel visits the cells in the sweep's order: their points go in that order, so that it
-    // reads them one after the other (the cells of a level lie apart). Jacobi then visits them in
-    // that order too; in cell order (the layout otherwise) it reads the mesh's neighbours together.
-    // The cells' lists are moved after the loop above rather than built in this order there, so that
-    // the right-hand side's lists (m_gather) keep cell order, and the same sums, in both layouts.
-    std::vector<std::uint32_t> reference(nc);
-    std::vector<std::size_t> offsets(nc + 1, 0);
-    std::vector<Contribution> points;
-    points.reserve(m_cell_points.size());
-    for(std::size_t slot = 0; slot < nc; ++slot)
-    {
-      const std::size_t c = m_sweep.items()[slot];
-      reference[slot] = m_cell_reference[c];
-      points.insert(points.end(), m_cell_points.begin() + std::ptrdiff_t(m_cell_point_offsets[c]),
-                    m_cell_points.begin() + std::ptrdiff_t(m_cell_point_offsets[c + 1]));
-      offsets[slot + 1] = points.size();
-    }
-    m_cell_reference.swap(reference);
-    m_cell_point_offsets.swap(offsets);
-    m_cell_points.swap(points);
   }
+
+  // The rest edge p_i - p_j of a term.
+  Vector3 rest_edge(const Weighted_edge& e) const { return m_rest[e.i] - m_rest[e.j]; }
 
   Solver_options m_options;
   Energy_terms m_terms;
-  Positions m_rest_edges;
+  Positions m_rest; // one per point
   std::vector<double> m_rest_energy; // per cell, sum w |p_ij|^2
   std::vector<std::int64_t> m_free_index;
   std::vector<std::uint32_t> m_free_points;

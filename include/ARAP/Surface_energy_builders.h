@@ -271,6 +271,21 @@ Deformation_report build_surface_energy(const TriangleMesh& tm, const Region& re
   constexpr bool smooth = std::is_same<EnergyTag, SR_ARAP_tag>::value;
   if(smooth)
     terms.neighbor_offsets.push_back(0);
+  // The exact sizes first: grown by doubling, the largest arrays of the preprocessing would be copied
+  // into fresh memory several times, and a page's first touch is most of their cost.
+  {
+    std::size_t edges = 0;
+    for(std::size_t c = 0; c < region.num_cells; ++c)
+      for(halfedge_descriptor h : CGAL::halfedges_around_target((*region.points)[c], tm))
+        edges += std::is_same<EnergyTag, Spokes_and_rims_tag>::value ? (CGAL::is_border(h, tm) ? 0 : 3) : 1;
+    terms.edges.reserve(edges);
+    terms.cell_offsets.reserve(region.num_cells + 1);
+    if(smooth)
+    {
+      terms.neighbors.reserve(edges);
+      terms.neighbor_offsets.reserve(region.num_cells + 1);
+    }
+  }
 
   for(std::size_t c = 0; c < region.num_cells; ++c)
   {

@@ -14,11 +14,13 @@
 #endif
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <new>
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <numeric>
 #include <vector>
 
 namespace ARAP {
@@ -34,15 +36,19 @@ struct alignas(32) Padded_row3
 /// \brief Cholesky factorization `P A P^T = L L^T` of the reduced Laplacian, with triangular solves of
 /// our own that run on several threads.
 ///
-/// The factorization is CHOLMOD's supernodal one when the package was built with it (dense kernels on
-/// the supernodes), Eigen's simplicial LLT with AMD ordering otherwise. The factor is then kept as two
-/// plain arrays: its columns (for the backward solve) and its rows (for the forward solve), without the
-/// diagonal, so that both solves only gather, never scatter. Rows in disjoint subtrees of the
-/// elimination tree do not read each other, so the solves run the subtrees of a few "bins" in
-/// parallel and the remaining top of the tree (the last separators) after, or before, them.
+/// With CHOLMOD, its symbolic analysis (AMD ordering, elimination tree, column counts) and then, for
+/// the sparse factors of surface meshes, an up-looking factorization of our own that runs the subtrees
+/// of a few "bins" of the elimination tree in parallel; dense factors (tetrahedral meshes) get CHOLMOD's
+/// supernodal factorization and solves, with nested dissection tried. Without CHOLMOD, Eigen's
+/// simplicial LLT with AMD ordering. The sparse factor is kept as two plain arrays: its columns (for
+/// the backward solve) and its rows (for the forward solve), without the diagonal, so that both solves
+/// only gather, never scatter. Rows in disjoint subtrees of the elimination tree do not read each
+/// other, so the solves run the bins in parallel too, and the remaining top of the tree (the last
+/// separators) after, or before, them.
 ///
-/// CHOLMOD's own solve runs on one thread and goes through a BLAS call per supernode, which for the
-/// small supernodes of surface meshes costs more than the arithmetic.
+/// CHOLMOD's supernodal factorization and solve go through BLAS calls per supernode, which for the
+/// narrow supernodes of surface meshes cost more than the arithmetic (the plane, 40k unknowns, 1.4M
+/// factor entries: its numeric factorization 0.11 s, the up-looking one 0.05 s on one thread).
 class Spd_factorization
 {
 public:
@@ -54,8 +60,13 @@ public:
   {
     clear();
     m_threads = threads;
-    Matrix U = A;
-    U.makeCompressed();
+    Matrix copy;
+    if(!A.isCompressed())
+    {
+      copy = A;
+      copy.makeCompressed();
+    }
+    const Matrix& U = A.isCompressed() ? A : copy;
     const std::size_t n = std::size_t(U.rows());
     m_size = n;
     if(n == 0)
@@ -68,7 +79,11 @@ public:
     if(!kept_cholmod_factor())
     {
       transpose();
-      plan();
+      // A solve's work per column is its length.
+      std::vector<std::size_t> work(n);
+      for(std::size_t j = 0; j < n; ++j)
+        work[j] = 1 + m_columns[j].count;
+      plan(parents_of_columns(), work);
     }
     return true;
   }
@@ -139,10 +154,14 @@ public:
   /// Number of subtree groups solved in parallel (1: the solves are sequential).
   std::size_t parallel_bins() const { return m_bins.size(); }
 
-  static const char* name()
+  /// The factorization the last `compute()` used.
+  const char* name() const { return kept_cholmod_factor() ? "cholmod-supernodal" : default_name(); }
+
+  /// The factorization of sparse factors (surface meshes) in this build.
+  static const char* default_name()
   {
 #if defined(ARAP_HAS_CHOLMOD)
-    return "cholmod-supernodal";
+    return "cholmod-amd-up-looking";
 #else
     return "eigen-simplicial-llt";
 #endif
@@ -239,59 +258,32 @@ private:
     a.dtype = CHOLMOD_DOUBLE;
     a.sorted = 1;
     a.packed = 1;
+    // The symbolic analysis alone: the ordering and the column counts.
+    c.supernodal = CHOLMOD_SIMPLICIAL;
     cholmod_factor* L = cholmod_analyze(&a, &c);
-    if(L != nullptr && is_dense_factor(c.lnz, n))
+    if(L != nullptr && !is_dense_factor(c.lnz, n))
     {
-      // A dense factor (a tetrahedral mesh): there nested dissection gives far less fill than AMD,
-      // enough to pay for trying it, as CHOLMOD's default does.
+      const bool ok = factorize_up_looking(U, static_cast<const int*>(L->Perm), static_cast<const int*>(L->ColCount));
       cholmod_free_factor(&L, &c);
-      c.nmethods = 0;
-      L = cholmod_analyze(&a, &c);
+      cholmod_finish(&c);
+      return ok;
     }
-    bool ok = L != nullptr && cholmod_factorize(&a, L, &c) && c.status == CHOLMOD_OK && L->minor == n &&
-              L->is_super && L->xtype == CHOLMOD_REAL;
-    // Dense factors (tetrahedral meshes: hundreds of entries per column, in wide supernodes) stay
-    // CHOLMOD's; surface meshes give narrow supernodes, where the solves below are faster.
-    if(ok && is_dense_factor(c.lnz, n))
+    // A dense factor (a tetrahedral mesh): there nested dissection gives far less fill than AMD,
+    // enough to pay for trying it, as CHOLMOD's default does, and the supernodes are wide enough for
+    // CHOLMOD's BLAS kernels.
+    if(L != nullptr)
+      cholmod_free_factor(&L, &c);
+    c.supernodal = CHOLMOD_SUPERNODAL;
+    c.nmethods = 0;
+    L = cholmod_analyze(&a, &c);
+    const bool ok = L != nullptr && cholmod_factorize(&a, L, &c) && c.status == CHOLMOD_OK && L->minor == n &&
+                    L->xtype == CHOLMOD_REAL;
+    if(ok)
     {
       m_factor = L;
       m_position.resize(n);
       for(std::size_t k = 0; k < n; ++k)
         m_position[k] = std::uint32_t(k);
-      return true;
-    }
-    if(ok)
-    {
-      // Supernode k: columns super[k] .. super[k+1]-1, rows s[pi[k] .. pi[k+1]) (its own columns
-      // first), values a dense column-major block at x + px[k]. Relaxed supernodes carry explicit zeros:
-      // the columns keep them, the rows drop them.
-      const int* super = static_cast<const int*>(L->super);
-      const int* pi = static_cast<const int*>(L->pi);
-      const int* px = static_cast<const int*>(L->px);
-      const int* rows = static_cast<const int*>(L->s);
-      const double* x = static_cast<const double*>(L->x);
-      const int* Perm = static_cast<const int*>(L->Perm);
-      // The backward solve reads the columns where they are; transpose() copies the rows out.
-      m_position.assign(n, 0);
-      m_inv_diagonal.assign(n, 0.0);
-      m_columns.resize(n);
-      for(std::size_t k = 0; k < L->nsuper; ++k)
-      {
-        const int nrows = pi[k + 1] - pi[k];
-        for(int col = super[k]; col < super[k + 1]; ++col)
-        {
-          const int c0 = col - super[k];
-          const double* v = x + px[k] + std::size_t(c0) * std::size_t(nrows);
-          m_inv_diagonal[std::size_t(col)] = 1.0 / v[c0];
-          m_columns[std::size_t(col)] = Column_view{v + c0 + 1, rows + pi[k] + c0 + 1, std::uint32_t(nrows - c0 - 1)};
-        }
-      }
-      for(std::size_t k = 0; k < n; ++k)
-        m_position[std::size_t(Perm[k])] = std::uint32_t(k);
-    }
-    if(ok)
-    {
-      m_factor = L;
       return true;
     }
     if(L)
@@ -334,9 +326,151 @@ private:
 #if defined(ARAP_HAS_CHOLMOD)
   // Over 100 factor entries per column: a tetrahedral mesh's factor, with wide supernodes.
   static bool is_dense_factor(double lnz, std::size_t n) { return lnz > 100.0 * double(n); }
+
+  // Up-looking Cholesky of P A P^T (P from `perm`, `col_count` the columns' lengths, diagonal included,
+  // both from CHOLMOD's analysis). Row k of L solves a triangular system on the rows of its pattern,
+  // which lie in k's subtree of the elimination tree, and its entries are appended to their columns:
+  // rows of disjoint subtrees read and write disjoint columns, so plan()'s bins are factored in
+  // parallel and the top after them. Every column still receives its rows in increasing order, and
+  // every row is computed by the same operations in the same order whatever the bins: the factor does
+  // not depend on the number of threads.
+  bool factorize_up_looking(const Matrix& U, const int* perm, const int* col_count)
+  {
+    const std::size_t n = size();
+    const std::uint32_t none = std::uint32_t(-1);
+    std::vector<std::uint32_t> inverse(n);
+    for(std::size_t k = 0; k < n; ++k)
+      inverse[std::size_t(perm[k])] = std::uint32_t(k);
+    // C, the upper triangle of P A P^T: column max(a, b) holds row min(a, b).
+    const int* up = U.outerIndexPtr();
+    const int* ui = U.innerIndexPtr();
+    const double* ux = U.valuePtr();
+    std::vector<std::size_t> cp(n + 1, 0);
+    for(std::size_t j = 0; j < n; ++j)
+      for(int t = up[j]; t < up[j + 1]; ++t)
+        if(std::size_t(ui[t]) <= j)
+          ++cp[std::max(inverse[std::size_t(ui[t])], inverse[j]) + 1];
+    std::partial_sum(cp.begin(), cp.end(), cp.begin());
+    std::vector<std::uint32_t> ci(cp[n]);
+    std::vector<double> cx(cp[n]);
+    {
+      std::vector<std::size_t> fill(cp.begin(), cp.end() - 1);
+      for(std::size_t j = 0; j < n; ++j)
+        for(int t = up[j]; t < up[j + 1]; ++t)
+          if(std::size_t(ui[t]) <= j)
+          {
+            const std::uint32_t a = inverse[std::size_t(ui[t])], b = inverse[j];
+            const std::size_t slot = fill[std::max(a, b)]++;
+            ci[slot] = std::min(a, b);
+            cx[slot] = ux[t];
+          }
+    }
+    // The elimination tree of C, with path compression through `ancestor`.
+    std::vector<std::uint32_t> parent(n, none), ancestor(n, none);
+    for(std::size_t k = 0; k < n; ++k)
+      for(std::size_t t = cp[k]; t < cp[k + 1]; ++t)
+        for(std::uint32_t i = ci[t]; i != none && i < k;)
+        {
+          const std::uint32_t next = ancestor[i];
+          ancestor[i] = std::uint32_t(k);
+          if(next == none)
+            parent[i] = std::uint32_t(k);
+          i = next;
+        }
+
+    std::vector<std::size_t> offsets(n + 1, 0);
+    for(std::size_t j = 0; j < n; ++j)
+      offsets[j + 1] = offsets[j] + std::size_t(std::max(col_count[j] - 1, 0));
+    m_own_rows.resize(offsets[n]);
+    m_own_values.resize(offsets[n]);
+    std::vector<std::size_t> end(offsets.begin(), offsets.end() - 1); // where column j's next entry goes
+    std::vector<double> diagonal(n, 0.0), x(n, 0.0);
+    std::vector<std::uint32_t> mark(n, none);
+    // Row k: x holds column k of C scattered, then row k of L; `stack` gets k's pattern in topological
+    // order (every row before its ancestors), as in Davis' cs_chol.
+    auto row = [&](std::uint32_t k, std::vector<std::uint32_t>& stack) {
+      std::size_t top = n;
+      mark[k] = k;
+      for(std::size_t t = cp[k]; t < cp[k + 1]; ++t)
+      {
+        std::uint32_t i = ci[t];
+        x[i] = cx[t];
+        std::size_t length = 0;
+        for(; mark[i] != k; i = parent[i])
+        {
+          stack[length++] = i;
+          mark[i] = k;
+        }
+        while(length > 0)
+          stack[--top] = stack[--length];
+      }
+      double d = x[k];
+      x[k] = 0;
+      for(; top < n; ++top)
+      {
+        const std::uint32_t i = stack[top];
+        const double lki = x[i] / diagonal[i];
+        x[i] = 0;
+        for(std::size_t t = offsets[i]; t < end[i]; ++t)
+          x[std::size_t(m_own_rows[t])] -= m_own_values[t] * lki;
+        d -= lki * lki;
+        if(end[i] == offsets[i + 1])
+          return false; // more entries than the analysis counted: do not write past the column
+        m_own_rows[end[i]] = int(k);
+        m_own_values[end[i]++] = lki;
+      }
+      if(!(d > 0) || !std::isfinite(d))
+        return false; // not (numerically) positive definite
+      diagonal[k] = std::sqrt(d);
+      return true;
+    };
+    // The factorization's work per column is about its length squared.
+    std::vector<std::size_t> work(n);
+    for(std::size_t j = 0; j < n; ++j)
+      work[j] = std::size_t(col_count[j]) * std::size_t(col_count[j]);
+    plan(parent, work);
+    std::atomic<bool> ok{true};
+    auto rows = [&](const std::vector<std::uint32_t>& list) {
+      std::vector<std::uint32_t> stack(n);
+      for(std::uint32_t k : list)
+        if(!ok.load(std::memory_order_relaxed) || !row(k, stack))
+        {
+          ok = false;
+          return;
+        }
+    };
+    run_bins(rows);
+    if(ok)
+      rows(m_top);
+    m_bins.clear();
+    m_top.clear();
+    if(!ok)
+      return false;
+
+    m_inv_diagonal.resize(n);
+    m_columns.resize(n);
+    m_position = std::move(inverse);
+    for(std::size_t j = 0; j < n; ++j)
+    {
+      m_inv_diagonal[j] = 1.0 / diagonal[j];
+      m_columns[j] = Column_view{m_own_values.data() + offsets[j], m_own_rows.data() + offsets[j],
+                                 std::uint32_t(end[j] - offsets[j])};
+    }
+    return true;
+  }
 #endif
 
-  // The rows of L from its columns, without the explicit zeros of CHOLMOD's relaxed supernodes.
+  // The parent of a column in the elimination tree: its first row below the diagonal.
+  std::vector<std::uint32_t> parents_of_columns() const
+  {
+    std::vector<std::uint32_t> parent(size(), std::uint32_t(-1));
+    for(std::size_t j = 0; j < size(); ++j)
+      for(std::uint32_t t = 0; t < m_columns[j].count; ++t)
+        parent[j] = std::min(parent[j], std::uint32_t(m_columns[j].rows[t]));
+    return parent;
+  }
+
+  // The rows of L from its columns, without their zeros (entries that cancelled exactly).
   void transpose()
   {
     const std::size_t n = size();
@@ -360,18 +494,19 @@ private:
         }
   }
 
-  // Splits the elimination tree into a top part, solved sequentially, and subtrees grouped into bins
-  // of about equal work, one per thread. The top grows from the roots, always by the heaviest subtree,
-  // for as long as that lowers the estimated solve time (top work + heaviest bin).
-  void plan()
+  // Splits the elimination tree (`parent`, none for a root) into a top part, run sequentially, and
+  // subtrees grouped into bins of about equal `work` (per column), one per thread. The top grows from
+  // the roots, always by the heaviest subtree, for as long as that lowers the estimated time (top work
+  // + heaviest bin).
+  void plan(const std::vector<std::uint32_t>& parent, const std::vector<std::size_t>& work)
   {
     const std::size_t n = size();
     const std::size_t threads = m_threads == 0 ? default_thread_count() : m_threads;
     m_bins.clear();
     m_top.clear();
-    // Below this many factor entries a solve takes microseconds: not worth a thread.
+    // Below this much work (factor entries for a solve) it takes microseconds: not worth a thread.
     const std::size_t min_parallel_work = 20000;
-    const std::size_t total_work = factor_nonzeros();
+    const std::size_t total_work = std::accumulate(work.begin(), work.end(), std::size_t(0));
     if(threads <= 1 || total_work < min_parallel_work)
     {
       m_bins.emplace_back(n);
@@ -379,15 +514,9 @@ private:
         m_bins.front()[k] = std::uint32_t(k);
       return;
     }
-    // The parent of a column is its first off-diagonal row; children come before parents.
+    // Children come before parents.
     const std::uint32_t none = std::uint32_t(-1);
-    std::vector<std::uint32_t> parent(n, none);
-    for(std::size_t j = 0; j < n; ++j)
-      for(std::uint32_t t = 0; t < m_columns[j].count; ++t)
-        parent[j] = std::min(parent[j], std::uint32_t(m_columns[j].rows[t]));
-    std::vector<std::size_t> subtree(n);
-    for(std::size_t j = 0; j < n; ++j)
-      subtree[j] = 1 + m_columns[j].count;
+    std::vector<std::size_t> subtree(work);
     for(std::size_t j = 0; j < n; ++j)
       if(parent[j] != none)
         subtree[parent[j]] += subtree[j];
