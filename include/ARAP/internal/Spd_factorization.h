@@ -48,7 +48,8 @@ struct alignas(32) Padded_row3
 ///
 /// CHOLMOD's supernodal factorization and solve go through BLAS calls per supernode, which for the
 /// narrow supernodes of surface meshes cost more than the arithmetic (the plane, 40k unknowns, 1.4M
-/// factor entries: its numeric factorization 0.11 s, the up-looking one 0.05 s on one thread).
+/// factor entries: its numeric factorization 0.11 s, Eigen's simplicial LLT, the same up-looking
+/// algorithm, 0.05 s on one thread).
 class Spd_factorization
 {
 public:
