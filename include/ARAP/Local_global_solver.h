@@ -194,8 +194,9 @@ public:
   /// It describes the last `factor()` that reached the factorization: a `factor()` that fails with
   /// `Deformation_status::unconstrained_region` leaves it as it was.
   /// \return a Cholesky ("cholmod-amd-up-looking": CHOLMOD's AMD ordering and our parallel up-looking
-  /// factorization, for surface meshes; "cholmod-supernodal", for dense factors such as tetrahedral
-  /// meshes; "eigen-simplicial-llt" in builds without CHOLMOD), or "eigen-sparse-lu" when the matrix
+  /// factorization, for surface meshes up to a few hundred thousand vertices; "cholmod-supernodal",
+  /// for larger ones and for dense factors such as tetrahedral meshes; "eigen-simplicial-llt" in
+  /// builds without CHOLMOD), or "eigen-sparse-lu" when the matrix
   /// was not positive definite.
   const char* factorization() const
   {

@@ -37,9 +37,11 @@ struct alignas(32) Padded_row3
 /// our own that run on several threads.
 ///
 /// With CHOLMOD, its symbolic analysis (AMD ordering, elimination tree, column counts) and then, for
-/// the sparse factors of surface meshes, an up-looking factorization of our own that runs the subtrees
-/// of a few "bins" of the elimination tree in parallel; dense factors (tetrahedral meshes) get CHOLMOD's
-/// supernodal factorization and solves, with nested dissection tried. Without CHOLMOD, Eigen's
+/// the sparse factors of surface meshes up to a few hundred thousand vertices, an up-looking
+/// factorization of our own that runs the subtrees of a few "bins" of the elimination tree in
+/// parallel; above (over 400 flops per factor entry) CHOLMOD's supernodal factorization, whose columns
+/// our solves then read where they are; dense factors (tetrahedral meshes) keep CHOLMOD's supernodal
+/// factorization and solves, with nested dissection tried. Without CHOLMOD, Eigen's
 /// simplicial LLT with AMD ordering. The sparse factor is kept as two plain arrays: its columns (for
 /// the backward solve) and its rows (for the forward solve), without the diagonal, so that both solves
 /// only gather, never scatter. Rows in disjoint subtrees of the elimination tree do not read each
@@ -156,7 +158,7 @@ public:
   std::size_t parallel_bins() const { return m_bins.size(); }
 
   /// The factorization the last `compute()` used.
-  const char* name() const { return kept_cholmod_factor() ? "cholmod-supernodal" : default_name(); }
+  const char* name() const { return m_method; }
 
   /// The factorization of sparse factors (surface meshes) in this build.
   static const char* default_name()
@@ -199,6 +201,7 @@ private:
     m_row_values.clear();
     m_bins.clear();
     m_top.clear();
+    m_method = default_name();
   }
 
 #if defined(ARAP_HAS_CHOLMOD)
@@ -259,32 +262,72 @@ private:
     a.dtype = CHOLMOD_DOUBLE;
     a.sorted = 1;
     a.packed = 1;
-    // The symbolic analysis alone: the ordering and the column counts.
+    // The symbolic analysis alone: the ordering, the column counts and the flop count.
     c.supernodal = CHOLMOD_SIMPLICIAL;
     cholmod_factor* L = cholmod_analyze(&a, &c);
-    if(L != nullptr && !is_dense_factor(c.lnz, n))
+    if(L == nullptr)
+    {
+      cholmod_finish(&c);
+      return false;
+    }
+    const bool dense = is_dense_factor(c.lnz, n);
+    if(!dense && !supernodes_pay(c.fl, c.lnz))
     {
       const bool ok = factorize_up_looking(U, static_cast<const int*>(L->Perm), static_cast<const int*>(L->ColCount));
       cholmod_free_factor(&L, &c);
       cholmod_finish(&c);
+      m_method = "cholmod-amd-up-looking";
       return ok;
     }
-    // A dense factor (a tetrahedral mesh): there nested dissection gives far less fill than AMD,
-    // enough to pay for trying it, as CHOLMOD's default does, and the supernodes are wide enough for
-    // CHOLMOD's BLAS kernels.
-    if(L != nullptr)
-      cholmod_free_factor(&L, &c);
+    cholmod_free_factor(&L, &c);
     c.supernodal = CHOLMOD_SUPERNODAL;
-    c.nmethods = 0;
+    // A dense factor (a tetrahedral mesh): there nested dissection gives far less fill than AMD,
+    // enough to pay for trying it, as CHOLMOD's default does.
+    if(dense)
+      c.nmethods = 0;
     L = cholmod_analyze(&a, &c);
-    const bool ok = L != nullptr && cholmod_factorize(&a, L, &c) && c.status == CHOLMOD_OK && L->minor == n &&
-                    L->xtype == CHOLMOD_REAL;
-    if(ok)
+    bool ok = L != nullptr && cholmod_factorize(&a, L, &c) && c.status == CHOLMOD_OK && L->minor == n &&
+              L->is_super && L->xtype == CHOLMOD_REAL;
+    m_method = "cholmod-supernodal";
+    // Dense factors (tetrahedral meshes: hundreds of entries per column, in wide supernodes) stay
+    // CHOLMOD's; on narrower supernodes the solves below are faster.
+    if(ok && is_dense_factor(c.lnz, n))
     {
       m_factor = L;
       m_position.resize(n);
       for(std::size_t k = 0; k < n; ++k)
         m_position[k] = std::uint32_t(k);
+      return true;
+    }
+    if(ok)
+    {
+      // Supernode k: columns super[k] .. super[k+1]-1, rows s[pi[k] .. pi[k+1]) (its own columns
+      // first), values a dense column-major block at x + px[k]. Relaxed supernodes carry explicit zeros:
+      // the columns keep them, the rows drop them.
+      const int* super = static_cast<const int*>(L->super);
+      const int* pi = static_cast<const int*>(L->pi);
+      const int* px = static_cast<const int*>(L->px);
+      const int* rows = static_cast<const int*>(L->s);
+      const double* x = static_cast<const double*>(L->x);
+      const int* Perm = static_cast<const int*>(L->Perm);
+      // The backward solve reads the columns where they are; transpose() copies the rows out.
+      m_position.assign(n, 0);
+      m_inv_diagonal.assign(n, 0.0);
+      m_columns.resize(n);
+      for(std::size_t k = 0; k < L->nsuper; ++k)
+      {
+        const int nrows = pi[k + 1] - pi[k];
+        for(int col = super[k]; col < super[k + 1]; ++col)
+        {
+          const int c0 = col - super[k];
+          const double* v = x + px[k] + std::size_t(c0) * std::size_t(nrows);
+          m_inv_diagonal[std::size_t(col)] = 1.0 / v[c0];
+          m_columns[std::size_t(col)] = Column_view{v + c0 + 1, rows + pi[k] + c0 + 1, std::uint32_t(nrows - c0 - 1)};
+        }
+      }
+      for(std::size_t k = 0; k < n; ++k)
+        m_position[std::size_t(Perm[k])] = std::uint32_t(k);
+      m_factor = L;
       return true;
     }
     if(L)
@@ -327,6 +370,12 @@ private:
 #if defined(ARAP_HAS_CHOLMOD)
   // Over 100 factor entries per column: a tetrahedral mesh's factor, with wide supernodes.
   static bool is_dense_factor(double lnz, std::size_t n) { return lnz > 100.0 * double(n); }
+
+  // Whether CHOLMOD's supernodal factorization beats the up-looking one: when there are enough flops
+  // per factor entry for its dense kernels to pay for their calls. Measured on the Loop-subdivided
+  // cactus (spokes): 150 flops per entry at 84k vertices and 311 at 337k, where the up-looking one
+  // was faster (0.18 s against 0.57 s, 2.0 s against 3.4 s), 605 at 1.35M, where it was not.
+  static bool supernodes_pay(double flops, double lnz) { return flops > 400.0 * lnz; }
 
   // Up-looking Cholesky of P A P^T (P from `perm`, `col_count` the columns' lengths, diagonal included,
   // both from CHOLMOD's analysis). Row k of L solves a triangular system on the rows of its pattern,
@@ -471,7 +520,8 @@ private:
     return parent;
   }
 
-  // The rows of L from its columns, without their zeros (entries that cancelled exactly).
+  // The rows of L from its columns, without their zeros (the explicit zeros of CHOLMOD's relaxed
+  // supernodes, or entries that cancelled exactly).
   void transpose()
   {
     const std::size_t n = size();
@@ -644,6 +694,7 @@ private:
 
   unsigned m_threads = 0;
   std::size_t m_size = 0;
+  const char* m_method = default_name();
 #if defined(ARAP_HAS_CHOLMOD)
   // Kept for factors with dense supernodes (tetrahedral meshes), whose solves CHOLMOD's BLAS kernels
   // do well; copying them into the arrays below would double the largest allocation of the run.
