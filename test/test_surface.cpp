@@ -3,6 +3,7 @@
 #include "test_support.h"
 
 #include <ARAP/Local_global_solver.h>
+#include <ARAP/internal/Large_array.h>
 #include <ARAP/internal/Sweep_schedule.h>
 #include <ARAP/Surface_deformation_3.h>
 #include <ARAP/deform_surface.h>
@@ -838,11 +839,13 @@ namespace {
 // factorization's name.
 double solve_and_residual(const Eigen::SparseMatrix<double>& U, const Eigen::MatrixXd& b, unsigned threads,
                           std::vector<ARAP::internal::Padded_row3>& rows, std::size_t* bins = nullptr,
-                          std::string* method = nullptr)
+                          std::string* method = nullptr,
+                          ARAP::internal::Spd_factorization::Sparse_method sparse =
+                            ARAP::internal::Spd_factorization::Sparse_method::by_flops)
 {
   const Eigen::Index n = U.rows();
   ARAP::internal::Spd_factorization f;
-  if(!f.compute(U, threads))
+  if(!f.compute(U, threads, sparse))
     return std::numeric_limits<double>::infinity();
   if(bins)
     *bins = f.parallel_bins();
@@ -889,26 +892,40 @@ TEST(Solver, parallel_factorization_and_solves_solve_the_system_and_do_not_depen
   U.setFromTriplets(t.begin(), t.end());
   const Eigen::MatrixXd b = Eigen::MatrixXd::Random(n, 3);
 
-  std::vector<std::vector<ARAP::internal::Padded_row3>> solutions;
-  for(unsigned threads : {1u, 2u, 3u, 0u})
+  // Both ways of factoring a sparse factor: the up-looking one (the default at this size), and
+  // CHOLMOD's supernodal one with its columns read in place (the default above 400 flops per factor
+  // entry, about a million vertices).
+  typedef ARAP::internal::Spd_factorization::Sparse_method Sparse_method;
+  const std::pair<Sparse_method, std::string> methods[] = {
+    {Sparse_method::by_flops, ARAP::internal::Spd_factorization::default_name()},
+    {Sparse_method::up_looking, ARAP::internal::Spd_factorization::default_name()},
+#if defined(ARAP_HAS_CHOLMOD)
+    {Sparse_method::supernodal, "cholmod-supernodal"},
+#endif
+  };
+  for(const auto& [sparse, expected] : methods)
   {
-    std::vector<ARAP::internal::Padded_row3> x;
-    std::size_t bins = 0;
-    std::string method;
-    EXPECT_LE(solve_and_residual(U, b, threads, x, &bins, &method), 1e-12) << threads << " threads";
-    EXPECT_EQ(method, ARAP::internal::Spd_factorization::default_name());
-    if(threads != 1 && ARAP::internal::default_thread_count() > 1)
+    std::vector<std::vector<ARAP::internal::Padded_row3>> solutions;
+    for(unsigned threads : {1u, 2u, 3u, 0u})
     {
-      EXPECT_GE(bins, 2u) << threads << " threads";
+      std::vector<ARAP::internal::Padded_row3> x;
+      std::size_t bins = 0;
+      std::string method;
+      EXPECT_LE(solve_and_residual(U, b, threads, x, &bins, &method, sparse), 1e-12) << threads << " threads";
+      EXPECT_EQ(method, expected);
+      if(threads != 1 && ARAP::internal::default_thread_count() > 1)
+      {
+        EXPECT_GE(bins, 2u) << threads << " threads, " << expected;
+      }
+      solutions.push_back(x);
     }
-    solutions.push_back(x);
+    // Every row, of the factor and of the solution, is computed by the same operations whichever
+    // thread runs it.
+    for(std::size_t s = 1; s < solutions.size(); ++s)
+      for(int k = 0; k < n; ++k)
+        for(int c = 0; c < 3; ++c)
+          ASSERT_EQ(solutions[s][std::size_t(k)].v[c], solutions[0][std::size_t(k)].v[c]) << expected;
   }
-  // Every row, of the factor and of the solution, is computed by the same operations whichever thread
-  // runs it.
-  for(std::size_t s = 1; s < solutions.size(); ++s)
-    for(int k = 0; k < n; ++k)
-      for(int c = 0; c < 3; ++c)
-        ASSERT_EQ(solutions[s][std::size_t(k)].v[c], solutions[0][std::size_t(k)].v[c]);
 
   // A 3D grid (27-point neighbourhood, 8,000 unknowns): a dense factor as tetrahedral meshes give,
   // which the CHOLMOD build keeps and solves with CHOLMOD.
@@ -948,6 +965,31 @@ TEST(Solver, parallel_factorization_and_solves_solve_the_system_and_do_not_depen
   indefinite.coeffRef(n / 2, n / 2) = -1.0;
   ARAP::internal::Spd_factorization f;
   EXPECT_FALSE(f.compute(indefinite, 0));
+}
+
+TEST(Solver, large_arrays_keep_their_contents_and_put_large_blocks_on_huge_page_boundaries)
+{
+  // 8 MB: above the 4 MiB from which blocks are aligned for huge pages; then grown and shrunk.
+  ARAP::internal::Large_array<double> a;
+  a.resize(1u << 20);
+  for(std::size_t k = 0; k < a.size(); ++k)
+    a[k] = double(k);
+#if defined(__linux__)
+  EXPECT_EQ(reinterpret_cast<std::uintptr_t>(a.data()) % (std::uintptr_t(2) << 20), 0u);
+#endif
+  a.resize(3u << 20);
+  a.push_back(-1.0);
+  ARAP::internal::Large_array<double> b = a;
+  b.resize(10);
+  b.shrink_to_fit();
+  for(std::size_t k = 0; k < (1u << 20); ++k)
+    ASSERT_EQ(a[k], double(k));
+  EXPECT_EQ(a.back(), -1.0);
+  for(std::size_t k = 0; k < b.size(); ++k)
+    EXPECT_EQ(b[k], double(k));
+  // Small blocks come from the ordinary allocator.
+  ARAP::internal::Large_array<int> small(100, 7);
+  EXPECT_EQ(small[99], 7);
 }
 
 // --- Weights ----------------------------------------------------------------------------------------

@@ -4,6 +4,7 @@
 #ifndef ARAP_INTERNAL_SPD_FACTORIZATION_H
 #define ARAP_INTERNAL_SPD_FACTORIZATION_H
 
+#include <ARAP/internal/Large_array.h>
 #include <ARAP/internal/parallel.h>
 
 #include <Eigen/SparseCholesky>
@@ -57,12 +58,22 @@ class Spd_factorization
 public:
   typedef Eigen::SparseMatrix<double> Matrix;
 
+  /// How a sparse factor (at most 100 entries per column) is computed with CHOLMOD: by the flop count
+  /// of its analysis, or always one way (for tests: the choice depends on sizes tests do not reach).
+  enum class Sparse_method
+  {
+    by_flops,
+    up_looking,
+    supernodal
+  };
+
   /// Factors `A`, given by its upper triangle, and plans solves on `threads` threads (0: all the
   /// machine has). False if `A` is not (numerically) positive definite.
-  bool compute(const Matrix& A, unsigned threads)
+  bool compute(const Matrix& A, unsigned threads, Sparse_method method = Sparse_method::by_flops)
   {
     clear();
     m_threads = threads;
+    m_sparse_method = method;
     Matrix copy;
     if(!A.isCompressed())
     {
@@ -74,19 +85,23 @@ public:
     m_size = n;
     if(n == 0)
       return true;
-    if(!factorize(U))
+    std::vector<std::uint32_t> parent;
+    if(!factorize(U, parent))
     {
       clear();
       return false;
     }
     if(!kept_cholmod_factor())
     {
-      transpose();
+      if(m_row_views.empty())
+        transpose();
+      if(parent.empty())
+        parent = parents_of_columns();
       // A solve's work per column is its length.
       std::vector<std::size_t> work(n);
       for(std::size_t j = 0; j < n; ++j)
         work[j] = 1 + m_columns[j].count;
-      plan(parents_of_columns(), work);
+      plan(parent, work);
     }
     return true;
   }
@@ -126,9 +141,10 @@ public:
 #endif
     Padded_row3* const X = x.data();
     auto forward = [&](std::uint32_t i) {
+      const Row_view& r = m_row_views[i];
       Eigen::Vector4d a = Const_row(X[i].v);
-      for(std::size_t t = m_row_offsets[i], end = m_row_offsets[i + 1]; t < end; ++t)
-        a.noalias() -= m_row_values[t] * Const_row(X[m_row_columns[t]].v);
+      for(std::uint32_t t = 0; t < r.count; ++t)
+        a.noalias() -= r.values[t] * Const_row(X[r.columns[t]].v);
       Row(X[i].v) = a * m_inv_diagonal[i];
     };
     auto backward = [&](std::uint32_t j) {
@@ -194,11 +210,13 @@ private:
     m_position.clear();
     m_inv_diagonal.clear();
     m_columns.clear();
-    m_row_offsets.clear();
     m_own_rows.clear();
-    m_row_columns.clear();
     m_own_values.clear();
+    m_row_views.clear();
+    m_row_columns.clear();
     m_row_values.clear();
+    m_top_row_columns.clear();
+    m_top_row_values.clear();
     m_bins.clear();
     m_top.clear();
     m_method = default_name();
@@ -236,8 +254,9 @@ private:
       parallel_tasks(m_bins.size(), m_threads, [&](std::size_t b) { body(m_bins[b]); });
   }
 
-  // Fills the columns of L (without the diagonal), the inverted diagonal and the permutation.
-  bool factorize(const Matrix& U)
+  // Fills the columns of L (without the diagonal), the inverted diagonal and the permutation; the
+  // up-looking factorization also fills the rows and `parent`, the elimination tree.
+  bool factorize(const Matrix& U, std::vector<std::uint32_t>& parent)
   {
     const std::size_t n = std::size_t(U.rows());
 #if defined(ARAP_HAS_CHOLMOD)
@@ -271,21 +290,38 @@ private:
       return false;
     }
     const bool dense = is_dense_factor(c.lnz, n);
-    if(!dense && !supernodes_pay(c.fl, c.lnz))
+    const bool up_looking = m_sparse_method == Sparse_method::by_flops ? !supernodes_pay(c.fl, c.lnz)
+                                                                       : m_sparse_method == Sparse_method::up_looking;
+    if(!dense && up_looking)
     {
-      const bool ok = factorize_up_looking(U, static_cast<const int*>(L->Perm), static_cast<const int*>(L->ColCount));
+      const bool ok =
+        factorize_up_looking(U, static_cast<const int*>(L->Perm), static_cast<const int*>(L->ColCount), parent);
       cholmod_free_factor(&L, &c);
       cholmod_finish(&c);
       m_method = "cholmod-amd-up-looking";
       return ok;
     }
-    cholmod_free_factor(&L, &c);
     c.supernodal = CHOLMOD_SUPERNODAL;
-    // A dense factor (a tetrahedral mesh): there nested dissection gives far less fill than AMD,
-    // enough to pay for trying it, as CHOLMOD's default does.
     if(dense)
+    {
+      // A dense factor (a tetrahedral mesh): there nested dissection gives far less fill than AMD,
+      // enough to pay for trying it, as CHOLMOD's default does.
+      cholmod_free_factor(&L, &c);
       c.nmethods = 0;
-    L = cholmod_analyze(&a, &c);
+      L = cholmod_analyze(&a, &c);
+    }
+    else
+    {
+      // The same ordering again, without running AMD again (a second or more at a million vertices).
+      std::vector<int> ordering(static_cast<const int*>(L->Perm), static_cast<const int*>(L->Perm) + n);
+      cholmod_free_factor(&L, &c);
+      c.method[0].ordering = CHOLMOD_GIVEN;
+      L = cholmod_analyze_p(&a, ordering.data(), nullptr, 0, &c);
+    }
+    // The factor's values, allocated before CHOLMOD's numeric factorization first writes them, can
+    // then come in huge pages (a gigabyte at a million vertices).
+    if(L != nullptr && cholmod_change_factor(CHOLMOD_REAL, true, true, true, true, L, &c) && L->x != nullptr)
+      advise_huge_pages(L->x, L->xsize * sizeof(double));
     bool ok = L != nullptr && cholmod_factorize(&a, L, &c) && c.status == CHOLMOD_OK && L->minor == n &&
               L->is_super && L->xtype == CHOLMOD_REAL;
     m_method = "cholmod-supernodal";
@@ -335,6 +371,7 @@ private:
     cholmod_finish(&c);
     return false;
 #else
+    (void)parent;
     Eigen::SimplicialLLT<Matrix, Eigen::Upper, Eigen::AMDOrdering<int>> llt(U);
     if(llt.info() != Eigen::Success)
       return false;
@@ -383,8 +420,9 @@ private:
   // rows of disjoint subtrees read and write disjoint columns, so plan()'s bins are factored in
   // parallel and the top after them. Every column still receives its rows in increasing order, and
   // every row is computed by the same operations in the same order whatever the bins: the factor does
-  // not depend on the number of threads.
-  bool factorize_up_looking(const Matrix& U, const int* perm, const int* col_count)
+  // not depend on the number of threads. The rows are the forward solve's: each is written where it is
+  // computed, so that no transposition follows.
+  bool factorize_up_looking(const Matrix& U, const int* perm, const int* col_count, std::vector<std::uint32_t>& parent)
   {
     const std::size_t n = size();
     const std::uint32_t none = std::uint32_t(-1);
@@ -416,7 +454,8 @@ private:
           }
     }
     // The elimination tree of C, with path compression through `ancestor`.
-    std::vector<std::uint32_t> parent(n, none), ancestor(n, none);
+    parent.assign(n, none);
+    std::vector<std::uint32_t> ancestor(n, none);
     for(std::size_t k = 0; k < n; ++k)
       for(std::size_t t = cp[k]; t < cp[k + 1]; ++t)
         for(std::uint32_t i = ci[t]; i != none && i < k;)
@@ -436,9 +475,12 @@ private:
     std::vector<std::size_t> end(offsets.begin(), offsets.end() - 1); // where column j's next entry goes
     std::vector<double> diagonal(n, 0.0), x(n, 0.0);
     std::vector<std::uint32_t> mark(n, none);
+    m_row_views.resize(n);
     // Row k: x holds column k of C scattered, then row k of L; `stack` gets k's pattern in topological
-    // order (every row before its ancestors), as in Davis' cs_chol.
-    auto row = [&](std::uint32_t k, std::vector<std::uint32_t>& stack) {
+    // order (every row before its ancestors), as in Davis' cs_chol. Its nonzeros go to `columns` and
+    // `values` from `written` on, in that order.
+    auto row = [&](std::uint32_t k, std::vector<std::uint32_t>& stack, std::uint32_t* columns, double* values,
+                   std::size_t& written) {
       std::size_t top = n;
       mark[k] = k;
       for(std::size_t t = cp[k]; t < cp[k + 1]; ++t)
@@ -456,6 +498,7 @@ private:
       }
       double d = x[k];
       x[k] = 0;
+      const std::size_t first = written;
       for(; top < n; ++top)
       {
         const std::uint32_t i = stack[top];
@@ -468,7 +511,13 @@ private:
           return false; // more entries than the analysis counted: do not write past the column
         m_own_rows[end[i]] = int(k);
         m_own_values[end[i]++] = lki;
+        if(lki != 0.0)
+        {
+          columns[written] = i;
+          values[written++] = lki;
+        }
       }
+      m_row_views[k] = Row_view{values + first, columns + first, std::uint32_t(written - first)};
       if(!(d > 0) || !std::isfinite(d))
         return false; // not (numerically) positive definite
       diagonal[k] = std::sqrt(d);
@@ -479,19 +528,46 @@ private:
     for(std::size_t j = 0; j < n; ++j)
       work[j] = std::size_t(col_count[j]) * std::size_t(col_count[j]);
     plan(parent, work);
+    // A row's entries lie in columns of its own subtree, so a bin's rows hold at most as many entries
+    // as its columns (fewer by those of the top's rows): each bin writes its rows into a region of
+    // that size (the unused end is never touched, so never paged in), and the top, whose size is then
+    // known, into arrays of its own.
+    std::vector<std::size_t> region(m_bins.size() + 1, 0);
+    for(std::size_t b = 0; b < m_bins.size(); ++b)
+    {
+      region[b + 1] = region[b];
+      for(std::uint32_t j : m_bins[b])
+        region[b + 1] += offsets[j + 1] - offsets[j];
+    }
+    m_row_columns.resize(region.back());
+    m_row_values.resize(region.back());
+    std::vector<std::size_t> written(region.begin(), region.end() - 1);
     std::atomic<bool> ok{true};
-    auto rows = [&](const std::vector<std::uint32_t>& list) {
+    auto rows = [&](const std::vector<std::uint32_t>& list, std::uint32_t* columns, double* values, std::size_t& at) {
       std::vector<std::uint32_t> stack(n);
       for(std::uint32_t k : list)
-        if(!ok.load(std::memory_order_relaxed) || !row(k, stack))
+        if(!ok.load(std::memory_order_relaxed) || !row(k, stack, columns, values, at))
         {
           ok = false;
           return;
         }
     };
-    run_bins(rows);
-    if(ok)
-      rows(m_top);
+    if(m_bins.size() == 1)
+      rows(m_bins.front(), m_row_columns.data(), m_row_values.data(), written.front());
+    else
+      parallel_tasks(m_bins.size(), m_threads, [&](std::size_t b) {
+        rows(m_bins[b], m_row_columns.data(), m_row_values.data(), written[b]);
+      });
+    if(ok && !m_top.empty())
+    {
+      std::size_t in_bins = 0;
+      for(std::size_t b = 0; b < m_bins.size(); ++b)
+        in_bins += written[b] - region[b];
+      std::size_t at = 0;
+      m_top_row_columns.resize(offsets[n] - in_bins);
+      m_top_row_values.resize(offsets[n] - in_bins);
+      rows(m_top, m_top_row_columns.data(), m_top_row_values.data(), at);
+    }
     m_bins.clear();
     m_top.clear();
     if(!ok)
@@ -525,16 +601,16 @@ private:
   void transpose()
   {
     const std::size_t n = size();
-    m_row_offsets.assign(n + 1, 0);
+    std::vector<std::size_t> offsets(n + 1, 0);
     for(const Column_view& c : m_columns)
       for(std::uint32_t t = 0; t < c.count; ++t)
         if(c.values[t] != 0.0)
-          ++m_row_offsets[std::size_t(c.rows[t]) + 1];
+          ++offsets[std::size_t(c.rows[t]) + 1];
     for(std::size_t k = 0; k < n; ++k)
-      m_row_offsets[k + 1] += m_row_offsets[k];
-    m_row_columns.resize(m_row_offsets[n]);
-    m_row_values.resize(m_row_offsets[n]);
-    std::vector<std::size_t> fill(m_row_offsets.begin(), m_row_offsets.end() - 1);
+      offsets[k + 1] += offsets[k];
+    m_row_columns.resize(offsets[n]);
+    m_row_values.resize(offsets[n]);
+    std::vector<std::size_t> fill(offsets.begin(), offsets.end() - 1);
     for(std::size_t j = 0; j < n; ++j)
       for(std::uint32_t t = 0; t < m_columns[j].count; ++t)
         if(const double v = m_columns[j].values[t]; v != 0.0)
@@ -543,6 +619,10 @@ private:
           m_row_columns[r] = std::uint32_t(j);
           m_row_values[r] = v;
         }
+    m_row_views.resize(n);
+    for(std::size_t k = 0; k < n; ++k)
+      m_row_views[k] = Row_view{m_row_values.data() + offsets[k], m_row_columns.data() + offsets[k],
+                                std::uint32_t(offsets[k + 1] - offsets[k])};
   }
 
   // Splits the elimination tree (`parent`, none for a root) into a top part, run sequentially, and
@@ -693,6 +773,7 @@ private:
   }
 
   unsigned m_threads = 0;
+  Sparse_method m_sparse_method = Sparse_method::by_flops;
   std::size_t m_size = 0;
   const char* m_method = default_name();
 #if defined(ARAP_HAS_CHOLMOD)
@@ -712,12 +793,21 @@ private:
     std::uint32_t count;
   };
   std::vector<Column_view> m_columns;
-  std::vector<int> m_own_rows;
-  std::vector<double> m_own_values;
-  // Row i of L left of the diagonal, without zeros.
-  std::vector<std::size_t> m_row_offsets;
-  std::vector<std::uint32_t> m_row_columns;
-  std::vector<double> m_row_values;
+  Large_array<int> m_own_rows;
+  Large_array<double> m_own_values;
+  // Row i of L left of the diagonal, without zeros: in m_row_* (transpose(), or the bins of the
+  // up-looking factorization) or m_top_row_* (the top of the up-looking factorization).
+  struct Row_view
+  {
+    const double* values;
+    const std::uint32_t* columns;
+    std::uint32_t count;
+  };
+  std::vector<Row_view> m_row_views;
+  Large_array<std::uint32_t> m_row_columns;
+  Large_array<double> m_row_values;
+  Large_array<std::uint32_t> m_top_row_columns;
+  Large_array<double> m_top_row_values;
   std::vector<std::vector<std::uint32_t>> m_bins; // columns of each bin, increasing
   std::vector<std::uint32_t> m_top;               // the rest, increasing
 };
