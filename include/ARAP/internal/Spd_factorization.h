@@ -140,19 +140,41 @@ public:
     }
 #endif
     Padded_row3* const X = x.data();
+    // Each row's sum runs in two chains of alternate entries, and reads last the entry solved just
+    // before it (in the elimination tree's postorder, the next row is often the parent or the child):
+    // so the sums of consecutive rows overlap instead of each waiting for the previous one's result
+    // at its first step (on the plane, 40k unknowns, the backward solve took 2.5 ms reading the
+    // parent first, 0.9 ms so; the forward one 1.2 ms, 0.95 ms). The order is fixed by the factor
+    // alone, so the result still does not depend on the threads.
     auto forward = [&](std::uint32_t i) {
+      // A row lists its columns in increasing order (transpose()) or in topological order
+      // (factorize_up_looking()): either way a child of the row, often the row solved just before,
+      // comes last.
       const Row_view& r = m_row_views[i];
-      Eigen::Vector4d a = Const_row(X[i].v);
-      for(std::uint32_t t = 0; t < r.count; ++t)
+      Eigen::Vector4d a = Const_row(X[i].v), b = Eigen::Vector4d::Zero();
+      std::uint32_t t = 0;
+      for(; t + 2 <= r.count; t += 2)
+      {
         a.noalias() -= r.values[t] * Const_row(X[r.columns[t]].v);
-      Row(X[i].v) = a * m_inv_diagonal[i];
+        b.noalias() -= r.values[t + 1] * Const_row(X[r.columns[t + 1]].v);
+      }
+      if(t < r.count)
+        a.noalias() -= r.values[t] * Const_row(X[r.columns[t]].v);
+      Row(X[i].v) = (a + b) * m_inv_diagonal[i];
     };
     auto backward = [&](std::uint32_t j) {
+      // A column lists its rows in increasing order, the parent first: read from the end.
       const Column_view& c = m_columns[j];
-      Eigen::Vector4d a = Const_row(X[j].v);
-      for(std::uint32_t t = 0; t < c.count; ++t)
-        a.noalias() -= c.values[t] * Const_row(X[c.rows[t]].v);
-      Row(X[j].v) = a * m_inv_diagonal[j];
+      Eigen::Vector4d a = Const_row(X[j].v), b = Eigen::Vector4d::Zero();
+      std::uint32_t t = c.count;
+      for(; t >= 2; t -= 2)
+      {
+        a.noalias() -= c.values[t - 1] * Const_row(X[c.rows[t - 1]].v);
+        b.noalias() -= c.values[t - 2] * Const_row(X[c.rows[t - 2]].v);
+      }
+      if(t == 1)
+        a.noalias() -= c.values[0] * Const_row(X[c.rows[0]].v);
+      Row(X[j].v) = (a + b) * m_inv_diagonal[j];
     };
     // Forward: every row reads rows of its own subtree only, so the bins go first and in parallel.
     run_bins([&](const std::vector<std::uint32_t>& rows) {
