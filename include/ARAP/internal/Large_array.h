@@ -20,6 +20,24 @@
 namespace ARAP {
 namespace internal {
 
+/// The size of a transparent huge page on x86-64 and most Linux systems.
+constexpr std::size_t huge_page = std::size_t(2) << 20;
+
+/// Offers the 2 MiB-aligned pages inside `[p, p + bytes)`, allocated elsewhere and not yet touched,
+/// to the kernel as transparent huge pages (as `Large_allocator` does for its own blocks).
+inline void advise_huge_pages(void* p, std::size_t bytes) noexcept
+{
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+  const std::uintptr_t begin = (reinterpret_cast<std::uintptr_t>(p) + huge_page - 1) / huge_page * huge_page;
+  const std::uintptr_t end = (reinterpret_cast<std::uintptr_t>(p) + bytes) / huge_page * huge_page;
+  if(end > begin)
+    madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+#else
+  (void)p;
+  (void)bytes;
+#endif
+}
+
 /// \brief The allocator of the solver's largest arrays (the Cholesky factor's entries): elements are
 /// left uninitialised by `resize()`, and on Linux blocks of 4 MiB and more are aligned to 2 MiB and
 /// offered to the kernel as transparent huge pages.
@@ -55,7 +73,7 @@ public:
       void* p = std::aligned_alloc(huge_page, rounded);
       if(p == nullptr)
         throw std::bad_alloc();
-      madvise(p, rounded, MADV_HUGEPAGE); // advice only: on failure the pages stay ordinary
+      advise_huge_pages(p, rounded); // advice only: on failure the pages stay ordinary
       return static_cast<T*>(p);
     }
 #endif
@@ -98,25 +116,8 @@ public:
   }
 
 private:
-  static constexpr std::size_t huge_page = std::size_t(2) << 20;
   static constexpr std::size_t huge_threshold = std::size_t(4) << 20;
 };
-
-/// Offers the 2 MiB-aligned pages inside `[p, p + bytes)`, allocated elsewhere and not yet touched,
-/// to the kernel as transparent huge pages (as `Large_allocator` does for its own blocks).
-inline void advise_huge_pages(void* p, std::size_t bytes) noexcept
-{
-#if defined(__linux__) && defined(MADV_HUGEPAGE)
-  const std::size_t huge_page = std::size_t(2) << 20;
-  const std::uintptr_t begin = (reinterpret_cast<std::uintptr_t>(p) + huge_page - 1) / huge_page * huge_page;
-  const std::uintptr_t end = (reinterpret_cast<std::uintptr_t>(p) + bytes) / huge_page * huge_page;
-  if(end > begin)
-    madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
-#else
-  (void)p;
-  (void)bytes;
-#endif
-}
 
 /// A vector whose `resize()` does not initialise, in `Large_allocator`'s memory.
 template <class T>
