@@ -25,6 +25,7 @@
 
 #include <atomic>
 #include <fstream>
+#include <functional>
 #include <limits>
 #include <random>
 #include <sstream>
@@ -733,6 +734,13 @@ TEST(Solver, accepts_a_cgal_closest_rotation_traits_model)
 
 namespace {
 
+// Sets the kernels' instruction set for the life of the guard.
+struct Kernel_isa_guard
+{
+  explicit Kernel_isa_guard(ARAP::internal::Kernel_isa isa) { ARAP::internal::kernel_isa_choice() = isa; }
+  ~Kernel_isa_guard() { ARAP::internal::kernel_isa_choice() = ARAP::internal::Kernel_isa::automatic; }
+};
+
 // The rotation maximising trace(R m), from a full SVD: the reference.
 Eigen::Matrix3d svd_rotation(const Eigen::Matrix3d& m)
 {
@@ -811,41 +819,115 @@ TEST(Rotations, warm_started_and_batched_rotations_are_the_closest_rotation)
       EXPECT_NEAR((warm[k] * m[k]).trace(), (reference * m[k]).trace(), 1e-12 * m[k].norm()) << k;
     }
   }
-  // Batched: the same rotations as one cell at a time, and bitwise the same however the cells are
-  // grouped (the local step splits them among threads).
-  std::vector<Eigen::Matrix3d> whole = starts;
+  // Batched: the same rotations as one cell at a time (with the same instruction set: the AVX2 copy
+  // rounds differently, which ill-conditioned cells amplify), and bitwise the same however the cells
+  // are grouped (the local step splits them among threads), with either copy.
+  std::vector<Eigen::Matrix3d> whole = starts, baseline = starts;
   traits.compute_close_rotations_from(m.size(), m.data(), whole.data());
+  {
+    const Kernel_isa_guard guard(ARAP::internal::Kernel_isa::baseline);
+    traits.compute_close_rotations_from(m.size(), m.data(), baseline.data());
+  }
   for(std::size_t k = 0; k < m.size(); ++k)
   {
     expect_rotation(whole[k], k);
-    EXPECT_LE((whole[k] - warm[k]).cwiseAbs().maxCoeff(), 1e-14) << k;
+    expect_rotation(baseline[k], k);
+    EXPECT_LE((baseline[k] - warm[k]).cwiseAbs().maxCoeff(), 1e-14) << k;
+    if(unique[k])
+    {
+      EXPECT_LE((whole[k] - svd_rotation(m[k])).cwiseAbs().maxCoeff(), 1e-12) << k;
+    }
   }
-  for(std::size_t group : {1u, 3u, 5u, 7u, 32u})
+  for(const auto isa : {ARAP::internal::Kernel_isa::automatic, ARAP::internal::Kernel_isa::baseline})
   {
-    std::vector<Eigen::Matrix3d> pieces = starts;
-    for(std::size_t first = 1; first < m.size(); first += group)
-      traits.compute_close_rotations_from(std::min(group, m.size() - first), m.data() + first, pieces.data() + first);
-    traits.compute_close_rotations_from(1, m.data(), pieces.data());
-    for(std::size_t k = 0; k < m.size(); ++k)
-      for(int e = 0; e < 9; ++e)
-        ASSERT_EQ(pieces[k].data()[e], whole[k].data()[e]) << "group " << group << ", cell " << k;
+    const Kernel_isa_guard guard(isa);
+    const std::vector<Eigen::Matrix3d>& reference = isa == ARAP::internal::Kernel_isa::automatic ? whole : baseline;
+    for(std::size_t group : {1u, 3u, 5u, 7u, 32u})
+    {
+      std::vector<Eigen::Matrix3d> pieces = starts;
+      for(std::size_t first = 1; first < m.size(); first += group)
+        traits.compute_close_rotations_from(std::min(group, m.size() - first), m.data() + first,
+                                            pieces.data() + first);
+      traits.compute_close_rotations_from(1, m.data(), pieces.data());
+      for(std::size_t k = 0; k < m.size(); ++k)
+        for(int e = 0; e < 9; ++e)
+          ASSERT_EQ(pieces[k].data()[e], reference[k].data()[e]) << "group " << group << ", cell " << k;
+    }
   }
+}
+
+namespace {
+
+// The cylinder deformed by `iterations` plain rounds of energy Tag with the kernels of `isa`.
+template <class Tag>
+std::vector<Point> deformed_with(ARAP::internal::Kernel_isa isa, unsigned iterations)
+{
+  const Kernel_isa_guard guard(isa);
+  const Model& m = model("cylinder");
+  Mesh g = m.mesh;
+  ARAP::Surface_deformation_3<Mesh, Tag> d(g);
+  d.set_smooth_rotation_update(ARAP::Smooth_rotation_update::gauss_seidel);
+  select(d, m, g);
+  set_targets(d, m, g);
+  EXPECT_TRUE(d.deform(iterations, 0));
+  return positions(g);
+}
+
+} // namespace
+
+TEST(Rotations, the_avx2_copy_of_the_local_step_computes_what_the_baseline_computes)
+{
+  if(!ARAP::internal::processor_has_avx2_fma())
+    GTEST_SKIP() << "no AVX2 copy in this build, or no AVX2 and FMA on this processor";
+  using ARAP::internal::Kernel_isa;
+  // Batched rotations: the same to rounding (the copies may contract products into fused multiply-adds).
+  std::mt19937 random(5);
+  std::uniform_real_distribution<double> uniform(-1, 1);
+  std::vector<Eigen::Matrix3d> m(203), starts(203);
+  for(std::size_t k = 0; k < m.size(); ++k)
+  {
+    for(int e = 0; e < 9; ++e)
+      m[k].data()[e] = uniform(random);
+    starts[k] = random_rotation(random, k % 2 ? 0.2 : 3.0) * svd_rotation(m[k]);
+  }
+  const ARAP::Closest_rotation_traits_3 traits;
+  std::vector<Eigen::Matrix3d> baseline = starts, avx2 = starts;
+  {
+    const Kernel_isa_guard guard(Kernel_isa::baseline);
+    traits.compute_close_rotations_from(m.size(), m.data(), baseline.data());
+  }
+  ASSERT_TRUE(ARAP::internal::use_avx2_copy());
+  traits.compute_close_rotations_from(m.size(), m.data(), avx2.data());
+  for(std::size_t k = 0; k < m.size(); ++k)
+  {
+    EXPECT_LE((avx2[k] - baseline[k]).cwiseAbs().maxCoeff(), 1e-13) << k;
+    EXPECT_LE((avx2[k] - svd_rotation(m[k])).cwiseAbs().maxCoeff(), 1e-12) << k;
+  }
+  // Whole deformations, through both local steps (Gauss-Seidel sweep, independent cells).
+  const double diagonal = bbox_diagonal(model("cylinder").mesh);
+  EXPECT_LE(max_deviation(deformed_with<ARAP::SR_ARAP_tag>(Kernel_isa::baseline, 30),
+                          deformed_with<ARAP::SR_ARAP_tag>(Kernel_isa::automatic, 30)) / diagonal,
+            1e-11);
+  EXPECT_LE(max_deviation(deformed_with<ARAP::Spokes_and_rims_tag>(Kernel_isa::baseline, 30),
+                          deformed_with<ARAP::Spokes_and_rims_tag>(Kernel_isa::automatic, 30)) / diagonal,
+            1e-11);
 }
 
 namespace {
 
 // Factors U (given by its upper triangle) and solves U x = b on `threads` threads; returns the relative
 // residual and, through `rows`, the solution in the factor's row order, through `method` the
-// factorization's name.
+// factorization's name; `beside` is given to the factorization.
 double solve_and_residual(const Eigen::SparseMatrix<double>& U, const Eigen::MatrixXd& b, unsigned threads,
                           std::vector<ARAP::internal::Padded_row3>& rows, std::size_t* bins = nullptr,
                           std::string* method = nullptr,
                           ARAP::internal::Spd_factorization::Sparse_method sparse =
-                            ARAP::internal::Spd_factorization::Sparse_method::by_flops)
+                            ARAP::internal::Spd_factorization::Sparse_method::by_flops,
+                          const std::function<void()>& beside = std::function<void()>())
 {
   const Eigen::Index n = U.rows();
   ARAP::internal::Spd_factorization f;
-  if(!f.compute(U, threads, sparse))
+  if(!f.compute(U, threads, sparse, beside))
     return std::numeric_limits<double>::infinity();
   if(bins)
     *bins = f.parallel_bins();
@@ -911,7 +993,16 @@ TEST(Solver, parallel_factorization_and_solves_solve_the_system_and_do_not_depen
       std::vector<ARAP::internal::Padded_row3> x;
       std::size_t bins = 0;
       std::string method;
-      EXPECT_LE(solve_and_residual(U, b, threads, x, &bins, &method, sparse), 1e-12) << threads << " threads";
+      // The caller's work beside the factorization runs once and leaves the factor as it is.
+      std::atomic<int> beside_runs{0};
+      std::vector<double> beside_output;
+      const auto beside = [&] {
+        ++beside_runs;
+        beside_output.assign(std::size_t(n), 1.0);
+      };
+      EXPECT_LE(solve_and_residual(U, b, threads, x, &bins, &method, sparse, beside), 1e-12) << threads << " threads";
+      EXPECT_EQ(beside_runs.load(), 1) << threads << " threads, " << expected;
+      EXPECT_EQ(beside_output.size(), std::size_t(n));
       EXPECT_EQ(method, expected);
       if(threads != 1 && ARAP::internal::default_thread_count() > 1)
       {
@@ -965,6 +1056,20 @@ TEST(Solver, parallel_factorization_and_solves_solve_the_system_and_do_not_depen
   indefinite.coeffRef(n / 2, n / 2) = -1.0;
   ARAP::internal::Spd_factorization f;
   EXPECT_FALSE(f.compute(indefinite, 0));
+  // The caller's work beside it runs once also when the factorization fails, at once or midway, and
+  // when there is nothing to factor.
+  for(const auto& [sparse, expected] : methods)
+  {
+    std::atomic<int> beside_runs{0};
+    const auto beside = [&] { ++beside_runs; };
+    ARAP::internal::Spd_factorization g;
+    EXPECT_FALSE(g.compute(indefinite, 0, sparse, beside)) << expected;
+    EXPECT_EQ(beside_runs.load(), 1) << expected;
+    EXPECT_FALSE(g.compute(Eigen::SparseMatrix<double>(-U), 0, sparse, beside)) << expected;
+    EXPECT_EQ(beside_runs.load(), 2) << expected;
+    EXPECT_TRUE(g.compute(Eigen::SparseMatrix<double>(0, 0), 0, sparse, beside)) << expected;
+    EXPECT_EQ(beside_runs.load(), 3) << expected;
+  }
 }
 
 TEST(Solver, large_arrays_keep_their_contents_and_put_large_blocks_on_huge_page_boundaries)

@@ -7,6 +7,8 @@
 /// \file Closest_rotation_traits_3.h
 /// \brief The default closest-rotation computer, a model of CGAL's `DeformationClosestRotationTraits_3`.
 
+#include <ARAP/internal/Instruction_set.h>
+
 #include <Eigen/Core>
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
@@ -24,18 +26,18 @@ namespace internal {
 // four cells at once (Lanes4, with Lane_mask4 masks), so that both run one implementation. Masks
 // combine with & | ^; vectors go by reference, since a 32-byte vector passed or returned by value
 // has another ABI with -mavx than without (GCC warns about it).
-inline bool lane_any(const bool& a) { return a; }
-inline void lane_select(const bool& m, const double& a, double& b) { b = m ? a : b; }
-inline void lane_inverse_sqrt(double& x) { x = 1.0 / std::sqrt(x); }
+ARAP_FORCE_INLINE bool lane_any(const bool& a) { return a; }
+ARAP_FORCE_INLINE void lane_select(const bool& m, const double& a, double& b) { b = m ? a : b; }
+ARAP_FORCE_INLINE void lane_inverse_sqrt(double& x) { x = 1.0 / std::sqrt(x); }
 
 #if defined(__GNUC__)
 // GCC's and Clang's vector extensions: one AVX operation, or two SSE2 ones without -mavx.
 typedef double Lanes4 __attribute__((vector_size(32)));
 typedef decltype(Lanes4() > Lanes4()) Lane_mask4; // each lane all ones (true) or all zeros
-inline bool lane_any(const Lane_mask4& a) { return (a[0] | a[1] | a[2] | a[3]) != 0; }
-inline void lane_select(const Lane_mask4& m, const Lanes4& a, Lanes4& b)
+ARAP_FORCE_INLINE bool lane_any(const Lane_mask4& a) { return (a[0] | a[1] | a[2] | a[3]) != 0; }
+ARAP_FORCE_INLINE void lane_select(const Lane_mask4& m, const Lanes4& a, Lanes4& b)
 { b = (Lanes4)(((Lane_mask4)a & m) | ((Lane_mask4)b & ~m)); }
-inline void lane_inverse_sqrt(Lanes4& x)
+ARAP_FORCE_INLINE void lane_inverse_sqrt(Lanes4& x)
 {
   for(int l = 0; l < 4; ++l)
     x[l] = 1.0 / std::sqrt(x[l]);
@@ -175,8 +177,10 @@ public:
   ///
   /// The same Newton steps, run on four cells side by side in vector registers when the compiler has
   /// vector extensions (GCC, Clang): two SSE2 operations per step of the four cells without `-mavx`,
-  /// one with it. On the Botsch08 plane's covariances that takes 70 ns a cell at `-O3` against 140 ns
-  /// one cell after the other, and 45 ns with `-march=native`. A cell stops changing once it has
+  /// one with it; on x86-64 a copy compiled for AVX2 with FMA runs when the processor has them, even in
+  /// a program built for the baseline x86-64 (internal/Instruction_set.h). On the Botsch08 plane's
+  /// covariances that takes 70 ns a cell with SSE2 against 140 ns one cell after the other, and 45 ns
+  /// with AVX2. A cell stops changing once it has
   /// converged, so its rotation does not depend on the cells it was grouped with: callers may split
   /// the cells among threads anyhow. The rotations equal `compute_close_rotation_from()`'s up to
   /// rounding. Cells whose steps do not converge take `compute_close_rotation()`.
@@ -186,11 +190,31 @@ public:
   void compute_close_rotations_from(std::size_t count, const Matrix* m, Matrix* R) const
   {
 #if defined(__GNUC__)
+#if ARAP_HAS_AVX2_COPY
+    if(internal::use_avx2_copy())
+    {
+      rotations_in_lanes_avx2(count, m, R);
+      return;
+    }
+#endif
+    rotations_in_lanes(count, m, R);
+#else
+    for(std::size_t c = 0; c < count; ++c)
+      compute_close_rotation_from(m[c], R[c]);
+#endif
+  }
+  /// @}
+
+private:
+#if defined(__GNUC__)
+  // compute_close_rotations_from() four cells at a time in the lanes of internal::Lanes4.
+  ARAP_FORCE_INLINE void rotations_in_lanes(std::size_t count, const Matrix* m, Matrix* R) const
+  {
     typedef internal::Lanes4 V;
     for(std::size_t first = 0; first < count; first += 4)
     {
       // A short last group repeats its last cell in the unused lanes.
-      V mv[9], X[9];
+      V mv[9] = {}, X[9] = {};
       for(std::size_t l = 0; l < 4; ++l)
       {
         const std::size_t c = std::min(first + l, count - 1);
@@ -211,14 +235,14 @@ public:
           compute_close_rotation(m[first + l], R[first + l]);
       }
     }
-#else
-    for(std::size_t c = 0; c < count; ++c)
-      compute_close_rotation_from(m[c], R[c]);
-#endif
   }
-  /// @}
+#if ARAP_HAS_AVX2_COPY
+  // The same, compiled for AVX2 with FMA: one 4-wide operation per step of the four cells.
+  ARAP_TARGET_AVX2 void rotations_in_lanes_avx2(std::size_t count, const Matrix* m, Matrix* R) const
+  { rotations_in_lanes(count, m, R); }
+#endif
+#endif
 
-private:
   // One Newton step of f(w) = trace(exp([w]) X m) at w = 0, on scalars (T = double) or on four cells
   // at once (T = internal::Lanes4), all matrices column-major. With C = X m, the gradient is the axial
   // vector of C - C^T and the Hessian H = trace(C) I - sym(C); w = H^-1 g through H's adjugate, and Y
@@ -226,7 +250,7 @@ private:
   // `ok` is false where H is not positive definite (X is not near the maximum, or the maximum is not
   // unique: relative thresholds) or w is not finite; `ww` = |w|^2.
   template <class T, class Mask>
-  static void newton_step(const T m[9], const T X[9], T Y[9], Mask& ok, T& ww)
+  ARAP_FORCE_INLINE static void newton_step(const T m[9], const T X[9], T Y[9], Mask& ok, T& ww)
   {
     T C[9];
     for(int j = 0; j < 3; ++j)
@@ -266,7 +290,7 @@ private:
   // Up to four Newton steps from X; true (per cell) once a step below 1e-10 was taken, with X the
   // rotation; false if a step failed or was too long (|w| > 1/2), or the steps ran out.
   template <class T, class Mask>
-  static void newton_from(const T m[9], T X[9], Mask& done)
+  ARAP_FORCE_INLINE static void newton_from(const T m[9], T X[9], Mask& done)
   {
     const Mask yes = (T() == T()); // true in every lane
     Mask active = yes;

@@ -11,6 +11,7 @@
 #include <ARAP/Deformation_status.h>
 #include <ARAP/Energy_terms.h>
 #include <ARAP/internal/Block_hessian.h>
+#include <ARAP/internal/Instruction_set.h>
 #include <ARAP/internal/Spd_factorization.h>
 #include <ARAP/internal/Sweep_schedule.h>
 #include <ARAP/internal/parallel.h>
@@ -267,21 +268,17 @@ public:
       return r;
 
     // What the local step and the right-hand side read does not depend on the factorization: it is
-    // built beside it, on another thread.
-    Deformation_report factored = Deformation_report::ok();
-    internal::parallel_tasks(2, m_options.threads, [&](std::size_t task) {
-      if(task == 1)
-      {
-        factored = assemble_and_factor();
-        return;
-      }
+    // built on another thread beside the factorization's sequential part (while the rest of the
+    // factorization has both threads).
+    const std::function<void()> beside = [&] {
       m_rest_energy.assign(t.num_cells(), 0.0);
       for(std::size_t c = 0; c < t.num_cells(); ++c)
         for(std::size_t k = t.cell_offsets[c]; k < t.cell_offsets[c + 1]; ++k)
           m_rest_energy[c] += t.edges[k].w * rest_edge(t.edges[k]).squaredNorm();
       build_gauss_seidel_schedule();
       build_gathers();
-    });
+    };
+    const Deformation_report factored = assemble_and_factor(beside);
     if(!factored)
       return factored;
     m_factored = true;
@@ -326,82 +323,46 @@ public:
   {
     const std::size_t nc = m_terms.num_cells();
     std::vector<double> per_cell(fitting ? nc : 0);
+    double* const energies = fitting ? per_cell.data() : nullptr;
     const bool sequential = m_terms.has_smoothness() && m_options.smooth_update == Smooth_rotation_update::gauss_seidel;
-    const std::size_t block = local_step_block;
+#if ARAP_HAS_AVX2_COPY
+    const bool avx2 = internal::use_avx2_copy();
+#else
+    const bool avx2 = false;
+#endif
     if(sequential)
     {
       // Gauss-Seidel, CGAL's order: cell c reads the new rotations of its neighbours d < c and the old
       // ones of d > c. m_sweep (build_gauss_seidel_schedule()) orders the cells so that this holds
       // with batches of cells that read none of each other's rotations, which gives what computing
-      // them one after the other in cell order gives. A batch's fitting covariances do not depend
-      // on the rotations, so they are computed before waiting for the cells the batch reads.
-      const std::vector<std::uint32_t>& cells = m_sweep.items();
+      // them one after the other in cell order gives. The fitting covariances do not depend on the
+      // rotations: they are computed first, in parallel without waits, by slot, so that the sweep,
+      // whose threads wait for each other, has less to do.
+      std::vector<Matrix3> fits(nc);
+      std::vector<double> moving(fitting ? nc : 0);
+      double* const moving_or_null = fitting ? moving.data() : nullptr;
+      internal::parallel_chunks(nc, m_options.threads, [&](std::size_t begin, std::size_t end) {
+        if(avx2)
+          sweep_fits_avx2(begin, end, q, fits.data(), moving_or_null);
+        else
+          sweep_fits(begin, end, q, fits.data(), moving_or_null);
+      });
       m_sweep.run(m_options.threads, [&](std::size_t first, std::size_t end, const auto& wait) {
-        ClosestRotationTraits traits;
-        Matrix3 fit[block], total[block], rotation[block];
-        double moving[block];
-        // The schedule's chunks hold 1 to `block` cells; saying so lets the compiler see that the
-        // rotation call reads only what was written.
-        const std::size_t count = std::min(block, end - first);
-        if(count == 0)
-          return;
-        for(std::size_t k = 0; k < count; ++k)
-        {
-          const std::size_t c = cells[first + k];
-          fit[k] = fitting_covariance(m_sweep_layout ? first + k : c, c, q, fitting ? &moving[k] : nullptr);
-        }
-        wait();
-        for(std::size_t k = 0; k < count; ++k)
-        {
-          const std::size_t c = cells[first + k];
-          total[k] = fit[k] + smoothness_covariance(c, R);
-          rotation[k] = R[c];
-        }
-        update_rotations(traits, count, total, rotation);
-        for(std::size_t k = 0; k < count; ++k)
-        {
-          const std::size_t c = cells[first + k];
-          R[c] = rotation[k];
-          if(fitting)
-            per_cell[c] = moving[k] + m_rest_energy[c] - 2.0 * (rotation[k] * fit[k]).trace();
-        }
+        if(avx2)
+          sweep_chunk_avx2(first, end, wait, fits.data(), moving_or_null, R, energies);
+        else
+          sweep_chunk(first, end, wait, fits.data(), moving_or_null, R, energies);
       });
     }
     else
     {
       const Rotations previous = m_terms.has_smoothness() ? R : Rotations();
       const Rotations& neighbours = m_terms.has_smoothness() ? previous : R;
-      // The cells go in the order their data is stored in (build_gathers()): no cell reads another's
-      // new rotation, so the order does not change the result.
-      const bool by_sweep = m_sweep_layout;
       internal::parallel_chunks(nc, m_options.threads, [&](std::size_t begin, std::size_t end) {
-        // Covariances of a block of cells, then their rotations in one call (vectorised in ours).
-        ClosestRotationTraits traits;
-        Matrix3 fit[block], total[block], rotation[block];
-        double moving[block];
-        const Matrix3* covariance = m_terms.has_smoothness() ? total : fit;
-        for(std::size_t first = begin; first < end; first += block)
-        {
-          const std::size_t count = std::min(block, end - first);
-          for(std::size_t k = 0; k < count; ++k)
-          {
-            const std::size_t c = by_sweep ? m_sweep.items()[first + k] : first + k;
-            fit[k] = fitting_covariance(first + k, c, q, fitting ? &moving[k] : nullptr);
-            if(m_terms.has_smoothness())
-              total[k] = fit[k] + smoothness_covariance(c, neighbours);
-            if(by_sweep)
-              rotation[k] = R[c];
-          }
-          update_rotations(traits, count, covariance, by_sweep ? rotation : &R[first]);
-          for(std::size_t k = 0; k < count; ++k)
-          {
-            const std::size_t c = by_sweep ? m_sweep.items()[first + k] : first + k;
-            if(by_sweep)
-              R[c] = rotation[k];
-            if(fitting)
-              per_cell[c] = moving[k] + m_rest_energy[c] - 2.0 * (R[c] * fit[k]).trace();
-          }
-        }
+        if(avx2)
+          independent_cells_avx2(begin, end, q, neighbours, R, energies);
+        else
+          independent_cells(begin, end, q, neighbours, R, energies);
       });
     }
     if(fitting)
@@ -1173,10 +1134,109 @@ private:
     return std::accumulate(per_cell.begin(), per_cell.end(), 0.0);
   }
 
+  // The fitting covariances of the cells at m_sweep's slots [begin, end), by slot, and their sums
+  // w |q_ij|^2 if `moving` is not null.
+  ARAP_FORCE_INLINE void sweep_fits(std::size_t begin, std::size_t end, const Positions& q, Matrix3* fits,
+                                    double* moving) const
+  {
+    const std::vector<std::uint32_t>& cells = m_sweep.items();
+    for(std::size_t slot = begin; slot < end; ++slot)
+    {
+      const std::size_t c = cells[slot];
+      fits[slot] = fitting_covariance(m_sweep_layout ? slot : c, c, q, moving ? &moving[slot] : nullptr);
+    }
+  }
+
+  // The local step on the chunk [first, end) of m_sweep's slots (1 to local_step_block cells that read
+  // none of each other's rotations), from their fitting covariances `fits` (and `moving`, by slot,
+  // as sweep_fits() gives them); `energies`, if not null, receives their fitting energies.
+  template <class Wait>
+  ARAP_FORCE_INLINE void sweep_chunk(std::size_t first, std::size_t end, const Wait& wait, const Matrix3* fits,
+                                     const double* moving, Rotations& R, double* energies) const
+  {
+    constexpr std::size_t block = local_step_block;
+    ClosestRotationTraits traits;
+    Matrix3 total[block], rotation[block];
+    // Saying that a chunk holds at most `block` cells lets the compiler see that the rotation call
+    // reads only what was written.
+    const std::size_t count = std::min(block, end - first);
+    if(count == 0)
+      return;
+    const std::vector<std::uint32_t>& cells = m_sweep.items();
+    const Matrix3* fit = fits + first;
+    wait();
+    for(std::size_t k = 0; k < count; ++k)
+    {
+      const std::size_t c = cells[first + k];
+      total[k] = fit[k] + smoothness_covariance(c, R);
+      rotation[k] = R[c];
+    }
+    update_rotations(traits, count, total, rotation);
+    for(std::size_t k = 0; k < count; ++k)
+    {
+      const std::size_t c = cells[first + k];
+      R[c] = rotation[k];
+      if(energies)
+        energies[c] = moving[first + k] + m_rest_energy[c] - 2.0 * (rotation[k] * fit[k]).trace();
+    }
+  }
+
+  // The local step on the cells stored at [begin, end) when no cell reads another's new rotation
+  // (Jacobi, or no smoothness term), `neighbours` holding the rotations the smoothness term reads.
+  // The cells go in the order their data is stored in (build_gathers()); the order does not change
+  // the result. Covariances of a block of cells, then their rotations in one call.
+  ARAP_FORCE_INLINE void independent_cells(std::size_t begin, std::size_t end, const Positions& q,
+                                           const Rotations& neighbours, Rotations& R, double* energies) const
+  {
+    constexpr std::size_t block = local_step_block;
+    const bool by_sweep = m_sweep_layout;
+    ClosestRotationTraits traits;
+    Matrix3 fit[block], total[block], rotation[block];
+    double moving[block];
+    const Matrix3* covariance = m_terms.has_smoothness() ? total : fit;
+    for(std::size_t first = begin; first < end; first += block)
+    {
+      const std::size_t count = std::min(block, end - first);
+      for(std::size_t k = 0; k < count; ++k)
+      {
+        const std::size_t c = by_sweep ? m_sweep.items()[first + k] : first + k;
+        fit[k] = fitting_covariance(first + k, c, q, energies ? &moving[k] : nullptr);
+        if(m_terms.has_smoothness())
+          total[k] = fit[k] + smoothness_covariance(c, neighbours);
+        if(by_sweep)
+          rotation[k] = R[c];
+      }
+      update_rotations(traits, count, covariance, by_sweep ? rotation : &R[first]);
+      for(std::size_t k = 0; k < count; ++k)
+      {
+        const std::size_t c = by_sweep ? m_sweep.items()[first + k] : first + k;
+        if(by_sweep)
+          R[c] = rotation[k];
+        if(energies)
+          energies[c] = moving[k] + m_rest_energy[c] - 2.0 * (R[c] * fit[k]).trace();
+      }
+    }
+  }
+
+  // sweep_fits(), sweep_chunk() and independent_cells() compiled for AVX2 with FMA
+  // (internal/Instruction_set.h); where there is no such copy, the same code again, never called.
+  ARAP_TARGET_AVX2 void sweep_fits_avx2(std::size_t begin, std::size_t end, const Positions& q, Matrix3* fits,
+                                        double* moving) const
+  { sweep_fits(begin, end, q, fits, moving); }
+
+  template <class Wait>
+  ARAP_TARGET_AVX2 void sweep_chunk_avx2(std::size_t first, std::size_t end, const Wait& wait, const Matrix3* fits,
+                                         const double* moving, Rotations& R, double* energies) const
+  { sweep_chunk(first, end, wait, fits, moving, R, energies); }
+
+  ARAP_TARGET_AVX2 void independent_cells_avx2(std::size_t begin, std::size_t end, const Positions& q,
+                                               const Rotations& neighbours, Rotations& R, double* energies) const
+  { independent_cells(begin, end, q, neighbours, R, energies); }
+
   // S_c = sum w p_ij q_ij^T over the edges of cell c, stored at `at` (c itself unless m_sweep_layout),
   // through the per-point form of build_gathers(); `moving` receives sum w |q_ij|^2 when asked, which
   // needs the edges.
-  Matrix3 fitting_covariance(std::size_t at, std::size_t c, const Positions& q, double* moving) const
+  ARAP_FORCE_INLINE Matrix3 fitting_covariance(std::size_t at, std::size_t c, const Positions& q, double* moving) const
   {
     Matrix3 S = Matrix3::Zero();
     const Vector3& r = q[m_cell_reference[at]];
@@ -1196,7 +1256,7 @@ private:
   }
 
   // The smoothness term's share of the covariance: sum w_cd R_d^T.
-  Matrix3 smoothness_covariance(std::size_t c, const Rotations& neighbours) const
+  ARAP_FORCE_INLINE Matrix3 smoothness_covariance(std::size_t c, const Rotations& neighbours) const
   {
     Matrix3 S = Matrix3::Zero();
     for(std::size_t k = m_terms.neighbor_offsets[c]; k < m_terms.neighbor_offsets[c + 1]; ++k)
@@ -1214,7 +1274,8 @@ private:
   }
 
   // update_rotation() on `count` cells; traits that can do several at once (ours) do.
-  static void update_rotations(ClosestRotationTraits& traits, std::size_t count, const Matrix3* S, Matrix3* R)
+  ARAP_FORCE_INLINE static void update_rotations(ClosestRotationTraits& traits, std::size_t count, const Matrix3* S,
+                                                Matrix3* R)
   {
     if constexpr(internal::Has_batch_warm_start<ClosestRotationTraits>::value)
       traits.compute_close_rotations_from(count, S, R);
@@ -1289,16 +1350,20 @@ private:
   }
 
   // The reduced Laplacian and its factorization: Cholesky, or sparse LU if it is not positive definite.
-  Deformation_report assemble_and_factor()
+  // `beside` runs once, beside the Cholesky factorization's sequential part (Spd_factorization::compute()).
+  Deformation_report assemble_and_factor(const std::function<void()>& beside)
   {
     const Eigen::SparseMatrix<double> U = assemble();
     m_use_lu = false;
     m_llt.reset();
     m_lu.reset();
     if(m_free_points.empty())
+    {
+      beside();
       return Deformation_report::ok();
+    }
     m_llt = std::make_unique<internal::Spd_factorization>();
-    if(m_llt->compute(U, m_options.threads))
+    if(m_llt->compute(U, m_options.threads, internal::Spd_factorization::Sparse_method::by_flops, beside))
       return Deformation_report::ok();
     m_llt.reset();
     m_use_lu = true;

@@ -69,41 +69,20 @@ public:
 
   /// Factors `A`, given by its upper triangle, and plans solves on `threads` threads (0: all the
   /// machine has). False if `A` is not (numerically) positive definite.
-  bool compute(const Matrix& A, unsigned threads, Sparse_method method = Sparse_method::by_flops)
+  ///
+  /// `beside`, if not empty, is the caller's own work that does not touch this object: it runs exactly
+  /// once before `compute()` returns, whatever the outcome, on a second thread beside the part of the
+  /// factorization that runs on one (the top of the elimination tree, or all of it), or after the
+  /// factorization if there is no such part.
+  bool compute(const Matrix& A, unsigned threads, Sparse_method method = Sparse_method::by_flops,
+               const std::function<void()>& beside = std::function<void()>())
   {
-    clear();
-    m_threads = threads;
-    m_sparse_method = method;
-    Matrix copy;
-    if(!A.isCompressed())
-    {
-      copy = A;
-      copy.makeCompressed();
-    }
-    const Matrix& U = A.isCompressed() ? A : copy;
-    const std::size_t n = std::size_t(U.rows());
-    m_size = n;
-    if(n == 0)
-      return true;
-    std::vector<std::uint32_t> parent;
-    if(!factorize(U, parent))
-    {
-      clear();
-      return false;
-    }
-    if(!kept_cholmod_factor())
-    {
-      if(m_row_views.empty())
-        transpose();
-      if(parent.empty())
-        parent = parents_of_columns();
-      // A solve's work per column is its length.
-      std::vector<std::size_t> work(n);
-      for(std::size_t j = 0; j < n; ++j)
-        work[j] = 1 + m_columns[j].count;
-      plan(parent, work);
-    }
-    return true;
+    m_beside = beside ? &beside : nullptr;
+    const bool ok = compute_factor(A, threads, method);
+    if(m_beside)
+      (*m_beside)();
+    m_beside = nullptr;
+    return ok;
   }
 
   Spd_factorization() = default;
@@ -276,6 +255,63 @@ private:
       parallel_tasks(m_bins.size(), m_threads, [&](std::size_t b) { body(m_bins[b]); });
   }
 
+  // compute() but for `beside`.
+  bool compute_factor(const Matrix& A, unsigned threads, Sparse_method method)
+  {
+    clear();
+    m_threads = threads;
+    m_sparse_method = method;
+    Matrix copy;
+    if(!A.isCompressed())
+    {
+      copy = A;
+      copy.makeCompressed();
+    }
+    const Matrix& U = A.isCompressed() ? A : copy;
+    const std::size_t n = std::size_t(U.rows());
+    m_size = n;
+    if(n == 0)
+      return true;
+    std::vector<std::uint32_t> parent;
+    if(!factorize(U, parent))
+    {
+      clear();
+      return false;
+    }
+    if(!kept_cholmod_factor())
+    {
+      if(m_row_views.empty())
+        transpose();
+      if(parent.empty())
+        parent = parents_of_columns();
+      // A solve's work per column is its length.
+      std::vector<std::size_t> work(n);
+      for(std::size_t j = 0; j < n; ++j)
+        work[j] = 1 + m_columns[j].count;
+      plan(parent, work);
+    }
+    return true;
+  }
+
+  // Runs `sequential`, and the caller's work passed to compute() beside it if that has not run yet.
+  template <class Sequential>
+  void with_beside(const Sequential& sequential)
+  {
+    const std::function<void()>* beside = m_beside;
+    if(beside == nullptr)
+    {
+      sequential();
+      return;
+    }
+    m_beside = nullptr;
+    parallel_tasks(2, m_threads, [&](std::size_t task) {
+      if(task == 0)
+        sequential();
+      else
+        (*beside)();
+    });
+  }
+
   // Fills the columns of L (without the diagonal), the inverted diagonal and the permutation; the
   // up-looking factorization also fills the rows and `parent`, the elimination tree.
   bool factorize(const Matrix& U, std::vector<std::uint32_t>& parent)
@@ -344,8 +380,9 @@ private:
     // then come in huge pages (a gigabyte at a million vertices).
     if(L != nullptr && cholmod_change_factor(CHOLMOD_REAL, true, true, true, true, L, &c) && L->x != nullptr)
       advise_huge_pages(L->x, L->xsize * sizeof(double));
-    bool ok = L != nullptr && cholmod_factorize(&a, L, &c) && c.status == CHOLMOD_OK && L->minor == n &&
-              L->is_super && L->xtype == CHOLMOD_REAL;
+    bool factored = false;
+    with_beside([&] { factored = L != nullptr && cholmod_factorize(&a, L, &c); });
+    bool ok = factored && c.status == CHOLMOD_OK && L->minor == n && L->is_super && L->xtype == CHOLMOD_REAL;
     m_method = "cholmod-supernodal";
     // Dense factors (tetrahedral meshes: hundreds of entries per column, in wide supernodes) stay
     // CHOLMOD's; on narrower supernodes the solves below are faster.
@@ -394,7 +431,8 @@ private:
     return false;
 #else
     (void)parent;
-    Eigen::SimplicialLLT<Matrix, Eigen::Upper, Eigen::AMDOrdering<int>> llt(U);
+    Eigen::SimplicialLLT<Matrix, Eigen::Upper, Eigen::AMDOrdering<int>> llt;
+    with_beside([&] { llt.compute(U); });
     if(llt.info() != Eigen::Success)
       return false;
     const Matrix& L = llt.matrixL().nestedExpression();
@@ -575,7 +613,7 @@ private:
         }
     };
     if(m_bins.size() == 1)
-      rows(m_bins.front(), m_row_columns.data(), m_row_values.data(), written.front());
+      with_beside([&] { rows(m_bins.front(), m_row_columns.data(), m_row_values.data(), written.front()); });
     else
       parallel_tasks(m_bins.size(), m_threads, [&](std::size_t b) {
         rows(m_bins[b], m_row_columns.data(), m_row_values.data(), written[b]);
@@ -588,7 +626,7 @@ private:
       std::size_t at = 0;
       m_top_row_columns.resize(offsets[n] - in_bins);
       m_top_row_values.resize(offsets[n] - in_bins);
-      rows(m_top, m_top_row_columns.data(), m_top_row_values.data(), at);
+      with_beside([&] { rows(m_top, m_top_row_columns.data(), m_top_row_values.data(), at); });
     }
     m_bins.clear();
     m_top.clear();
@@ -796,6 +834,7 @@ private:
 
   unsigned m_threads = 0;
   Sparse_method m_sparse_method = Sparse_method::by_flops;
+  const std::function<void()>* m_beside = nullptr; // compute()'s `beside` until it has run
   std::size_t m_size = 0;
   const char* m_method = default_name();
 #if defined(ARAP_HAS_CHOLMOD)
