@@ -875,6 +875,33 @@ std::vector<Point> deformed_with(ARAP::internal::Kernel_isa isa, unsigned iterat
 
 } // namespace
 
+TEST(Solver, gauss_seidel_gives_the_same_bits_with_its_fitting_covariances_first_or_per_batch)
+{
+  // Small meshes compute all fitting covariances before the sweep, large ones in each batch: the same
+  // operations, so the same bits, for plain rounds and for Anderson's (which also ask the energies).
+  const Model& m = model("cylinder");
+  auto deformed = [&](std::size_t fits_first_bytes, ARAP::Acceleration a) {
+    const std::size_t saved = ARAP::internal::gauss_seidel_fits_first_bytes();
+    ARAP::internal::gauss_seidel_fits_first_bytes() = fits_first_bytes;
+    Mesh g = m.mesh;
+    ARAP::Surface_deformation_3<Mesh, ARAP::SR_ARAP_tag> d(g, ARAP::parameters::acceleration(a));
+    d.set_smooth_rotation_update(ARAP::Smooth_rotation_update::gauss_seidel);
+    select(d, m, g);
+    set_targets(d, m, g);
+    EXPECT_TRUE(d.deform(30, 0));
+    ARAP::internal::gauss_seidel_fits_first_bytes() = saved;
+    return positions(g);
+  };
+  for(const ARAP::Acceleration a : {ARAP::Acceleration::none, ARAP::Acceleration::anderson})
+  {
+    const std::vector<Point> first = deformed(std::size_t(-1), a), per_batch = deformed(0, a);
+    ASSERT_EQ(first.size(), per_batch.size());
+    for(std::size_t v = 0; v < first.size(); ++v)
+      ASSERT_EQ(first[v], per_batch[v]) << v;
+    EXPECT_GT(max_deviation(first, positions(m.mesh)), 0.0); // the rounds moved the mesh
+  }
+}
+
 TEST(Rotations, the_avx2_copy_of_the_local_step_computes_what_the_baseline_computes)
 {
   if(!ARAP::internal::processor_has_avx2_fma())

@@ -56,6 +56,15 @@ struct Has_batch_warm_start<Traits, std::void_t<decltype(std::declval<const Trai
                                       std::declval<Eigen::Matrix3d*>()))>> : std::true_type
 {};
 
+// Up to this many bytes of fitting covariances, the Gauss-Seidel local step computes them all before
+// its sweep (about the second-level caches of two cores and a share of the third-level one); above,
+// each batch computes its own. A setting for tests, which compare the two ways.
+inline std::size_t& gauss_seidel_fits_first_bytes()
+{
+  static std::size_t bytes = std::size_t(8) << 20;
+  return bytes;
+}
+
 } // namespace internal
 
 /// \brief How the smoothness term of smooth-rotation energies reads the neighbours' rotations in a
@@ -321,52 +330,8 @@ public:
   /// it `local_step(q, R)`.
   void local_step(const Positions& q, Rotations& R, double* fitting) const
   {
-    const std::size_t nc = m_terms.num_cells();
-    std::vector<double> per_cell(fitting ? nc : 0);
-    double* const energies = fitting ? per_cell.data() : nullptr;
-    const bool sequential = m_terms.has_smoothness() && m_options.smooth_update == Smooth_rotation_update::gauss_seidel;
-#if ARAP_HAS_AVX2_COPY
-    const bool avx2 = internal::use_avx2_copy();
-#else
-    const bool avx2 = false;
-#endif
-    if(sequential)
-    {
-      // Gauss-Seidel, CGAL's order: cell c reads the new rotations of its neighbours d < c and the old
-      // ones of d > c. m_sweep (build_gauss_seidel_schedule()) orders the cells so that this holds
-      // with batches of cells that read none of each other's rotations, which gives what computing
-      // them one after the other in cell order gives. The fitting covariances do not depend on the
-      // rotations: they are computed first, in parallel without waits, by slot, so that the sweep,
-      // whose threads wait for each other, has less to do.
-      std::vector<Matrix3> fits(nc);
-      std::vector<double> moving(fitting ? nc : 0);
-      double* const moving_or_null = fitting ? moving.data() : nullptr;
-      internal::parallel_chunks(nc, m_options.threads, [&](std::size_t begin, std::size_t end) {
-        if(avx2)
-          sweep_fits_avx2(begin, end, q, fits.data(), moving_or_null);
-        else
-          sweep_fits(begin, end, q, fits.data(), moving_or_null);
-      });
-      m_sweep.run(m_options.threads, [&](std::size_t first, std::size_t end, const auto& wait) {
-        if(avx2)
-          sweep_chunk_avx2(first, end, wait, fits.data(), moving_or_null, R, energies);
-        else
-          sweep_chunk(first, end, wait, fits.data(), moving_or_null, R, energies);
-      });
-    }
-    else
-    {
-      const Rotations previous = m_terms.has_smoothness() ? R : Rotations();
-      const Rotations& neighbours = m_terms.has_smoothness() ? previous : R;
-      internal::parallel_chunks(nc, m_options.threads, [&](std::size_t begin, std::size_t end) {
-        if(avx2)
-          independent_cells_avx2(begin, end, q, neighbours, R, energies);
-        else
-          independent_cells(begin, end, q, neighbours, R, energies);
-      });
-    }
-    if(fitting)
-      *fitting = std::accumulate(per_cell.begin(), per_cell.end(), 0.0);
+    Local_step_work work;
+    local_step(q, R, fitting, work);
   }
 
   /// \brief The fitting part `sum_c sum w |(q_i - q_j) - R_c (p_i - p_j)|^2`: what CGAL's stopping rule uses.
@@ -450,6 +415,7 @@ public:
     Positions work_q = q;
     Rotations work_R = R;
     std::vector<internal::Padded_row3> work;
+    Local_step_work local_work;
     const bool cgal_rule = m_options.smooth_update == Smooth_rotation_update::gauss_seidel;
     double energy_this = 0, energy_last = 0;
     for(unsigned ite = 0; ite < iterations; ++ite)
@@ -461,7 +427,7 @@ public:
                                                       std::to_string(ite + 1) + "; the input was left unchanged");
         return report;
       }
-      local_step(work_q, work_R);
+      local_step(work_q, work_R, nullptr, local_work);
       report.iterations = ite + 1;
 
       double fitting = std::numeric_limits<double>::quiet_NaN();
@@ -523,6 +489,7 @@ public:
     Positions work_q = q;
     Rotations work_R = R;
     std::vector<internal::Padded_row3> work;
+    Local_step_work local_work;
     auto fail = [&](unsigned ite) { return failed_solve(report, ite); };
     auto record = [&](unsigned ite, double e) { record_round(report, ite, e, record_trace, progress); };
 
@@ -530,7 +497,7 @@ public:
     if(!solve_positions(work_q, work_R, work))
       return fail(1);
     double fitting = 0;
-    local_step(work_q, work_R, &fitting);
+    local_step(work_q, work_R, &fitting, local_work);
     double energy_accepted = fitting + smoothness_energy(work_R);
     record(1, energy_accepted);
 
@@ -576,7 +543,7 @@ public:
       }
       scatter(x_next, candidate_q);
       candidate_R = work_R;
-      local_step(candidate_q, candidate_R, &fitting);
+      local_step(candidate_q, candidate_R, &fitting, local_work);
       double energy_next = fitting + smoothness_energy(candidate_R);
       if(stored > 0 && !(energy_next <= energy_accepted))
       {
@@ -584,7 +551,7 @@ public:
         x_next = g;
         scatter(g, candidate_q);
         candidate_R = work_R;
-        local_step(candidate_q, candidate_R, &fitting);
+        local_step(candidate_q, candidate_R, &fitting, local_work);
         energy_next = fitting + smoothness_energy(candidate_R);
         stored = 0;
         next_column = 0;
@@ -687,10 +654,11 @@ private:
     Positions work_q = q;
     Rotations work_R = R;
     std::vector<internal::Padded_row3> work;
+    Local_step_work local_work;
     if(!solve_positions(work_q, work_R, work))
       return failed_solve(report, 1);
     double energy = 0;
-    local_step(work_q, work_R, &energy);
+    local_step(work_q, work_R, &energy, local_work);
     record_round(report, 1, energy, record_trace, progress);
 
     const Free_rows& rows = laplacian_rows();
@@ -711,7 +679,7 @@ private:
       {
         scatter_free(x + t * d, candidate_q);
         candidate_R = work_R;
-        local_step(candidate_q, candidate_R, &energy_next);
+        local_step(candidate_q, candidate_R, &energy_next, local_work);
         if(energy_next <= energy + 1e-4 * t * slope)
           return true;
       }
@@ -775,7 +743,7 @@ private:
           if(!solve_positions(candidate_q, work_R, work))
             return failed_solve(report, ite + 1);
           candidate_R = work_R;
-          local_step(candidate_q, candidate_R, &energy_next);
+          local_step(candidate_q, candidate_R, &energy_next, local_work);
         }
         if(wait > 0)
           --wait;
@@ -1040,6 +1008,71 @@ private:
   }
 
 
+  // Arrays local_step() needs, kept by the rounds of run() and its accelerated forms so that they are
+  // allocated once (a fresh allocation of tens of megabytes is fresh pages, faulted in every round).
+  struct Local_step_work
+  {
+    std::vector<Matrix3> fits;
+    std::vector<double> moving, per_cell;
+  };
+
+  // local_step(q, R, fitting) with its arrays in `work`.
+  void local_step(const Positions& q, Rotations& R, double* fitting, Local_step_work& work) const
+  {
+    const std::size_t nc = m_terms.num_cells();
+    // Every cell's entry is written below.
+    work.per_cell.resize(fitting ? nc : 0);
+    double* const energies = fitting ? work.per_cell.data() : nullptr;
+    const bool sequential = m_terms.has_smoothness() && m_options.smooth_update == Smooth_rotation_update::gauss_seidel;
+#if ARAP_HAS_AVX2_COPY
+    const bool avx2 = internal::use_avx2_copy();
+#else
+    const bool avx2 = false;
+#endif
+    if(sequential)
+    {
+      // Gauss-Seidel, CGAL's order: cell c reads the new rotations of its neighbours d < c and the old
+      // ones of d > c. m_sweep (build_gauss_seidel_schedule()) orders the cells so that this holds
+      // with batches of cells that read none of each other's rotations, which gives what computing
+      // them one after the other in cell order gives. The fitting covariances do not depend on the
+      // rotations. While they stay in the cache, they are computed first, in parallel without waits,
+      // by slot, so that the sweep, whose threads wait for each other, has less to do (the plane, 40k
+      // cells: the local step 3.6 to 3.2 ms); larger, the extra pass over memory costs more than that
+      // (1.35M cells: 0.32 to 0.38 s per iteration), and each chunk computes its own before waiting.
+      const bool fits_first = nc * sizeof(Matrix3) <= internal::gauss_seidel_fits_first_bytes();
+      work.fits.resize(fits_first ? nc : 0);
+      Matrix3* const fits = fits_first ? work.fits.data() : nullptr;
+      work.moving.resize(fits_first && fitting ? nc : 0);
+      double* const moving = fits_first && fitting ? work.moving.data() : nullptr;
+      if(fits_first)
+        internal::parallel_chunks(nc, m_options.threads, [&](std::size_t begin, std::size_t end) {
+          if(avx2)
+            sweep_fits_avx2(begin, end, q, fits, moving);
+          else
+            sweep_fits(begin, end, q, fits, moving);
+        });
+      m_sweep.run(m_options.threads, [&](std::size_t first, std::size_t end, const auto& wait) {
+        if(avx2)
+          sweep_chunk_avx2(first, end, wait, q, fits, moving, R, energies);
+        else
+          sweep_chunk(first, end, wait, q, fits, moving, R, energies);
+      });
+    }
+    else
+    {
+      const Rotations previous = m_terms.has_smoothness() ? R : Rotations();
+      const Rotations& neighbours = m_terms.has_smoothness() ? previous : R;
+      internal::parallel_chunks(nc, m_options.threads, [&](std::size_t begin, std::size_t end) {
+        if(avx2)
+          independent_cells_avx2(begin, end, q, neighbours, R, energies);
+        else
+          independent_cells(begin, end, q, neighbours, R, energies);
+      });
+    }
+    if(fitting)
+      *fitting = std::accumulate(work.per_cell.begin(), work.per_cell.end(), 0.0);
+  }
+
   // Cells per call of the batched closest rotation in the local step.
   static constexpr std::size_t local_step_block = 32;
 
@@ -1134,36 +1167,48 @@ private:
     return std::accumulate(per_cell.begin(), per_cell.end(), 0.0);
   }
 
-  // The fitting covariances of the cells at m_sweep's slots [begin, end), by slot, and their sums
-  // w |q_ij|^2 if `moving` is not null.
+  // The fitting covariances of the `count` cells at m_sweep's slots from `first` on, into `fits[0..count)`,
+  // and their sums w |q_ij|^2 if `moving` is not null.
+  ARAP_FORCE_INLINE void sweep_fits_of_chunk(std::size_t first, std::size_t count, const Positions& q, Matrix3* fits,
+                                             double* moving) const
+  {
+    const std::vector<std::uint32_t>& cells = m_sweep.items();
+    for(std::size_t k = 0; k < count; ++k)
+    {
+      const std::size_t slot = first + k, c = cells[slot];
+      fits[k] = fitting_covariance(m_sweep_layout ? slot : c, c, q, moving ? &moving[k] : nullptr);
+    }
+  }
+
+  // sweep_fits_of_chunk() on the slots [begin, end), by slot.
   ARAP_FORCE_INLINE void sweep_fits(std::size_t begin, std::size_t end, const Positions& q, Matrix3* fits,
                                     double* moving) const
   {
-    const std::vector<std::uint32_t>& cells = m_sweep.items();
-    for(std::size_t slot = begin; slot < end; ++slot)
-    {
-      const std::size_t c = cells[slot];
-      fits[slot] = fitting_covariance(m_sweep_layout ? slot : c, c, q, moving ? &moving[slot] : nullptr);
-    }
+    sweep_fits_of_chunk(begin, end - begin, q, fits + begin, moving ? moving + begin : nullptr);
   }
 
   // The local step on the chunk [first, end) of m_sweep's slots (1 to local_step_block cells that read
   // none of each other's rotations), from their fitting covariances `fits` (and `moving`, by slot,
-  // as sweep_fits() gives them); `energies`, if not null, receives their fitting energies.
+  // as sweep_fits() gives them) or, if `fits` is null, from its own, computed before waiting;
+  // `energies`, if not null, receives their fitting energies.
   template <class Wait>
-  ARAP_FORCE_INLINE void sweep_chunk(std::size_t first, std::size_t end, const Wait& wait, const Matrix3* fits,
-                                     const double* moving, Rotations& R, double* energies) const
+  ARAP_FORCE_INLINE void sweep_chunk(std::size_t first, std::size_t end, const Wait& wait, const Positions& q,
+                                     const Matrix3* fits, const double* moving, Rotations& R, double* energies) const
   {
     constexpr std::size_t block = local_step_block;
     ClosestRotationTraits traits;
-    Matrix3 total[block], rotation[block];
+    Matrix3 own_fit[block], total[block], rotation[block];
+    double own_moving[block];
     // Saying that a chunk holds at most `block` cells lets the compiler see that the rotation call
     // reads only what was written.
     const std::size_t count = std::min(block, end - first);
     if(count == 0)
       return;
     const std::vector<std::uint32_t>& cells = m_sweep.items();
-    const Matrix3* fit = fits + first;
+    const Matrix3* fit = fits ? fits + first : own_fit;
+    const double* fit_moving = moving ? moving + first : own_moving;
+    if(!fits)
+      sweep_fits_of_chunk(first, count, q, own_fit, energies ? own_moving : nullptr);
     wait();
     for(std::size_t k = 0; k < count; ++k)
     {
@@ -1177,7 +1222,7 @@ private:
       const std::size_t c = cells[first + k];
       R[c] = rotation[k];
       if(energies)
-        energies[c] = moving[first + k] + m_rest_energy[c] - 2.0 * (rotation[k] * fit[k]).trace();
+        energies[c] = fit_moving[k] + m_rest_energy[c] - 2.0 * (rotation[k] * fit[k]).trace();
     }
   }
 
@@ -1225,9 +1270,10 @@ private:
   { sweep_fits(begin, end, q, fits, moving); }
 
   template <class Wait>
-  ARAP_TARGET_AVX2 void sweep_chunk_avx2(std::size_t first, std::size_t end, const Wait& wait, const Matrix3* fits,
-                                         const double* moving, Rotations& R, double* energies) const
-  { sweep_chunk(first, end, wait, fits, moving, R, energies); }
+  ARAP_TARGET_AVX2 void sweep_chunk_avx2(std::size_t first, std::size_t end, const Wait& wait, const Positions& q,
+                                         const Matrix3* fits, const double* moving, Rotations& R,
+                                         double* energies) const
+  { sweep_chunk(first, end, wait, q, fits, moving, R, energies); }
 
   ARAP_TARGET_AVX2 void independent_cells_avx2(std::size_t begin, std::size_t end, const Positions& q,
                                                const Rotations& neighbours, Rotations& R, double* energies) const
