@@ -578,6 +578,40 @@ TEST(Solver, sweep_schedule_keeps_the_order_of_the_sweep_in_index_order)
   }
 }
 
+// On a triangulated grid numbered row by row, a window cut in the middle of a row starts behind the
+// levels of that row's remainder in the window before; the schedule cuts its windows at the starts of
+// rows (173 items per row, 18 windows of about 961 items), near their nominal size, as many as asked.
+TEST(Solver, sweep_schedule_cuts_its_windows_at_the_starts_of_rows_of_a_grid)
+{
+  const std::size_t width = 173, rows = 100, n = width * rows, window = 1000, chunk = 32;
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;
+  for(std::size_t i = 0; i < n; ++i)
+  {
+    if(i % width != width - 1)
+      pairs.emplace_back(std::uint32_t(i), std::uint32_t(i + 1));
+    if(i + width < n)
+      pairs.emplace_back(std::uint32_t(i), std::uint32_t(i + width));
+    if(i % width != width - 1 && i + width + 1 < n)
+      pairs.emplace_back(std::uint32_t(i), std::uint32_t(i + width + 1));
+  }
+  for(unsigned threads : {1u, 2u, 3u})
+  {
+    const ARAP::internal::Sweep_schedule schedule(n, pairs, window, chunk, threads);
+    // 17 windows of 1000 rounded up to a multiple of the threads.
+    const std::size_t count = (17 + threads - 1) / threads * threads;
+    ASSERT_EQ(schedule.num_windows(), count) << threads << " threads";
+    EXPECT_EQ(schedule.window_begin(0), 0u);
+    for(std::size_t w = 1; w < count; ++w)
+    {
+      // Each window ends within an eighth of its share of the items left to it and the windows after.
+      const std::size_t first = schedule.window_begin(w - 1), begin = schedule.window_begin(w);
+      const double share = double(n - first) / double(count - (w - 1));
+      EXPECT_EQ(begin % width, 0u) << "window " << w << " of " << count;
+      EXPECT_NEAR(double(begin - first), share, share / 8 + 1.0) << "window " << w - 1;
+    }
+  }
+}
+
 // The cotangent Laplacian of the spokes-and-rims terms is zero on linear functions at interior vertices
 // of a flat, irregular triangulation (its weights are not clamped, unlike CGAL's spokes weights).
 TEST(Builders, spokes_and_rims_laplacian_reproduces_linear_functions)

@@ -57,11 +57,13 @@ struct Has_batch_warm_start<Traits, std::void_t<decltype(std::declval<const Trai
 {};
 
 // Up to this many bytes of fitting covariances, the Gauss-Seidel local step computes them all before
-// its sweep (about the second-level caches of two cores and a share of the third-level one); above,
-// each batch computes its own. A setting for tests, which compare the two ways.
+// its sweep; above, each batch computes its own. Measured on 2 cores: first was faster with 24 MB of
+// them (337k cells, 0.076 -> 0.072 s per iteration) and slower with 97 MB (1.35M cells, 0.32 -> 0.38
+// s), where the extra pass over memory costs more than the sweep saves. A setting for tests, which
+// compare the two ways.
 inline std::size_t& gauss_seidel_fits_first_bytes()
 {
-  static std::size_t bytes = std::size_t(8) << 20;
+  static std::size_t bytes = std::size_t(32) << 20;
   return bytes;
 }
 
@@ -1499,10 +1501,11 @@ private:
       for(std::size_t k = m_terms.neighbor_offsets[c]; k < m_terms.neighbor_offsets[c + 1]; ++k)
         if(const std::size_t d = m_terms.neighbors[k].cell; d != c)
           pairs.emplace_back(std::uint32_t(std::min(c, d)), std::uint32_t(std::max(c, d)));
-    // Windows of 4096 cells: their rotations and points stay in the second-level cache while a
+    // Windows of about 4096 cells: their rotations and points stay in the second-level cache while a
     // window's levels are swept, and a level holds enough cells to fill the batches.
     const std::size_t window = 4096, chunk = local_step_block;
-    m_sweep = internal::Sweep_schedule(nc, pairs, window, chunk);
+    m_sweep = internal::Sweep_schedule(nc, pairs, window, chunk,
+                                       m_options.threads == 0 ? internal::default_thread_count() : m_options.threads);
   }
 
   // Per cell, the contribution a_v = sum_edges +-w (p_i - p_j) of each of its points v (+ for i, - for

@@ -8,6 +8,8 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cmath>
+#include <limits>
 #include <cstddef>
 #include <cstdint>
 #include <memory>
@@ -31,8 +33,14 @@ namespace internal {
 ///
 /// `run()` gives whole windows to threads, one at a time from a shared counter, and runs a window's
 /// chunks in order. Before a chunk reads the outputs of earlier windows, it waits until the items
-/// it reads from are done, so two threads go through neighbouring windows at once, the later one a
-/// few levels behind.
+/// it reads from are done, so two threads go through neighbouring windows at once, the later one
+/// some levels behind. How many depends on where a window starts: its first item is on its first
+/// level, but it reads items of the window before that may be on a late level there (a mesh numbered
+/// row by row, cut in the middle of a row, starts the next window behind the levels of the previous
+/// row's remainder). So the items are cut into as many windows of about equal size as `window`
+/// gives, each ending within an eighth of its size of its nominal end where the next item's level in
+/// the window, as a share of the window's levels so far, is the smallest (at the start of a row: the
+/// lag the next window starts with), counting the distance to the nominal end as a share too.
 class Sweep_schedule
 {
 public:
@@ -40,10 +48,11 @@ public:
 
   /// \param n the number of items.
   /// \param pairs every (a, b) with a < b such that b reads a's output; repeats are allowed.
-  /// \param window items per window.
+  /// \param window items per window, give or take an eighth.
   /// \param chunk items per chunk at most.
+  /// \param threads the number of threads `run()` will be given (a hint for the number of windows).
   Sweep_schedule(std::size_t n, const std::vector<std::pair<std::uint32_t, std::uint32_t>>& pairs,
-                 std::size_t window, std::size_t chunk)
+                 std::size_t window, std::size_t chunk, unsigned threads = 1)
   {
     m_window_chunks.push_back(0);
     m_chunk_begin.push_back(0);
@@ -63,18 +72,56 @@ public:
         before[fill[p.second]++] = p.first;
     }
     // Levels within each window: one more than the highest level of the predecessors in the window.
+    // They are computed a window at a time, up to the furthest place it may end, so that its end can
+    // be chosen from them; the items past its end are done again for the next window.
     std::vector<std::uint32_t> level(n, 0);
-    for(std::size_t b = 0; b < n; ++b)
-      for(std::size_t k = offsets[b]; k < offsets[b + 1]; ++k)
-        if(const std::size_t a = before[k]; a / window == b / window)
-          level[b] = std::max(level[b], level[a] + 1);
+    std::vector<std::uint32_t> window_of(n);
+    std::vector<std::size_t> window_first;
+    // As many windows as `window` gives, rounded up to a multiple of `threads`, of about equal size,
+    // so that the threads get equal shares (with 2 threads, 9 windows take as long as 10).
+    window = std::max<std::size_t>(window, 1);
+    const std::size_t parts = std::max<std::size_t>(threads, 1);
+    const std::size_t count = std::max<std::size_t>(1, (((n + window / 2) / window + parts - 1) / parts) * parts);
+    for(std::size_t first = 0; first < n;)
+    {
+      const std::size_t left = count - std::min(window_first.size(), count - 1); // this one included
+      const std::size_t size = (n - first) / left, slack = size / 8, nominal = first + size;
+      const std::size_t reach = left == 1 ? n : std::min(n, nominal + slack);
+      std::uint32_t highest = 0; // the highest level in [first, b)
+      std::size_t end = reach;
+      double best = std::numeric_limits<double>::infinity();
+      for(std::size_t b = first; b < reach; ++b)
+      {
+        std::uint32_t l = 0;
+        for(std::size_t k = offsets[b]; k < offsets[b + 1]; ++k)
+          if(const std::size_t a = before[k]; a >= first)
+            l = std::max(l, level[a] + 1);
+        level[b] = l;
+        // Ending the window before b, the next one waits for level l here before its first item:
+        // that share of this window's levels, plus the distance to the nominal end in window sizes.
+        if(left > 1 && b + slack >= nominal)
+          if(const double score = double(l) / (double(highest) + 1.0) +
+                                  std::abs(double(b) - double(nominal)) / double(size);
+             score < best)
+          {
+            best = score;
+            end = b;
+          }
+        highest = std::max(highest, l);
+      }
+      for(std::size_t b = first; b < end; ++b)
+        window_of[b] = std::uint32_t(window_first.size());
+      window_first.push_back(first);
+      first = end;
+    }
+    window_first.push_back(n);
     // Slots: window after window, each by level, by index within a level.
     m_items.resize(n);
     std::vector<std::size_t> slot(n);
     std::vector<std::size_t> level_count;
-    for(std::size_t first = 0; first < n; first += window)
+    for(std::size_t w = 0; w + 1 < window_first.size(); ++w)
     {
-      const std::size_t last = std::min(n, first + window);
+      const std::size_t first = window_first[w], last = window_first[w + 1];
       std::uint32_t levels = 0;
       for(std::size_t i = first; i < last; ++i)
         levels = std::max(levels, level[i] + 1);
@@ -106,8 +153,8 @@ public:
       {
         const std::size_t b = m_items[s];
         for(std::size_t k = offsets[b]; k < offsets[b + 1]; ++k)
-          if(const std::size_t a = before[k]; a / window != b / window)
-            needs.emplace_back(std::uint32_t(a / window), slot[a] + 1);
+          if(const std::size_t a = before[k]; window_of[a] != window_of[b])
+            needs.emplace_back(window_of[a], slot[a] + 1);
       }
       std::sort(needs.begin(), needs.end());
       for(std::size_t k = 0; k < needs.size(); ++k)
@@ -121,6 +168,8 @@ public:
   const std::vector<std::uint32_t>& items() const { return m_items; }
   std::size_t num_windows() const { return m_window_chunks.size() - 1; }
   std::size_t num_chunks() const { return m_chunk_begin.size() - 1; }
+  /// The first slot of window `w`, which is also its first item (a window holds consecutive items).
+  std::size_t window_begin(std::size_t w) const { return m_chunk_begin[m_window_chunks[w]]; }
 
   /// \brief Runs `body(begin, end, wait)` on every chunk `[begin, end)` of slots, on `threads`
   /// threads (0: all, 1: the calling thread only) as `parallel_chunks` does. The body must call
