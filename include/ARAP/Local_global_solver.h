@@ -24,6 +24,7 @@
 #include <Eigen/SparseLU>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <functional>
@@ -288,6 +289,7 @@ public:
           m_rest_energy[c] += t.edges[k].w * rest_edge(t.edges[k]).squaredNorm();
       build_gauss_seidel_schedule();
       build_gathers();
+      prepare_scratch(rest.size());
     };
     const Deformation_report factored = assemble_and_factor(beside);
     if(!factored)
@@ -414,10 +416,13 @@ public:
       return run_anderson(q, R, iterations, tolerance, record_trace, progress);
     }
     Run_report report;
-    Positions work_q = q;
-    Rotations work_R = R;
-    std::vector<internal::Padded_row3> work;
-    Local_step_work local_work;
+    const Scratch_lease scratch(*this);
+    Positions& work_q = scratch->q;
+    Rotations& work_R = scratch->R;
+    work_q = q;
+    work_R = R;
+    std::vector<internal::Padded_row3>& work = scratch->solve;
+    Local_step_work& local_work = scratch->local;
     const bool cgal_rule = m_options.smooth_update == Smooth_rotation_update::gauss_seidel;
     double energy_this = 0, energy_last = 0;
     for(unsigned ite = 0; ite < iterations; ++ite)
@@ -488,10 +493,13 @@ public:
                           const Progress& progress) const
   {
     Run_report report;
-    Positions work_q = q;
-    Rotations work_R = R;
-    std::vector<internal::Padded_row3> work;
-    Local_step_work local_work;
+    const Scratch_lease scratch(*this);
+    Positions& work_q = scratch->q;
+    Rotations& work_R = scratch->R;
+    work_q = q;
+    work_R = R;
+    std::vector<internal::Padded_row3>& work = scratch->solve;
+    Local_step_work& local_work = scratch->local;
     auto fail = [&](unsigned ite) { return failed_solve(report, ite); };
     auto record = [&](unsigned ite, double e) { record_round(report, ite, e, record_trace, progress); };
 
@@ -505,22 +513,27 @@ public:
 
     const std::size_t nf = m_free_points.size(), dim = 3 * nf;
     const Eigen::Index depth = Eigen::Index((std::max)(1u, m_options.anderson_depth));
-    auto gather = [&](const Positions& p) { return gather_free(p); };
     auto scatter = [&](const Eigen::VectorXd& x, Positions& p) { scatter_free(x, p); };
 
-    Eigen::MatrixXd dF(Eigen::Index(dim), depth), dG(Eigen::Index(dim), depth);
+    Eigen::MatrixXd& dF = scratch->history_a;
+    Eigen::MatrixXd& dG = scratch->history_b;
+    dF.resize(Eigen::Index(dim), depth);
+    dG.resize(Eigen::Index(dim), depth);
     Eigen::Index stored = 0, next_column = 0;
-    Eigen::VectorXd x = gather(work_q), f_prev, g_prev;
+    Eigen::VectorXd &x = scratch->x, &g = scratch->g, &f = scratch->f, &f_prev = scratch->f_prev,
+                    &g_prev = scratch->g_prev, &x_next = scratch->x_next;
+    gather_free(work_q, x);
     bool have_prev = false;
-    Positions candidate_q = work_q;
-    Rotations candidate_R = work_R;
+    Positions& candidate_q = scratch->candidate_q;
+    Rotations& candidate_R = scratch->candidate_R;
+    candidate_R = work_R;
     for(unsigned ite = 1; ite < iterations; ++ite)
     {
       candidate_q = work_q;
       if(!solve_positions(candidate_q, work_R, work))
         return fail(ite + 1);
-      const Eigen::VectorXd g = gather(candidate_q);
-      const Eigen::VectorXd f = g - x;
+      gather_free(candidate_q, g);
+      f = g - x;
       if(have_prev)
       {
         dF.col(next_column) = f - f_prev;
@@ -532,7 +545,7 @@ public:
       g_prev = g;
       have_prev = true;
 
-      Eigen::VectorXd x_next = g;
+      x_next = g;
       if(stored > 0)
       {
         const auto F = dF.leftCols(stored);
@@ -653,10 +666,13 @@ private:
                               const Progress& progress, bool newton) const
   {
     Run_report report;
-    Positions work_q = q;
-    Rotations work_R = R;
-    std::vector<internal::Padded_row3> work;
-    Local_step_work local_work;
+    const Scratch_lease scratch(*this);
+    Positions& work_q = scratch->q;
+    Rotations& work_R = scratch->R;
+    work_q = q;
+    work_R = R;
+    std::vector<internal::Padded_row3>& work = scratch->solve;
+    Local_step_work& local_work = scratch->local;
     if(!solve_positions(work_q, work_R, work))
       return failed_solve(report, 1);
     double energy = 0;
@@ -666,12 +682,17 @@ private:
     const Free_rows& rows = laplacian_rows();
     const Eigen::Index depth = Eigen::Index((std::max)(1u, m_options.lbfgs_depth));
     const Eigen::Index dim = Eigen::Index(3 * m_free_points.size());
-    Eigen::MatrixXd steps(dim, depth), changes(dim, depth); // s_k = x_k+1 - x_k, y_k = grad_k+1 - grad_k
+    Eigen::MatrixXd& steps = scratch->history_a; // s_k = x_k+1 - x_k
+    Eigen::MatrixXd& changes = scratch->history_b; // y_k = grad_k+1 - grad_k
+    steps.resize(dim, depth);
+    changes.resize(dim, depth);
     Eigen::VectorXd rho(depth), alpha(depth);
     Eigen::Index stored = 0, newest = -1;
     Eigen::VectorXd x = gather_free(work_q), g = half_gradient(rows, work_q, work_R);
-    Positions candidate_q = work_q;
-    Rotations candidate_R = work_R;
+    Positions& candidate_q = scratch->candidate_q;
+    Rotations& candidate_R = scratch->candidate_R;
+    candidate_q = work_q;
+    candidate_R = work_R;
     double energy_next = energy;
     // Tries `d` from x, halving it until the energy falls by the Armijo amount; `slope` is 2 g.d.
     auto line_search = [&](const Eigen::VectorXd& d, double slope) {
@@ -814,10 +835,15 @@ private:
   // The free positions as one vector (x, y, z of each free point in turn), and back.
   Eigen::VectorXd gather_free(const Positions& p) const
   {
-    Eigen::VectorXd x(Eigen::Index(3 * m_free_points.size()));
+    Eigen::VectorXd x;
+    gather_free(p, x);
+    return x;
+  }
+  void gather_free(const Positions& p, Eigen::VectorXd& x) const
+  {
+    x.resize(Eigen::Index(3 * m_free_points.size()));
     for(std::size_t f = 0; f < m_free_points.size(); ++f)
       x.segment<3>(Eigen::Index(3 * f)) = p[m_free_points[f]];
-    return x;
   }
   void scatter_free(const Eigen::VectorXd& x, Positions& p) const
   {
@@ -1018,6 +1044,52 @@ private:
     std::vector<double> moving, per_cell;
   };
 
+  // The arrays a run works in, kept from one run to the next: at a million points they hold hundreds
+  // of megabytes, and fresh ones cost a page fault every 4 KiB the first time they are written, which
+  // on a virtual machine took longer than copying into kept ones (the copies of q and R alone: 0.29 s
+  // a run at 1.35M points, against 0.35 s for an iteration). The caller's q and R are swapped with
+  // the kept copies at the end, so both stay faulted in.
+  struct Run_scratch
+  {
+    Positions q, candidate_q;
+    Rotations R, candidate_R;
+    std::vector<internal::Padded_row3> solve;
+    Local_step_work local;
+    Eigen::MatrixXd history_a, history_b; // Anderson's differences, L-BFGS's pairs
+    Eigen::VectorXd x, g, f, f_prev, g_prev, x_next;
+  };
+  // Sizes the kept arrays of a run and writes them once, so that their pages are faulted in while
+  // factoring (beside its sequential part) rather than in the first run.
+  void prepare_scratch(std::size_t num_points)
+  {
+    Run_scratch& s = *m_scratch;
+    s.q.assign(num_points, Vector3::Zero());
+    s.R.assign(m_terms.num_cells(), Matrix3::Zero());
+    s.solve.assign(m_free_points.size(), internal::Padded_row3{});
+    if(m_options.acceleration != Acceleration::none)
+    {
+      s.candidate_q = s.q;
+      s.candidate_R = s.R;
+    }
+  }
+  // A run's scratch: the solver's own if no other run holds it (runs on one solver from several
+  // threads each get one), else one of its own.
+  class Scratch_lease
+  {
+  public:
+    explicit Scratch_lease(const Local_global_solver& solver)
+        : m_lock(*solver.m_scratch_mutex, std::try_to_lock),
+          m_scratch(m_lock.owns_lock() ? *solver.m_scratch : m_own)
+    {}
+    Run_scratch& operator*() const { return m_scratch; }
+    Run_scratch* operator->() const { return &m_scratch; }
+
+  private:
+    std::unique_lock<std::mutex> m_lock;
+    Run_scratch m_own;
+    Run_scratch& m_scratch;
+  };
+
   // local_step(q, R, fitting) with its arrays in `work`.
   void local_step(const Positions& q, Rotations& R, double* fitting, Local_step_work& work) const
   {
@@ -1110,14 +1182,26 @@ private:
       }
     });
     m_llt->solve_in_place(work);
-    for(const internal::Padded_row3& x : work)
-      if(!(std::isfinite(x.v[0]) && std::isfinite(x.v[1]) && std::isfinite(x.v[2])))
-        return false;
-    for(std::size_t f = 0; f < nf; ++f)
-    {
-      const internal::Padded_row3& x = work[row_of[f]];
-      q[m_free_points[f]] = Vector3(x.v[0], x.v[1], x.v[2]);
-    }
+    // Both passes on all threads: the solution is in the factor's order, so copying it back reads it
+    // scattered (at a million points, about a cache miss a point: 60 ms on one thread).
+    std::atomic<bool> finite{true};
+    internal::parallel_chunks(nf, m_options.threads, [&](std::size_t begin, std::size_t end) {
+      for(std::size_t r = begin; r < end; ++r)
+        if(const internal::Padded_row3& x = work[r]; !(std::isfinite(x.v[0]) && std::isfinite(x.v[1]) && std::isfinite(x.v[2])))
+        {
+          finite.store(false, std::memory_order_relaxed);
+          return;
+        }
+    });
+    if(!finite.load(std::memory_order_relaxed))
+      return false;
+    internal::parallel_chunks(nf, m_options.threads, [&](std::size_t begin, std::size_t end) {
+      for(std::size_t f = begin; f < end; ++f)
+      {
+        const internal::Padded_row3& x = work[row_of[f]];
+        q[m_free_points[f]] = Vector3(x.v[0], x.v[1], x.v[2]);
+      }
+    });
     return true;
   }
 
@@ -1608,6 +1692,8 @@ private:
   std::unique_ptr<internal::Spd_factorization> m_llt;
   mutable std::unique_ptr<const Free_rows> m_rows; // laplacian_rows(), reset by factor()
   mutable std::unique_ptr<std::mutex> m_rows_mutex = std::make_unique<std::mutex>();
+  mutable std::unique_ptr<Run_scratch> m_scratch = std::make_unique<Run_scratch>(); // held by one run at a time
+  mutable std::unique_ptr<std::mutex> m_scratch_mutex = std::make_unique<std::mutex>();
   std::unique_ptr<Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>>> m_lu;
   bool m_use_lu = false;
   bool m_factored = false;
