@@ -416,11 +416,9 @@ public:
       return run_anderson(q, R, iterations, tolerance, record_trace, progress);
     }
     Run_report report;
-    const Scratch_lease scratch(*this);
+    const Scratch_lease scratch(*this, q, R);
     Positions& work_q = scratch->q;
     Rotations& work_R = scratch->R;
-    work_q = q;
-    work_R = R;
     std::vector<internal::Padded_row3>& work = scratch->solve;
     Local_step_work& local_work = scratch->local;
     const bool cgal_rule = m_options.smooth_update == Smooth_rotation_update::gauss_seidel;
@@ -493,11 +491,9 @@ public:
                           const Progress& progress) const
   {
     Run_report report;
-    const Scratch_lease scratch(*this);
+    const Scratch_lease scratch(*this, q, R);
     Positions& work_q = scratch->q;
     Rotations& work_R = scratch->R;
-    work_q = q;
-    work_R = R;
     std::vector<internal::Padded_row3>& work = scratch->solve;
     Local_step_work& local_work = scratch->local;
     auto fail = [&](unsigned ite) { return failed_solve(report, ite); };
@@ -666,11 +662,9 @@ private:
                               const Progress& progress, bool newton) const
   {
     Run_report report;
-    const Scratch_lease scratch(*this);
+    const Scratch_lease scratch(*this, q, R);
     Positions& work_q = scratch->q;
     Rotations& work_R = scratch->R;
-    work_q = q;
-    work_R = R;
     std::vector<internal::Padded_row3>& work = scratch->solve;
     Local_step_work& local_work = scratch->local;
     if(!solve_positions(work_q, work_R, work))
@@ -1077,10 +1071,14 @@ private:
   class Scratch_lease
   {
   public:
-    explicit Scratch_lease(const Local_global_solver& solver)
+    // Takes a scratch and copies q and R into it.
+    Scratch_lease(const Local_global_solver& solver, const Positions& q, const Rotations& R)
         : m_lock(*solver.m_scratch_mutex, std::try_to_lock),
           m_scratch(m_lock.owns_lock() ? *solver.m_scratch : m_own)
-    {}
+    {
+      m_scratch.q = q;
+      m_scratch.R = R;
+    }
     Run_scratch& operator*() const { return m_scratch; }
     Run_scratch* operator->() const { return &m_scratch; }
 
