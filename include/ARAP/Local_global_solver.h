@@ -1181,7 +1181,7 @@ private:
     });
     m_llt->solve_in_place(work);
     // Both passes on all threads: the solution is in the factor's order, so copying it back reads it
-    // scattered (at a million points, about a cache miss a point: 60 ms on one thread).
+    // scattered (5-7 ms on two threads at 1.35M points).
     std::atomic<bool> finite{true};
     internal::parallel_chunks(nf, m_options.threads, [&](std::size_t begin, std::size_t end) {
       for(std::size_t r = begin; r < end; ++r)
