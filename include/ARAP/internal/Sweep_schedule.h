@@ -81,11 +81,13 @@ public:
     // so that the threads get equal shares (with 2 threads, 9 windows take as long as 10).
     window = std::max<std::size_t>(window, 1);
     const std::size_t parts = std::max<std::size_t>(threads, 1);
-    const std::size_t count = std::max<std::size_t>(1, (((n + window / 2) / window + parts - 1) / parts) * parts);
+    const std::size_t count =
+      std::min(n, std::max<std::size_t>(1, (((n + window / 2) / window + parts - 1) / parts) * parts));
     for(std::size_t first = 0; first < n;)
     {
       const std::size_t left = count - std::min(window_first.size(), count - 1); // this one included
-      const std::size_t size = (n - first) / left, slack = size / 8, nominal = first + size;
+      // At least one item, so that every window takes some (more threads than items).
+      const std::size_t size = std::max<std::size_t>(1, (n - first) / left), slack = size / 8, nominal = first + size;
       const std::size_t reach = left == 1 ? n : std::min(n, nominal + slack);
       std::uint32_t highest = 0; // the highest level in [first, b)
       std::size_t end = reach;
