@@ -30,6 +30,7 @@
 #include <random>
 #include <sstream>
 #include <thread>
+#include <tuple>
 
 using namespace arap_test;
 
@@ -1054,17 +1055,19 @@ namespace {
 
 // Factors U (given by its upper triangle) and solves U x = b on `threads` threads; returns the relative
 // residual and, through `rows`, the solution in the factor's row order, through `method` the
-// factorization's name; `beside` is given to the factorization.
+// factorization's name; `sparse`, `ordering` and `beside` are given to the factorization.
 double solve_and_residual(const Eigen::SparseMatrix<double>& U, const Eigen::MatrixXd& b, unsigned threads,
                           std::vector<ARAP::internal::Padded_row3>& rows, std::size_t* bins = nullptr,
                           std::string* method = nullptr,
                           ARAP::internal::Spd_factorization::Sparse_method sparse =
                             ARAP::internal::Spd_factorization::Sparse_method::by_flops,
+                          ARAP::internal::Spd_factorization::Sparse_ordering ordering =
+                            ARAP::internal::Spd_factorization::Sparse_ordering::by_flops,
                           const std::function<void()>& beside = std::function<void()>())
 {
   const Eigen::Index n = U.rows();
   ARAP::internal::Spd_factorization f;
-  if(!f.compute(U, threads, sparse, beside))
+  if(!f.compute(U, threads, sparse, ordering, beside))
     return std::numeric_limits<double>::infinity();
   if(bins)
     *bins = f.parallel_bins();
@@ -1113,16 +1116,19 @@ TEST(Solver, parallel_factorization_and_solves_solve_the_system_and_do_not_depen
 
   // Both ways of factoring a sparse factor: the up-looking one (the default at this size), and
   // CHOLMOD's supernodal one with its columns read in place (the default above 400 flops per factor
-  // entry, about a million vertices).
+  // entry); and the up-looking one on METIS's ordering (tried above 400 flops per AMD factor entry,
+  // about a million vertices, and kept if its fill is lower).
   typedef ARAP::internal::Spd_factorization::Sparse_method Sparse_method;
-  const std::pair<Sparse_method, std::string> methods[] = {
-    {Sparse_method::by_flops, ARAP::internal::Spd_factorization::default_name()},
-    {Sparse_method::up_looking, ARAP::internal::Spd_factorization::default_name()},
+  typedef ARAP::internal::Spd_factorization::Sparse_ordering Sparse_ordering;
+  const std::tuple<Sparse_method, Sparse_ordering, std::string> methods[] = {
+    {Sparse_method::by_flops, Sparse_ordering::by_flops, ARAP::internal::Spd_factorization::default_name()},
+    {Sparse_method::up_looking, Sparse_ordering::amd, ARAP::internal::Spd_factorization::default_name()},
 #if defined(ARAP_HAS_CHOLMOD)
-    {Sparse_method::supernodal, "cholmod-supernodal"},
+    {Sparse_method::supernodal, Sparse_ordering::by_flops, "cholmod-supernodal"},
+    {Sparse_method::up_looking, Sparse_ordering::metis, "cholmod-metis-up-looking"},
 #endif
   };
-  for(const auto& [sparse, expected] : methods)
+  for(const auto& [sparse, ordering, expected] : methods)
   {
     std::vector<std::vector<ARAP::internal::Padded_row3>> solutions;
     for(unsigned threads : {1u, 2u, 3u, 0u})
@@ -1137,7 +1143,7 @@ TEST(Solver, parallel_factorization_and_solves_solve_the_system_and_do_not_depen
         ++beside_runs;
         beside_output.assign(std::size_t(n), 1.0);
       };
-      EXPECT_LE(solve_and_residual(U, b, threads, x, &bins, &method, sparse, beside), 1e-12) << threads << " threads";
+      EXPECT_LE(solve_and_residual(U, b, threads, x, &bins, &method, sparse, ordering, beside), 1e-12) << threads << " threads";
       EXPECT_EQ(beside_runs.load(), 1) << threads << " threads, " << expected;
       EXPECT_EQ(beside_output.size(), std::size_t(n));
       EXPECT_EQ(method, expected);
@@ -1195,16 +1201,16 @@ TEST(Solver, parallel_factorization_and_solves_solve_the_system_and_do_not_depen
   EXPECT_FALSE(f.compute(indefinite, 0));
   // The caller's work beside it runs once also when the factorization fails, at once or midway, and
   // when there is nothing to factor.
-  for(const auto& [sparse, expected] : methods)
+  for(const auto& [sparse, ordering, expected] : methods)
   {
     std::atomic<int> beside_runs{0};
     const auto beside = [&] { ++beside_runs; };
     ARAP::internal::Spd_factorization g;
-    EXPECT_FALSE(g.compute(indefinite, 0, sparse, beside)) << expected;
+    EXPECT_FALSE(g.compute(indefinite, 0, sparse, ordering, beside)) << expected;
     EXPECT_EQ(beside_runs.load(), 1) << expected;
-    EXPECT_FALSE(g.compute(Eigen::SparseMatrix<double>(-U), 0, sparse, beside)) << expected;
+    EXPECT_FALSE(g.compute(Eigen::SparseMatrix<double>(-U), 0, sparse, ordering, beside)) << expected;
     EXPECT_EQ(beside_runs.load(), 2) << expected;
-    EXPECT_TRUE(g.compute(Eigen::SparseMatrix<double>(0, 0), 0, sparse, beside)) << expected;
+    EXPECT_TRUE(g.compute(Eigen::SparseMatrix<double>(0, 0), 0, sparse, ordering, beside)) << expected;
     EXPECT_EQ(beside_runs.load(), 3) << expected;
   }
 }

@@ -1493,7 +1493,8 @@ private:
       return Deformation_report::ok();
     }
     m_llt = std::make_unique<internal::Spd_factorization>();
-    if(m_llt->compute(U, m_options.threads, internal::Spd_factorization::Sparse_method::by_flops, beside))
+    if(m_llt->compute(U, m_options.threads, internal::Spd_factorization::Sparse_method::by_flops,
+                       internal::Spd_factorization::Sparse_ordering::by_flops, beside))
       return Deformation_report::ok();
     m_llt.reset();
     m_use_lu = true;

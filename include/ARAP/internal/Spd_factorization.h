@@ -37,10 +37,11 @@ struct alignas(32) Padded_row3
 /// \brief Cholesky factorization `P A P^T = L L^T` of the reduced Laplacian, with triangular solves of
 /// our own that run on several threads.
 ///
-/// With CHOLMOD, its symbolic analysis (AMD ordering, elimination tree, column counts) and then, for
-/// the sparse factors of surface meshes up to a few hundred thousand vertices, an up-looking
+/// With CHOLMOD, its symbolic analysis (AMD ordering, elimination tree, column counts; METIS's
+/// ordering too when AMD's factor takes over 400 flops per entry, about a million surface vertices,
+/// the one of lower fill kept) and then, for the sparse factors of surface meshes, an up-looking
 /// factorization of our own that runs the subtrees of a few "bins" of the elimination tree in
-/// parallel; above (over 400 flops per factor entry) CHOLMOD's supernodal factorization, whose columns
+/// parallel; above 400 flops per factor entry CHOLMOD's supernodal factorization, whose columns
 /// our solves then read where they are; dense factors (tetrahedral meshes) keep CHOLMOD's supernodal
 /// factorization and solves, with nested dissection tried. Without CHOLMOD, Eigen's
 /// simplicial LLT with AMD ordering. The sparse factor is kept as two plain arrays: its columns (for
@@ -67,17 +68,31 @@ public:
     supernodal
   };
 
+  /// How the unknowns of a sparse factor are ordered: by AMD, then also by METIS's nested dissection
+  /// when AMD's factor takes over 400 flops per entry (the lower fill is kept), or always by one.
+  enum class Sparse_ordering
+  {
+    by_flops,
+    amd,
+    metis
+  };
+
   /// Factors `A`, given by its upper triangle, and plans solves on `threads` threads (0: all the
   /// machine has). False if `A` is not (numerically) positive definite.
+  ///
+  /// `method` and `ordering` apply to sparse factors with CHOLMOD (without it Eigen's simplicial LLT
+  /// with AMD factors every matrix).
   ///
   /// `beside`, if not empty, is the caller's own work that does not touch this object: it runs exactly
   /// once before `compute()` returns, whatever the outcome, on a second thread beside the part of the
   /// factorization that runs on one (the top of the elimination tree, or all of it), or after the
   /// factorization if there is no such part.
   bool compute(const Matrix& A, unsigned threads, Sparse_method method = Sparse_method::by_flops,
+               Sparse_ordering ordering = Sparse_ordering::by_flops,
                const std::function<void()>& beside = std::function<void()>())
   {
     m_beside = beside ? &beside : nullptr;
+    m_sparse_ordering = ordering;
     const bool ok = compute_factor(A, threads, method);
     if(m_beside)
       (*m_beside)();
@@ -322,8 +337,9 @@ private:
     cholmod_start(&c);
     c.print = 0; // a matrix that is not positive definite is an answer here, not a message on stderr
     c.supernodal = CHOLMOD_SUPERNODAL;
-    // AMD first: CHOLMOD's default also tries METIS when AMD's fill is high, as it is on every surface
-    // mesh, which costs more time than it saves there (see doc/benchmarks.md).
+    // AMD first, METIS only for heavy factors (below): CHOLMOD's default also tries METIS when AMD's
+    // fill is high, as it is on every surface mesh, which below a million points costs more
+    // preprocessing than it saves (see doc/benchmarks.md).
     c.nmethods = 1;
     c.method[0].ordering = CHOLMOD_AMD;
     c.postorder = 1;
@@ -347,7 +363,41 @@ private:
       cholmod_finish(&c);
       return false;
     }
-    const bool dense = is_dense_factor(c.lnz, n);
+    bool dense = is_dense_factor(c.lnz, n);
+    bool nested_dissection = false;
+    if(!dense && (m_sparse_ordering == Sparse_ordering::metis ||
+                  (m_sparse_ordering == Sparse_ordering::by_flops && supernodes_pay(c.fl, c.lnz))))
+    {
+      // AMD's fill grows faster than n log n on surfaces (the Loop-subdivided cactus: 47, 63 and 80
+      // entries per column at 70k, 281k and 1.1M unknowns, against 38, 45 and 53 with METIS), and at
+      // a million points its factor is heavy enough for METIS's time (7.5 s there, sequential, beside
+      // the caller's own work) to be won back: a third fewer entries for every solve to read, 2.8x
+      // fewer flops to factor. Below that AMD's factor is cheaper to get (see doc/benchmarks.md).
+      const double amd_lnz = c.lnz, amd_fl = c.fl;
+      cholmod_factor* by_metis = nullptr;
+      with_beside([&] {
+        c.method[0].ordering = CHOLMOD_METIS;
+        by_metis = cholmod_analyze(&a, &c);
+      });
+      if(by_metis != nullptr && c.status == CHOLMOD_OK &&
+         (m_sparse_ordering == Sparse_ordering::metis || c.lnz < amd_lnz))
+      {
+        cholmod_free_factor(&L, &c);
+        L = by_metis;
+        nested_dissection = true;
+      }
+      else
+      {
+        // METIS missing from this CHOLMOD (or, when chosen by flops, no better): AMD's analysis stays.
+        if(by_metis != nullptr)
+          cholmod_free_factor(&by_metis, &c);
+        c.status = CHOLMOD_OK;
+        c.lnz = amd_lnz;
+        c.fl = amd_fl;
+      }
+      c.method[0].ordering = CHOLMOD_AMD;
+      dense = is_dense_factor(c.lnz, n);
+    }
     const bool up_looking = m_sparse_method == Sparse_method::by_flops ? !supernodes_pay(c.fl, c.lnz)
                                                                        : m_sparse_method == Sparse_method::up_looking;
     if(!dense && up_looking)
@@ -356,7 +406,7 @@ private:
         factorize_up_looking(U, static_cast<const int*>(L->Perm), static_cast<const int*>(L->ColCount), parent);
       cholmod_free_factor(&L, &c);
       cholmod_finish(&c);
-      m_method = "cholmod-amd-up-looking";
+      m_method = nested_dissection ? "cholmod-metis-up-looking" : "cholmod-amd-up-looking";
       return ok;
     }
     c.supernodal = CHOLMOD_SUPERNODAL;
@@ -370,7 +420,7 @@ private:
     }
     else
     {
-      // The same ordering again, without running AMD again (a second or more at a million vertices).
+      // The same ordering again, without running AMD or METIS again (seconds at a million vertices).
       std::vector<int> ordering(static_cast<const int*>(L->Perm), static_cast<const int*>(L->Perm) + n);
       cholmod_free_factor(&L, &c);
       c.method[0].ordering = CHOLMOD_GIVEN;
@@ -834,6 +884,7 @@ private:
 
   unsigned m_threads = 0;
   Sparse_method m_sparse_method = Sparse_method::by_flops;
+  Sparse_ordering m_sparse_ordering = Sparse_ordering::by_flops;
   const std::function<void()>* m_beside = nullptr; // compute()'s `beside` until it has run
   std::size_t m_size = 0;
   const char* m_method = default_name();
