@@ -92,8 +92,7 @@ public:
                const std::function<void()>& beside = std::function<void()>())
   {
     m_beside = beside ? &beside : nullptr;
-    m_sparse_ordering = ordering;
-    const bool ok = compute_factor(A, threads, method);
+    const bool ok = compute_factor(A, threads, method, ordering);
     if(m_beside)
       (*m_beside)();
     m_beside = nullptr;
@@ -271,11 +270,12 @@ private:
   }
 
   // compute() but for `beside`.
-  bool compute_factor(const Matrix& A, unsigned threads, Sparse_method method)
+  bool compute_factor(const Matrix& A, unsigned threads, Sparse_method method, Sparse_ordering ordering)
   {
     clear();
     m_threads = threads;
     m_sparse_method = method;
+    m_sparse_ordering = ordering;
     Matrix copy;
     if(!A.isCompressed())
     {
@@ -370,7 +370,7 @@ private:
     {
       // AMD's fill grows faster than n log n on surfaces (the Loop-subdivided cactus: 47, 63 and 80
       // entries per column at 70k, 281k and 1.1M unknowns, against 38, 45 and 53 with METIS), and at
-      // a million points its factor is heavy enough for METIS's time (7.5 s there, sequential, beside
+      // a million points its factor is heavy enough for METIS's time (7.8 s there, sequential, beside
       // the caller's own work) to be won back: a third fewer entries for every solve to read, 2.8x
       // fewer flops to factor. Below that AMD's factor is cheaper to get (see doc/benchmarks.md).
       const double amd_lnz = c.lnz, amd_fl = c.fl;
@@ -395,7 +395,6 @@ private:
         c.lnz = amd_lnz;
         c.fl = amd_fl;
       }
-      c.method[0].ordering = CHOLMOD_AMD;
       dense = is_dense_factor(c.lnz, n);
     }
     const bool up_looking = m_sparse_method == Sparse_method::by_flops ? !supernodes_pay(c.fl, c.lnz)
