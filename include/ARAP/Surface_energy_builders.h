@@ -82,31 +82,6 @@ struct Weight_map_calculator
   }
 };
 
-/// \brief The weights CGAL's `Surface_mesh_deformation` uses for each energy: per halfedge, half the
-/// sum of the two (clamped) opposite cotangents for spokes and SR-ARAP, the cotangent of the opposite
-/// angle in the halfedge's own triangle for spokes and rims.
-///
-/// `Surface_deformation_traits` takes its `Weight_calculator` from here.
-/// \tparam TriangleMesh the mesh type.
-/// \tparam EnergyTag the energy; every tag but `Spokes_and_rims_tag` gets the two-sided weight.
-template <class TriangleMesh, class EnergyTag>
-struct Default_weight_calculator
-{
-  /// `CGAL::Weights::Cotangent_weight`: half the sum of the cotangents of the two angles opposite the
-  /// halfedge's edge, each clamped below at 0 (one angle on a border edge).
-  typedef CGAL::Weights::Cotangent_weight<TriangleMesh> type;
-};
-
-/// \brief The weights of spokes and rims, as CGAL's `SPOKES_AND_RIMS`: one cotangent per halfedge.
-/// \tparam TriangleMesh the mesh type.
-template <class TriangleMesh>
-struct Default_weight_calculator<TriangleMesh, Spokes_and_rims_tag>
-{
-  /// `CGAL::Weights::Single_cotangent_weight`: the cotangent of the angle opposite the halfedge in its
-  /// own triangle, not clamped (negative at an obtuse angle); 0 for a border halfedge.
-  typedef CGAL::Weights::Single_cotangent_weight<TriangleMesh> type;
-};
-
 namespace internal {
 
 /// Readable point map handing weight calculators the rest positions: the stored rest position of the
@@ -187,6 +162,84 @@ Deformation_report check_cell_faces(const TriangleMesh& tm, const Region& region
   return Deformation_report::ok();
 }
 
+
+// What the cell builders below read: the mesh, the region, the rest positions as a point map for the
+// weight calculator, and the smoothness scale alpha * area.
+template <class TriangleMesh, class Region, class RestMap, class WeightCalculator>
+struct Surface_cell_context
+{
+  const TriangleMesh& tm;
+  const Region& region;
+  RestMap rest_map;
+  const WeightCalculator& weight;
+  double smoothness_scale;
+
+  double weight_of(typename boost::graph_traits<TriangleMesh>::halfedge_descriptor h) const
+  {
+    return static_cast<double>(weight(h, tm, rest_map));
+  }
+};
+
+// The cells of each energy, one overload per tag: a tag without one does not compile. Each appends
+// the terms of cell c (and its smoothness neighbours) to `terms`; the caller closes the cell.
+
+// Spokes: every halfedge h = (j -> i) at vertex i gives the edge (i, j) with weight w(h). Returns the
+// number of edges at i.
+template <class Context>
+std::size_t add_surface_cell(Spokes_tag, const Context& cell, std::size_t c, Energy_terms& terms)
+{
+  std::size_t degree = 0;
+  for(auto h : CGAL::halfedges_around_target((*cell.region.points)[c], cell.tm))
+  {
+    terms.edges.push_back(Weighted_edge{std::uint32_t(c), cell.region.local(source(h, cell.tm)), cell.weight_of(h)});
+    ++degree;
+  }
+  return degree;
+}
+
+// Spokes and rims: every halfedge g = (s -> t) of every triangle around i gives the edge (t, s) with
+// weight w(g).
+template <class Context>
+void add_surface_cell(Spokes_and_rims_tag, const Context& cell, std::size_t c, Energy_terms& terms)
+{
+  for(auto h : CGAL::halfedges_around_target((*cell.region.points)[c], cell.tm))
+  {
+    if(CGAL::is_border(h, cell.tm))
+      continue;
+    for(auto g : CGAL::halfedges_around_face(h, cell.tm))
+      terms.edges.push_back(
+        Weighted_edge{cell.region.local(target(g, cell.tm)), cell.region.local(source(g, cell.tm)), cell.weight_of(g)});
+  }
+}
+
+// SR-ARAP: spokes, and as CGAL's SRE_ARAP every cell j adjacent to i is a smoothness neighbour of
+// weight alpha * area / (number of edges at i).
+template <class Context>
+void add_surface_cell(SR_ARAP_tag, const Context& cell, std::size_t c, Energy_terms& terms)
+{
+  const std::size_t degree = add_surface_cell(Spokes_tag(), cell, c, terms);
+  for(auto h : CGAL::halfedges_around_target((*cell.region.points)[c], cell.tm))
+  {
+    const std::uint32_t j = cell.region.local(source(h, cell.tm));
+    if(j < cell.region.num_cells)
+      terms.neighbors.push_back(Cell_neighbor{j, cell.smoothness_scale / double(degree)});
+  }
+  terms.neighbor_offsets.push_back(terms.neighbors.size());
+}
+
+// How many terms a halfedge around a cell's vertex gives, to reserve the arrays exactly.
+template <class Tag, class TriangleMesh>
+std::size_t terms_of_halfedge(Tag, typename boost::graph_traits<TriangleMesh>::halfedge_descriptor, const TriangleMesh&)
+{
+  return 1;
+}
+template <class TriangleMesh>
+std::size_t terms_of_halfedge(Spokes_and_rims_tag, typename boost::graph_traits<TriangleMesh>::halfedge_descriptor h,
+                              const TriangleMesh& tm)
+{
+  return CGAL::is_border(h, tm) ? 0 : 3;
+}
+
 } // namespace internal
 
 /// \brief Total area of a triangle mesh, as CGAL's SRE_ARAP scales its smoothness term.
@@ -232,7 +285,8 @@ double surface_area(const TriangleMesh& tm, const VertexPointMap& vpm)
 ///
 /// The weights w are those of `weight`, called with a point map of the rest positions: `region.rest`
 /// for the region's points, `vpm` for any other vertex.
-/// \tparam EnergyTag `Spokes_tag`, `Spokes_and_rims_tag` or `SR_ARAP_tag`; any other tag builds spokes.
+/// \tparam EnergyTag `Spokes_tag`, `Spokes_and_rims_tag` or `SR_ARAP_tag`; a tag without a cell builder
+/// (`internal::add_surface_cell`) does not compile.
 /// \tparam TriangleMesh a model of CGAL's `FaceGraph`.
 /// \tparam Region a type with the members `points` (a pointer to the `std::vector` of the vertices of
 /// the dense points), `num_cells` (the first `num_cells` points are the cells), `rest` (a pointer to a
@@ -261,15 +315,16 @@ Deformation_report build_surface_energy(const TriangleMesh& tm, const Region& re
                                         const WeightCalculator& weight, double alpha, double area, Energy_terms& terms)
 {
   typedef typename boost::graph_traits<TriangleMesh>::halfedge_descriptor halfedge_descriptor;
+  static_assert(EnergyTag::family == Energy_family::surface, "build_surface_energy() takes a surface energy tag");
   if(Deformation_report r = internal::check_cell_faces(tm, region); !r)
     return r;
 
-  internal::Rest_point_map<TriangleMesh, VertexPointMap, decltype(region.local)> rest_map{region.rest, vpm,
-                                                                                           region.local};
+  typedef internal::Rest_point_map<TriangleMesh, VertexPointMap, decltype(region.local)> Rest_map;
+  const internal::Surface_cell_context<TriangleMesh, Region, Rest_map, WeightCalculator> cell{
+    tm, region, Rest_map{region.rest, vpm, region.local}, weight, alpha * area};
   terms = Energy_terms();
   terms.num_points = region.points->size();
-  constexpr bool smooth = std::is_same<EnergyTag, SR_ARAP_tag>::value;
-  if(smooth)
+  if(EnergyTag::smooth_rotations)
     terms.neighbor_offsets.push_back(0);
   // The exact sizes first: grown by doubling, the largest arrays of the preprocessing would be copied
   // into fresh memory several times, and a page's first touch is most of their cost.
@@ -277,10 +332,10 @@ Deformation_report build_surface_energy(const TriangleMesh& tm, const Region& re
     std::size_t edges = 0;
     for(std::size_t c = 0; c < region.num_cells; ++c)
       for(halfedge_descriptor h : CGAL::halfedges_around_target((*region.points)[c], tm))
-        edges += std::is_same<EnergyTag, Spokes_and_rims_tag>::value ? (CGAL::is_border(h, tm) ? 0 : 3) : 1;
+        edges += internal::terms_of_halfedge(EnergyTag(), h, tm);
     terms.edges.reserve(edges);
     terms.cell_offsets.reserve(region.num_cells + 1);
-    if(smooth)
+    if(EnergyTag::smooth_rotations)
     {
       terms.neighbors.reserve(edges);
       terms.neighbor_offsets.reserve(region.num_cells + 1);
@@ -289,38 +344,7 @@ Deformation_report build_surface_energy(const TriangleMesh& tm, const Region& re
 
   for(std::size_t c = 0; c < region.num_cells; ++c)
   {
-    const auto v = (*region.points)[c];
-    if constexpr(std::is_same<EnergyTag, Spokes_and_rims_tag>::value)
-    {
-      for(halfedge_descriptor h : CGAL::halfedges_around_target(v, tm))
-      {
-        if(CGAL::is_border(h, tm))
-          continue;
-        for(halfedge_descriptor g : CGAL::halfedges_around_face(h, tm))
-          terms.edges.push_back(Weighted_edge{region.local(target(g, tm)), region.local(source(g, tm)),
-                                              static_cast<double>(weight(g, tm, rest_map))});
-      }
-    }
-    else
-    {
-      std::size_t degree = 0;
-      for(halfedge_descriptor h : CGAL::halfedges_around_target(v, tm))
-      {
-        terms.edges.push_back(Weighted_edge{std::uint32_t(c), region.local(source(h, tm)),
-                                            static_cast<double>(weight(h, tm, rest_map))});
-        ++degree;
-      }
-      if constexpr(smooth)
-      {
-        for(halfedge_descriptor h : CGAL::halfedges_around_target(v, tm))
-        {
-          const std::uint32_t j = region.local(source(h, tm));
-          if(j < region.num_cells)
-            terms.neighbors.push_back(Cell_neighbor{j, alpha * area / double(degree)});
-        }
-        terms.neighbor_offsets.push_back(terms.neighbors.size());
-      }
-    }
+    internal::add_surface_cell(EnergyTag(), cell, c, terms);
     terms.close_cell();
   }
   return Deformation_report::ok();

@@ -182,6 +182,90 @@ inline int local_position(const std::array<std::uint32_t, 4>& tet, std::uint32_t
   return -1;
 }
 
+
+// The cells of each volume energy, one overload per tag: a tag without one does not compile.
+
+// One cell per region tetrahedron: its six edges.
+inline void add_tet_cells(Tet_elements_tag, const Tet_region& region, const std::vector<std::array<double, 6>>& weights,
+                          double, Energy_terms& terms)
+{
+  for(std::size_t t = 0; t < region.tets.size(); ++t)
+  {
+    const auto& v = region.tets[t];
+    for(int e = 0; e < 6; ++e)
+      terms.edges.push_back(Weighted_edge{v[std::size_t(tet_edge_vertices[e][0])],
+                                          v[std::size_t(tet_edge_vertices[e][1])], weights[t][std::size_t(e)]});
+    terms.close_cell();
+  }
+}
+
+// One cell per vertex cell of the region: with `rims` every edge of every tetrahedron around it, else
+// one edge per neighbour with the summed weights; with `smooth` its neighbouring vertex cells as
+// smoothness neighbours, weight smoothness_scale / (number of neighbours).
+template <bool rims, bool smooth>
+void add_tet_vertex_cells(const Tet_region& region, const std::vector<std::array<double, 6>>& weights,
+                          double smoothness_scale, Energy_terms& terms)
+{
+  if(smooth)
+    terms.neighbor_offsets.push_back(0);
+  std::vector<std::pair<std::uint32_t, double>> spokes; // neighbour, summed weight: a vertex has ~15
+  for(std::size_t c = 0; c < region.num_vertex_cells; ++c)
+  {
+    const std::uint32_t i = static_cast<std::uint32_t>(c);
+    spokes.clear();
+    for(std::size_t k = region.incident_offsets[c]; k < region.incident_offsets[c + 1]; ++k)
+    {
+      const std::uint32_t t = region.incident[k];
+      const auto& v = region.tets[t];
+      if constexpr(rims)
+        for(int e = 0; e < 6; ++e)
+          terms.edges.push_back(Weighted_edge{v[std::size_t(tet_edge_vertices[e][0])],
+                                              v[std::size_t(tet_edge_vertices[e][1])], weights[t][std::size_t(e)]});
+      const int a = local_position(v, i);
+      for(int b = 0; b < 4; ++b)
+      {
+        if(b == a)
+          continue;
+        const double w = weights[t][std::size_t(tet_edge_index(a, b))];
+        auto it = std::find_if(spokes.begin(), spokes.end(), [&](const auto& s) { return s.first == v[std::size_t(b)]; });
+        if(it == spokes.end())
+          spokes.emplace_back(v[std::size_t(b)], w);
+        else
+          it->second += w;
+      }
+    }
+    if constexpr(!rims)
+      for(const auto& s : spokes)
+        terms.edges.push_back(Weighted_edge{i, s.first, s.second});
+    if constexpr(smooth)
+    {
+      for(const auto& s : spokes)
+        if(s.first < region.num_vertex_cells)
+          terms.neighbors.push_back(Cell_neighbor{s.first, smoothness_scale / double(spokes.size())});
+      terms.neighbor_offsets.push_back(terms.neighbors.size());
+    }
+    terms.close_cell();
+  }
+}
+
+inline void add_tet_cells(Tet_spokes_tag, const Tet_region& region, const std::vector<std::array<double, 6>>& weights,
+                          double, Energy_terms& terms)
+{
+  add_tet_vertex_cells<false, false>(region, weights, 0.0, terms);
+}
+
+inline void add_tet_cells(Tet_spokes_and_rims_tag, const Tet_region& region,
+                          const std::vector<std::array<double, 6>>& weights, double, Energy_terms& terms)
+{
+  add_tet_vertex_cells<true, false>(region, weights, 0.0, terms);
+}
+
+inline void add_tet_cells(Tet_SR_ARAP_tag, const Tet_region& region, const std::vector<std::array<double, 6>>& weights,
+                          double smoothness_scale, Energy_terms& terms)
+{
+  add_tet_vertex_cells<true, true>(region, weights, smoothness_scale, terms);
+}
+
 } // namespace internal
 
 /// \brief Builds the terms of a volume energy over `region`; fails with `degenerate_element` on a zero-volume
@@ -200,7 +284,7 @@ inline int local_position(const std::array<std::uint32_t, 4>& tet, std::uint32_t
 ///   cell i, weight `alpha * volume / (number of neighbours of i)` (doc/volume.md explains the scale).
 ///
 /// \tparam EnergyTag `Tet_spokes_tag`, `Tet_spokes_and_rims_tag`, `Tet_elements_tag` or
-/// `Tet_SR_ARAP_tag`; any other tag builds tet spokes.
+/// `Tet_SR_ARAP_tag`; a tag without a cell builder (`internal::add_tet_cells`) does not compile.
 /// \param region the points, their rest positions, the region tetrahedra and, for vertex cells, the
 /// tetrahedra around each cell.
 /// \param alpha the weight of the smoothness term (`Tet_SR_ARAP_tag` only; ignored otherwise).
@@ -214,71 +298,15 @@ inline int local_position(const std::array<std::uint32_t, 4>& tet, std::uint32_t
 template <class EnergyTag>
 Deformation_report build_tet_energy(const Tet_region& region, double alpha, double volume, Energy_terms& terms)
 {
+  static_assert(EnergyTag::family == Energy_family::volume, "build_tet_energy() takes a volume energy tag");
   std::vector<std::array<double, 6>> weights;
   if(Deformation_report r = internal::tet_weights(region, weights); !r)
     return r;
 
   terms = Energy_terms();
   terms.num_points = region.num_points;
-  constexpr bool smooth = std::is_same<EnergyTag, Tet_SR_ARAP_tag>::value;
-  constexpr bool rims = smooth || std::is_same<EnergyTag, Tet_spokes_and_rims_tag>::value;
-
-  if constexpr(std::is_same<EnergyTag, Tet_elements_tag>::value)
-  {
-    for(std::size_t t = 0; t < region.tets.size(); ++t)
-    {
-      const auto& v = region.tets[t];
-      for(int e = 0; e < 6; ++e)
-        terms.edges.push_back(Weighted_edge{v[std::size_t(tet_edge_vertices[e][0])],
-                                            v[std::size_t(tet_edge_vertices[e][1])], weights[t][std::size_t(e)]});
-      terms.close_cell();
-    }
-    return Deformation_report::ok();
-  }
-  else
-  {
-    if(smooth)
-      terms.neighbor_offsets.push_back(0);
-    std::vector<std::pair<std::uint32_t, double>> spokes; // neighbour, summed weight: a vertex has ~15
-    for(std::size_t c = 0; c < region.num_vertex_cells; ++c)
-    {
-      const std::uint32_t i = static_cast<std::uint32_t>(c);
-      spokes.clear();
-      for(std::size_t k = region.incident_offsets[c]; k < region.incident_offsets[c + 1]; ++k)
-      {
-        const std::uint32_t t = region.incident[k];
-        const auto& v = region.tets[t];
-        if constexpr(rims)
-          for(int e = 0; e < 6; ++e)
-            terms.edges.push_back(Weighted_edge{v[std::size_t(tet_edge_vertices[e][0])],
-                                                v[std::size_t(tet_edge_vertices[e][1])], weights[t][std::size_t(e)]});
-        const int a = internal::local_position(v, i);
-        for(int b = 0; b < 4; ++b)
-        {
-          if(b == a)
-            continue;
-          const double w = weights[t][std::size_t(tet_edge_index(a, b))];
-          auto it = std::find_if(spokes.begin(), spokes.end(), [&](const auto& s) { return s.first == v[std::size_t(b)]; });
-          if(it == spokes.end())
-            spokes.emplace_back(v[std::size_t(b)], w);
-          else
-            it->second += w;
-        }
-      }
-      if constexpr(!rims)
-        for(const auto& s : spokes)
-          terms.edges.push_back(Weighted_edge{i, s.first, s.second});
-      if constexpr(smooth)
-      {
-        for(const auto& s : spokes)
-          if(s.first < region.num_vertex_cells)
-            terms.neighbors.push_back(Cell_neighbor{s.first, alpha * volume / double(spokes.size())});
-        terms.neighbor_offsets.push_back(terms.neighbors.size());
-      }
-      terms.close_cell();
-    }
-    return Deformation_report::ok();
-  }
+  internal::add_tet_cells(EnergyTag(), region, weights, alpha * volume, terms);
+  return Deformation_report::ok();
 }
 
 } // namespace ARAP
