@@ -178,9 +178,7 @@ public:
   /// The same Newton steps, run on four cells side by side in vector registers when the compiler has
   /// vector extensions (GCC, Clang): two SSE2 operations per step of the four cells without `-mavx`,
   /// one with it; on x86-64 a copy compiled for AVX2 with FMA runs when the processor has them, even in
-  /// a program built for the baseline x86-64 (internal/Instruction_set.h). On the Botsch08 plane's
-  /// covariances that takes 70 ns a cell with SSE2 against 140 ns one cell after the other, and 45 ns
-  /// with AVX2. A cell stops changing once it has
+  /// a program built for the baseline x86-64 (internal/Instruction_set.h). A cell stops changing once it has
   /// converged, so its rotation does not depend on the cells it was grouped with: callers may split
   /// the cells among threads anyhow. The rotations equal `compute_close_rotation_from()`'s up to
   /// rounding. Cells whose steps do not converge take `compute_close_rotation()`.

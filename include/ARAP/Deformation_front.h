@@ -48,20 +48,23 @@ namespace ARAP {
 /// called after the region grew, which lists a key per rotation cell (a cell keeps its rotation
 /// while its key stays in the region) and returns the number of possible keys; and
 /// `Deformation_report build_terms(Energy_terms& terms)`, the energy of the region.
-/// \tparam VertexDescriptor the front's vertex descriptor.
-/// \tparam VertexPointMap the front's vertex point map.
-/// \tparam ClosestRotationTraits the local step's closest rotation, a model of CGAL's
-/// `DeformationClosestRotationTraits_3`.
-/// \tparam EnergyTag the energy (`Energy_list.h`): its `cells` decide whether the region has an outer
-/// ring, its `smooth_rotations` whether alpha changes the factorization.
-template <class Front, class VertexDescriptor, class VertexPointMap, class ClosestRotationTraits, class EnergyTag>
+/// \tparam FrontTypes the front's types: `vertex_descriptor`, `Vertex_point_map`,
+/// `Deformation_traits` (whose `Closest_rotation_traits` is the local step's closest rotation, a
+/// model of CGAL's `DeformationClosestRotationTraits_3`) and `Energy_tag` (`Energy_list.h`: its
+/// `cells` decide whether the region has an outer ring, its `smooth_rotations` whether alpha changes
+/// the factorization).
+template <class Front, class FrontTypes>
 class Deformation_front
 {
+  typedef typename FrontTypes::Vertex_point_map VertexPointMap;
+  typedef typename FrontTypes::Energy_tag EnergyTag;
+
 public:
   /// \name Types
   /// @{
-  typedef Local_global_solver<ClosestRotationTraits> Solver;                  ///< the solver used
-  typedef VertexDescriptor vertex_descriptor;                                 ///< a vertex
+  /// the solver used
+  typedef Local_global_solver<typename FrontTypes::Deformation_traits::Closest_rotation_traits> Solver;
+  typedef typename FrontTypes::vertex_descriptor vertex_descriptor;            ///< a vertex
   typedef typename boost::property_traits<VertexPointMap>::value_type Point; ///< a position
   typedef std::vector<vertex_descriptor> Roi_vertex_range;                   ///< the ROI, in insertion order
   /// @}

@@ -59,6 +59,7 @@ struct Surface_deformation_types
   typedef typename CGAL::Default::Get<Traits, Surface_deformation_traits<TriangleMesh, EnergyTag>>::type
     Deformation_traits;
   typedef typename boost::graph_traits<TriangleMesh>::vertex_descriptor vertex_descriptor;
+  typedef EnergyTag Energy_tag;
 };
 
 } // namespace internal
@@ -85,19 +86,12 @@ struct Surface_deformation_types
 template <class TriangleMesh, class EnergyTag = Spokes_and_rims_tag, class VertexPointMap = CGAL::Default,
           class Traits = CGAL::Default>
 class Surface_deformation_3
-  : public Deformation_front<
-      Surface_deformation_3<TriangleMesh, EnergyTag, VertexPointMap, Traits>,
-      typename internal::Surface_deformation_types<TriangleMesh, EnergyTag, VertexPointMap, Traits>::vertex_descriptor,
-      typename internal::Surface_deformation_types<TriangleMesh, EnergyTag, VertexPointMap, Traits>::Vertex_point_map,
-      typename internal::Surface_deformation_types<TriangleMesh, EnergyTag, VertexPointMap,
-                                                   Traits>::Deformation_traits::Closest_rotation_traits,
-      EnergyTag>
+  : public Deformation_front<Surface_deformation_3<TriangleMesh, EnergyTag, VertexPointMap, Traits>,
+                             internal::Surface_deformation_types<TriangleMesh, EnergyTag, VertexPointMap, Traits>>
 {
   static_assert(EnergyTag::family == Energy_family::surface, "Surface_deformation_3 takes a surface energy tag");
   typedef internal::Surface_deformation_types<TriangleMesh, EnergyTag, VertexPointMap, Traits> Types;
-  typedef Deformation_front<Surface_deformation_3, typename Types::vertex_descriptor, typename Types::Vertex_point_map,
-                            typename Types::Deformation_traits::Closest_rotation_traits, EnergyTag>
-    Base;
+  typedef Deformation_front<Surface_deformation_3, Types> Base;
   friend Base;
 
 public:

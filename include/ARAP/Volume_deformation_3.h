@@ -57,6 +57,7 @@ struct Volume_deformation_types
   typedef typename CGAL::Default::Get<Traits, Volume_deformation_traits<TetrahedralMesh, EnergyTag>>::type
     Deformation_traits;
   typedef typename Mesh_traits::vertex_descriptor vertex_descriptor;
+  typedef EnergyTag Energy_tag;
 };
 
 } // namespace internal
@@ -81,20 +82,13 @@ struct Volume_deformation_types
 template <class TetrahedralMesh, class EnergyTag = Tet_spokes_and_rims_tag, class VertexPointMap = CGAL::Default,
           class Traits = CGAL::Default>
 class Volume_deformation_3
-  : public Deformation_front<
-      Volume_deformation_3<TetrahedralMesh, EnergyTag, VertexPointMap, Traits>,
-      typename internal::Volume_deformation_types<TetrahedralMesh, EnergyTag, VertexPointMap, Traits>::vertex_descriptor,
-      typename internal::Volume_deformation_types<TetrahedralMesh, EnergyTag, VertexPointMap, Traits>::Vertex_point_map,
-      typename internal::Volume_deformation_types<TetrahedralMesh, EnergyTag, VertexPointMap,
-                                                  Traits>::Deformation_traits::Closest_rotation_traits,
-      EnergyTag>
+  : public Deformation_front<Volume_deformation_3<TetrahedralMesh, EnergyTag, VertexPointMap, Traits>,
+                             internal::Volume_deformation_types<TetrahedralMesh, EnergyTag, VertexPointMap, Traits>>
 {
   static_assert(EnergyTag::family == Energy_family::volume, "Volume_deformation_3 takes a volume energy tag");
   typedef internal::Volume_deformation_types<TetrahedralMesh, EnergyTag, VertexPointMap, Traits> Types;
   typedef typename Types::Mesh_traits Mesh_traits;
-  typedef Deformation_front<Volume_deformation_3, typename Types::vertex_descriptor, typename Types::Vertex_point_map,
-                            typename Types::Deformation_traits::Closest_rotation_traits, EnergyTag>
-    Base;
+  typedef Deformation_front<Volume_deformation_3, Types> Base;
   friend Base;
 
 public:
