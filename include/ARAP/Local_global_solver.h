@@ -10,6 +10,7 @@
 #include <ARAP/Closest_rotation_traits_3.h>
 #include <ARAP/Deformation_status.h>
 #include <ARAP/Energy_terms.h>
+#include <ARAP/Solver_options.h>
 #include <ARAP/internal/Block_hessian.h>
 #include <ARAP/internal/Instruction_set.h>
 #include <ARAP/internal/Spd_factorization.h>
@@ -69,84 +70,6 @@ inline std::size_t& gauss_seidel_fits_first_bytes()
 }
 
 } // namespace internal
-
-/// \brief How the smoothness term of smooth-rotation energies reads the neighbours' rotations in a
-/// local step.
-enum class Smooth_rotation_update
-{
-  jacobi,      ///< neighbours' rotations of the previous iteration: order-independent, parallel
-  gauss_seidel ///< in place, in cell order: CGAL's SRE_ARAP (cells that do not read each other go together)
-};
-
-/// \brief How `Local_global_solver::run()` iterates.
-enum class Acceleration
-{
-  none,     ///< plain local-global rounds: CGAL's iteration, equal to it
-  anderson, ///< Anderson acceleration of the local-global map with an energy safeguard (Peng et al. 2018)
-  /// L-BFGS on the energy with the rotations minimised out, the Laplacian as its initial Hessian and a
-  /// backtracking line search (Liu, Bouaziz and Kavan 2017, "Quasi-Newton Methods for Real-time
-  /// Simulation of Hyperelastic Materials"). Energies with a smoothness term run `anderson` instead:
-  /// their rotations have no closed-form minimiser, so the energy's gradient is not at hand.
-  lbfgs,
-  /// `lbfgs` rounds that turn into Newton rounds on that energy once its exact Hessian (the Laplacian
-  /// minus the rotations' curvature, from each cell's singular values) is positive definite, with a
-  /// backtracking line search. A Newton round factors a matrix of 3x3 blocks over the free points
-  /// (on a 40k-vertex surface about fifteen times a plain round's factorization, and 25 times its
-  /// memory), so it pays where the other rounds crawl, as on flat surfaces bent out of their plane.
-  /// Energies with a smoothness term run `anderson` instead.
-  newton
-};
-
-/// \brief What `Local_global_solver::factor()` does with energy terms of negative weight.
-///
-/// Cotangent weights are negative at obtuse angles (spokes-and-rims on obtuse triangles; every volume
-/// energy at obtuse dihedral angles); the Laplacian usually stays positive definite, but a cell whose
-/// terms are not all non-negative has an energy that is not bounded below, so the iteration can fold
-/// it.
-enum class Negative_weights
-{
-  keep, ///< use the weights as the builder made them (CGAL's behaviour, and the default)
-  clamp ///< replace each negative term weight by 0 before factoring (robust, no longer CGAL-equal)
-};
-
-/// \brief The term weights `Local_global_solver::factor()` saw; `Local_global_solver::weights()`.
-struct Weight_summary
-{
-  std::size_t terms = 0;    ///< weighted-edge terms (an edge counts once per cell that has it)
-  std::size_t negative = 0; ///< terms whose weight the builder made negative
-  std::size_t clamped = 0;  ///< of those, set to 0 (`Negative_weights::clamp`)
-  double most_negative = 0; ///< the smallest weight, 0 if none is negative
-};
-
-/// \brief Options of `Local_global_solver`, with their defaults.
-struct Solver_options
-{
-  /// Plain rounds (CGAL's iteration) or Anderson-accelerated ones.
-  Acceleration acceleration = Acceleration::none;
-  /// Number of previous rounds Anderson acceleration combines.
-  unsigned anderson_depth = 5;
-  /// Number of previous steps L-BFGS keeps (`Acceleration::lbfgs`).
-  unsigned lbfgs_depth = 5;
-  /// Threads of the local step, the right-hand side and the triangular solves: 0 uses every core, 1
-  /// the calling thread.
-  /// The result does not depend on it.
-  unsigned threads = 0;
-  /// Update order of the smooth-rotation term (ignored by energies without one).
-  Smooth_rotation_update smooth_update = Smooth_rotation_update::jacobi;
-  /// What `factor()` does with negative term weights; read by `factor()` only.
-  Negative_weights negative_weights = Negative_weights::keep;
-};
-
-/// \brief What `Local_global_solver::run()` did.
-struct Run_report
-{
-  unsigned iterations = 0;          ///< local-global rounds run
-  bool converged = false;           ///< the relative-energy stopping rule was met
-  unsigned fallbacks = 0;           ///< accelerated rounds whose step was rejected for the plain one
-  unsigned newton_rounds = 0;       ///< rounds that took a Newton step (`Acceleration::newton`)
-  std::vector<double> energy_trace; ///< full energy after each round (when requested)
-  Deformation_report status;        ///< failure reason; on failure the state passed in is unchanged
-};
 
 /// \ingroup PkgARAPRef
 /// \brief Alternating minimisation of an `Energy_terms` energy.

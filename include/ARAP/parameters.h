@@ -12,7 +12,7 @@
 /// `ARAP::parameters::tolerance(1e-6, CGAL::parameters::vertex_point_map(vpm))`, and a pack started
 /// here takes CGAL's member functions, e.g. `ARAP::parameters::tolerance(1e-6).number_of_iterations(50)`.
 
-#include <ARAP/Local_global_solver.h>
+#include <ARAP/Solver_options.h>
 
 #include <CGAL/Named_function_parameters.h>
 
