@@ -43,8 +43,8 @@ inline void advise_huge_pages(void* p, std::size_t bytes) noexcept
 /// offered to the kernel as transparent huge pages.
 ///
 /// Both are about the first touch of memory, which dominates the preprocessing of large meshes on
-/// virtual machines (about 13 us per 4 KiB page fault measured on one, against microseconds for the
-/// arithmetic written there): a zero-filling `resize()` touches every page on one thread before the
+/// virtual machines, where a page fault costs more than the arithmetic that fills the page (see
+/// doc/benchmarks.md): a zero-filling `resize()` touches every page on one thread before the
 /// parallel factorization writes it again, and a huge page takes one fault instead of 512. Where
 /// huge pages are disabled (`never`), `madvise` fails harmlessly and the pages are ordinary ones.
 template <class T>
