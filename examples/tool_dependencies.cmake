@@ -1,17 +1,28 @@
-# What a translation unit containing examples/arap_deform.cpp links and defines: the tool itself, and
-# the fuzz target that runs its input path in process (test/fuzz.cmake).
+# What a target built from the sources of arap_deform links and defines: the tool itself, and the
+# fuzz target that runs its input path in process (test/fuzz.cmake).
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json QUIET)
+if(NOT nlohmann_json_FOUND)
+  message(FATAL_ERROR "arap_deform needs nlohmann-json (the header-only JSON library that writes --stats): "
+                      "install Debian's nlohmann-json3-dev (scripts/install_dependencies.sh), or configure with "
+                      "-DARAP_BUILD_EXAMPLES=OFF")
+endif()
+
+# Every source but main.cpp, which only calls arap_deform_main() (examples/arap_deform/main.h).
+set(ARAP_DEFORM_SOURCE_DIR ${CMAKE_CURRENT_LIST_DIR}/arap_deform)
+set(ARAP_DEFORM_SOURCES
+    ${ARAP_DEFORM_SOURCE_DIR}/tool.cpp ${ARAP_DEFORM_SOURCE_DIR}/options.cpp ${ARAP_DEFORM_SOURCE_DIR}/input.cpp
+    ${ARAP_DEFORM_SOURCE_DIR}/output.cpp ${ARAP_DEFORM_SOURCE_DIR}/progress.cpp ${ARAP_DEFORM_SOURCE_DIR}/report.cpp
+    ${ARAP_DEFORM_SOURCE_DIR}/stats.cpp ${ARAP_DEFORM_SOURCE_DIR}/run_surface.cpp
+    ${ARAP_DEFORM_SOURCE_DIR}/run_volume.cpp)
 
 function(arap_use_tool_dependencies target)
-  target_link_libraries(${target} PRIVATE ARAP::ARAP CLI11::CLI11)
+  target_sources(${target} PRIVATE ${ARAP_DEFORM_SOURCES})
+  target_include_directories(${target} PRIVATE ${ARAP_DEFORM_SOURCE_DIR})
+  target_link_libraries(${target} PRIVATE ARAP::ARAP CLI11::CLI11 nlohmann_json::nlohmann_json)
   # The default run (no argument) deforms the bundled cactus, found through the source tree.
   target_compile_definitions(${target} PRIVATE ARAP_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
                                                 ARAP_VERSION="${PROJECT_VERSION}")
-  if(nlohmann_json_FOUND)
-    target_link_libraries(${target} PRIVATE nlohmann_json::nlohmann_json)
-    target_compile_definitions(${target} PRIVATE ARAP_TOOL_WITH_NLOHMANN_JSON)
-  endif()
   # The tet-* energies tetrahedralize with TetGen (AGPL): only when ARAP::TetGen_support exists; without
   # it they exit with a "no TetGen support" usage error.
   if(TARGET ARAP::TetGen_support)

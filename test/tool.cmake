@@ -4,16 +4,12 @@ if(NOT TARGET arap_deform)
   return()
 endif()
 
-# The helpers that need no CGAL (atomic output, JSON, strict OFF/OBJ reading), tested directly.
-find_package(nlohmann_json QUIET)
+# The headers that need no CGAL (atomic output, JSON text, strict OFF/PLY/OBJ reading), tested directly.
 add_executable(test_arap_deform_io ${CMAKE_CURRENT_LIST_DIR}/tool/test_arap_deform_io.cpp)
-target_include_directories(test_arap_deform_io PRIVATE ${PROJECT_SOURCE_DIR}/examples)
-target_link_libraries(test_arap_deform_io PRIVATE ARAP_warnings GTest::gtest GTest::gtest_main)
+target_include_directories(test_arap_deform_io PRIVATE ${PROJECT_SOURCE_DIR}/examples/arap_deform)
+target_link_libraries(test_arap_deform_io PRIVATE ARAP_warnings GTest::gtest GTest::gtest_main
+                                                  nlohmann_json::nlohmann_json)
 target_compile_features(test_arap_deform_io PRIVATE cxx_std_17)
-if(nlohmann_json_FOUND)
-  target_link_libraries(test_arap_deform_io PRIVATE nlohmann_json::nlohmann_json)
-  target_compile_definitions(test_arap_deform_io PRIVATE ARAP_TOOL_WITH_NLOHMANN_JSON)
-endif()
 gtest_discover_tests(test_arap_deform_io TEST_PREFIX "tool_io." DISCOVERY_TIMEOUT 60
                      PROPERTIES LABELS tool TIMEOUT 300)
 

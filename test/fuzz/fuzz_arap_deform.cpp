@@ -2,7 +2,8 @@
 // SPDX-License-Identifier: LGPL-3.0-or-later
 
 // libFuzzer target: the whole input path of arap_deform (reading, checking, preprocessing, a few
-// iterations, writing), run in process through arap_deform_main().
+// iterations, writing), run in process through arap_deform_main(); linked with the tool's sources
+// (arap_use_tool_dependencies() in examples/tool_dependencies.cmake).
 //
 // Input: a first line "<format> <energy>" (format off, obj, ply or stl; energy one of the tool's; an
 // unknown word falls back to off / spokes-and-rims), then the mesh file, then a line "%%sel" and
@@ -13,8 +14,9 @@
 // failure the output files that existed before are byte for byte as they were; on success the
 // deformed mesh has the input's vertex count and only finite coordinates.
 
-#define ARAP_DEFORM_NO_MAIN
-#include "../../examples/arap_deform.cpp"
+#include "energies.h"
+#include "input.h"
+#include "main.h"
 
 #include <CGAL/IO/OFF.h>
 
@@ -31,6 +33,8 @@
 #include <unistd.h>
 
 namespace {
+
+using arap_tool::Point;
 
 struct Fuzz_case
 {
@@ -65,7 +69,7 @@ Fuzz_case parse_case(const std::uint8_t* data, std::size_t size)
   header >> format >> energy;
   if(format == "off" || format == "obj" || format == "ply" || format == "stl")
     c.format = format;
-  if(find_energy(energy))
+  if(arap_tool::find_energy(energy))
     c.energy = energy;
   text.erase(0, eol == std::string::npos ? text.size() : eol + 1);
   c.mesh = cut_at(text, "%%sel");
@@ -168,7 +172,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if(!CGAL::IO::read_OFF(in, points, polygons))
     fail("the output is not a readable OFF file", c);
   std::vector<Point> input_points;
-  read_mesh(mesh, input_points); // the tool's own reader, which accepted this file a moment ago
+  arap_tool::read_mesh(mesh, input_points); // the tool's own reader, which accepted this file a moment ago
   const std::size_t input_vertices = input_points.size();
   if(points.size() != input_vertices)
     fail("the output has " + std::to_string(points.size()) + " vertices, the input " +

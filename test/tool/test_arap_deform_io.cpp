@@ -1,10 +1,12 @@
 // Copyright (c) 2026 The ARAP project.
 // SPDX-License-Identifier: LGPL-3.0-or-later
 
-// The CGAL-free helpers of arap_deform: all-or-nothing output, the JSON statistics (both writers),
-// and the strict OFF/OBJ reading that names what CGAL's readers let through.
+// The CGAL-free helpers of arap_deform: all-or-nothing output, the JSON text of the statistics, and
+// the strict OFF/OBJ reading that names what CGAL's readers let through.
 
-#include "arap_deform_io.h"
+#include "atomic_output.h"
+#include "check_ply_obj.h"
+#include "json_text.h"
 
 #include <gtest/gtest.h>
 
@@ -140,80 +142,26 @@ TEST_F(AtomicOutput, RenameOntoADirectoryFailsAndCleansUp)
   EXPECT_EQ(entries(), 1u);
 }
 
-arap_tool::Stats sample_stats()
+// What the record guarantees beyond nlohmann's defaults: valid JSON whatever bytes a path holds,
+// null for what is not a finite number, the keys in the order they were set.
+TEST(StatsJson, ValidJsonInTheRecordsOrder)
 {
-  arap_tool::Stats s;
-  s.set("text", std::string("quote \" backslash \\ newline \n tab \t bell \a"));
-  s.set("utf8", std::string("d\xC3\xA9j\xC3\xA0 \xE2\x82\xAC"));
-  s.set("not_utf8",
-        std::string("bad \xFF byte, overlong \xC0\xAF, surrogate \xED\xA0\x80, emoji \xF0\x9F\x98\x80, cut \xE2\x82"));
-  s.set("count", std::size_t(5261));
-  s.set("negative", -3);
-  s.set("flag", true);
-  s.set("off", false);
-  s.set("nothing", nullptr);
-  s.set("third", 1.0 / 3.0);
-  s.set("tiny", 4.9406564584124654e-324);
-  s.set("huge", 1.7976931348623157e308);
-  s.set("nan", std::numeric_limits<double>::quiet_NaN());
-  s.set("inf", -std::numeric_limits<double>::infinity());
-  s.set("trace", std::vector<double>{0.1, std::numeric_limits<double>::quiet_NaN(), 2.5e-17});
-  s.set("empty", std::vector<double>{});
-  return s;
-}
-
-TEST(StatsJson, HandWrittenText)
-{
-  const std::string text = arap_tool::json_text_by_hand(sample_stats());
-  EXPECT_NE(text.find("\"text\": \"quote \\\" backslash \\\\ newline \\n tab \\t bell \\u0007\""), std::string::npos)
-    << text;
-  EXPECT_NE(text.find("\"utf8\": \"d\xC3\xA9j\xC3\xA0 \xE2\x82\xAC\""), std::string::npos);
+  arap_tool::Stats s = arap_tool::Stats::object();
+  s["text"] = "quote \" backslash \\ newline \n";
+  s["not_utf8"] = std::string("bad \xFF byte, cut \xE2\x82");
+  s["nan"] = std::numeric_limits<double>::quiet_NaN();
+  s["trace"] = std::vector<double>{0.1, -std::numeric_limits<double>::infinity()};
+  s["count"] = std::size_t(5261);
+  const std::string text = arap_tool::json_text(s);
   const std::string fffd = "\xEF\xBF\xBD";
-  EXPECT_NE(text.find("\"not_utf8\": \"bad " + fffd + " byte, overlong " + fffd + fffd + ", surrogate " + fffd + fffd +
-                      fffd + ", emoji \xF0\x9F\x98\x80, cut " + fffd + "\""),
-            std::string::npos)
-    << text;
-  EXPECT_NE(text.find("\"count\": 5261"), std::string::npos);
-  EXPECT_NE(text.find("\"negative\": -3"), std::string::npos);
-  EXPECT_NE(text.find("\"flag\": true"), std::string::npos);
-  EXPECT_NE(text.find("\"off\": false"), std::string::npos);
-  EXPECT_NE(text.find("\"nothing\": null"), std::string::npos);
-  EXPECT_NE(text.find("\"nan\": null"), std::string::npos);
-  EXPECT_NE(text.find("\"inf\": null"), std::string::npos);
-  EXPECT_NE(text.find("\"trace\": [0.10000000000000001, null, 2.4999999999999999e-17]"), std::string::npos) << text;
-  EXPECT_NE(text.find("\"empty\": []"), std::string::npos);
-  EXPECT_LT(text.find("\"text\""), text.find("\"empty\"")) << "keys keep their order";
-  EXPECT_EQ(text.find("nan\""), text.find("\"nan\"") + 1) << "no bare nan";
-  EXPECT_EQ(arap_tool::json_text_by_hand(arap_tool::Stats()), "{}\n");
+  EXPECT_NE(text.find("\"not_utf8\": \"bad " + fffd + " byte, cut " + fffd + "\""), std::string::npos) << text;
+  EXPECT_NE(text.find("\"nan\": null"), std::string::npos) << text;
+  const nlohmann::ordered_json back = nlohmann::ordered_json::parse(text);
+  EXPECT_TRUE(back["trace"][1].is_null());
+  EXPECT_EQ(back["trace"][0].get<double>(), 0.1);
+  EXPECT_EQ(back.begin().key(), "text");
+  EXPECT_EQ(text.back(), '\n');
 }
-
-TEST(StatsJson, SetReplacesAKeyAndKeepsItsPlace)
-{
-  arap_tool::Stats s;
-  s.set("a", 1);
-  s.set("b", 2);
-  s.set("a", 3.5);
-  EXPECT_EQ(arap_tool::json_text_by_hand(s), "{\n  \"a\": 3.5,\n  \"b\": 2\n}\n");
-}
-
-#if defined(ARAP_TOOL_WITH_NLOHMANN_JSON)
-TEST(StatsJson, BothWritersSayTheSame)
-{
-  const arap_tool::Stats s = sample_stats();
-  const nlohmann::ordered_json by_hand = nlohmann::ordered_json::parse(arap_tool::json_text_by_hand(s));
-  const nlohmann::ordered_json library = nlohmann::ordered_json::parse(arap_tool::json_text_nlohmann(s));
-  EXPECT_EQ(by_hand, library);
-  EXPECT_EQ(by_hand.dump(), library.dump());
-  EXPECT_EQ(by_hand["third"].get<double>(), 1.0 / 3.0);
-  EXPECT_EQ(by_hand["tiny"].get<double>(), 4.9406564584124654e-324);
-  EXPECT_EQ(by_hand["huge"].get<double>(), 1.7976931348623157e308);
-  EXPECT_TRUE(by_hand["nan"].is_null());
-  EXPECT_TRUE(by_hand["trace"][1].is_null());
-  EXPECT_TRUE(by_hand["count"].is_number_integer());
-  EXPECT_TRUE(by_hand["flag"].is_boolean());
-  EXPECT_EQ(by_hand.begin().key(), "text");
-}
-#endif
 
 Off_check off(const std::string& text)
 {

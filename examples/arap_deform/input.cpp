@@ -1,0 +1,254 @@
+// Copyright (c) 2026 The ARAP project.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+
+// Reading the input of arap_deform: CGAL::IO reads the mesh as a polygon soup; before it, the strict
+// checks of check_off.h and check_ply_obj.h catch what CGAL's readers let through, crash on or
+// allocate for; after it, one check of the soup refuses what the deformation cannot use.
+
+#include "input.h"
+
+#include "check_ply_obj.h"
+#include "output.h"
+#include "report.h"
+
+#include <CGAL/IO/OBJ.h>
+#include <CGAL/IO/OFF.h>
+#include <CGAL/IO/PLY.h>
+#include <CGAL/IO/STL.h>
+#include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <system_error>
+
+namespace arap_tool {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+Tool_error input_error(const std::string& m)
+{
+  return Tool_error{exit_input, m};
+}
+
+void check_readable(const std::string& path, const std::string& what)
+{
+  std::error_code ec;
+  if(!fs::exists(path, ec))
+    throw input_error("cannot open " + what + " " + path + ": no such file");
+  if(fs::is_directory(path, ec))
+    throw input_error("cannot open " + what + " " + path + ": it is a directory");
+  std::ifstream in(path);
+  if(!in)
+    throw input_error("cannot open " + what + " " + path + ": " + std::strerror(errno));
+}
+
+// A soup CGAL read without complaint can still be unusable: its vertices must stay in the file's
+// order (the selection refers to them by position), every face a triangle, every edge manifold.
+void check_soup(const std::string& path, const std::vector<Point>& points,
+                const std::vector<std::vector<std::size_t>>& polygons)
+{
+  if(points.empty())
+    throw input_error(path + ": the mesh has no vertex");
+  if(polygons.empty())
+    throw input_error(path + ": the mesh has no face");
+  for(std::size_t i = 0; i < points.size(); ++i)
+    if(!std::isfinite(points[i].x()) || !std::isfinite(points[i].y()) || !std::isfinite(points[i].z()))
+    {
+      std::ostringstream m;
+      m << path << ": vertex " << i << " has a non-finite coordinate (" << points[i] << ")";
+      throw input_error(m.str());
+    }
+  std::vector<std::array<std::size_t, 3>> directed_edges; // source, target, face
+  directed_edges.reserve(3 * polygons.size());
+  for(std::size_t f = 0; f < polygons.size(); ++f)
+  {
+    const std::vector<std::size_t>& face = polygons[f];
+    if(face.size() != 3)
+      throw input_error(path + ": face " + std::to_string(f) + " has " + std::to_string(face.size()) +
+                        " vertices; arap_deform needs a triangle mesh: triangulate it first "
+                        "(e.g. CGAL::Polygon_mesh_processing::triangulate_faces)");
+    for(std::size_t k = 0; k < 3; ++k)
+      if(face[k] >= points.size())
+        throw input_error(path + ": face " + std::to_string(f) + " refers to vertex " + std::to_string(face[k]) +
+                          ", but the mesh has " + std::to_string(points.size()) + " vertices");
+    if(face[0] == face[1] || face[1] == face[2] || face[0] == face[2])
+      throw input_error(path + ": face " + std::to_string(f) + " uses a vertex twice (" + std::to_string(face[0]) +
+                        " " + std::to_string(face[1]) + " " + std::to_string(face[2]) + ")");
+    for(std::size_t k = 0; k < 3; ++k)
+      directed_edges.push_back({face[k], face[(k + 1) % 3], f});
+  }
+  // A directed edge in two faces: three or more faces on an edge, or two with opposite orientations.
+  std::sort(directed_edges.begin(), directed_edges.end());
+  for(std::size_t k = 1; k < directed_edges.size(); ++k)
+  {
+    const std::array<std::size_t, 3>& a = directed_edges[k - 1];
+    const std::array<std::size_t, 3>& b = directed_edges[k];
+    if(a[0] == b[0] && a[1] == b[1])
+      throw input_error(path + ": faces " + std::to_string(a[2]) + " and " + std::to_string(b[2]) +
+                        " both contain the edge " + std::to_string(a[0]) + " -> " + std::to_string(a[1]) +
+                        ": the edge has more than two faces or its faces are inconsistently oriented");
+  }
+  if(!CGAL::Polygon_mesh_processing::is_polygon_soup_a_polygon_mesh(polygons))
+    throw input_error(path + ": the faces do not form a manifold surface (a vertex where separate sheets of "
+                             "faces meet); repair the mesh first");
+}
+
+template <class Checker>
+arap_tool::Off_check check_text(const std::string& path, const Checker& checker)
+{
+  std::ifstream in(path, std::ios::binary);
+  const arap_tool::Off_check check = checker(in);
+  if(check.result == arap_tool::Off_check::malformed)
+    throw input_error(path + ":" + (check.line ? std::to_string(check.line) + ":" : std::string()) + " " +
+                      check.problem);
+  return check;
+}
+
+// CGAL's readers explain a failure, if at all, on std::cerr (and chat on std::cout): the explanation
+// belongs in our message, the chat nowhere.
+class Capture_stream
+{
+public:
+  explicit Capture_stream(std::ostream& os) : m_stream(os), m_previous(os.rdbuf(m_text.rdbuf())) {}
+  ~Capture_stream() { m_stream.rdbuf(m_previous); }
+  Capture_stream(const Capture_stream&) = delete;
+  Capture_stream& operator=(const Capture_stream&) = delete;
+
+  // The first non-empty line, without its "Error: " prefix.
+  std::string first_line() const
+  {
+    std::istringstream lines(m_text.str());
+    for(std::string line; std::getline(lines, line);)
+    {
+      const std::size_t first = line.find_first_not_of(" \t\r");
+      if(first == std::string::npos)
+        continue;
+      line.erase(0, first);
+      if(line.compare(0, 7, "Error: ") == 0 || line.compare(0, 7, "error: ") == 0)
+        line.erase(0, 7);
+      return line;
+    }
+    return std::string();
+  }
+
+private:
+  std::ostream& m_stream;
+  std::ostringstream m_text;
+  std::streambuf* m_previous;
+};
+
+} // namespace
+
+Mesh read_mesh(const std::string& path, std::vector<Point>& points)
+{
+  check_readable(path, "mesh");
+  const std::string ext = lower_extension(path);
+  if(ext != ".off" && ext != ".obj" && ext != ".ply" && ext != ".stl")
+    throw input_error("cannot read mesh " + path + ": unsupported format '" + fs::path(path).extension().string() +
+                      "'; use .off, .obj, .ply or .stl");
+  // CGAL's readers fail silently on some errors and accept others; the checkers name the problem.
+  arap_tool::Off_check check;
+  if(ext == ".off")
+    check = check_text(path, [](std::istream& in) { return arap_tool::check_ascii_off(in); });
+  else if(ext == ".obj")
+    check = check_text(path, [](std::istream& in) { return arap_tool::check_obj(in); });
+  else if(ext == ".ply")
+    check = check_text(path, [](std::istream& in) { return arap_tool::check_ply_header(in); });
+
+  std::vector<std::vector<std::size_t>> polygons;
+  bool ok = false;
+  std::string explanation;
+  {
+    Capture_stream capture(std::cerr), chat(std::cout);
+    const auto np = CGAL::parameters::verbose(true);
+    if(ext == ".off")
+      ok = CGAL::IO::read_OFF(path, points, polygons, np);
+    else if(ext == ".obj")
+      ok = CGAL::IO::read_OBJ(path, points, polygons, np);
+    else if(ext == ".ply")
+      ok = CGAL::IO::read_PLY(path, points, polygons, np);
+    else
+      ok = CGAL::IO::read_STL(path, points, polygons, np);
+    explanation = capture.first_line();
+  }
+  if(!ok)
+    throw input_error("cannot read mesh " + path + ": not a valid " + ext.substr(1) + " file" +
+                      (explanation.empty() ? std::string(" (CGAL's reader rejected it)") : " (" + explanation + ")"));
+  if(check.result == arap_tool::Off_check::well_formed &&
+     (points.size() != check.vertices || polygons.size() != check.faces))
+    throw input_error(path + ": CGAL's reader found " + std::to_string(points.size()) + " vertices and " +
+                      std::to_string(polygons.size()) + " faces where the file has " + std::to_string(check.vertices) +
+                      " and " + std::to_string(check.faces));
+  check_soup(path, points, polygons);
+
+  Mesh mesh;
+  CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, polygons, mesh);
+  if(num_vertices(mesh) != points.size() || num_faces(mesh) != polygons.size())
+    throw input_error(path + ": the faces do not form a valid surface (" + std::to_string(num_faces(mesh)) + " of " +
+                      std::to_string(polygons.size()) + " faces could be connected); repair the mesh first");
+  return mesh;
+}
+
+namespace {
+
+Surface_input read_surface_input(const Options& o)
+{
+  const auto start = std::chrono::steady_clock::now();
+  Surface_input in;
+  in.mesh = read_mesh(o.mesh, in.rest);
+
+  auto defaulted = [](bool given, const char* option) {
+    return given ? std::string() : std::string(" (the default ") + option + " for MESH; pass " + option + " FILE)";
+  };
+  try
+  {
+    in.status = ARAP::IO::read_selection(o.selection, in.rest.size());
+  }
+  catch(const ARAP::IO::Format_error& e)
+  {
+    throw input_error(e.what() + defaulted(o.selection_given, "--sel"));
+  }
+  try
+  {
+    in.transform = ARAP::IO::read_transform(o.transform);
+  }
+  catch(const ARAP::IO::Format_error& e)
+  {
+    throw input_error(e.what() + defaulted(o.transform_given, "--def"));
+  }
+  for(ARAP::IO::Selection_status s : in.status)
+  {
+    in.roi += s != ARAP::IO::Selection_status::fixed;
+    in.control += s == ARAP::IO::Selection_status::control;
+  }
+  in.read_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return in;
+}
+
+} // namespace
+
+Surface_input read_checked_input(const Options& o)
+{
+  check_output_location(o.out, "--out");
+  if(!o.stats.empty())
+    check_output_location(o.stats, "--stats");
+  Surface_input in = read_surface_input(o);
+  if(in.control == 0)
+    notice(o, "note: " + o.selection + " has no handle (status 2) vertex; the region of interest stays at rest");
+  notice(o, o.mesh + ": " + std::to_string(in.rest.size()) + " vertices, " + std::to_string(num_faces(in.mesh)) +
+              " faces; region of interest " + std::to_string(in.roi) + " vertices, " + std::to_string(in.control) +
+              " handles; energy " + o.energy + acceleration_notice(o));
+  return in;
+}
+
+} // namespace arap_tool

@@ -1,0 +1,52 @@
+// Copyright (c) 2026 The ARAP project.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+
+#ifndef ARAP_DEFORM_INPUT_H
+#define ARAP_DEFORM_INPUT_H
+
+// Reading and checking what arap_deform deforms: the mesh (input.cpp), its selection and transform.
+
+#include "options.h"
+#include "tool.h"
+
+#include <ARAP/IO/Botsch08.h>
+
+#include <Eigen/Core>
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace arap_tool {
+
+struct Surface_input
+{
+  Mesh mesh;
+  std::vector<Point> rest;
+  std::vector<ARAP::IO::Selection_status> status;
+  Eigen::Matrix4d transform;
+  std::size_t roi = 0;
+  std::size_t control = 0;
+  double read_seconds = 0;
+
+  // Where the transform takes the rest position of vertex i.
+  Point target(std::size_t i) const
+  {
+    const Eigen::Matrix3d linear = transform.topLeftCorner<3, 3>();
+    const Eigen::Vector3d shift = transform.topRightCorner<3, 1>();
+    const Point& p = rest[i];
+    const Eigen::Vector3d t = linear * Eigen::Vector3d(p.x(), p.y(), p.z()) + shift;
+    return Point(t.x(), t.y(), t.z());
+  }
+};
+
+// The mesh at `path` (its vertices, in the file's order, also in `points`). \throws Tool_error (exit_input).
+Mesh read_mesh(const std::string& path, std::vector<Point>& points);
+
+// Checks the output locations, reads the mesh, the selection and the transform, and says what it read.
+// \throws Tool_error.
+Surface_input read_checked_input(const Options& o);
+
+} // namespace arap_tool
+
+#endif // ARAP_DEFORM_INPUT_H

@@ -1,0 +1,273 @@
+// Copyright (c) 2026 The ARAP project.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+
+// The command line of arap_deform: CLI11 parses and checks every value (numbers, ranges, the enum
+// choices from one table each, the energies from their tags) and words the errors; what is left here
+// depends on several options at once.
+
+#include "options.h"
+
+#include <ARAP/tetgen_switches.h>
+
+#include <CLI/CLI.hpp>
+
+#include <cctype>
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+#include <limits>
+#include <system_error>
+#include <utility>
+#include <vector>
+
+#ifndef ARAP_DATA_DIR
+// Built outside the project's CMake: look for the bundled data relative to the working directory.
+#define ARAP_DATA_DIR "data"
+#endif
+
+namespace arap_tool {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+template <class Enum>
+using Choices = std::vector<std::pair<std::string, Enum>>;
+
+const Choices<ARAP::Acceleration> accelerations = {{"anderson", ARAP::Acceleration::anderson},
+                                                   {"lbfgs", ARAP::Acceleration::lbfgs},
+                                                   {"newton", ARAP::Acceleration::newton},
+                                                   {"none", ARAP::Acceleration::none}};
+const Choices<ARAP::Smooth_rotation_update> updates = {{"jacobi", ARAP::Smooth_rotation_update::jacobi},
+                                                       {"gauss-seidel", ARAP::Smooth_rotation_update::gauss_seidel}};
+const Choices<ARAP::Negative_weights> weight_modes = {{"keep", ARAP::Negative_weights::keep},
+                                                      {"clamp", ARAP::Negative_weights::clamp}};
+
+template <class Enum>
+std::string name_in(const Choices<Enum>& choices, Enum value)
+{
+  for(const auto& [name, v] : choices)
+    if(v == value)
+      return name;
+  return "unknown";
+}
+
+// An enum option: CLI::IsMember checks the name (its message lists the valid ones), then the value
+// is the table's.
+template <class Enum>
+CLI::Option* add_choice(CLI::App& app, const std::string& name, Enum& value, const Choices<Enum>& choices,
+                        const std::string& help, const char* type)
+{
+  return app
+    .add_option_function<std::string>(
+      name,
+      [&value, &choices](const std::string& text) {
+        for(const auto& [n, v] : choices)
+          if(n == text)
+            value = v;
+      },
+      help)
+    ->check(CLI::IsMember(choices))
+    ->default_str(name_in(choices, value))
+    ->type_name(type);
+}
+
+// A finite number >= 0: CLI::NonNegativeNumber lets NaN through and words its range with 300 digits.
+const CLI::Validator finite_non_negative(
+  [](std::string& text) {
+    double v = 0;
+    if(!CLI::detail::lexical_cast(text, v) || !std::isfinite(v) || v < 0)
+      return "Value " + text + " is not a finite number >= 0";
+    return std::string();
+  },
+  "FINITE >= 0", "finite non-negative number");
+
+std::string usage_footer()
+{
+  std::string energies_help = "\nEnergies (--energy):\n";
+  for(const Energy_info& e : energies())
+    energies_help += "  " + e.name + std::string(e.name.size() < 20 ? 20 - e.name.size() : 1, ' ') + e.summary +
+                     (e.family == ARAP::Energy_family::volume ? " (through the volume)" : "") + "\n";
+  return energies_help + R"(
+Defaults: MESH is the bundled cactus; --sel and --def are MESH with the extension
+replaced by .sel and .def; --out is <MESH's name without extension>_deformed.off in
+the current directory. The handle (status 2) vertices go to the .def transform of
+their rest positions, the other ROI (status 1) vertices are free, the rest is fixed.
+
+The tet-* energies deform the closed surface as the boundary of its inside, which
+TetGen tetrahedralizes (--tetgen replaces its switches); interior vertices are free.
+
+Progress: on a terminal, one line updated in place; otherwise a line at the first
+iteration, then every tenth of --iterations or every 5 s; --verbose prints every
+iteration, --quiet only errors.
+
+Exit status: 0 success, 2 usage error, 3 unreadable or invalid input file (also an
+open or self-intersecting surface for tet-*), 4 deformation failed (empty ROI,
+degenerate triangle, unconstrained region, TetGen cannot mesh the inside...),
+5 output not writable, 1 internal error. On failure no output file is changed.
+See doc/arap_deform.md for the full manual.)";
+}
+
+// Two spellings of one file (relative and absolute, through symbolic or hard links).
+bool same_file(const std::string& a, const std::string& b)
+{
+  std::error_code ec;
+  if(fs::exists(a, ec) && fs::exists(b, ec))
+    return fs::equivalent(a, b, ec);
+  const fs::path ca = fs::weakly_canonical(a, ec);
+  if(ec)
+    return a == b;
+  const fs::path cb = fs::weakly_canonical(b, ec);
+  if(ec)
+    return a == b;
+  return ca == cb;
+}
+
+} // namespace
+
+std::string lower_extension(const std::string& path)
+{
+  std::string ext = fs::path(path).extension().string();
+  for(char& c : ext)
+    c = char(std::tolower(static_cast<unsigned char>(c)));
+  return ext;
+}
+
+std::string name_of(ARAP::Acceleration a) { return name_in(accelerations, a); }
+std::string name_of(ARAP::Smooth_rotation_update u) { return name_in(updates, u); }
+std::string name_of(ARAP::Negative_weights w) { return name_in(weight_modes, w); }
+
+void notice(const Options& o, const std::string& text)
+{
+  if(!o.quiet())
+    std::cerr << program << ": " << text << std::endl;
+}
+
+std::optional<int> parse_command_line(int argc, char** argv, Options& o)
+{
+  CLI::App app("As-rigid-as-possible deformation of a triangle mesh (OFF, OBJ, PLY, STL).", program);
+  app.footer(usage_footer());
+  app.get_formatter()->column_width(34);
+
+  const std::string smooth = smooth_energy_names();
+  // The inputs are checked when read, not with CLI::ExistingFile: a missing input file is exit 3,
+  // not a usage error.
+  app.add_option("MESH", o.mesh, "input triangle mesh: .off, .obj, .ply or .stl")->type_name("FILE");
+  app.add_option("--sel", o.selection, "vertex selection: 0 fixed, 1 region of interest, 2 handle")->type_name("FILE");
+  app.add_option("--def", o.transform, "4x4 affine handle transform")->type_name("FILE");
+  app.add_option("--energy", o.energy,
+                 energy_names_of(ARAP::Energy_family::surface) +
+                   "; through the volume (TetGen): " + energy_names_of(ARAP::Energy_family::volume))
+    ->check(CLI::IsMember(energy_names()))
+    ->type_name("NAME")
+    ->capture_default_str();
+  app.add_option("--iterations", o.iterations, "at most N local-global iterations")
+    ->check(CLI::Range(0u, std::numeric_limits<unsigned>::max()))
+    ->type_name("N")
+    ->capture_default_str();
+  app.add_option("--tolerance", o.tolerance, "stop when the relative energy change is below T; 0 runs all N")
+    ->check(finite_non_negative)
+    ->type_name("T")
+    ->capture_default_str();
+  app.add_option("--alpha", o.alpha, "rotation smoothness weight of " + smooth)
+    ->check(finite_non_negative)
+    ->type_name("A")
+    ->capture_default_str();
+  add_choice(app, "--sr-update", o.sr_update, updates, "rotation update of " + smooth + " (gauss-seidel: CGAL's)",
+             "MODE");
+  add_choice(app, "--negative-weights", o.negative_weights, weight_modes,
+             "keep (the cotangent weights as CGAL has them) or clamp (negative term weights become 0)", "MODE");
+  add_choice(app, "--accelerate", o.accelerate, accelerations,
+             "anderson, lbfgs, newton (L-BFGS, then Newton near the minimum), or none for the plain iteration "
+             "(equal to CGAL's); " + smooth + " run anderson for lbfgs and newton",
+             "METHOD");
+  app.add_option("--tetgen", o.tetgen, std::string("TetGen switches for the tet-* energies (default ") +
+                                         default_tetgen_switches + ")")
+    ->type_name("SWITCHES");
+  // More threads than this only adds scheduling overhead and is almost certainly a typo.
+  app.add_option("--threads", o.threads, "threads of the local step, 0 = every core")
+    ->check(CLI::Range(0u, 1024u))
+    ->type_name("K")
+    ->capture_default_str();
+  app.add_option("--out", o.out, "deformed mesh; the extension chooses the format")->type_name("FILE");
+  app.add_option("--stats", o.stats, "write timings, iterations and energies as JSON")->type_name("FILE.json");
+  CLI::Option* quiet = app.add_flag_callback(
+    "--quiet", [&o] { o.verbosity = Verbosity::quiet; }, "no progress or notices on stderr (errors are still printed)");
+  app.add_flag_callback("--verbose", [&o] { o.verbosity = Verbosity::verbose; }, "one progress line per iteration")
+    ->excludes(quiet);
+
+  try
+  {
+    app.parse(argc, argv);
+  }
+  catch(const CLI::CallForHelp&)
+  {
+    std::cout << app.help();
+    return exit_success;
+  }
+  catch(const CLI::ParseError& e)
+  {
+    std::cerr << program << ": error: " << e.what() << "\n"
+              << "Run '" << program << " --help' for usage." << std::endl;
+    return exit_usage;
+  }
+  o.mesh_given = app.count("MESH") > 0;
+  o.selection_given = app.count("--sel") > 0;
+  o.transform_given = app.count("--def") > 0;
+  o.alpha_given = app.count("--alpha") > 0;
+  o.sr_update_given = app.count("--sr-update") > 0;
+  o.tetgen_given = app.count("--tetgen") > 0;
+  return std::nullopt;
+}
+
+void complete_options(Options& o)
+{
+  auto usage = [](const std::string& m) { return Tool_error{exit_usage, m}; };
+  if(!o.mesh_given)
+    o.mesh = std::string(ARAP_DATA_DIR) + "/botsch08/cactus.off";
+  if(o.mesh.empty())
+    throw usage("the MESH argument is empty");
+  if(!o.selection_given)
+    o.selection = fs::path(o.mesh).replace_extension(".sel").string();
+  if(!o.transform_given)
+    o.transform = fs::path(o.mesh).replace_extension(".def").string();
+  if(o.out.empty())
+    o.out = fs::path(o.mesh).stem().string() + "_deformed.off";
+
+  const std::string ext = lower_extension(o.out);
+  if(ext != ".off" && ext != ".obj" && ext != ".ply" && ext != ".stl")
+    throw usage("--out " + o.out + ": unsupported extension '" + fs::path(o.out).extension().string() +
+                "'; use .off, .obj, .ply or .stl");
+  for(const std::string* input : {&o.mesh, &o.selection, &o.transform})
+  {
+    if(same_file(o.out, *input))
+      throw usage("--out " + o.out + " is the input file " + *input + "; arap_deform never overwrites its inputs");
+    if(!o.stats.empty() && same_file(o.stats, *input))
+      throw usage("--stats " + o.stats + " is the input file " + *input + "; arap_deform never overwrites its inputs");
+  }
+  if(!o.stats.empty() && same_file(o.stats, o.out))
+    throw usage("--stats and --out name the same file " + o.out);
+
+  if(!o.energy_info().smooth_rotations)
+  {
+    const std::string smooth = smooth_energy_names();
+    if(o.alpha_given)
+      notice(o, "note: --alpha only affects --energy " + smooth + "; ignored");
+    if(o.sr_update_given)
+      notice(o, "note: --sr-update only affects --energy " + smooth + "; ignored");
+  }
+  if(o.tetgen_given)
+  {
+    if(!o.tetgen.empty() && o.tetgen[0] == '-')
+      o.tetgen.erase(0, 1); // as typed for the tetgen program
+    if(o.tetgen.empty())
+      throw usage(std::string("--tetgen needs TetGen's switches, e.g. ") + default_tetgen_switches);
+    // Refused before anything is read: some switches end TetGen's process or never return.
+    if(const std::string problem = ARAP::tetgen_switches_problem(o.tetgen); !problem.empty())
+      throw usage("--tetgen: " + problem);
+    if(o.energy_info().family != ARAP::Energy_family::volume)
+      notice(o, "note: --tetgen only affects the tet-* energies; ignored");
+  }
+}
+
+} // namespace arap_tool

@@ -1,0 +1,66 @@
+// Copyright (c) 2026 The ARAP project.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+
+#ifndef ARAP_DEFORM_OPTIONS_H
+#define ARAP_DEFORM_OPTIONS_H
+
+// The command line of arap_deform: what it sets, and its parsing (options.cpp).
+
+#include "energies.h"
+#include "tool.h"
+
+#include <ARAP/Surface_deformation_3.h>
+
+#include <optional>
+#include <string>
+
+namespace arap_tool {
+
+// The switches of ARAP::tetrahedralize() when --tetgen is not given (what the manual documents).
+inline const char* const default_tetgen_switches = "pzJYq2Q";
+
+struct Options
+{
+  std::string mesh;
+  std::string selection;
+  std::string transform;
+  std::string energy = "spokes-and-rims";
+  unsigned iterations = 1000;
+  double tolerance = 1e-6;
+  double alpha = 0.02;
+  ARAP::Smooth_rotation_update sr_update = ARAP::Smooth_rotation_update::jacobi;
+  ARAP::Acceleration accelerate = ARAP::Acceleration::anderson;
+  ARAP::Negative_weights negative_weights = ARAP::Negative_weights::keep;
+  std::string tetgen; // empty: ARAP::tetrahedralize()'s default switches
+  unsigned threads = 0;
+  std::string out;
+  std::string stats;
+  Verbosity verbosity = Verbosity::normal;
+
+  bool alpha_given = false;
+  bool sr_update_given = false;
+  bool tetgen_given = false;
+  bool mesh_given = false;
+  bool selection_given = false;
+  bool transform_given = false;
+
+  const Energy_info& energy_info() const { return *find_energy(energy); }
+  bool quiet() const { return verbosity == Verbosity::quiet; }
+};
+
+// The option values as the command line and the statistics spell them.
+std::string name_of(ARAP::Acceleration a);
+std::string name_of(ARAP::Smooth_rotation_update u);
+std::string name_of(ARAP::Negative_weights w);
+
+// Parses the command line into `o`; returns the exit code when the program must stop here (help,
+// usage error, which it has printed).
+std::optional<int> parse_command_line(int argc, char** argv, Options& o);
+
+// Checks what depends on several options and fills in the defaults that depend on others.
+// \throws Tool_error (exit_usage).
+void complete_options(Options& o);
+
+} // namespace arap_tool
+
+#endif // ARAP_DEFORM_OPTIONS_H

@@ -1,0 +1,94 @@
+// Copyright (c) 2026 The ARAP project.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+
+#include "output.h"
+
+#include "atomic_output.h"
+
+#include <CGAL/IO/OBJ.h>
+#include <CGAL/IO/OFF.h>
+#include <CGAL/IO/PLY.h>
+#include <CGAL/IO/STL.h>
+#include <CGAL/boost/graph/IO/OBJ.h>
+#include <CGAL/boost/graph/IO/STL.h>
+
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <limits>
+#include <optional>
+#include <sstream>
+#include <system_error>
+
+#include <unistd.h>
+
+namespace arap_tool {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string mesh_text(const Mesh& mesh, const std::string& path)
+{
+  // Formatted in memory, then written by Atomic_output: the temporary file has no mesh extension
+  // for CGAL::IO::write_polygon_mesh to dispatch on, and write(2) reports a full disk reliably.
+  // ASCII in every format, so that coordinates keep all 17 significant digits (binary STL has floats).
+  std::ostringstream os;
+  const auto np = CGAL::parameters::stream_precision(std::numeric_limits<double>::max_digits10);
+  const std::string ext = lower_extension(path);
+  bool ok = false;
+  if(ext == ".off")
+    ok = CGAL::IO::write_OFF(os, mesh, np);
+  else if(ext == ".obj")
+    ok = CGAL::IO::write_OBJ(os, mesh, np);
+  else if(ext == ".ply")
+    ok = CGAL::IO::write_PLY(os, mesh, np);
+  else if(ext == ".stl")
+    ok = CGAL::IO::write_STL(os, mesh, np);
+  if(!ok)
+    throw Tool_error{exit_output, "cannot format the deformed mesh for " + path};
+  return os.str();
+}
+
+} // namespace
+
+void check_output_location(const std::string& path, const char* option)
+{
+  std::error_code ec;
+  if(fs::is_directory(path, ec))
+    throw Tool_error{exit_output, std::string(option) + " " + path + " is a directory"};
+  const fs::path dir = fs::path(path).has_parent_path() ? fs::path(path).parent_path() : fs::path(".");
+  if(!fs::is_directory(dir, ec))
+    throw Tool_error{exit_output, std::string(option) + " " + path + ": directory " + dir.string() + " does not exist"};
+  if(::access(dir.c_str(), W_OK) != 0)
+    throw Tool_error{exit_output, std::string(option) + " " + path + ": cannot write in directory " + dir.string() +
+                                    ": " + std::strerror(errno)};
+}
+
+// Both files are complete on disk before either replaces anything, so that a failure leaves both
+// old files in place.
+void write_outputs(const Options& o, const Mesh& mesh, const Stats* stats)
+{
+  try
+  {
+    Atomic_output out(o.out);
+    out.write(mesh_text(mesh, o.out));
+    out.finish();
+    std::optional<Atomic_output> stats_out;
+    if(stats)
+    {
+      stats_out.emplace(o.stats);
+      stats_out->write(json_text(*stats));
+      stats_out->finish();
+    }
+    out.commit();
+    if(stats_out)
+      stats_out->commit();
+  }
+  catch(const Write_error& e)
+  {
+    throw Tool_error{exit_output, e.what()};
+  }
+}
+
+} // namespace arap_tool

@@ -1,0 +1,61 @@
+// Copyright (c) 2026 The ARAP project.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+
+#ifndef ARAP_DEFORM_REPORT_H
+#define ARAP_DEFORM_REPORT_H
+
+// What one deformation did, whatever the energy, and what the tool says about it: the notes
+// (report.cpp), the statistics and the summary (stats.cpp).
+
+#include "input.h"
+#include "options.h"
+
+#include <ARAP/Surface_deformation_3.h>
+
+#include <chrono>
+#include <cstddef>
+#include <optional>
+#include <string>
+
+namespace arap_tool {
+
+// The tetrahedral mesh the tet-* energies deform.
+struct Tetrahedralization
+{
+  std::size_t vertices = 0;
+  std::size_t tets = 0;
+  std::string switches;
+  double seconds = 0;
+};
+
+struct Deformation_result
+{
+  ARAP::Run_report run; // the solver's: iterations, convergence, fallbacks, Newton rounds, energy trace
+  double preprocess_seconds = 0;
+  double deform_seconds = 0;
+  std::string factorization;
+  ARAP::Weight_summary weights;
+  std::optional<Tetrahedralization> tetrahedralization; // unset for the surface energies
+};
+
+inline double seconds_since(std::chrono::steady_clock::time_point start)
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// The method that runs: energies with smooth rotations run Anderson for L-BFGS and Newton, whose
+// gradient needs rotations with a closed-form minimiser.
+ARAP::Acceleration acceleration_run(const Options& o);
+
+// ", Anderson acceleration" and the like, for the line that says what is deformed.
+std::string acceleration_notice(const Options& o);
+
+// Negative weights are legitimate (obtuse angles) but can fold the result: the user should know.
+void report_weights(const Options& o, const Deformation_result& r);
+
+// Measures the result, writes the outputs (with the statistics for --stats) and prints the summary.
+void finish(const Options& o, const Surface_input& in, const Deformation_result& r);
+
+} // namespace arap_tool
+
+#endif // ARAP_DEFORM_REPORT_H

@@ -1,0 +1,87 @@
+// Copyright (c) 2026 The ARAP project.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+
+// The surface driver: ARAP::Surface_deformation_3 with the tag of --energy.
+
+#include "progress.h"
+#include "report.h"
+#include "run.h"
+
+#include <ARAP/Surface_deformation_3.h>
+
+#include <chrono>
+#include <vector>
+
+namespace arap_tool {
+
+namespace {
+
+template <class EnergyTag>
+Deformation_result deform_with(const Options& o, Surface_input& in)
+{
+  typedef ARAP::Surface_deformation_3<Mesh, EnergyTag> Deformation;
+  Deformation deformation(
+    in.mesh, ARAP::parameters::threads(
+               o.threads, ARAP::parameters::smooth_rotation_update(o.sr_update, ARAP::parameters::sr_alpha(o.alpha))));
+  deformation.set_acceleration(o.accelerate);
+  deformation.set_negative_weights(o.negative_weights);
+  std::vector<Vertex> controls;
+  for(std::size_t i = 0; i < in.status.size(); ++i)
+    if(in.status[i] != ARAP::IO::Selection_status::fixed)
+      deformation.insert_roi_vertex(Vertex(static_cast<Mesh::size_type>(i)));
+  for(std::size_t i = 0; i < in.status.size(); ++i)
+    if(in.status[i] == ARAP::IO::Selection_status::control)
+    {
+      controls.push_back(Vertex(static_cast<Mesh::size_type>(i)));
+      deformation.insert_control_vertex(controls.back());
+    }
+
+  auto failure = [&deformation, &o](const char* stage) {
+    const ARAP::Deformation_report& r = deformation.last_report();
+    std::string message = std::string(stage) + " failed (" + ARAP::to_string(r.status) + "): " + r.message;
+    if(r.status == ARAP::Deformation_status::empty_roi)
+      message += " (" + o.selection + " gives no vertex the status 1 or 2)";
+    return Tool_error{exit_deform, message};
+  };
+
+  Deformation_result result;
+  auto start = std::chrono::steady_clock::now();
+  if(!deformation.preprocess())
+    throw failure("preprocessing");
+  result.preprocess_seconds = seconds_since(start);
+  result.factorization = deformation.solver().factorization();
+  result.weights = deformation.solver().weights();
+  notice(o, "preprocess " + std::to_string(result.preprocess_seconds) + " s (" + result.factorization + ")");
+  report_weights(o, result);
+
+  for(Vertex v : controls)
+    deformation.set_target_position(v, in.target(std::size_t(v)));
+
+  deformation.set_record_energy(!o.stats.empty());
+  Progress_display progress(o.verbosity, o.iterations);
+  deformation.set_progress(progress.callback());
+
+  start = std::chrono::steady_clock::now();
+  const bool deformed = deformation.deform(o.iterations, o.tolerance);
+  progress.finish();
+  if(!deformed)
+    throw failure("deformation");
+  result.deform_seconds = seconds_since(start);
+  result.run = deformation.last_run();
+  return result;
+}
+
+} // namespace
+
+int run_surface(const Options& o)
+{
+  Surface_input in = read_checked_input(o);
+  Deformation_result result;
+  if(!with_energy(ARAP::Surface_energies(), o.energy,
+                  [&](auto tag) { result = deform_with<decltype(tag)>(o, in); }))
+    throw Tool_error{exit_internal, "energy '" + o.energy + "' is not a surface energy"};
+  finish(o, in, result);
+  return exit_success;
+}
+
+} // namespace arap_tool

@@ -1,0 +1,213 @@
+// Copyright (c) 2026 The ARAP project.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+
+// The volume driver: the closed surface deformed as the boundary of its inside, which TetGen
+// tetrahedralizes, with the tag of --energy (ARAP::deform_surface_through_volume).
+
+#include "progress.h"
+#include "report.h"
+#include "run.h"
+
+#if defined(ARAP_TETGEN_ENABLED)
+#include <ARAP/deform_surface_through_volume.h>
+#include <ARAP/volume_energy_tags.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+
+#include <fcntl.h>
+#include <unistd.h>
+#endif
+
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace arap_tool {
+
+#if defined(ARAP_TETGEN_ENABLED)
+namespace {
+
+// TetGen's library prints with printf on standard output, which the tool keeps for --help: while it
+// runs, file descriptor 1 goes to standard error (to /dev/null with --quiet).
+class Stdout_to_stderr
+{
+public:
+  explicit Stdout_to_stderr(bool discard)
+  {
+    std::cout.flush();
+    std::fflush(stdout);
+    m_saved = ::dup(STDOUT_FILENO);
+    const int target = discard ? ::open("/dev/null", O_WRONLY | O_CLOEXEC) : ::dup(STDERR_FILENO);
+    if(m_saved >= 0 && target >= 0)
+      ::dup2(target, STDOUT_FILENO);
+    if(target >= 0)
+      ::close(target);
+  }
+  ~Stdout_to_stderr()
+  {
+    std::fflush(stdout);
+    if(m_saved >= 0)
+    {
+      ::dup2(m_saved, STDOUT_FILENO);
+      ::close(m_saved);
+    }
+  }
+  Stdout_to_stderr(const Stdout_to_stderr&) = delete;
+  Stdout_to_stderr& operator=(const Stdout_to_stderr&) = delete;
+
+private:
+  int m_saved = -1;
+};
+
+// The surface deformed as the boundary of its inside: TetGen tetrahedralizes it (surface vertex i is
+// tetrahedral vertex i), the surface statuses apply to the surface vertices, every interior vertex
+// is free.
+template <class EnergyTag>
+Deformation_result deform_through_volume(const Options& o, Surface_input& in)
+{
+  // The self-intersection check before TetGen needs exact predicates: with Simple_cartesian's,
+  // near-coplanar faces (the bundled cylinder's) read as intersecting. Same vertices, same order.
+  typedef CGAL::Exact_predicates_inexact_constructions_kernel::Point_3 Exact_point;
+  typedef CGAL::Surface_mesh<Exact_point> Exact_mesh;
+  typedef Exact_mesh::Vertex_index Exact_vertex;
+  Exact_mesh surface;
+  surface.reserve(num_vertices(in.mesh), num_edges(in.mesh), num_faces(in.mesh));
+  for(Vertex v : vertices(in.mesh))
+    surface.add_vertex(Exact_point(in.mesh.point(v).x(), in.mesh.point(v).y(), in.mesh.point(v).z()));
+  for(Mesh::Face_index f : faces(in.mesh))
+  {
+    std::vector<Exact_vertex> corners;
+    for(Vertex v : CGAL::vertices_around_face(in.mesh.halfedge(f), in.mesh))
+      corners.push_back(Exact_vertex(static_cast<Exact_mesh::size_type>(std::size_t(v))));
+    if(surface.add_face(corners) == Exact_mesh::null_face())
+      throw Tool_error{exit_internal, "cannot copy face " + std::to_string(std::size_t(f)) + " of " + o.mesh};
+  }
+
+  std::vector<Exact_vertex> roi, controls;
+  std::vector<Exact_point> targets;
+  for(std::size_t i = 0; i < in.status.size(); ++i)
+  {
+    const Exact_vertex v(static_cast<Exact_mesh::size_type>(i));
+    if(in.status[i] == ARAP::IO::Selection_status::roi)
+      roi.push_back(v);
+    else if(in.status[i] == ARAP::IO::Selection_status::control)
+    {
+      controls.push_back(v);
+      const Point t = in.target(i);
+      targets.push_back(Exact_point(t.x(), t.y(), t.z()));
+    }
+  }
+
+  Progress_display progress(o.verbosity, o.iterations);
+  const auto np = ARAP::parameters::tetgen_switches(
+    o.tetgen,
+    ARAP::parameters::record_energy(
+      !o.stats.empty(),
+      ARAP::parameters::progress(
+        ARAP::Progress_callback(progress.callback()),
+        ARAP::parameters::threads(
+          o.threads,
+          ARAP::parameters::sr_alpha(
+            o.alpha,
+            ARAP::parameters::smooth_rotation_update(
+              o.sr_update,
+              ARAP::parameters::acceleration(
+                o.accelerate,
+                ARAP::parameters::negative_weights(
+                  o.negative_weights,
+                  ARAP::parameters::tolerance(o.tolerance,
+                                              CGAL::parameters::number_of_iterations(o.iterations))))))))));
+
+  notice(o, "tetrahedralizing the inside with TetGen (switches " +
+              (o.tetgen.empty() ? std::string(default_tetgen_switches) : o.tetgen) + ")");
+  const std::string context = o.mesh + ": --energy " + o.energy + ": ";
+  ARAP::Through_volume_report report;
+  try
+  {
+    Stdout_to_stderr redirect(o.quiet());
+    report = ARAP::deform_surface_through_volume<EnergyTag>(surface, roi, controls, targets, np);
+    progress.finish();
+  }
+  catch(const ARAP::Tetrahedralization_error& e)
+  {
+    typedef ARAP::Tetrahedralization_error Error;
+    std::string message = e.what();
+    if(message.compare(0, 16, "tetrahedralize: ") == 0)
+      message.erase(0, 16);
+    // A surface that bounds no volume is an invalid input; one TetGen cannot mesh (or not with
+    // these switches) is a deformation that cannot be computed.
+    const bool bad_surface = e.reason() != Error::tetgen_failed;
+    if(e.reason() == Error::not_closed)
+    {
+      const std::string library_hint = " or deform it with ARAP::Surface_deformation_3";
+      const std::size_t at = message.find(library_hint);
+      if(at != std::string::npos)
+        message.erase(at, library_hint.size());
+      message += "; a surface energy (" + energy_names_of(ARAP::Energy_family::surface) + ") deforms open surfaces";
+    }
+    if(!bad_surface && o.tetgen_given)
+      message += "; try other --tetgen switches";
+    throw Tool_error{bad_surface ? exit_input : exit_deform, context + "cannot tetrahedralize the inside: " + message};
+  }
+  catch(const ARAP::Deformation_error& e)
+  {
+    std::string message = std::string("deformation through the volume failed (") + ARAP::to_string(e.status()) +
+                          "): " + e.what();
+    if(e.status() == ARAP::Deformation_status::unconstrained_region)
+      message += " (vertex numbers from " + std::to_string(in.rest.size()) +
+                 " up are interior vertices of the tetrahedral mesh)";
+    throw Tool_error{exit_deform, context + message};
+  }
+
+  for(Vertex v : vertices(in.mesh))
+  {
+    const Exact_point& p = surface.point(Exact_vertex(static_cast<Exact_mesh::size_type>(std::size_t(v))));
+    in.mesh.point(v) = Point(p.x(), p.y(), p.z());
+  }
+
+  // ARAP::Through_volume_report has the solver's Run_report fields but not a Run_report.
+  Deformation_result result;
+  result.run.iterations = report.iterations;
+  result.run.converged = report.converged;
+  result.run.fallbacks = report.fallbacks;
+  result.run.newton_rounds = report.newton_rounds;
+  result.run.energy_trace = std::move(report.energy_trace);
+  result.preprocess_seconds = report.preprocess_seconds;
+  result.deform_seconds = (std::max)(0.0, report.deform_seconds - report.preprocess_seconds);
+  result.factorization = report.factorization;
+  result.weights = report.weights;
+  report_weights(o, result);
+  result.tetrahedralization = Tetrahedralization{report.tet_vertices, report.tets, report.tetgen_switches,
+                                                 report.tetgen_seconds};
+  notice(o, "TetGen: " + std::to_string(report.tet_vertices) + " vertices (" +
+              std::to_string(report.tet_vertices - in.rest.size()) + " inside), " + std::to_string(report.tets) +
+              " tetrahedra in " + std::to_string(report.tetgen_seconds) + " s; preprocess " +
+              std::to_string(result.preprocess_seconds) + " s (" + result.factorization + ")");
+  return result;
+}
+} // namespace
+#endif
+
+int run_volume(const Options& o)
+{
+#if defined(ARAP_TETGEN_ENABLED)
+  Surface_input in = read_checked_input(o);
+  // The interior vertices are free whatever the selection, so check what the surface path would.
+  if(in.roi == 0 && CGAL::is_closed(in.mesh))
+    throw Tool_error{exit_deform, "preprocessing failed (empty ROI): the region of interest is empty; insert ROI or "
+                                  "control vertices first (" + o.selection + " gives no vertex the status 1 or 2)"};
+  Deformation_result result;
+  if(!with_energy(ARAP::Volume_energies(), o.energy,
+                  [&](auto tag) { result = deform_through_volume<decltype(tag)>(o, in); }))
+    throw Tool_error{exit_internal, "energy '" + o.energy + "' is not a volume energy"};
+  finish(o, in, result);
+  return exit_success;
+#else
+  throw Tool_error{exit_usage, "energy '" + o.energy +
+                                 "' deforms through the volume, but this build has no TetGen support "
+                                 "(configure with TetGen installed, e.g. Debian's libtet1.5-dev); "
+                                 "use " + energy_names_of(ARAP::Energy_family::surface, " or ")};
+#endif
+}
+
+} // namespace arap_tool

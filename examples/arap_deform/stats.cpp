@@ -1,0 +1,120 @@
+// Copyright (c) 2026 The ARAP project.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+
+// The end of a run: the statistics record (keys in the order doc/arap_deform.md documents), the
+// outputs, and the summary line.
+
+#include "output.h"
+#include "report.h"
+
+#include <CGAL/Bbox_3.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#ifndef ARAP_VERSION
+#define ARAP_VERSION "unknown"
+#endif
+
+namespace arap_tool {
+
+namespace {
+
+Stats make_stats(const Options& o, const Surface_input& in, const Deformation_result& r, double max_displacement,
+                 double diagonal)
+{
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const bool smooth = o.energy_info().smooth_rotations;
+  const ARAP::Run_report& run = r.run;
+  const std::optional<Tetrahedralization>& tet = r.tetrahedralization;
+  // Keys the other energies do not use are null rather than absent: scripts read one schema.
+  auto or_null = [](bool given, auto value) { return given ? Stats(value) : Stats(nullptr); };
+  Stats s = Stats::object();
+  s["tool"] = program;
+  s["version"] = ARAP_VERSION;
+  s["mesh"] = o.mesh;
+  s["selection"] = o.selection;
+  s["transform"] = o.transform;
+  s["output"] = o.out;
+  s["vertices"] = in.rest.size();
+  s["faces"] = std::size_t(num_faces(in.mesh));
+  s["roi_vertices"] = in.roi;
+  s["control_vertices"] = in.control;
+  s["free_vertices"] = in.roi - in.control;
+  s["energy"] = o.energy;
+  s["alpha"] = or_null(smooth, o.alpha);
+  s["sr_update"] = or_null(smooth, name_of(o.sr_update));
+  s["accelerate"] = name_of(acceleration_run(o));
+  s["accelerate_requested"] = name_of(o.accelerate);
+  s["fallbacks"] = run.fallbacks;
+  s["newton_rounds"] = run.newton_rounds;
+  s["threads"] = o.threads;
+#if defined(ARAP_HAS_TBB)
+  s["threads_used"] = o.threads == 0 ? ARAP::internal::default_thread_count() : o.threads;
+#else
+  s["threads_used"] = 1;
+#endif
+  s["max_iterations"] = o.iterations;
+  s["tolerance"] = o.tolerance;
+  s["iterations"] = run.iterations;
+  s["converged"] = run.converged;
+  s["factorization"] = r.factorization;
+  s["negative_weights"] = name_of(o.negative_weights);
+  s["weight_terms"] = r.weights.terms;
+  s["negative_weight_terms"] = r.weights.negative;
+  s["clamped_weight_terms"] = r.weights.clamped;
+  s["most_negative_weight"] = r.weights.most_negative;
+  s["tet_vertices"] = or_null(bool(tet), tet ? tet->vertices : 0);
+  s["tets"] = or_null(bool(tet), tet ? tet->tets : 0);
+  s["tetgen_switches"] = or_null(bool(tet), tet ? tet->switches : std::string());
+  s["tetgen_seconds"] = or_null(bool(tet), tet ? tet->seconds : 0.0);
+  s["read_seconds"] = in.read_seconds;
+  s["preprocess_seconds"] = r.preprocess_seconds;
+  s["deform_seconds"] = r.deform_seconds;
+  s["seconds_per_iteration"] = run.iterations > 0 ? r.deform_seconds / run.iterations : nan;
+  s["final_energy"] = run.energy_trace.empty() ? nan : run.energy_trace.back();
+  s["max_displacement"] = max_displacement;
+  s["bbox_diagonal"] = diagonal;
+  s["energy_trace"] = run.energy_trace;
+  return s;
+}
+
+} // namespace
+
+void finish(const Options& o, const Surface_input& in, const Deformation_result& r)
+{
+  double max_displacement = 0;
+  CGAL::Bbox_3 box;
+  for(Vertex v : vertices(in.mesh))
+  {
+    const Point& p = in.rest[std::size_t(v)];
+    box += p.bbox();
+    max_displacement = (std::max)(max_displacement, std::sqrt(CGAL::squared_distance(p, in.mesh.point(v))));
+  }
+  const double diagonal = std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
+                                    CGAL::square(box.zmax() - box.zmin()));
+
+  std::optional<Stats> stats;
+  if(!o.stats.empty())
+    stats = make_stats(o, in, r, max_displacement, diagonal);
+  write_outputs(o, in.mesh, stats ? &*stats : nullptr);
+
+  const unsigned iterations = r.run.iterations;
+  std::ostringstream summary;
+  summary << iterations << (iterations == 1 ? " iteration" : " iterations") << " in " << r.deform_seconds << " s";
+  if(r.run.converged)
+    summary << " (converged)";
+  else if(o.tolerance > 0)
+    summary << " (iteration limit reached)";
+  summary << "; largest displacement " << max_displacement;
+  if(diagonal > 0)
+    summary << " (" << 100 * max_displacement / diagonal << "% of the bounding-box diagonal)";
+  summary << "; wrote " << o.out;
+  if(!o.stats.empty())
+    summary << " and " << o.stats;
+  notice(o, summary.str());
+}
+
+} // namespace arap_tool
