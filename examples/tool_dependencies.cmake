@@ -16,16 +16,28 @@ set(ARAP_DEFORM_SOURCES
     ${ARAP_DEFORM_SOURCE_DIR}/stats.cpp ${ARAP_DEFORM_SOURCE_DIR}/run_surface.cpp
     ${ARAP_DEFORM_SOURCE_DIR}/run_volume.cpp)
 
-function(arap_use_tool_dependencies target)
+# The tool's sources compiled into `target` with what they need (for a target with flags of its
+# own, as the instrumented libFuzzer executables).
+function(arap_add_tool_sources target)
   target_sources(${target} PRIVATE ${ARAP_DEFORM_SOURCES})
-  target_include_directories(${target} PRIVATE ${ARAP_DEFORM_SOURCE_DIR})
-  target_link_libraries(${target} PRIVATE ARAP::ARAP CLI11::CLI11 nlohmann_json::nlohmann_json)
+  target_include_directories(${target} PUBLIC ${ARAP_DEFORM_SOURCE_DIR})
+  target_link_libraries(${target} PUBLIC ARAP::ARAP CLI11::CLI11 nlohmann_json::nlohmann_json)
   # The default run (no argument) deforms the bundled cactus, found through the source tree.
   target_compile_definitions(${target} PRIVATE ARAP_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
                                                 ARAP_VERSION="${PROJECT_VERSION}")
   # The tet-* energies tetrahedralize with TetGen (AGPL): only when ARAP::TetGen_support exists; without
   # it they exit with a "no TetGen support" usage error.
   if(TARGET ARAP::TetGen_support)
-    target_link_libraries(${target} PRIVATE ARAP::TetGen_support)
+    target_link_libraries(${target} PUBLIC ARAP::TetGen_support)
   endif()
+endfunction()
+
+# The tool's sources, compiled once, linked into `target` (the tool, the fuzz target's replay).
+function(arap_use_tool_dependencies target)
+  if(NOT TARGET arap_deform_objects)
+    add_library(arap_deform_objects OBJECT)
+    target_link_libraries(arap_deform_objects PRIVATE ARAP_warnings)
+    arap_add_tool_sources(arap_deform_objects)
+  endif()
+  target_link_libraries(${target} PRIVATE arap_deform_objects)
 endfunction()

@@ -19,7 +19,7 @@ if(CMAKE_VERSION VERSION_LESS 3.19)
   return()
 endif()
 set(ARAP_TOOL_TEST_CASES
-    help default_run quiet stats zero_iterations tolerance energies threads formats precision replace_existing
+    help default_run verbose progress_terminal quiet stats zero_iterations tolerance energies threads formats precision replace_existing
     anderson anderson_energy tiny
     # exit 2: usage
     unknown_energy bad_iterations bad_tolerance bad_alpha bad_threads bad_sr_update bad_accelerate

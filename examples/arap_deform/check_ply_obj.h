@@ -260,10 +260,7 @@ inline Obj_check check_obj(std::istream& in)
     check.problem = "read error";
     return check;
   }
-  if(vertices == 0)
-    return malformed(0, "the file has no vertex ('v' line)");
-  if(faces == 0)
-    return malformed(0, "the file has no face ('f' line)");
+  // A file without a vertex or a face is left to the check of the soup after CGAL's reading.
   if(relative_line != 0 && vertices_at_relative != vertices)
     return malformed(relative_line, "relative (negative) vertex indices followed by more vertices are not supported; "
                                     "use absolute indices");

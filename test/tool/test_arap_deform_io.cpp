@@ -253,8 +253,6 @@ TEST(CheckObj, NamesWhatCgalMisreads)
   expect("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4\n", 4, "vertex index 4 refers to a vertex not defined before it");
   expect("v 0 0 0\nv 1 0 0\nv 0 1 0\nf -1 -2 -4\n", 4, "vertex index -4 refers to a vertex not defined");
   expect("v 0 0 0\nv 1 0 0\nv 0 1 0\nf -3 -2 -1\nv 0 0 1\n", 4, "relative (negative) vertex indices");
-  expect("# nothing\n", 0, "the file has no vertex");
-  expect("v 0 0 0\nv 1 0 0\nv 0 1 0\n", 0, "the file has no face");
 }
 
 } // namespace
