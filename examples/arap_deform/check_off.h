@@ -32,6 +32,15 @@ struct Off_check
   std::string problem;
   std::size_t vertices = 0; ///< declared in the header (well_formed only)
   std::size_t faces = 0;
+
+  /// Marks the reading malformed at `at` (0: the whole file) for `what`, and returns it.
+  Off_check malformed_at(std::size_t at, const std::string& what)
+  {
+    result = malformed;
+    line = at;
+    problem = what;
+    return *this;
+  }
 };
 
 namespace internal {
@@ -61,12 +70,7 @@ inline bool parse_count(const std::string& token, std::size_t& v)
 inline Off_check check_ascii_off(std::istream& in)
 {
   Off_check check;
-  auto malformed = [&check](std::size_t line, const std::string& what) {
-    check.result = Off_check::malformed;
-    check.line = line;
-    check.problem = what;
-    return check;
-  };
+  auto malformed = [&check](std::size_t line, const std::string& what) { return check.malformed_at(line, what); };
 
   std::string line;
   std::size_t number = 0;
@@ -90,11 +94,7 @@ inline Off_check check_ascii_off(std::istream& in)
   };
 
   if(!next_line())
-  {
-    check.result = Off_check::malformed;
-    check.problem = "the file is empty";
-    return check;
-  }
+    return check.malformed_at(0, "the file is empty");
   const std::string keyword = tokens[0];
   const std::size_t off = keyword.rfind("OFF");
   if(off == std::string::npos || off + 3 != keyword.size())
@@ -201,11 +201,7 @@ inline Off_check check_ascii_off(std::istream& in)
                                (check.vertices == 1 ? " vertex and " : " vertices and ") + std::to_string(check.faces) +
                                (check.faces == 1 ? " face" : " faces") + " the header declares");
   if(in.bad())
-  {
-    check.result = Off_check::malformed;
-    check.problem = "read error";
-    return check;
-  }
+    return check.malformed_at(0, "read error");
   check.result = Off_check::well_formed;
   return check;
 }

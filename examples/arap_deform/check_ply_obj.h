@@ -31,12 +31,7 @@ typedef Off_check Ply_check;
 inline Ply_check check_ply_header(std::istream& in)
 {
   Ply_check check;
-  auto malformed = [&check](std::size_t line, const std::string& what) {
-    check.result = Ply_check::malformed;
-    check.line = line;
-    check.problem = what;
-    return check;
-  };
+  auto malformed = [&check](std::size_t line, const std::string& what) { return check.malformed_at(line, what); };
   auto scalar_size = [](const std::string& type) -> std::size_t {
     static const char* const one[] = {"char", "uchar", "int8", "uint8"};
     static const char* const two[] = {"short", "ushort", "int16", "uint16"};
@@ -196,12 +191,7 @@ typedef Off_check Obj_check;
 inline Obj_check check_obj(std::istream& in)
 {
   Obj_check check;
-  auto malformed = [&check](std::size_t line, const std::string& what) {
-    check.result = Obj_check::malformed;
-    check.line = line;
-    check.problem = what;
-    return check;
-  };
+  auto malformed = [&check](std::size_t line, const std::string& what) { return check.malformed_at(line, what); };
   std::string line;
   std::size_t number = 0, vertices = 0, faces = 0;
   std::size_t relative_line = 0, vertices_at_relative = 0;
@@ -255,11 +245,7 @@ inline Obj_check check_obj(std::istream& in)
     }
   }
   if(in.bad())
-  {
-    check.result = Obj_check::malformed;
-    check.problem = "read error";
-    return check;
-  }
+    return check.malformed_at(0, "read error");
   // A file without a vertex or a face is left to the check of the soup after CGAL's reading.
   if(relative_line != 0 && vertices_at_relative != vertices)
     return malformed(relative_line, "relative (negative) vertex indices followed by more vertices are not supported; "
