@@ -1,5 +1,4 @@
 find_package(CLI11 QUIET)
-find_package(nlohmann_json QUIET)
 
 foreach(fragment tool.cmake volume.cmake manual_examples.cmake)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${fragment})
