@@ -11,6 +11,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <filesystem>
@@ -84,10 +85,13 @@ const CLI::Validator finite_non_negative(
 
 std::string usage_footer()
 {
+  std::size_t width = 0;
+  for(const Energy_info& e : energies())
+    width = (std::max)(width, e.name.size());
   std::string energies_help = "\nEnergies (--energy):\n";
   for(const Energy_info& e : energies())
-    energies_help += "  " + e.name + std::string(e.name.size() < 20 ? 20 - e.name.size() : 1, ' ') + e.summary +
-                     (e.family == ARAP::Energy_family::volume ? " (through the volume)" : "") + "\n";
+    energies_help += "  " + e.name + std::string(width + 2 - e.name.size(), ' ') + e.summary +
+                     (e.family == ARAP::Energy_family::volume ? " (through the volume, TetGen)" : "") + "\n";
   return energies_help + R"(
 Defaults: MESH is the bundled cactus; --sel and --def are MESH with the extension
 replaced by .sel and .def; --out is <MESH's name without extension>_deformed.off in
@@ -155,9 +159,7 @@ std::optional<int> parse_command_line(int argc, char** argv, Options& o)
   app.add_option("MESH", o.mesh, "input triangle mesh: .off, .obj, .ply or .stl")->type_name("FILE");
   app.add_option("--sel", o.selection, "vertex selection: 0 fixed, 1 region of interest, 2 handle")->type_name("FILE");
   app.add_option("--def", o.transform, "4x4 affine handle transform")->type_name("FILE");
-  app.add_option("--energy", o.energy,
-                 energy_names_of(ARAP::Energy_family::surface) +
-                   "; through the volume (TetGen): " + energy_names_of(ARAP::Energy_family::volume))
+  app.add_option("--energy", o.energy, "the energy to minimise (the list below)")
     ->check(CLI::IsMember(energy_names()))
     ->type_name("NAME")
     ->capture_default_str();
