@@ -4,8 +4,12 @@
 #ifndef ARAP_DEFORM_CHECK_OFF_H
 #define ARAP_DEFORM_CHECK_OFF_H
 
-// A strict reading of ASCII OFF files, for what CGAL::IO::read_OFF lets through or fails on without
-// a word (each check below says which). No CGAL: the unit test compiles it in seconds.
+// A strict reading of ASCII OFF files, for what CGAL::IO::read_OFF (CGAL 5.5) lets through or fails
+// on without a word. It reads a vertex count or index "3.0" or "4.5" as 3 or 4 and ignores what
+// follows the declared faces, and accepts the file; it refuses a garbled header, a missing, non-finite
+// or overflowing coordinate, a short face, an index out of range or a truncated file, but says
+// nothing, so the manual's "file:line: what" message comes from here. One pass finds both, since the
+// faces start where the vertex lines end. No CGAL: the unit test compiles it in seconds.
 
 #include <cerrno>
 #include <cmath>

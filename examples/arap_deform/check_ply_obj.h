@@ -4,9 +4,13 @@
 #ifndef ARAP_DEFORM_CHECK_PLY_OBJ_H
 #define ARAP_DEFORM_CHECK_PLY_OBJ_H
 
-// What CGAL's PLY and OBJ readers misbehave on, read before them: the PLY header (element counts
-// checked against the file's size before CGAL reserves memory for them, the property layouts its
-// reader crashes on) and the OBJ v and f lines it silently truncates or misreads. No CGAL.
+// What CGAL's PLY and OBJ readers (CGAL 5.5) misbehave on, read before them: the PLY header (element
+// counts checked against the file's size before CGAL reserves memory for them, the property layouts
+// its reader crashes on: test/fuzz/regressions) and the OBJ f lines it silently misreads (a reference
+// "3.5" read as 3, index 0, relative indices resolved against the final vertex count). A v line with
+// a bad coordinate CGAL refuses with "error while reading OBJ vertex." and no line: the check here
+// names the line. An index past the vertices would be caught by the soup check too, but in CGAL's
+// 0-based numbering. No CGAL.
 
 #include "check_off.h"
 
