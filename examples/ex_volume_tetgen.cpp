@@ -73,8 +73,8 @@ int main(int argc, char** argv)
     std::cerr << "volume deformation failed: " << e.what() << '\n';
     return 1;
   }
-  std::cout << report.tet_vertices << " tetrahedral vertices, " << report.tets << " tetrahedra (TetGen -"
-            << report.tetgen_switches << ", " << report.tetgen_seconds << " s), " << report.iterations
+  std::cout << report.meshing.vertices << " tetrahedral vertices, " << report.meshing.cells << " tetrahedra (TetGen -"
+            << report.meshing.switches << ", " << report.meshing.seconds << " s), " << report.run.iterations
             << " iterations\n";
   //! [through volume]
 

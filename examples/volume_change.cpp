@@ -100,11 +100,11 @@ static Row volume_row(Problem p, unsigned iterations, double tolerance,
     ARAP::parameters::negative_weights(
       negative_weights, ARAP::parameters::tolerance(tolerance, CGAL::parameters::number_of_iterations(iterations))));
   Row row;
-  row.seconds = r.tetgen_seconds + r.deform_seconds;
+  row.seconds = r.meshing.seconds + r.deform_seconds;
   row.volume = CGAL::Polygon_mesh_processing::volume(p.surface);
-  row.iterations = r.iterations;
-  row.converged = r.converged;
-  row.mesh = std::to_string(r.tet_vertices) + " v, " + std::to_string(r.tets) + " tets";
+  row.iterations = r.run.iterations;
+  row.converged = r.run.converged;
+  row.mesh = std::to_string(r.meshing.vertices) + " v, " + std::to_string(r.meshing.cells) + " tets";
   return row;
 }
 

@@ -165,23 +165,18 @@ Deformation_result deform_through_volume(const Options& o, Surface_input& in)
     in.mesh.point(v) = Point(p.x(), p.y(), p.z());
   }
 
-  // ARAP::Through_volume_report has the solver's Run_report fields but not a Run_report.
   Deformation_result result;
-  result.run.iterations = report.iterations;
-  result.run.converged = report.converged;
-  result.run.fallbacks = report.fallbacks;
-  result.run.newton_rounds = report.newton_rounds;
-  result.run.energy_trace = std::move(report.energy_trace);
+  result.run = std::move(report.run);
   result.preprocess_seconds = report.preprocess_seconds;
   result.deform_seconds = (std::max)(0.0, report.deform_seconds - report.preprocess_seconds);
   result.factorization = report.factorization;
   result.weights = report.weights;
   report_weights(o, result);
-  result.tetrahedralization = Tetrahedralization{report.tet_vertices, report.tets, report.tetgen_switches,
-                                                 report.tetgen_seconds};
-  notice(o, "TetGen: " + std::to_string(report.tet_vertices) + " vertices (" +
-              std::to_string(report.tet_vertices - in.rest.size()) + " inside), " + std::to_string(report.tets) +
-              " tetrahedra in " + std::to_string(report.tetgen_seconds) + " s; preprocess " +
+  const ARAP::Tetrahedralization_report& meshing = report.meshing;
+  result.tetrahedralization = Tetrahedralization{meshing.vertices, meshing.cells, meshing.switches, meshing.seconds};
+  notice(o, "TetGen: " + std::to_string(meshing.vertices) + " vertices (" +
+              std::to_string(meshing.vertices - in.rest.size()) + " inside), " + std::to_string(meshing.cells) +
+              " tetrahedra in " + std::to_string(meshing.seconds) + " s; preprocess " +
               std::to_string(result.preprocess_seconds) + " s (" + result.factorization + ")");
   return result;
 }

@@ -76,19 +76,14 @@ ARAP_NAMED_PARAMETER(record_energy, bool)
 /// and the iteration's outcome.
 struct Through_volume_report
 {
-  std::size_t tet_vertices = 0;     ///< vertices of the tetrahedral mesh, surface ones first
-  std::size_t tets = 0;             ///< its tetrahedra
-  std::string tetgen_switches;      ///< the switches TetGen ran with
-  double tetgen_seconds = 0;        ///< wall time in TetGen
-  double deform_seconds = 0;        ///< wall time in preprocessing and iterations
-  double preprocess_seconds = 0;    ///< the part of `deform_seconds` spent building and factoring
-  std::string factorization;        ///< the sparse factorization the solver chose
-  Weight_summary weights;           ///< the negative term weights of the volume energy, and how many were clamped
-  unsigned iterations = 0;          ///< local-global rounds run
-  bool converged = false;           ///< the relative-energy stopping rule was met
-  unsigned fallbacks = 0;           ///< accelerated rounds that fell back to the plain step (`Run_report::fallbacks`)
-  unsigned newton_rounds = 0;       ///< rounds that took a Newton step (`Run_report::newton_rounds`)
-  std::vector<double> energy_trace; ///< volume energy after each round (empty if `record_energy(false)`)
+  Tetrahedralization_report meshing; ///< the tetrahedral mesh TetGen made: its sizes, switches and time
+  double preprocess_seconds = 0;     ///< wall time building and factoring the volume's system
+  double deform_seconds = 0;         ///< wall time in preprocessing and iterations
+  std::string factorization;         ///< the sparse factorization the solver chose
+  Weight_summary weights;            ///< the negative term weights of the volume energy, and how many were clamped
+  /// the iteration: rounds, convergence, fallbacks, Newton rounds and the volume energy after each
+  /// round (empty if `record_energy(false)`)
+  Run_report run;
 };
 
 /// \ingroup PkgARAPRef
@@ -163,24 +158,12 @@ Through_volume_report deform_surface_through_volume(TriangleMesh& surface, const
   const Tetrahedralization_report meshing = tetrahedralize(surface, volume, np);
 
   Through_volume_report report;
-  report.tet_vertices = meshing.vertices;
-  report.tets = meshing.cells;
-  report.tetgen_switches = meshing.switches;
-  report.tetgen_seconds = meshing.seconds;
+  report.meshing = meshing;
 
   const auto start = std::chrono::steady_clock::now();
-  Volume_deformation_3<Tet_mesh, EnergyTag> deformation(
-    volume,
-    parameters::threads(
-      choose_parameter(get_parameter(np, internal_np::threads), 0u),
-      parameters::sr_alpha(
-        choose_parameter(get_parameter(np, internal_np::sr_alpha), 0.02),
-        parameters::smooth_rotation_update(
-          choose_parameter(get_parameter(np, internal_np::smooth_rotation_update), Smooth_rotation_update::jacobi),
-          parameters::acceleration(
-            choose_parameter(get_parameter(np, internal_np::acceleration), Acceleration::none),
-            parameters::negative_weights(
-              choose_parameter(get_parameter(np, internal_np::negative_weights), Negative_weights::keep)))))));
+  // The named parameters go to the volume as they are, but for the point map, which is the
+  // tetrahedral mesh's own (the first match in a pack wins).
+  Volume_deformation_3<Tet_mesh, EnergyTag> deformation(volume, np.vertex_point_map(get(tet_vertex_point, volume)));
   for(auto v : roi)
     deformation.insert_roi_vertex(static_cast<std::size_t>(get(vim, v)));
   for(std::size_t i = meshing.surface_vertices; i < volume.number_of_vertices(); ++i)
@@ -203,11 +186,7 @@ Through_volume_report deform_surface_through_volume(TriangleMesh& surface, const
   if(!deformation.deform(iterations, tolerance))
     throw Deformation_error(deformation.last_report());
   report.deform_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  report.iterations = deformation.last_run().iterations;
-  report.converged = deformation.last_run().converged;
-  report.fallbacks = deformation.last_run().fallbacks;
-  report.newton_rounds = deformation.last_run().newton_rounds;
-  report.energy_trace = deformation.last_run().energy_trace;
+  report.run = deformation.last_run();
 
   // Nothing can fail from here on: the surface changes only once the deformation has succeeded.
   auto write_back = [&](auto v) {
