@@ -3,20 +3,81 @@ include(GoogleTest)
 
 set(ARAP_DATA_DIR ${PROJECT_SOURCE_DIR}/data)
 
-# Test executables are few on purpose: every CGAL-heavy translation unit costs 20-40 s to build.
+# The tests, one folder per layer, one executable per folder:
+#   solver/    test_solver    Local_global_solver, internal/, Closest_rotation_traits_3; no CGAL
+#   io/        test_io        the Botsch08 readers (ARAP/IO/Botsch08.h); no CGAL
+#   builders/  test_builders  the surface and volume energy builders, without a deformation object
+#   fronts/    test_fronts    Surface_deformation_3 and deform_surface, and CGAL's deformation as oracle
+#   volume/    test_volume    Volume_deformation_3, its TetrahedralMesh models, the TetGen bridge and
+#                             deform_surface_through_volume (volume.cmake: needs TetGen)
+# Helpers that more than one layer uses are in support/.
+#
+# Executables and translation units are few on purpose: a CGAL-heavy translation unit costs 20-40 s
+# to build, most of it spent instantiating the deformation classes, which every translation unit
+# does again. So the files of a layer, one concern each, are compiled together as one unity group
+# (arap_unity_group), and a layer gets a second translation unit only where it lets the two cores of
+# a build machine work at once (the CGAL oracle, the volume front). The top-level Makefile builds the
+# targets named on `cmake --build --target` one after the other: only the translation units of one
+# target build in parallel.
+
+# NO_PRETTY_VALUES: CTest names parameterised tests by their name generators (readable and stable),
+# not by the printed parameter.
+function(arap_discover_tests name)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES PROPERTIES TIMEOUT 1200)
+endfunction()
+
 function(arap_add_gtest name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE ARAP::ARAP ARAP_warnings GTest::gtest GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE ARAP_DATA_DIR="${ARAP_DATA_DIR}")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 1200)
+  arap_discover_tests(${name})
 endfunction()
 
-arap_add_gtest(test_surface_cgal test_surface_cgal.cpp)
-arap_add_gtest(test_surface test_surface.cpp)
+# A test executable of a layer that must build without CGAL: the package's headers, Eigen, and TBB
+# and CHOLMOD as ARAP::ARAP uses them, but not ARAP::ARAP itself, which brings CGAL.
+function(arap_add_cgal_free_gtest name)
+  add_executable(${name} ${ARGN})
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_features(${name} PRIVATE cxx_std_17)
+  target_link_libraries(${name} PRIVATE Eigen3::Eigen ARAP_warnings GTest::gtest GTest::gtest_main)
+  if(ARAP_HAS_TBB)
+    target_link_libraries(${name} PRIVATE TBB::tbb)
+    target_compile_definitions(${name} PRIVATE ARAP_HAS_TBB)
+  endif()
+  if(ARAP_HAS_CHOLMOD)
+    target_link_libraries(${name} PRIVATE ARAP_cholmod_imported)
+    target_compile_definitions(${name} PRIVATE ARAP_HAS_CHOLMOD)
+  endif()
+  arap_discover_tests(${name})
+endfunction()
+
+# Compiles the given sources of `target` as one translation unit. Their file-local names share one
+# namespace there, so they must differ. (Before CMake 3.18, which has no groups, CMake batches all of
+# the target's sources instead: slower to build, same tests.)
+function(arap_unity_group target group)
+  set_target_properties(${target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
+  set_source_files_properties(${ARGN} PROPERTIES UNITY_GROUP ${group})
+endfunction()
+
+# Each solver test includes solver/cgal_free.h last, which fails the build if a CGAL header came in.
+arap_add_cgal_free_gtest(test_solver solver/local_global_solver.cpp solver/spd_factorization.cpp
+                         solver/closest_rotations.cpp solver/sweep_schedule.cpp solver/large_array.cpp)
+
+arap_add_cgal_free_gtest(test_io io/botsch08_readers.cpp)
+
+arap_add_gtest(test_builders builders/surface_energy.cpp builders/volume_energy.cpp)
+
+set(ARAP_FRONT_TESTS fronts/genericity.cpp fronts/invariants.cpp fronts/acceleration.cpp
+                     fronts/implementation_choices.cpp fronts/weights.cpp fronts/bad_input.cpp
+                     fronts/deform_surface.cpp)
+# The oracle (CGAL::Surface_mesh_deformation) in a translation unit of its own, beside the group.
+arap_add_gtest(test_fronts ${ARAP_FRONT_TESTS} fronts/cgal_equality.cpp)
+arap_unity_group(test_fronts fronts ${ARAP_FRONT_TESTS})
 find_package(OpenMesh CONFIG QUIET)
 if(OpenMesh_FOUND)
-  target_compile_definitions(test_surface PRIVATE ARAP_TEST_OPENMESH)
-  target_link_libraries(test_surface PRIVATE OpenMeshCore)
+  target_compile_definitions(test_fronts PRIVATE ARAP_TEST_OPENMESH)
+  target_link_libraries(test_fronts PRIVATE OpenMeshCore)
 endif()
 
 # A consumer project built against an installed copy of the package.

@@ -1,6 +1,7 @@
-// Shared fixtures of the surface tests: loading the Botsch08 models and comparing positions.
-#ifndef ARAP_TEST_SUPPORT_H
-#define ARAP_TEST_SUPPORT_H
+// The Botsch08 surface models (mesh, selection, handle targets), read once per test executable, and
+// the comparisons of positions that the tests of the surface front share.
+#ifndef ARAP_TEST_SURFACE_MODELS_H
+#define ARAP_TEST_SURFACE_MODELS_H
 
 #include <ARAP/IO/Botsch08.h>
 
@@ -12,6 +13,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <stdexcept>
 #include <string>
 #include <vector>
 

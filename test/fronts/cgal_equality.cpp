@@ -1,12 +1,16 @@
 // Equality with CGAL::Surface_mesh_deformation, the oracle: on every Botsch08 model and every energy,
 // ours and CGAL's, driven through the same calls, stay within 1e-8 of the bounding-box diagonal.
-#include "test_support.h"
+#include "support/surface_models.h"
 
 #include <ARAP/Surface_deformation_3.h>
 
 #include <CGAL/Surface_mesh_deformation.h>
 
 #include <Eigen/Geometry>
+
+#include <ostream>
+#include <string>
+#include <vector>
 
 using namespace arap_test;
 
@@ -61,10 +65,18 @@ struct Case
   CGAL::Deformation_algorithm_tag tag;
 };
 
+const char* tag_name(CGAL::Deformation_algorithm_tag tag)
+{
+  return tag == CGAL::ORIGINAL_ARAP ? "spokes" : tag == CGAL::SPOKES_AND_RIMS ? "spokes_and_rims" : "sre_arap";
+}
+
+// GoogleTest prints the parameter of a failing case, and of every case it lists: without this, the
+// bytes of the struct.
+void PrintTo(const Case& c, std::ostream* out) { *out << c.model << " " << tag_name(c.tag); }
+
 std::string case_name(const testing::TestParamInfo<Case>& info)
 {
-  const char* tag = info.param.tag == CGAL::ORIGINAL_ARAP ? "spokes" : info.param.tag == CGAL::SPOKES_AND_RIMS ? "spokes_and_rims" : "sre_arap";
-  return info.param.model + "_" + tag;
+  return info.param.model + "_" + tag_name(info.param.tag);
 }
 
 template <CGAL::Deformation_algorithm_tag tag>
@@ -168,7 +180,8 @@ TEST(Sre_arap, alpha_zero_is_spokes)
   EXPECT_LE(max_deviation(positions(a), positions(b)) / bbox_diagonal(m.mesh), 1e-12);
 }
 
-INSTANTIATE_TEST_SUITE_P(Botsch08, Sre_arap_alpha, testing::Values("bar", "cactus", "cylinder", "plane"));
+INSTANTIATE_TEST_SUITE_P(Botsch08, Sre_arap_alpha, testing::Values("bar", "cactus", "cylinder", "plane"),
+                         [](const testing::TestParamInfo<std::string>& info) { return info.param; });
 
 // A session: target updates, translate and rotate, several deform calls, reset, a control inserted
 // outside the ROI, a ROI change and a new preprocess; equal to CGAL at every step.

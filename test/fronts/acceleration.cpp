@@ -1,0 +1,90 @@
+// The accelerations of the surface front (Anderson, L-BFGS, Newton): each lowers the energy at every
+// round and reaches the same shape, Newton's rounds converge quadratically, and smooth rotations run
+// Anderson for all three.
+#include "support/surface_models.h"
+
+#include <ARAP/Surface_deformation_3.h>
+
+#include <cstddef>
+#include <vector>
+
+using namespace arap_test;
+
+namespace {
+
+// Anderson, L-BFGS and Newton rounds lower the energy at every round and reach the same converged
+// shape; Newton's rounds, once the Hessian is positive definite, need far fewer rounds to get there.
+ARAP::Run_report accelerated_run(const Model& m, ARAP::Acceleration a, unsigned iterations, double tolerance, Mesh& g)
+{
+  g = m.mesh;
+  ARAP::Surface_deformation_3<Mesh, ARAP::Spokes_and_rims_tag> d(g, ARAP::parameters::acceleration(a));
+  select(d, m, g);
+  set_targets(d, m, g);
+  d.set_record_energy(true);
+  EXPECT_TRUE(d.deform(iterations, tolerance));
+  const std::vector<double>& e = d.last_run().energy_trace;
+  for(std::size_t k = 1; k < e.size(); ++k)
+    EXPECT_LE(e[k], e[k - 1] * (1 + 1e-12)) << "acceleration " << int(a) << " round " << k;
+  return d.last_run();
+}
+
+TEST(Accelerated, every_method_lowers_the_energy_and_reaches_the_same_shape)
+{
+  const Model& m = model("cactus");
+  const double diagonal = bbox_diagonal(m.mesh);
+  Mesh anderson, lbfgs, newton;
+  const ARAP::Run_report ra = accelerated_run(m, ARAP::Acceleration::anderson, 5000, 1e-13, anderson);
+  const ARAP::Run_report rl = accelerated_run(m, ARAP::Acceleration::lbfgs, 5000, 1e-13, lbfgs);
+  const ARAP::Run_report rn = accelerated_run(m, ARAP::Acceleration::newton, 5000, 1e-13, newton);
+  EXPECT_TRUE(ra.converged && rl.converged && rn.converged);
+  EXPECT_EQ(ra.newton_rounds + rl.newton_rounds, 0u);
+  EXPECT_GT(rn.newton_rounds, 0u);
+  // A relative energy change of 1e-13 leaves each within about 1e-6 of the diagonal of the minimum
+  // (measured: 4e-7 to 1e-6 between them); 1e-5 is ten times finer than the benchmark's 1e-4.
+  EXPECT_LT(max_deviation(positions(lbfgs), positions(newton)) / diagonal, 1e-5);
+  EXPECT_LT(max_deviation(positions(anderson), positions(newton)) / diagonal, 1e-5);
+  EXPECT_NEAR(rl.energy_trace.back(), ra.energy_trace.back(), 1e-9 * ra.energy_trace.back());
+  EXPECT_NEAR(rn.energy_trace.back(), ra.energy_trace.back(), 1e-9 * ra.energy_trace.back());
+  // L-BFGS reaches it in fewer rounds than Anderson's plateau allows, Newton in fewer still.
+  EXPECT_LT(rl.iterations, ra.iterations);
+  EXPECT_LT(rn.iterations, rl.iterations);
+}
+
+// Newton's rounds converge quadratically: once they run, the energy's distance to its final value
+// shrinks by far more than a constant factor per round (L-BFGS's rounds, near the same point, by
+// about a constant one), which a wrong Hessian would not give.
+TEST(Accelerated, newton_rounds_converge_quadratically)
+{
+  const Model& m = model("cactus");
+  Mesh g;
+  const ARAP::Run_report r = accelerated_run(m, ARAP::Acceleration::newton, 5000, 1e-13, g);
+  ASSERT_GT(r.newton_rounds, 2u);
+  const std::vector<double>& e = r.energy_trace;
+  const double last = e.back();
+  // The first gap below 1e-6 of the energy and the gap two rounds later.
+  std::size_t k = 0;
+  while(k + 2 < e.size() && e[k] - last > 1e-6 * last)
+    ++k;
+  ASSERT_LT(k + 2, e.size());
+  EXPECT_LT(e[k + 2] - last, 1e-3 * (e[k] - last)) << "round " << k << " of " << e.size();
+}
+
+TEST(Accelerated, smooth_rotations_run_anderson_for_lbfgs_and_newton)
+{
+  const Model& m = model("cactus");
+  std::vector<Mesh> results;
+  for(ARAP::Acceleration a : {ARAP::Acceleration::anderson, ARAP::Acceleration::lbfgs, ARAP::Acceleration::newton})
+  {
+    Mesh g = m.mesh;
+    ARAP::Surface_deformation_3<Mesh, ARAP::SR_ARAP_tag> d(g, ARAP::parameters::acceleration(a));
+    select(d, m, g);
+    set_targets(d, m, g);
+    ASSERT_TRUE(d.deform(60, 0));
+    EXPECT_EQ(d.last_run().newton_rounds, 0u);
+    results.push_back(g);
+  }
+  EXPECT_EQ(max_deviation(positions(results[0]), positions(results[1])), 0.0);
+  EXPECT_EQ(max_deviation(positions(results[0]), positions(results[2])), 0.0);
+}
+
+} // namespace

@@ -1,0 +1,107 @@
+// The weights of the surface front: a user weight map of cotangents equals the default, uniform
+// weights differ, and obtuse triangles give negative spokes-and-rims weights, counted, and removed
+// by clamping.
+#include "fronts/grids.h"
+#include "support/surface_models.h"
+
+#include <ARAP/Surface_deformation_3.h>
+
+#include <CGAL/Weights/cotangent_weights.h>
+#include <CGAL/boost/graph/generators.h>
+
+#include <map>
+#include <vector>
+
+using namespace arap_test;
+
+namespace {
+
+TEST(Weights, user_weight_map_with_cotangents_equals_default_and_uniform_differs)
+{
+  const Model& m = model("cylinder");
+  Mesh a = m.mesh, b = m.mesh, c = m.mesh;
+  std::map<Mesh::Halfedge_index, double> w;
+  CGAL::Weights::Single_cotangent_weight<Mesh> cot;
+  for(auto h : halfedges(a))
+    w[h] = cot(h, a, get(CGAL::vertex_point, a));
+  typedef ARAP::Weight_map_calculator<boost::associative_property_map<std::map<Mesh::Halfedge_index, double>>> From_map;
+  struct Map_traits : ARAP::Surface_deformation_traits<Mesh, ARAP::Spokes_and_rims_tag>
+  {
+    typedef From_map Weight_calculator;
+  };
+  struct Uniform_traits : ARAP::Surface_deformation_traits<Mesh, ARAP::Spokes_and_rims_tag>
+  {
+    typedef ARAP::Uniform_weight Weight_calculator;
+  };
+  ARAP::Surface_deformation_3<Mesh> def(a);
+  ARAP::Surface_deformation_3<Mesh, ARAP::Spokes_and_rims_tag, CGAL::Default, Map_traits> from_map(
+    b, CGAL::parameters::weight_calculator(From_map(boost::make_assoc_property_map(w))));
+  ARAP::Surface_deformation_3<Mesh, ARAP::Spokes_and_rims_tag, CGAL::Default, Uniform_traits> uniform(c);
+  select(def, m, a);
+  select(from_map, m, b);
+  select(uniform, m, c);
+  set_targets(def, m, a);
+  set_targets(from_map, m, b);
+  set_targets(uniform, m, c);
+  ASSERT_TRUE(def.deform(10, 0));
+  ASSERT_TRUE(from_map.deform(10, 0));
+  ASSERT_TRUE(uniform.deform(10, 0));
+  const double diag = bbox_diagonal(m.mesh);
+  EXPECT_LE(max_deviation(positions(a), positions(b)) / diag, 1e-13);
+  EXPECT_GT(max_deviation(positions(a), positions(c)) / diag, 1e-4);
+}
+
+TEST(Weights, obtuse_triangles_give_negative_spokes_and_rims_weights_which_clamp_removes)
+{
+  // A grid of right isosceles triangles has no obtuse angle; pushing one interior vertex towards a
+  // neighbour makes obtuse angles around it.
+  for(bool obtuse : {false, true})
+  {
+    Mesh g;
+    CGAL::make_grid(6, 6, g, [](std::size_t i, std::size_t j) { return Point(double(i), double(j), 0); }, true);
+    if(obtuse)
+      g.point(interior_vertex()) = g.point(interior_vertex()) + K::Vector_3(0.45, 0.4, 0.3);
+    for(ARAP::Negative_weights mode : {ARAP::Negative_weights::keep, ARAP::Negative_weights::clamp})
+    {
+      Mesh h = g;
+      ARAP::Surface_deformation_3<Mesh> d(h, ARAP::parameters::negative_weights(mode));
+      for(auto v : vertices(h))
+        if(!is_border(v, h))
+          d.insert_roi_vertex(v);
+      d.insert_control_vertex(Mesh::Vertex_index(24));
+      d.set_target_position(Mesh::Vertex_index(24), Point(3, 3, 1));
+      ASSERT_TRUE(d.deform(20, 0)) << d.last_report().message;
+      EXPECT_TRUE(all_finite(h));
+      const ARAP::Weight_summary& w = d.solver().weights();
+      EXPECT_GT(w.terms, 0u);
+      if(!obtuse)
+        EXPECT_EQ(w.negative, 0u);
+      else
+      {
+        EXPECT_GT(w.negative, 0u);
+        EXPECT_LT(w.most_negative, 0.0);
+      }
+      EXPECT_EQ(w.clamped, mode == ARAP::Negative_weights::clamp ? w.negative : 0u);
+    }
+  }
+  // Changing the mode refactors: the clamped energy gives another shape.
+  Mesh g;
+  CGAL::make_grid(6, 6, g, [](std::size_t i, std::size_t j) { return Point(double(i), double(j), 0); }, true);
+  g.point(interior_vertex()) = g.point(interior_vertex()) + K::Vector_3(0.45, 0.4, 0.3);
+  ARAP::Surface_deformation_3<Mesh> d(g);
+  for(auto v : vertices(g))
+    if(!is_border(v, g))
+      d.insert_roi_vertex(v);
+  d.insert_control_vertex(Mesh::Vertex_index(24));
+  d.set_target_position(Mesh::Vertex_index(24), Point(3, 3, 1));
+  ASSERT_TRUE(d.deform(20, 0));
+  const std::vector<Point> kept = positions(g);
+  d.reset();
+  d.set_negative_weights(ARAP::Negative_weights::clamp);
+  d.set_target_position(Mesh::Vertex_index(24), Point(3, 3, 1));
+  ASSERT_TRUE(d.deform(20, 0));
+  EXPECT_GT(d.solver().weights().clamped, 0u);
+  EXPECT_GT(max_deviation(kept, positions(g)), 1e-6);
+}
+
+} // namespace

@@ -1,0 +1,95 @@
+// ARAP::deform_surface_through_volume on the closed Botsch08 models, with each volume energy: the
+// surface tetrahedralized (TetGen), deformed through the volume, and written back.
+#include "volume/volume_support.h"
+
+#include <ARAP/IO/Botsch08.h>
+#include <ARAP/deform_surface_through_volume.h>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <iostream>
+#include <string>
+#include <vector>
+
+using namespace arap_tet_test;
+
+template <class Tag>
+class Through_volume : public ::testing::Test
+{};
+typedef ::testing::Types<ARAP::Tet_spokes_tag, ARAP::Tet_spokes_and_rims_tag, ARAP::Tet_elements_tag, ARAP::Tet_SR_ARAP_tag>
+  Through_volume_energies;
+TYPED_TEST_SUITE(Through_volume, Through_volume_energies);
+
+namespace {
+
+struct Botsch_problem
+{
+  Surface surface;
+  std::vector<Surface::Vertex_index> roi, controls, fixed;
+  std::vector<Point> targets;
+};
+
+Botsch_problem botsch(const std::string& name)
+{
+  Botsch_problem b;
+  b.surface = read_surface(name);
+  const auto status = ARAP::IO::read_selection(data(name + ".sel"), num_vertices(b.surface));
+  const Eigen::Matrix4d M = ARAP::IO::read_transform(data(name + ".def"));
+  for(auto v : vertices(b.surface))
+  {
+    const auto s = status[std::size_t(v)];
+    if(s == ARAP::IO::Selection_status::fixed)
+      b.fixed.push_back(v);
+    else
+      b.roi.push_back(v);
+    if(s == ARAP::IO::Selection_status::control)
+    {
+      b.controls.push_back(v);
+      const Eigen::Vector4d p = M * vec(b.surface.point(v)).homogeneous();
+      b.targets.push_back(pt(p.head<3>()));
+    }
+  }
+  return b;
+}
+
+template <class Tag>
+void deform_botsch(const std::string& name)
+{
+  Botsch_problem b = botsch(name);
+  const Surface rest = b.surface;
+  const ARAP::Through_volume_report report = ARAP::deform_surface_through_volume<Tag>(
+    b.surface, b.roi, b.controls, b.targets,
+    ARAP::parameters::tolerance(1e-4, CGAL::parameters::number_of_iterations(2000)));
+  SCOPED_TRACE(name + " " + Tag::name());
+  EXPECT_GT(report.tet_vertices, num_vertices(b.surface));
+  EXPECT_GT(report.tets, report.tet_vertices);
+  EXPECT_TRUE(report.converged) << report.iterations << " iterations, last energies "
+                                << ::testing::PrintToString(std::vector<double>(
+                                     report.energy_trace.end() - (std::min)(std::size_t(6), report.energy_trace.size()),
+                                     report.energy_trace.end()));
+  std::cerr << name << " " << Tag::name() << ": " << report.tet_vertices << " vertices, " << report.tets << " tets, "
+            << report.iterations << " iterations, tetgen " << report.tetgen_seconds << " s, deform "
+            << report.deform_seconds << " s\n";
+  EXPECT_EQ(report.energy_trace.size(), report.iterations);
+  for(std::size_t k = 0; k < b.controls.size(); ++k)
+    EXPECT_LT((vec(b.surface.point(b.controls[k])) - vec(b.targets[k])).norm(), 1e-12);
+  for(auto v : b.fixed)
+    EXPECT_EQ(b.surface.point(v), rest.point(v));
+  // The free part of the ROI follows the handles: it moves, and stays within the span of the move.
+  double max_move = 0, max_handle_move = 0;
+  for(auto v : b.roi)
+  {
+    ASSERT_TRUE(vec(b.surface.point(v)).allFinite());
+    max_move = (std::max)(max_move, (vec(b.surface.point(v)) - vec(rest.point(v))).norm());
+  }
+  for(auto v : b.controls)
+    max_handle_move = (std::max)(max_handle_move, (vec(b.surface.point(v)) - vec(rest.point(v))).norm());
+  EXPECT_GT(max_move, 0.1 * max_handle_move);
+  EXPECT_LT(max_move, 1.5 * max_handle_move);
+}
+
+} // namespace
+
+TYPED_TEST(Through_volume, botsch_cactus) { deform_botsch<TypeParam>("cactus"); }
+TYPED_TEST(Through_volume, botsch_cylinder) { deform_botsch<TypeParam>("cylinder"); }
