@@ -1,3 +1,6 @@
+// Copyright (c) 2026 The ARAP project.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+
 // The volume energy builders (Volume_energy_builders.h): the cotangent weights of a tetrahedron
 // against closed forms and the dihedral angle formula, and the Laplacian they make, which vanishes on
 // linear functions at interior vertices.

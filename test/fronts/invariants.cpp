@@ -198,5 +198,6 @@ TEST(Invariants, uniform_scale_gives_the_scaled_result)
         EXPECT_LE(max_deviation(reference, unscaled) / diag, 1e-9) << "scale " << scale << " acceleration " << int(acceleration);
     }
   }
+}
 
 } // namespace

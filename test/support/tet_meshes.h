@@ -1,3 +1,6 @@
+// Copyright (c) 2026 The ARAP project.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+
 // Tetrahedral meshes for the tests of the volume energies and of the volume front: Delaunay
 // tetrahedralizations of random points in the unit cube, seen as Tetrahedral_mesh_3. Shared by
 // test/builders/ and test/volume/; needs no TetGen.

@@ -1,3 +1,6 @@
+// Copyright (c) 2026 The ARAP project.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+
 // Bad input to Volume_deformation_3: degenerate tetrahedra, non-finite coordinates, unconstrained
 // regions and empty regions give a defined status; and the strong guarantee on every failure path.
 #include "volume/volume_support.h"

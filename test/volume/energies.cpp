@@ -1,3 +1,6 @@
+// Copyright (c) 2026 The ARAP project.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+
 // The four volume energies through Volume_deformation_3 on one mesh each: rigid motions followed,
 // negative weights reported and clamped, uniformly scaled input giving the scaled result, handles on
 // target and the outside untouched, and the energy of the plain energies never rising.

@@ -1,3 +1,6 @@
+// Copyright (c) 2026 The ARAP project.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+
 // The models of TetrahedralMesh give Volume_deformation_3 the same result: Tetrahedral_mesh_3,
 // Delaunay_triangulation_3 and its base Triangulation_3, Mesh_complex_3_in_triangulation_3 (only the
 // cells in the complex), and an archetype with nothing but what the concept asks.

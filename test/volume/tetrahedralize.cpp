@@ -1,3 +1,6 @@
+// Copyright (c) 2026 The ARAP project.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+
 // The TetGen bridge (ARAP/tetrahedralize.h): the surface kept and the inside filled, exact
 // self-intersection checks on inexact kernels, switches and parameters, and clear errors, without a
 // crash, on every input TetGen cannot take.

@@ -1,3 +1,6 @@
+// Copyright (c) 2026 The ARAP project.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+
 // ARAP::deform_surface_through_volume on the closed Botsch08 models, with each volume energy: the
 // surface tetrahedralized (TetGen), deformed through the volume, and written back.
 #include "volume/volume_support.h"

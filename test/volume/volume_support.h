@@ -1,3 +1,6 @@
+// Copyright (c) 2026 The ARAP project.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+
 // Surfaces and tetrahedral meshes for the tests of the volume front: the Botsch08 surfaces, the unit
 // cube, and quality tetrahedralizations of it (TetGen).
 #ifndef ARAP_TEST_VOLUME_SUPPORT_H
@@ -6,6 +9,7 @@
 #include "support/tet_meshes.h"
 
 #include <ARAP/Tetrahedral_mesh_3.h>
+#include <ARAP/Volume_energy_builders.h>
 #include <ARAP/tetrahedralize.h>
 
 #include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
