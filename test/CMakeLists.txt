@@ -15,10 +15,10 @@ set(ARAP_DATA_DIR ${PROJECT_SOURCE_DIR}/data)
 # Executables and translation units are few on purpose: a CGAL-heavy translation unit costs 20-40 s
 # to build, most of it spent instantiating the deformation classes, which every translation unit
 # does again. So the files of a layer, one concern each, are compiled together as one unity group
-# (arap_unity_group), and a layer gets a second translation unit only where it lets the two cores of
-# a build machine work at once (the CGAL oracle, the volume front). The top-level Makefile builds the
-# targets named on `cmake --build --target` one after the other: only the translation units of one
-# target build in parallel.
+# (arap_unity_group); only the CGAL oracle gets a translation unit of its own beside the surface
+# front's, so that two cores build them at once. (The top-level Makefile builds the targets named on
+# `cmake --build --target` one after the other: only the translation units of one target build in
+# parallel.)
 
 # NO_PRETTY_VALUES: CTest names parameterised tests by their name generators (readable and stable),
 # not by the printed parameter.
