@@ -12,9 +12,9 @@ set(ARAP_DATA_DIR ${PROJECT_SOURCE_DIR}/data)
 #                             deform_surface_through_volume (volume.cmake: needs TetGen)
 # Helpers that more than one layer uses are in support/.
 #
-# Executables and translation units are few on purpose: a CGAL-heavy translation unit costs 20-40 s
-# to build, most of it spent instantiating the deformation classes, which every translation unit
-# does again. So the files of a layer, one concern each, are compiled together as one unity group
+# Executables and translation units are few on purpose: a CGAL-heavy translation unit is slow to
+# build, mostly from instantiating the deformation classes and the solver, which every translation
+# unit does again. So the files of a layer, one concern each, are compiled together as one unity group
 # (arap_unity_group); only the CGAL oracle gets a translation unit of its own beside the surface
 # front's, so that two cores build them at once. (The top-level Makefile builds the targets named on
 # `cmake --build --target` one after the other: only the translation units of one target build in

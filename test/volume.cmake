@@ -1,8 +1,8 @@
 # The volume front, its TetrahedralMesh models and the TetGen bridge. Most of these tests mesh with
 # TetGen, so the executable is built only with ARAP::TetGen_support (the volume energy builders are
 # tested without it, in test_builders). One translation unit: every file instantiates
-# Volume_deformation_3 and the solver, and two translation units cost nearly twice the CPU time of
-# one without building sooner on two cores.
+# Volume_deformation_3 and the solver, so splitting them costs that work twice and, on two cores,
+# does not build sooner.
 if(TARGET ARAP::TetGen_support)
   set(ARAP_VOLUME_TESTS volume/energies.cpp volume/through_volume.cpp volume/tetrahedral_mesh_models.cpp
                         volume/bad_input.cpp volume/tetrahedralize.cpp)
