@@ -61,12 +61,16 @@ function(arap_unity_group target group)
 endfunction()
 
 # Each solver test includes solver/cgal_free.h last, which fails the build if a CGAL header came in.
-arap_add_cgal_free_gtest(test_solver solver/local_global_solver.cpp solver/spd_factorization.cpp
-                         solver/closest_rotations.cpp solver/sweep_schedule.cpp solver/large_array.cpp)
+set(ARAP_SOLVER_TESTS solver/local_global_solver.cpp solver/spd_factorization.cpp solver/closest_rotations.cpp
+                      solver/sweep_schedule.cpp solver/large_array.cpp)
+arap_add_cgal_free_gtest(test_solver ${ARAP_SOLVER_TESTS})
+arap_unity_group(test_solver solver ${ARAP_SOLVER_TESTS})
 
 arap_add_cgal_free_gtest(test_io io/botsch08_readers.cpp)
 
-arap_add_gtest(test_builders builders/surface_energy.cpp builders/volume_energy.cpp)
+set(ARAP_BUILDER_TESTS builders/surface_energy.cpp builders/volume_energy.cpp)
+arap_add_gtest(test_builders ${ARAP_BUILDER_TESTS})
+arap_unity_group(test_builders builders ${ARAP_BUILDER_TESTS})
 
 set(ARAP_FRONT_TESTS fronts/genericity.cpp fronts/invariants.cpp fronts/acceleration.cpp
                      fronts/implementation_choices.cpp fronts/weights.cpp fronts/bad_input.cpp

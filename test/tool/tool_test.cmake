@@ -834,7 +834,7 @@ elseif(CASE STREQUAL "component_without_constraint")
   expect_failure(4 "the free region containing vertex 9 has no fixed or control vertex" two.off)
 elseif(CASE STREQUAL "huge_coordinates" OR CASE STREQUAL "tiny_coordinates")
   # The tiny grid scaled by 1e30 (1e-30), with the handle moved by as much: a finite result, every
-  # energy. (That it is the scaled result is tested in test_surface.)
+  # energy. (That it is the scaled result is tested in test/fronts/invariants.cpp.)
   if(CASE STREQUAL "huge_coordinates")
     set(scale "e30")
     set(ten_units "1e31")

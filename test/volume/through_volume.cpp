@@ -65,16 +65,16 @@ void deform_botsch(const std::string& name)
     b.surface, b.roi, b.controls, b.targets,
     ARAP::parameters::tolerance(1e-4, CGAL::parameters::number_of_iterations(2000)));
   SCOPED_TRACE(name + " " + Tag::name());
-  EXPECT_GT(report.tet_vertices, num_vertices(b.surface));
-  EXPECT_GT(report.tets, report.tet_vertices);
-  EXPECT_TRUE(report.converged) << report.iterations << " iterations, last energies "
+  EXPECT_GT(report.meshing.vertices, num_vertices(b.surface));
+  EXPECT_GT(report.meshing.cells, report.meshing.vertices);
+  EXPECT_TRUE(report.run.converged) << report.run.iterations << " iterations, last energies "
                                 << ::testing::PrintToString(std::vector<double>(
-                                     report.energy_trace.end() - (std::min)(std::size_t(6), report.energy_trace.size()),
-                                     report.energy_trace.end()));
-  std::cerr << name << " " << Tag::name() << ": " << report.tet_vertices << " vertices, " << report.tets << " tets, "
-            << report.iterations << " iterations, tetgen " << report.tetgen_seconds << " s, deform "
+                                     report.run.energy_trace.end() - (std::min)(std::size_t(6), report.run.energy_trace.size()),
+                                     report.run.energy_trace.end()));
+  std::cerr << name << " " << Tag::name() << ": " << report.meshing.vertices << " vertices, " << report.meshing.cells << " tets, "
+            << report.run.iterations << " iterations, tetgen " << report.meshing.seconds << " s, deform "
             << report.deform_seconds << " s\n";
-  EXPECT_EQ(report.energy_trace.size(), report.iterations);
+  EXPECT_EQ(report.run.energy_trace.size(), report.run.iterations);
   for(std::size_t k = 0; k < b.controls.size(); ++k)
     EXPECT_LT((vec(b.surface.point(b.controls[k])) - vec(b.targets[k])).norm(), 1e-12);
   for(auto v : b.fixed)
