@@ -62,8 +62,8 @@ class Deformation_front
 public:
   /// \name Types
   /// @{
-  /// the solver used
-  typedef Local_global_solver<typename FrontTypes::Deformation_traits::Closest_rotation_traits> Solver;
+  typedef Local_global_solver<typename FrontTypes::Deformation_traits::Closest_rotation_traits>
+    Solver; ///< the solver used
   typedef typename FrontTypes::vertex_descriptor vertex_descriptor;            ///< a vertex
   typedef typename boost::property_traits<VertexPointMap>::value_type Point; ///< a position
   typedef std::vector<vertex_descriptor> Roi_vertex_range;                   ///< the ROI, in insertion order
@@ -478,6 +478,8 @@ public:
   const std::vector<vertex_descriptor>& region_of_solution_vertices() { region_of_solution(); return m_ros; }
   /// @}
 
+  /// \cond SKIP_IN_MANUAL
+  // The state and the steps the fronts share, and the hooks they provide: not part of the API.
 protected:
   static constexpr std::size_t no_id = (std::numeric_limits<std::size_t>::max)();
 
@@ -689,6 +691,7 @@ protected:
   typename Solver::Progress m_progress;
   Deformation_report m_report;
   Run_report m_run;
+  /// \endcond
 };
 
 } // namespace ARAP

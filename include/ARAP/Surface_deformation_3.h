@@ -164,6 +164,7 @@ public:
 
   /// \name The mesh
   /// @{
+
   /// \brief The deformed mesh.
   /// \return the mesh given to the constructor.
   const Triangle_mesh& triangle_mesh() const { return m_tm; }

@@ -143,6 +143,7 @@ public:
 
   /// \name The mesh and its cells
   /// @{
+
   /// \brief The number of rotation cells of the current region, rebuilding the region if it changed.
   /// \return for the vertex energies, the number of vertices of the region of solution (one cell
   /// each); for `Tet_elements_tag`, the number of tetrahedra with an ROI vertex.
