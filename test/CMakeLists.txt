@@ -68,9 +68,8 @@ arap_unity_group(test_solver solver ${ARAP_SOLVER_TESTS})
 
 arap_add_cgal_free_gtest(test_io io/botsch08_readers.cpp)
 
-set(ARAP_BUILDER_TESTS builders/surface_energy.cpp builders/volume_energy.cpp)
-arap_add_gtest(test_builders ${ARAP_BUILDER_TESTS})
-arap_unity_group(test_builders builders ${ARAP_BUILDER_TESTS})
+# Two translation units: the surface builder's needs CGAL's BGL, the volume builder's a triangulation.
+arap_add_gtest(test_builders builders/surface_energy.cpp builders/volume_energy.cpp)
 
 set(ARAP_FRONT_TESTS fronts/genericity.cpp fronts/invariants.cpp fronts/acceleration.cpp
                      fronts/implementation_choices.cpp fronts/weights.cpp fronts/bad_input.cpp
