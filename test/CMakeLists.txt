@@ -68,7 +68,7 @@ arap_unity_group(test_solver solver ${ARAP_SOLVER_TESTS})
 
 arap_add_cgal_free_gtest(test_io io/botsch08_readers.cpp)
 
-# Two translation units: the surface builder's needs CGAL's BGL, the volume builder's a triangulation.
+# Two translation units, not a unity group: their file-local names would clash in one.
 arap_add_gtest(test_builders builders/surface_energy.cpp builders/volume_energy.cpp)
 
 set(ARAP_FRONT_TESTS fronts/genericity.cpp fronts/invariants.cpp fronts/acceleration.cpp

@@ -18,6 +18,7 @@
 #include <CGAL/Weights/cotangent_weights.h>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include <boost/graph/graph_traits.hpp>
 #include <boost/property_map/property_map.hpp>
