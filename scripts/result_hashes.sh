@@ -8,6 +8,11 @@
 #   scripts/result_hashes.sh build/examples/arap_deform > before.txt   # on the old code
 #   scripts/result_hashes.sh build/examples/arap_deform | diff before.txt -
 #
+# scripts/result_hashes.expected is the table of 434b863, before the library was split by concern,
+# on an AMD EPYC processor with AVX2 and FMA: on such a processor,
+#   scripts/result_hashes.sh build/examples/arap_deform | diff scripts/result_hashes.expected -
+# prints nothing as long as the numerics are unchanged.
+#
 # A row whose run fails records the exit code instead of a hash (TetGen cannot mesh the open plane).
 set -euo pipefail
 tool="${1:?usage: result_hashes.sh PATH/TO/arap_deform [ITERATIONS]}"
