@@ -84,20 +84,7 @@ inline std::string smooth_energy_names()
   return energy_names_where([](const Energy_info& e) { return e.smooth_rotations; }, ", ", " and ");
 }
 
-// Calls f(Tag()) for the tag of `List` named `name`; false if there is none.
-template <class List, class F>
-bool with_energy(List list, const std::string& name, F&& f)
-{
-  bool found = false;
-  ARAP::for_each_energy(list, [&](auto tag) {
-    if(!found && name == decltype(tag)::name())
-    {
-      found = true;
-      f(tag);
-    }
-  });
-  return found;
-}
+using ARAP::with_energy;
 
 } // namespace arap_tool
 

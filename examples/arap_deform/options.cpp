@@ -7,6 +7,7 @@
 
 #include "options.h"
 
+#include <ARAP/option_names.h>
 #include <ARAP/tetgen_switches.h>
 
 #include <CLI/CLI.hpp>
@@ -33,16 +34,11 @@ namespace {
 namespace fs = std::filesystem;
 
 template <class Enum>
-using Choices = std::vector<std::pair<std::string, Enum>>;
+using Choices = ARAP::Option_names<Enum>;
 
-const Choices<ARAP::Acceleration> accelerations = {{"anderson", ARAP::Acceleration::anderson},
-                                                   {"lbfgs", ARAP::Acceleration::lbfgs},
-                                                   {"newton", ARAP::Acceleration::newton},
-                                                   {"none", ARAP::Acceleration::none}};
-const Choices<ARAP::Smooth_rotation_update> updates = {{"jacobi", ARAP::Smooth_rotation_update::jacobi},
-                                                       {"gauss-seidel", ARAP::Smooth_rotation_update::gauss_seidel}};
-const Choices<ARAP::Negative_weights> weight_modes = {{"keep", ARAP::Negative_weights::keep},
-                                                      {"clamp", ARAP::Negative_weights::clamp}};
+const Choices<ARAP::Acceleration>& accelerations = ARAP::acceleration_names();
+const Choices<ARAP::Smooth_rotation_update>& updates = ARAP::smooth_rotation_update_names();
+const Choices<ARAP::Negative_weights>& weight_modes = ARAP::negative_weights_names();
 
 template <class Enum>
 std::string name_in(const Choices<Enum>& choices, Enum value)

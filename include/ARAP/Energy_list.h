@@ -12,6 +12,8 @@
 /// are static members of the tag, and the fronts, the builders and the command-line tool read them
 /// from there (@ref ARAPEnergyBuilder "adding an energy").
 
+#include <string>
+
 namespace ARAP {
 
 /// \brief The kind of mesh an energy deforms.
@@ -44,6 +46,28 @@ template <class... Tags, class F>
 void for_each_energy(Energy_list<Tags...>, F&& f)
 {
   (f(Tags()), ...);
+}
+
+/// \brief Calls `f(Tag())` for the tag of `List` whose `name()` is `name`, e.g. to dispatch the
+/// tool's `--energy` or the Python module's `energy=` to a tag.
+/// \tparam List an `Energy_list`.
+/// \tparam F a function object callable with every tag of `List`.
+/// \param list the list.
+/// \param name the energy's name.
+/// \param f the function, called at most once.
+/// \return whether a tag of `list` has that name.
+template <class List, class F>
+bool with_energy(List list, const std::string& name, F&& f)
+{
+  bool found = false;
+  for_each_energy(list, [&](auto tag) {
+    if(!found && name == decltype(tag)::name())
+    {
+      found = true;
+      f(tag);
+    }
+  });
+  return found;
 }
 
 /// \brief The concatenation of energy lists.

@@ -1,0 +1,53 @@
+// Copyright (c) 2026 The ARAP project.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+
+#ifndef ARAP_PYTHON_REPORT_H
+#define ARAP_PYTHON_REPORT_H
+
+// What a deformation did, under the names of arap_deform's statistics (doc/arap_deform.md).
+
+#include <ARAP/Solver_options.h>
+
+#include <pybind11/pybind11.h>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace arap_python {
+
+struct Report
+{
+  std::string energy;
+  std::string accelerate;
+  unsigned max_iterations = 0;
+  double tolerance = 0;
+  unsigned iterations = 0;
+  bool converged = false;
+  unsigned fallbacks = 0;
+  unsigned newton_rounds = 0;
+  std::string factorization;
+  ARAP::Weight_summary weights;
+  double preprocess_seconds = 0;
+  double deform_seconds = 0;
+  std::vector<double> energy_trace;
+  // Through a volume only.
+  std::optional<std::size_t> tet_vertices, tets;
+  std::optional<std::string> tetgen_switches;
+  std::optional<double> tetgen_seconds;
+
+  void set_run(const ARAP::Run_report& run)
+  {
+    iterations = run.iterations;
+    converged = run.converged;
+    fallbacks = run.fallbacks;
+    newton_rounds = run.newton_rounds;
+    energy_trace = run.energy_trace;
+  }
+};
+
+// bindings.h declares bind_report().
+
+} // namespace arap_python
+
+#endif // ARAP_PYTHON_REPORT_H

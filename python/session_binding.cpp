@@ -1,0 +1,92 @@
+// Copyright (c) 2026 The ARAP project.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+
+#include "session_binding.h"
+
+#include <ARAP/option_names.h>
+
+#include <Eigen/LU>
+
+#include <sstream>
+
+namespace arap_python {
+
+void raise_failure(const ARAP::Deformation_report& r, const char* stage)
+{
+  const std::string message =
+    std::string(stage) + " failed (" + ARAP::to_string(r.status) + "): " + (r.message.empty() ? ARAP::to_string(r.status) : r.message);
+  switch(r.status)
+  {
+    case ARAP::Deformation_status::empty_roi:
+    case ARAP::Deformation_status::non_triangle_face:
+    case ARAP::Deformation_status::non_finite_input:
+    case ARAP::Deformation_status::degenerate_element:
+    case ARAP::Deformation_status::unconstrained_region: throw py::value_error(message);
+    default: throw std::runtime_error(message);
+  }
+}
+
+Eigen::Vector3d vector_argument(py::handle v, const char* name)
+{
+  const Checked_array a = Checked_array(v, name).real_matrix(3, 1);
+  return Eigen::Vector3d(a.real(0), a.real(1), a.real(2));
+}
+
+Eigen::Quaterniond rotation_argument(py::handle rotation)
+{
+  const Checked_array a(rotation, "rotation");
+  if(a.rows() == 4 && a.cols() == 1)
+  {
+    Checked_array q = a;
+    q.real_matrix(4, 1);
+    const Eigen::Quaterniond r(q.real(0), q.real(1), q.real(2), q.real(3));
+    if(std::abs(r.norm() - 1) > 1e-6)
+      throw py::value_error("rotation is a quaternion of norm " + std::to_string(r.norm()) +
+                            "; give a unit quaternion (w, x, y, z)");
+    return r;
+  }
+  if(a.rows() == 3 && a.cols() == 3)
+  {
+    Checked_array m = a;
+    m.real_matrix(3, 3);
+    Eigen::Matrix3d r;
+    for(int i = 0; i < 3; ++i)
+      for(int j = 0; j < 3; ++j)
+        r(i, j) = m.real(std::size_t(i), std::size_t(j));
+    if(!((r.transpose() * r - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() < 1e-6) || !(r.determinant() > 0))
+      throw py::value_error("rotation is a 3x3 matrix that is not a rotation (orthogonal, determinant +1)");
+    return Eigen::Quaterniond(r);
+  }
+  throw py::value_error("rotation must be a unit quaternion (w, x, y, z) of shape (4,) or a 3x3 rotation matrix");
+}
+
+Checked_array control_indices(Session& s, py::handle indices)
+{
+  Checked_array a = Checked_array(indices, "indices").indices(s.num_vertices());
+  for(std::size_t i = 0; i < a.rows(); ++i)
+    if(!s.is_control(a.index(i)))
+      throw py::value_error("indices: vertex " + std::to_string(a.index(i)) +
+                            " is not a control vertex; insert it with insert_controls() first");
+  return a;
+}
+
+ARAP::Acceleration acceleration_argument(const std::string& name)
+{
+  return parse_choice(ARAP::acceleration_names(), name, "acceleration");
+}
+
+Options make_options(const std::string& energy, double alpha, unsigned threads, const std::string& sr_update,
+                     const std::string& negative_weights)
+{
+  if(!(std::isfinite(alpha) && alpha >= 0))
+    throw py::value_error("alpha must be finite and non-negative");
+  Options o;
+  o.energy = energy;
+  o.alpha = alpha;
+  o.threads = threads;
+  o.sr_update = parse_choice(ARAP::smooth_rotation_update_names(), sr_update, "sr_update");
+  o.negative_weights = parse_choice(ARAP::negative_weights_names(), negative_weights, "negative_weights");
+  return o;
+}
+
+} // namespace arap_python

@@ -1,0 +1,267 @@
+// Copyright (c) 2026 The ARAP project.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+
+// arap.VolumeDeformation (ARAP::Volume_deformation_3 over an ARAP::Tetrahedral_mesh_3), and with
+// TetGen arap.tetrahedralize and arap.deform_through_volume, as arap_deform runs them
+// (examples/arap_deform/run_volume.cpp).
+
+#include "bindings.h"
+#include "session_binding.h"
+#include "surface_mesh.h"
+
+#include <ARAP/Tetrahedral_mesh_3.h>
+#include <ARAP/Volume_deformation_3.h>
+#include <ARAP/volume_energy_tags.h>
+
+#if defined(ARAP_TETGEN_ENABLED)
+#include <ARAP/deform_surface_through_volume.h>
+#include <ARAP/tetrahedralize.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#endif
+
+#include <vector>
+
+namespace arap_python {
+
+namespace {
+
+typedef ARAP::Tetrahedral_mesh_3<Point> Tet_mesh;
+
+template <class Tag>
+class Volume_owner
+{
+public:
+  typedef ARAP::Volume_deformation_3<Tet_mesh, Tag> Front;
+  explicit Volume_owner(Tet_mesh&& mesh) : m_mesh(std::move(mesh)) {}
+
+protected:
+  Tet_mesh& mesh() { return m_mesh; }
+  static auto named_parameters(const Options& o)
+  {
+    return ARAP::parameters::threads(
+      o.threads, ARAP::parameters::smooth_rotation_update(o.sr_update, ARAP::parameters::sr_alpha(o.alpha)));
+  }
+  std::size_t size() const { return m_mesh.number_of_vertices(); }
+  static std::size_t vertex(std::size_t i) { return i; }
+  static Point point(double x, double y, double z) { return Point(x, y, z); }
+  const Point& position(std::size_t v) const { return m_mesh.points()[v]; }
+
+private:
+  Tet_mesh m_mesh;
+};
+
+std::unique_ptr<Session> make_session(const Options& o, py::handle TV, py::handle T)
+{
+  const Checked_array v = Checked_array(TV, "TV").points();
+  const Checked_array t = Checked_array(T, "T").index_rows(v.rows(), 4, true);
+  std::vector<Point> points;
+  points.reserve(v.rows());
+  for(std::size_t i = 0; i < v.rows(); ++i)
+    points.emplace_back(v.real(i, 0), v.real(i, 1), v.real(i, 2));
+  std::vector<Tet_mesh::Cell> cells(t.rows());
+  for(std::size_t c = 0; c < t.rows(); ++c)
+    for(std::size_t k = 0; k < 4; ++k)
+    {
+      cells[c][k] = t.index(c, k);
+      for(std::size_t j = 0; j < k; ++j)
+        if(cells[c][j] == cells[c][k])
+          throw py::value_error("T row " + std::to_string(c) + " uses vertex " + std::to_string(cells[c][k]) + " twice");
+    }
+  Tet_mesh mesh(std::move(points), std::move(cells));
+  std::unique_ptr<Session> s;
+  dispatch_energy(ARAP::Volume_energies(), o.energy, [&](auto tag) {
+    s = std::make_unique<Front_session<Volume_owner<decltype(tag)>>>(o, std::move(mesh));
+  });
+  return s;
+}
+
+struct Volume_handle : Session_handle
+{};
+
+#if defined(ARAP_TETGEN_ENABLED)
+typedef CGAL::Exact_predicates_inexact_constructions_kernel::Point_3 Exact_point;
+typedef CGAL::Surface_mesh<Exact_point> Exact_mesh;
+typedef Exact_mesh::Vertex_index Exact_vertex;
+
+// The surface over exact predicates, which the self-intersection check before TetGen needs (with
+// Simple_cartesian's, near-coplanar faces read as intersecting); same vertices and faces in the same
+// order as arap_deform's copy.
+Exact_mesh exact_surface(py::handle V, py::handle F)
+{
+  const Checked_array v = Checked_array(V, "V").points();
+  const Checked_array f = Checked_array(F, "F").index_rows(v.rows(), 3, false);
+  const Mesh mesh = make_surface_mesh(v, f);
+  Exact_mesh surface;
+  surface.reserve(num_vertices(mesh), num_edges(mesh), num_faces(mesh));
+  for(Vertex u : vertices(mesh))
+    surface.add_vertex(Exact_point(mesh.point(u).x(), mesh.point(u).y(), mesh.point(u).z()));
+  for(Mesh::Face_index face : faces(mesh))
+  {
+    std::vector<Exact_vertex> corners;
+    for(Vertex u : CGAL::vertices_around_face(mesh.halfedge(face), mesh))
+      corners.push_back(Exact_vertex(static_cast<Exact_mesh::size_type>(std::size_t(u))));
+    if(surface.add_face(corners) == Exact_mesh::null_face())
+      throw std::runtime_error("cannot copy face " + std::to_string(std::size_t(face)) + " to the exact surface");
+  }
+  return surface;
+}
+
+// ValueError for a surface that bounds no volume, RuntimeError when TetGen fails on a valid one.
+[[noreturn]] void raise_tetrahedralization(const ARAP::Tetrahedralization_error& e)
+{
+  if(e.reason() == ARAP::Tetrahedralization_error::tetgen_failed)
+    throw std::runtime_error(e.what());
+  throw py::value_error(e.what());
+}
+#endif
+
+} // namespace
+
+void bind_volume(py::module_& m)
+{
+  const std::string energies = energy_names(ARAP::Volume_energies());
+  py::class_<Volume_handle> c(m, "VolumeDeformation",
+                              ("ARAP::Volume_deformation_3 over the tetrahedral mesh (TV, T), with the methods of "
+                               "SurfaceDeformation. Energies: " +
+                               energies + ".")
+                                .c_str());
+  c.def(py::init([](py::handle TV, py::handle T, const std::string& energy, double alpha, unsigned threads,
+                    const std::string& sr_update, const std::string& negative_weights) {
+          Volume_handle h;
+          h.session = make_session(make_options(energy, alpha, threads, sr_update, negative_weights), TV, T);
+          return h;
+        }),
+        py::arg("TV"), py::arg("T"), py::kw_only(), py::arg("energy") = "tet-elements", py::arg("alpha") = 0.02,
+        py::arg("threads") = 0u, py::arg("sr_update") = "jacobi", py::arg("negative_weights") = "keep",
+        "TV: (n, 3) vertex positions; T: (m, 4) vertex indices of the tetrahedra. Both are copied in.");
+  add_session_methods(c);
+
+#if defined(ARAP_TETGEN_ENABLED)
+  m.def(
+    "tetrahedralize",
+    [](py::handle V, py::handle F, py::object switches) {
+      const Exact_mesh surface = exact_surface(V, F);
+      const std::string s = switches.is_none() ? std::string() : switches.cast<std::string>();
+      ARAP::Tetrahedral_mesh_3<Point> out;
+      try
+      {
+        py::gil_scoped_release release;
+        if(s.empty())
+          ARAP::tetrahedralize(surface, out);
+        else
+          ARAP::tetrahedralize(surface, out, ARAP::parameters::tetgen_switches(s));
+      }
+      catch(const ARAP::Tetrahedralization_error& e)
+      {
+        raise_tetrahedralization(e);
+      }
+      py::array_t<double> TV({py::ssize_t(out.number_of_vertices()), py::ssize_t(3)});
+      for(std::size_t i = 0; i < out.number_of_vertices(); ++i)
+        for(int k = 0; k < 3; ++k)
+          TV.mutable_at(i, k) = out.points()[i][k];
+      py::array_t<std::int64_t> T({py::ssize_t(out.number_of_cells()), py::ssize_t(4)});
+      for(std::size_t i = 0; i < out.number_of_cells(); ++i)
+        for(int k = 0; k < 4; ++k)
+          T.mutable_at(i, k) = std::int64_t(out.cells()[i][std::size_t(k)]);
+      return py::make_tuple(TV, T);
+    },
+    py::arg("V"), py::arg("F"), py::arg("switches") = py::none(),
+    "TetGen's tetrahedral mesh (TV, T) of the inside of the closed triangle surface (V, F), as "
+    "ARAP::tetrahedralize: TV[:len(V)] is V, then the Steiner points. switches: TetGen's (None: the "
+    "library's default). ValueError if the surface bounds no volume.");
+
+  m.def(
+    "deform_through_volume",
+    [](py::handle V, py::handle F, py::handle roi, py::handle controls, py::handle targets, const std::string& energy,
+       unsigned iterations, double tolerance, const std::string& acceleration, double alpha, unsigned threads,
+       const std::string& sr_update, const std::string& negative_weights, py::object switches, bool record_energy,
+       bool return_report) -> py::object {
+      const Options o = make_options(energy, alpha, threads, sr_update, negative_weights);
+      if(!std::isfinite(tolerance))
+        throw py::value_error("tolerance must be finite");
+      const ARAP::Acceleration a = acceleration_argument(acceleration);
+      const Checked_array v = Checked_array(V, "V").points();
+      const Checked_array r = Checked_array(roi, "roi").indices(v.rows());
+      const Checked_array c = Checked_array(controls, "controls").indices(v.rows());
+      const Checked_array t = Checked_array(targets, "targets").points(c.rows());
+      Exact_mesh surface = exact_surface(V, F);
+      std::vector<Exact_vertex> roi_vertices, control_vertices;
+      std::vector<Exact_point> target_points;
+      for(std::size_t i = 0; i < r.rows(); ++i)
+        roi_vertices.push_back(Exact_vertex(static_cast<Exact_mesh::size_type>(r.index(i))));
+      for(std::size_t i = 0; i < c.rows(); ++i)
+      {
+        control_vertices.push_back(Exact_vertex(static_cast<Exact_mesh::size_type>(c.index(i))));
+        target_points.push_back(Exact_point(t.real(i, 0), t.real(i, 1), t.real(i, 2)));
+      }
+      const std::string s = switches.is_none() ? std::string() : switches.cast<std::string>();
+      const auto np = ARAP::parameters::tetgen_switches(
+        s, ARAP::parameters::record_energy(
+             record_energy,
+             ARAP::parameters::threads(
+               o.threads,
+               ARAP::parameters::sr_alpha(
+                 o.alpha, ARAP::parameters::smooth_rotation_update(
+                            o.sr_update, ARAP::parameters::acceleration(
+                                           a, ARAP::parameters::negative_weights(
+                                                o.negative_weights,
+                                                ARAP::parameters::tolerance(
+                                                  tolerance, CGAL::parameters::number_of_iterations(iterations)))))))));
+      ARAP::Through_volume_report through;
+      try
+      {
+        dispatch_energy(ARAP::Volume_energies(), o.energy, [&](auto tag) {
+          py::gil_scoped_release release;
+          through = ARAP::deform_surface_through_volume<decltype(tag)>(surface, roi_vertices, control_vertices,
+                                                                        target_points, np);
+        });
+      }
+      catch(const ARAP::Tetrahedralization_error& e)
+      {
+        raise_tetrahedralization(e);
+      }
+      catch(const ARAP::Deformation_error& e)
+      {
+        ARAP::Deformation_report failure;
+        failure.status = e.status();
+        failure.message = e.what();
+        raise_failure(failure, "deformation through the volume");
+      }
+      py::array_t<double> out({py::ssize_t(num_vertices(surface)), py::ssize_t(3)});
+      for(Exact_vertex u : vertices(surface))
+        for(int k = 0; k < 3; ++k)
+          out.mutable_at(py::ssize_t(std::size_t(u)), k) = surface.point(u)[k];
+      if(!return_report)
+        return std::move(out);
+      Report report;
+      report.energy = o.energy;
+      report.accelerate = choice_name(ARAP::acceleration_names(), a);
+      report.max_iterations = iterations;
+      report.tolerance = tolerance;
+      report.set_run(through.run);
+      report.factorization = through.factorization;
+      report.weights = through.weights;
+      report.preprocess_seconds = through.preprocess_seconds;
+      report.deform_seconds = through.deform_seconds;
+      report.tet_vertices = through.meshing.vertices;
+      report.tets = through.meshing.cells;
+      report.tetgen_switches = through.meshing.switches;
+      report.tetgen_seconds = through.meshing.seconds;
+      return py::make_tuple(out, report);
+    },
+    py::arg("V"), py::arg("F"), py::arg("roi"), py::arg("controls"), py::arg("targets"), py::kw_only(),
+    py::arg("energy") = "tet-spokes-and-rims", py::arg("iterations") = 1000, py::arg("tolerance") = 1e-6,
+    py::arg("acceleration") = "anderson", py::arg("alpha") = 0.02, py::arg("threads") = 0u,
+    py::arg("sr_update") = "jacobi", py::arg("negative_weights") = "keep", py::arg("switches") = py::none(),
+    py::arg("record_energy") = true, py::arg("return_report") = false,
+    ("The closed surface (V, F) deformed as the boundary of its inside, as "
+     "ARAP::deform_surface_through_volume and arap_deform with a volume energy: TetGen meshes the inside, "
+     "roi are the free surface vertices (the interior is free), controls go to targets. Returns the new "
+     "surface positions (n, 3) (and the Report with return_report=True). Energies: " +
+     energies + ".")
+      .c_str());
+#endif
+}
+
+} // namespace arap_python
