@@ -2,7 +2,8 @@
 # Installs the Debian 12 packages the build and the tests need, if any is missing.
 set -euo pipefail
 packages=(build-essential cmake libcgal-dev libeigen3-dev libboost-dev libgmp-dev libmpfr-dev libtbb-dev
-          libtet1.5-dev libsuitesparse-dev libopenblas0-pthread libopenmesh-dev libcli11-dev nlohmann-json3-dev libgtest-dev doxygen valgrind)
+          libtet1.5-dev libsuitesparse-dev libopenblas0-pthread libopenmesh-dev libcli11-dev nlohmann-json3-dev libgtest-dev doxygen valgrind
+          pybind11-dev python3-dev python3-numpy python3-pytest)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -6,6 +6,9 @@
 # CGAL-equality tests on the four Botsch08 models (Botsch08/...): they spend their time in CGAL's own
 # deformation, which runs 10-20x slower instrumented (over an hour in all on 2 cores), and the code of
 # ours they run is run here by the Session, Sre_arap, Invariants and tool tests on the same models.
+# The Python module is left out too: an instrumented extension module only loads into an interpreter
+# started with the ASan runtime preloaded (LD_PRELOAD=libasan.so), and then every leak report is
+# the interpreter's own; the library code it runs is the one the C++ tests check here.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${ARAP_SANITIZE_BUILD_DIR:-$root/build-sanitize}"
@@ -16,7 +19,7 @@ flags="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-fr
 # that the same code is checked.
 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g -DNDEBUG" \
       -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
-      -DARAP_BUILD_BENCHMARKS=OFF -DARAP_BUILD_DOC=OFF >/dev/null
+      -DARAP_BUILD_BENCHMARKS=OFF -DARAP_BUILD_DOC=OFF -DARAP_BUILD_PYTHON=OFF >/dev/null
 cmake --build "$build" -j "$jobs"
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1${ASAN_OPTIONS:+:$ASAN_OPTIONS}"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1${UBSAN_OPTIONS:+:$UBSAN_OPTIONS}"

@@ -1,5 +1,6 @@
 # Installs the package into a temporary prefix, then configures, builds and runs a consumer project
-# that finds it with find_package(ARAP REQUIRED).
+# that finds it with find_package(ARAP REQUIRED). The Python module is left out: nothing is built
+# here, and test/python.cmake installs it on its own.
 file(REMOVE_RECURSE ${BINARY_DIR})
 set(prefix ${BINARY_DIR}/prefix)
 function(run)
@@ -9,7 +10,7 @@ function(run)
   endif()
 endfunction()
 run(${CMAKE_COMMAND} -S ${SOURCE_DIR} -B ${BINARY_DIR}/package -G ${GENERATOR} -DCMAKE_INSTALL_PREFIX=${prefix}
-    -DARAP_BUILD_TESTS=OFF -DARAP_BUILD_EXAMPLES=OFF -DARAP_BUILD_BENCHMARKS=OFF)
+    -DARAP_BUILD_TESTS=OFF -DARAP_BUILD_EXAMPLES=OFF -DARAP_BUILD_BENCHMARKS=OFF -DARAP_BUILD_PYTHON=OFF)
 run(${CMAKE_COMMAND} --install ${BINARY_DIR}/package)
 run(${CMAKE_COMMAND} -S ${SOURCE_DIR}/test/consumer -B ${BINARY_DIR}/consumer -G ${GENERATOR}
     -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_BUILD_TYPE=Release)

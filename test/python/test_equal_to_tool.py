@@ -1,0 +1,50 @@
+# arap.deform and arap.deform_through_volume give arap_deform's result to the bit, on the four
+# Botsch08 models and every energy (the volume energies on the closed ones), with the tool's default
+# options; the report carries the tool's statistics.
+import json
+import subprocess
+
+import numpy as np
+import pytest
+
+import arap
+from conftest import CLOSED_MODELS, MODELS, problem, read_off, tool
+
+
+def run_tool(p, energy, tmp_path):
+    out, stats = tmp_path / "out.off", tmp_path / "stats.json"
+    subprocess.run([tool(), str(p.off), "--sel", str(p.sel), "--def", str(p.def_), "--energy", energy, "--out", str(out),
+                    "--stats", str(stats), "--quiet"], check=True)
+    return read_off(out)[0], json.load(open(stats))
+
+
+def check_same(P, report, expected, stats):
+    assert P.dtype == np.float64 and P.shape == expected.shape
+    assert np.array_equal(P, expected), f"largest difference {np.abs(P - expected).max()}"
+    assert report.iterations == stats["iterations"]
+    assert report.converged == stats["converged"]
+    assert report.fallbacks == stats["fallbacks"]
+    assert report.factorization == stats["factorization"]
+    assert report.energy_trace == stats["energy_trace"]
+    assert report.weight_terms == stats["weight_terms"]
+
+
+@pytest.mark.parametrize("energy", arap.surface_energies)
+@pytest.mark.parametrize("model", MODELS)
+def test_surface_energy_equals_tool(model, energy, tmp_path):
+    p = problem(model)
+    expected, stats = run_tool(p, energy, tmp_path)
+    P, report = arap.deform(p.V, p.F, p.roi, p.controls, p.targets, energy=energy, return_report=True)
+    check_same(P, report, expected, stats)
+
+
+@pytest.mark.skipif(not arap.has_tetgen, reason="the module is built without TetGen")
+@pytest.mark.parametrize("energy", arap.volume_energies)
+@pytest.mark.parametrize("model", CLOSED_MODELS)
+def test_volume_energy_equals_tool(model, energy, tmp_path):
+    p = problem(model)
+    expected, stats = run_tool(p, energy, tmp_path)
+    # The tool passes the free surface vertices as the region (the controls join it as controls).
+    P, report = arap.deform_through_volume(p.V, p.F, p.free, p.controls, p.targets, energy=energy, return_report=True)
+    check_same(P, report, expected, stats)
+    assert report.tets == stats["tets"] and report.tet_vertices == stats["tet_vertices"]
