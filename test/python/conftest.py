@@ -40,12 +40,8 @@ class Problem:
         self.free = np.flatnonzero(self.status == 1)
         self.controls = np.flatnonzero(self.status == 2)
         self.fixed = np.flatnonzero(self.status == 0)
-        self.targets = self.target_of(self.V[self.controls])
-
-    def target_of(self, P):
-        # The products in arap_deform's order (Surface_input::target): row by row, then the shift.
         L, t = self.transform[:3, :3], self.transform[:3, 3]
-        return np.stack([L[i, 0] * P[:, 0] + L[i, 1] * P[:, 1] + L[i, 2] * P[:, 2] + t[i] for i in range(3)], axis=1)
+        self.targets = self.V[self.controls] @ L.T + t
 
 
 _problems = {}
