@@ -3,6 +3,8 @@
 
 #include "report.h"
 
+#include "bindings.h"
+
 #include <pybind11/stl.h>
 
 #include <cmath>

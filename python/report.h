@@ -8,8 +8,7 @@
 
 #include <ARAP/Solver_options.h>
 
-#include <pybind11/pybind11.h>
-
+#include <cstddef>
 #include <optional>
 #include <string>
 #include <vector>
@@ -46,7 +45,6 @@ struct Report
   }
 };
 
-// bindings.h declares bind_report().
 
 } // namespace arap_python
 
