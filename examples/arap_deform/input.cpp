@@ -11,6 +11,8 @@
 #include "output.h"
 #include "report.h"
 
+#include <ARAP/IO/Weight_file.h>
+
 #include <CGAL/IO/OBJ.h>
 #include <CGAL/IO/OFF.h>
 #include <CGAL/IO/PLY.h>
@@ -225,6 +227,17 @@ Surface_input read_surface_input(const Options& o)
   catch(const ARAP::IO::Format_error& e)
   {
     throw input_error(e.what() + defaulted(o.transform_given, "--def"));
+  }
+  try
+  {
+    if(!o.rigidity.empty())
+      in.rigidity = ARAP::IO::read_vertex_weights(o.rigidity, in.rest.size());
+    if(!o.point_handles.empty())
+      in.point_handles = ARAP::IO::read_point_handles(o.point_handles, std::size_t(num_faces(in.mesh)));
+  }
+  catch(const ARAP::IO::Format_error& e)
+  {
+    throw input_error(e.what());
   }
   for(ARAP::IO::Selection_status s : in.status)
   {

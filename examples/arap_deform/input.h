@@ -10,6 +10,7 @@
 #include "tool.h"
 
 #include <ARAP/IO/Botsch08.h>
+#include <ARAP/IO/Point_handle_file.h>
 
 #include <Eigen/Core>
 
@@ -25,6 +26,8 @@ struct Surface_input
   std::vector<Point> rest;
   std::vector<ARAP::IO::Selection_status> status;
   Eigen::Matrix4d transform;
+  std::vector<double> rigidity;                      // --rigidity, one per vertex; empty without it
+  std::vector<ARAP::IO::Point_handle> point_handles; // --point-handles
   std::size_t roi = 0;
   std::size_t control = 0;
   double read_seconds = 0;

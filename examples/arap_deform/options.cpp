@@ -83,6 +83,15 @@ const CLI::Validator finite_non_negative(
   },
   "FINITE >= 0", "finite non-negative number");
 
+const CLI::Validator finite_positive(
+  [](std::string& text) {
+    double v = 0;
+    if(!CLI::detail::lexical_cast(text, v) || !std::isfinite(v) || !(v > 0))
+      return "Value " + text + " is not a finite number > 0";
+    return std::string();
+  },
+  "FINITE > 0", "finite positive number");
+
 std::string usage_footer()
 {
   std::size_t width = 0;
@@ -191,6 +200,16 @@ std::optional<int> parse_command_line(int argc, char** argv, Options& o)
     ->check(CLI::Range(0u, 1024u))
     ->type_name("K")
     ->capture_default_str();
+  app.add_option("--rigidity", o.rigidity,
+                 "rigidity weight of each vertex cell (surface energies): one number >= 0 per vertex, as --sel")
+    ->type_name("FILE");
+  app.add_option("--soft-handles", o.soft_handles,
+                 "make the handles (status 2) soft, pulling with weight W (1: as hard as the cells hold)")
+    ->check(finite_positive)
+    ->type_name("W");
+  app.add_option("--point-handles", o.point_handles,
+                 "soft handles at points of faces: lines 'face b0 b1 b2 x y z weight' (surface energies)")
+    ->type_name("FILE");
   app.add_option("--out", o.out, "deformed mesh; the extension chooses the format")->type_name("FILE");
   app.add_option("--stats", o.stats, "write timings, iterations and energies as JSON")->type_name("FILE.json");
   CLI::Option* quiet = app.add_flag_callback(
@@ -249,6 +268,17 @@ void complete_options(Options& o)
   }
   if(!o.stats.empty() && same_file(o.stats, o.out))
     throw usage("--stats and --out name the same file " + o.out);
+
+  if(o.energy_info().family == ARAP::Energy_family::volume)
+    for(const auto& [given, option] : {std::pair<bool, const char*>{!o.rigidity.empty(), "--rigidity"},
+                                       {o.soft_handles > 0, "--soft-handles"},
+                                       {!o.point_handles.empty(), "--point-handles"}})
+      if(given)
+        throw usage(std::string(option) + " applies to the surface energies only: the tet-* energies deform the "
+                    "vertices TetGen makes; choose a surface --energy");
+  for(const std::string* input : {&o.rigidity, &o.point_handles})
+    if(!input->empty() && (same_file(o.out, *input) || (!o.stats.empty() && same_file(o.stats, *input))))
+      throw usage("an output file is the input file " + *input + "; arap_deform never overwrites its inputs");
 
   if(!o.energy_info().smooth_rotations)
   {

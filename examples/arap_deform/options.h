@@ -35,6 +35,9 @@ struct Options
   unsigned threads = 0;
   std::string out;
   std::string stats;
+  std::string rigidity;      // --rigidity: a weight per vertex; empty: 1 everywhere
+  double soft_handles = 0;   // --soft-handles: the weight of the soft handles; 0: hard handles
+  std::string point_handles; // --point-handles: soft control points on faces; empty: none
   Verbosity verbosity = Verbosity::normal;
 
   bool alpha_given = false;

@@ -9,7 +9,10 @@
 
 #include <ARAP/Surface_deformation_3.h>
 
+#include <CGAL/property_map.h>
+
 #include <chrono>
+#include <optional>
 #include <vector>
 
 namespace arap_tool {
@@ -20,9 +23,15 @@ template <class EnergyTag>
 Deformation_result deform_with(const Options& o, Surface_input& in)
 {
   typedef ARAP::Surface_deformation_3<Mesh, EnergyTag> Deformation;
-  Deformation deformation(
-    in.mesh, ARAP::parameters::threads(
-               o.threads, ARAP::parameters::smooth_rotation_update(o.sr_update, ARAP::parameters::sr_alpha(o.alpha))));
+  const auto np = ARAP::parameters::threads(
+    o.threads, ARAP::parameters::smooth_rotation_update(o.sr_update, ARAP::parameters::sr_alpha(o.alpha)));
+  // Without --rigidity the deformation takes no weight map at all: nothing is scaled.
+  std::optional<Deformation> made;
+  if(in.rigidity.empty())
+    made.emplace(in.mesh, np);
+  else
+    made.emplace(in.mesh, ARAP::parameters::cell_weight_map(CGAL::make_property_map(in.rigidity), np));
+  Deformation& deformation = *made;
   deformation.set_acceleration(o.accelerate);
   deformation.set_negative_weights(o.negative_weights);
   std::vector<Vertex> controls;
@@ -33,8 +42,17 @@ Deformation_result deform_with(const Options& o, Surface_input& in)
     if(in.status[i] == ARAP::IO::Selection_status::control)
     {
       controls.push_back(Vertex(static_cast<Mesh::size_type>(i)));
-      deformation.insert_control_vertex(controls.back());
+      if(o.soft_handles > 0)
+        deformation.insert_soft_control_vertex(controls.back(), o.soft_handles);
+      else
+        deformation.insert_control_vertex(controls.back());
     }
+  for(const ARAP::IO::Point_handle& h : in.point_handles)
+  {
+    const std::size_t k =
+      deformation.insert_soft_control_point(Mesh::Face_index(static_cast<Mesh::size_type>(h.face)), h.b, h.weight);
+    deformation.set_soft_point_target(k, Point(h.target[0], h.target[1], h.target[2]));
+  }
 
   auto failure = [&deformation, &o](const char* stage) {
     const ARAP::Deformation_report& r = deformation.last_report();

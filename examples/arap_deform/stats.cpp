@@ -75,9 +75,16 @@ Stats make_stats(const Options& o, const Surface_input& in, const Deformation_re
   s["deform_seconds"] = r.deform_seconds;
   s["seconds_per_iteration"] = run.iterations > 0 ? r.deform_seconds / run.iterations : nan;
   s["final_energy"] = run.energy_trace.empty() ? nan : run.energy_trace.back();
+  // The final energy's two parts: the cells' (rigidity, with the smoothness) and the soft handles'.
+  s["final_handle_energy"] = run.handle_trace.empty() ? nan : run.handle_trace.back();
+  s["final_rigidity_energy"] = run.energy_trace.empty() ? nan : run.energy_trace.back() - run.handle_trace.back();
+  s["rigidity"] = or_null(!o.rigidity.empty(), o.rigidity);
+  s["soft_handles"] = or_null(o.soft_handles > 0, o.soft_handles);
+  s["point_handles"] = or_null(!o.point_handles.empty(), o.point_handles);
   s["max_displacement"] = max_displacement;
   s["bbox_diagonal"] = diagonal;
   s["energy_trace"] = run.energy_trace;
+  s["handle_trace"] = run.handle_trace;
   return s;
 }
 

@@ -22,10 +22,14 @@
 #include <Eigen/Core>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <functional>
 #include <limits>
 #include <sstream>
+#include <stdexcept>
+#include <string>
+#include <type_traits>
 #include <vector>
 
 namespace ARAP {
@@ -90,13 +94,16 @@ public:
     m_roi.clear();
     m_is_roi.assign(m_num_vertices, false);
     m_is_ctrl.assign(m_num_vertices, false);
+    m_soft_weight.assign(m_num_vertices, 0.0);
   }
 
-  /// \brief Empties the control set; the ROI stays, and its former control vertices become free.
+  /// \brief Empties the control set, soft control vertices included; the ROI stays, and its former
+  /// control vertices become free.
   void clear_control_vertices()
   {
     m_need_factorization = true;
     m_is_ctrl.assign(m_num_vertices, false);
+    m_soft_weight.assign(m_num_vertices, 0.0);
   }
 
   /// \brief Makes `vd` a control vertex, inserting it in the ROI if needed (as CGAL does).
@@ -112,8 +119,63 @@ public:
     m_need_factorization = true;
     insert_roi_vertex(vd);
     m_is_ctrl[id(vd)] = true;
+    m_soft_weight[id(vd)] = 0.0;
     return true;
   }
+
+  /// \brief Makes `vd` a soft control vertex of weight `weight`, inserting it in the ROI if needed:
+  /// it stays free, and the energy gains the handle term `weight * s * |q_vd - target|^2`.
+  ///
+  /// `s` is the mean diagonal of the Laplacian of the cell terms over the free vertices
+  /// (`Local_global_solver::handle_scale()`), so that a weight means the same on any mesh and at any
+  /// scale: about 1 pulls the vertex as hard as its cells hold it; large weights approach a
+  /// (hard) control vertex. Its target is its current position in the deformation until
+  /// `set_target_position()`, `translate()` or `rotate()` moves it; moving it needs no new
+  /// factorization, a new weight does (at the next `preprocess()` or `deform()`). A control vertex
+  /// made soft stops being a (hard) control vertex, and `insert_control_vertex()` makes a soft one
+  /// hard.
+  /// \param vd a vertex of the mesh.
+  /// \param weight the relative weight, positive and finite.
+  /// \return false if `vd` already was a soft control vertex of that weight (nothing changes then),
+  /// true otherwise.
+  /// \throws std::invalid_argument if `weight` is not positive and finite.
+  bool insert_soft_control_vertex(vertex_descriptor vd, double weight)
+  {
+    if(!(weight > 0) || !std::isfinite(weight))
+      throw std::invalid_argument("the weight of a soft control vertex must be positive and finite, not " +
+                                  std::to_string(weight));
+    if(m_soft_weight[id(vd)] == weight)
+      return false;
+    const bool was_soft = is_soft_control_vertex(vd);
+    m_need_factorization = true;
+    insert_roi_vertex(vd);
+    m_is_ctrl[id(vd)] = false;
+    m_soft_weight[id(vd)] = weight;
+    if(!was_soft)
+      m_soft_target[id(vd)] = current_position(vd);
+    return true;
+  }
+
+  /// \brief Makes soft control vertex `vd` a free ROI vertex again; it stays in the ROI.
+  /// \param vd a vertex of the mesh.
+  /// \return false if `vd` was not a soft control vertex (nothing changes then), true otherwise.
+  bool erase_soft_control_vertex(vertex_descriptor vd)
+  {
+    if(!is_soft_control_vertex(vd))
+      return false;
+    m_need_factorization = true;
+    m_soft_weight[id(vd)] = 0.0;
+    return true;
+  }
+
+  /// \brief Whether `vd` is a soft control vertex.
+  /// \param vd a vertex of the mesh.
+  /// \return true if `vd` is a soft control vertex.
+  bool is_soft_control_vertex(vertex_descriptor vd) const { return m_soft_weight[id(vd)] > 0; }
+  /// \brief The weight of soft control vertex `vd`.
+  /// \param vd a vertex of the mesh.
+  /// \return its relative weight, 0 if it is not a soft control vertex.
+  double soft_control_weight(vertex_descriptor vd) const { return m_soft_weight[id(vd)]; }
 
   /// \brief `insert_control_vertex(v)` for every vertex `v` of the range.
   /// \tparam InputIterator an input iterator whose value type is `vertex_descriptor`.
@@ -172,6 +234,7 @@ public:
     if(!is_roi_vertex(vd))
       return false;
     erase_control_vertex(vd);
+    erase_soft_control_vertex(vd);
     m_roi.erase(std::find(m_roi.begin(), m_roi.end(), vd));
     m_is_roi[id(vd)] = false;
     need_preprocess_both();
@@ -210,14 +273,20 @@ public:
     return true;
   }
 
-  /// \brief Sets the target of control vertex `vd`: where the next `deform()` puts it.
+  /// \brief Sets the target of control vertex `vd`: where the next `deform()` puts it (a soft control
+  /// vertex: where it pulls it).
   ///
   /// Targets need no new factorization, so moving them between `deform()` calls is cheap.
-  /// \param vd a vertex; the call is ignored unless it is a control vertex.
+  /// \param vd a vertex; the call is ignored unless it is a control vertex or a soft one.
   /// \param target the target position.
   void set_target_position(vertex_descriptor vd, const Point& target)
   {
     region_of_solution();
+    if(is_soft_control_vertex(vd))
+    {
+      m_soft_target[id(vd)] = to_vector(target);
+      return;
+    }
     if(!is_control_vertex(vd))
       return;
     m_solution[ros_id(vd)] = to_vector(target);
@@ -235,8 +304,11 @@ public:
   void translate(vertex_descriptor vd, const Vect& t)
   {
     region_of_solution();
-    if(ros_id(vd) != no_id)
-      m_solution[ros_id(vd)] += Eigen::Vector3d(CGAL::to_double(t[0]), CGAL::to_double(t[1]), CGAL::to_double(t[2]));
+    const Eigen::Vector3d d(CGAL::to_double(t[0]), CGAL::to_double(t[1]), CGAL::to_double(t[2]));
+    if(is_soft_control_vertex(vd))
+      m_soft_target[id(vd)] += d;
+    else if(ros_id(vd) != no_id)
+      m_solution[ros_id(vd)] += d;
   }
 
   /// \brief `translate(v, t)` for every vertex `v` of the range.
@@ -266,12 +338,13 @@ public:
   {
     region_of_solution();
     const std::size_t i = ros_id(vd);
-    if(i == no_id)
+    const bool soft = is_soft_control_vertex(vd);
+    if(i == no_id && !soft)
       return;
-    const Eigen::Vector3d& p = m_solution[i];
+    Eigen::Vector3d& p = soft ? m_soft_target[id(vd)] : m_solution[i];
     const Vect v = quat * Vect(p.x() - center[0], p.y() - center[1], p.z() - center[2]);
-    m_solution[i] = Eigen::Vector3d(CGAL::to_double(center[0] + v[0]), CGAL::to_double(center[1] + v[1]),
-                                    CGAL::to_double(center[2] + v[2]));
+    p = Eigen::Vector3d(CGAL::to_double(center[0] + v[0]), CGAL::to_double(center[1] + v[1]),
+                        CGAL::to_double(center[2] + v[2]));
   }
 
   /// \brief `rotate(v, center, quat)` for every vertex `v` of the range.
@@ -288,7 +361,7 @@ public:
       rotate(*begin, center, quat);
   }
 
-  /// \brief The current target of control vertex `vd`.
+  /// \brief The current target of control vertex `vd` (or of soft control vertex `vd`).
   /// \param vd a control vertex.
   /// \pre `vd` is a control vertex (for a free ROI vertex the result is its current position in the
   /// deformation; for a vertex outside the region it is not defined).
@@ -296,6 +369,8 @@ public:
   Point target_position(vertex_descriptor vd)
   {
     region_of_solution();
+    if(is_soft_control_vertex(vd))
+      return to_point(m_soft_target[id(vd)]);
     return to_point(m_solution[ros_id(vd)]);
   }
 
@@ -328,6 +403,12 @@ public:
         m_report = Deformation_report::failure(Deformation_status::non_finite_input, msg.str());
         return false;
       }
+    if(!m_solver.set_soft_targets(soft_targets()))
+    {
+      m_report = Deformation_report::failure(Deformation_status::non_finite_input,
+                                             "the target of a soft control vertex or point is not finite");
+      return false;
+    }
     m_run = m_solver.run(m_solution, m_rotations, iterations, tolerance, m_record_energy, m_progress);
     if(!m_run.status)
     {
@@ -353,6 +434,8 @@ public:
       const std::size_t i = ros_id(vd);
       put(m_vpm, vd, to_point(m_original[i]));
       m_solution[i] = m_original[i];
+      if(is_soft_control_vertex(vd))
+        m_soft_target[id(vd)] = m_original[i];
     }
     std::fill(m_rotations.begin(), m_rotations.end(), Eigen::Matrix3d::Identity());
   }
@@ -492,7 +575,17 @@ protected:
   {
     m_is_roi.assign(m_num_vertices, false);
     m_is_ctrl.assign(m_num_vertices, false);
+    m_soft_weight.assign(m_num_vertices, 0.0);
+    m_soft_target.assign(m_num_vertices, Eigen::Vector3d::Zero());
     m_ros_id.assign(m_num_vertices, no_id);
+    if constexpr(EnergyTag::cells == Rotation_cells::vertices &&
+                 !std::is_same<typename CGAL::internal_np::Lookup_named_param_def<
+                                 internal_np::cell_weight_map_t, NamedParameters, CGAL::internal_np::Param_not_found>::type,
+                               CGAL::internal_np::Param_not_found>::value)
+    {
+      const auto map = CGAL::parameters::get_parameter(np, internal_np::cell_weight_map);
+      m_cell_weight = [this, map](std::size_t c) { return double(get(map, m_ros[c])); };
+    }
     Solver_options& options = m_solver.options();
     options.threads = CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, internal_np::threads), 0u);
     options.smooth_update = CGAL::parameters::choose_parameter(
@@ -518,6 +611,82 @@ protected:
   Point to_point(const Eigen::Vector3d& v) const
   {
     return m_make_point ? m_make_point(v.x(), v.y(), v.z()) : Point(v.x(), v.y(), v.z());
+  }
+
+  // Where vd is in the deformation now: its position in the region if it is there, else in the mesh.
+  Eigen::Vector3d current_position(vertex_descriptor vd) const
+  {
+    const std::size_t i = m_ros_id[id(vd)];
+    if(!m_need_region && i != no_id && i < m_solution.size())
+      return m_solution[i];
+    return to_vector(get(m_vpm, vd));
+  }
+
+  // The soft constraints of the region: its soft control vertices in ROI order, then the points the
+  // front adds (`m_soft_points`, the surface's points on faces).
+  Deformation_report soft_constraints(std::vector<Soft_constraint>& out)
+  {
+    out.clear();
+    m_soft_order.clear();
+    for(vertex_descriptor vd : m_roi)
+      if(is_soft_control_vertex(vd))
+      {
+        const std::uint32_t i = static_cast<std::uint32_t>(ros_id(vd));
+        out.push_back(Soft_constraint{{i, i, i}, {1.0, 0.0, 0.0}, m_soft_weight[id(vd)]});
+        m_soft_order.push_back(id(vd));
+      }
+    for(std::size_t k = 0; k < m_soft_points.size(); ++k)
+    {
+      const Soft_point& p = m_soft_points[k];
+      Soft_constraint s{{0, 0, 0}, {p.b[0], p.b[1], p.b[2]}, p.weight};
+      for(int a = 0; a < 3; ++a)
+      {
+        const std::size_t i = m_ros_id[p.vertex[a]];
+        if(i == no_id && p.b[a] != 0)
+          return Deformation_report::failure(
+            Deformation_status::unconstrained_region,
+            "soft control point " + std::to_string(k) + " lies on a face whose vertex " + std::to_string(p.vertex[a]) +
+              " is outside the region of solution; insert the face's vertices in the region of interest");
+        s.point[a] = static_cast<std::uint32_t>(i == no_id ? 0 : i);
+      }
+      out.push_back(s);
+    }
+    return Deformation_report::ok();
+  }
+
+  // The targets of soft_constraints(), in their order.
+  typename Solver::Positions soft_targets() const
+  {
+    typename Solver::Positions t;
+    t.reserve(m_soft_order.size() + m_soft_points.size());
+    for(std::size_t v : m_soft_order)
+      t.push_back(m_soft_target[v]);
+    for(const Soft_point& p : m_soft_points)
+      t.push_back(p.target);
+    return t;
+  }
+
+  // The rigidity weights of the region's cells, checked: empty without a cell weight map.
+  Deformation_report cell_weights(std::vector<double>& weights) const
+  {
+    weights.clear();
+    if(!m_cell_weight)
+      return Deformation_report::ok();
+    weights.resize(m_cell_keys.size());
+    for(std::size_t c = 0; c < m_cell_keys.size(); ++c)
+    {
+      const double w = m_cell_weight(c);
+      if(!(w >= 0) || !std::isfinite(w))
+      {
+        std::ostringstream msg;
+        msg << "the rigidity weight of cell " << m_cell_keys[c]
+            << (EnergyTag::cells == Rotation_cells::vertices ? " (a vertex)" : " (a tetrahedron)") << " is " << w
+            << "; rigidity weights must be finite and non-negative";
+        return Deformation_report::failure(Deformation_status::non_finite_input, msg.str());
+      }
+      weights[c] = w;
+    }
+    return Deformation_report::ok();
   }
 
   void need_preprocess_both()
@@ -652,6 +821,13 @@ protected:
     Energy_terms terms;
     if(Deformation_report r = front().build_terms(terms); !r)
       return r;
+    std::vector<double> weights;
+    if(Deformation_report r = cell_weights(weights); !r)
+      return r;
+    if(!weights.empty())
+      terms.scale_cells(weights);
+    if(Deformation_report r = soft_constraints(terms.soft_constraints); !r)
+      return r;
 
     std::vector<char> is_free(m_points.size(), 0);
     for(std::size_t i = 0; i < m_ros.size(); ++i)
@@ -661,6 +837,8 @@ protected:
     {
       r.index = id(m_points[r.index]);
       r.message = unconstrained_message(r.index);
+      if(m_cell_weight)
+        r.message += " (a rigidity weight of 0 removes the terms of its cell)";
     }
     return r;
   }
@@ -677,6 +855,22 @@ protected:
   std::vector<vertex_descriptor> m_roi, m_ros, m_outside, m_points;
   std::vector<std::size_t> m_ros_id, m_cell_keys;
   std::vector<bool> m_is_roi, m_is_ctrl;
+  // Per vertex, the weight of a soft control vertex (0 for the others) and its target; the soft
+  // control vertices of the last factorization, in its order.
+  std::vector<double> m_soft_weight;
+  std::vector<Eigen::Vector3d> m_soft_target;
+  std::vector<std::size_t> m_soft_order;
+  // A soft constraint at a point of an element, by its vertices' indices (the surface's points on faces).
+  struct Soft_point
+  {
+    std::size_t vertex[3];
+    double b[3];
+    double weight;
+    Eigen::Vector3d target;
+  };
+  std::vector<Soft_point> m_soft_points;
+  // The rigidity weight of cell c of the region (`m_cell_keys`); empty: 1 everywhere, and no scaling.
+  std::function<double(std::size_t)> m_cell_weight;
   typename Solver::Positions m_original, m_solution;
   typename Solver::Rotations m_rotations;
 

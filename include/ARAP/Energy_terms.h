@@ -29,6 +29,24 @@ struct Cell_neighbor
   double w;           ///< the weight `w` of `|R_c - R_d|_F^2`
 };
 
+/// \brief A soft positional constraint, the handle term `W |sum_k b_k q_{point_k} - t|^2` of the
+/// energy: a point of the mesh (a vertex, or a point of a face by its barycentric coordinates)
+/// pulled towards a target `t` that `Local_global_solver::set_soft_targets()` gives.
+///
+/// `W = weight * s`, where `s` is the mean diagonal of the Laplacian of the cell terms over the free
+/// points (`Local_global_solver::handle_scale()`): a weight of 1 pulls a point as hard as its cells
+/// hold it, whatever the mesh, its size and its resolution. A vertex handle has `b = (1, 0, 0)`; an
+/// unused slot has the weight 0.
+struct Soft_constraint
+{
+  /// How far from 1 the sum of the barycentric coordinates of a point on a face may be.
+  static constexpr double barycentric_tolerance = 1e-9;
+
+  std::uint32_t point[3]; ///< dense indices of the points (a vertex: the same index three times)
+  double b[3];            ///< the barycentric coordinates of the handle in them, summing to 1
+  double weight;          ///< the relative weight, positive and finite
+};
+
 /// \brief The energy of a deformation as plain arrays: weighted edges per rotation cell, and optional
 /// rotation smoothness neighbours.
 ///
@@ -36,6 +54,7 @@ struct Cell_neighbor
 ///
 ///     E(q, R) = sum_c sum_{(i,j,w) in cell c} w |(q_i - q_j) - R_c (p_i - p_j)|^2
 ///             + sum_c sum_{(d,w) in neighbors of c} w |R_c - R_d|_F^2
+///             + sum_s W_s |sum_k b_sk q_{i_sk} - t_s|^2
 ///
 /// over `num_points` points and `num_cells()` rotation cells, stored as compressed runs:
 /// the edges of cell `c` are `edges[cell_offsets[c] .. cell_offsets[c+1])`, and its smoothness
@@ -43,7 +62,9 @@ struct Cell_neighbor
 /// `num_cells() + 1` entries; `neighbor_offsets` is empty when there is no smoothness term).
 ///
 /// A smoothness neighbour list is one-sided: cell `c` lists the cells whose rotations pull on its own,
-/// which is how CGAL's SRE_ARAP defines the term. A symmetric term lists each pair in both cells.
+/// which is how CGAL's SRE_ARAP defines the term. The last sum is the handle energy of the
+/// `soft_constraints` (`Soft_constraint`), whose targets `t_s` the solver takes apart, so that moving them
+/// needs no new factorization. A symmetric term lists each pair in both cells.
 ///
 /// A builder fills it cell by cell: push the cell's edges to `edges`, then call `close_cell()`; for a
 /// smoothness term, fill `neighbors` and `neighbor_offsets` the same way (see @ref ARAPEnergyBuilder).
@@ -61,6 +82,8 @@ struct Energy_terms
   std::vector<std::size_t> neighbor_offsets;
   /// The smoothness neighbours of all cells, cell after cell.
   std::vector<Cell_neighbor> neighbors;
+  /// The soft positional constraints (handle energies); empty for hard constraints only.
+  std::vector<Soft_constraint> soft_constraints;
 
   /// \brief Number of rotation cells, i.e. of cells closed so far.
   /// \return `cell_offsets.size() - 1`.
@@ -68,6 +91,21 @@ struct Energy_terms
   /// \brief Whether the energy has a rotation smoothness term.
   /// \return `true` if `neighbor_offsets` is not empty.
   bool has_smoothness() const { return !neighbor_offsets.empty(); }
+
+  /// \brief Scales every term of each cell (its weighted edges and its smoothness neighbours) by the
+  /// cell's rigidity weight.
+  /// \param weights one non-negative finite weight per cell (`num_cells()` entries).
+  void scale_cells(const std::vector<double>& weights)
+  {
+    for(std::size_t c = 0; c + 1 < cell_offsets.size(); ++c)
+    {
+      for(std::size_t k = cell_offsets[c]; k < cell_offsets[c + 1]; ++k)
+        edges[k].w *= weights[c];
+      if(has_smoothness())
+        for(std::size_t k = neighbor_offsets[c]; k < neighbor_offsets[c + 1]; ++k)
+          neighbors[k].w *= weights[c];
+    }
+  }
 
   /// Closes the current cell: the edges pushed since the last call belong to it.
   void close_cell() { cell_offsets.push_back(edges.size()); }

@@ -87,6 +87,10 @@ public:
   /// \brief Whether the last `factor()` succeeded, so that `run()` may be called.
   /// \return true after a successful `factor()`; false before any, or after a failed one.
   bool is_factored() const { return m_factored; }
+  /// \brief How many times `factor()` was called: a front refactors only when its region, its
+  /// controls or their weights change, not when targets move.
+  /// \return the number of `factor()` calls on this solver.
+  std::size_t factorizations() const { return m_factorizations; }
   /// \brief Number of free points (unknowns) of the last `factor()`.
   /// \return the number of points `factor()` was told are free.
   std::size_t num_free() const { return m_system.num_free(); }
@@ -128,8 +132,10 @@ public:
   Deformation_report factor(Energy_terms terms, const Positions& rest, const std::vector<char>& is_free)
   {
     m_factored = false;
+    ++m_factorizations;
     m_system.reset_rows();
     m_terms = std::move(terms);
+    m_system.set_soft_targets(Positions());
     m_weights = internal::clamp_negative_weights(m_terms, m_options.negative_weights);
     const Energy_terms& t = m_terms;
     m_system.index(is_free, t.num_points);
@@ -228,14 +234,59 @@ public:
     });
   }
 
-  /// \brief The full energy of `Energy_terms`: `fitting_energy(q, R) + smoothness_energy(R)`.
+  /// \brief The handle part `sum_s W_s |sum_k b_sk q_{i_sk} - t_s|^2` of the soft constraints
+  /// (`Soft_constraint`), at the targets of `set_soft_targets()`.
+  /// \param q the positions, one per point.
+  /// \return the handle energy, summed in constraint order; 0 without soft constraints.
+  double handle_energy(const Positions& q) const
+  {
+    double e = 0;
+    const Positions& t = m_system.soft_targets();
+    for(std::size_t c = 0; c < m_terms.soft_constraints.size(); ++c)
+    {
+      const Soft_constraint& s = m_terms.soft_constraints[c];
+      Vector3 p = -t[c];
+      for(int k = 0; k < 3; ++k)
+        if(s.b[k] != 0)
+          p += s.b[k] * q[s.point[k]];
+      e += s.weight * m_system.handle_scale() * p.squaredNorm();
+    }
+    return e;
+  }
+
+  /// \brief The scale of the soft constraints' weights: the mean diagonal of the Laplacian of the
+  /// cell terms over the free points at the last `factor()` (1 without soft constraints).
+  /// \return the factor `s` of `W = weight * s` (`Soft_constraint`).
+  double handle_scale() const { return m_system.handle_scale(); }
+
+  /// \brief Sets the targets of the soft constraints of the factored terms: only the right-hand side
+  /// changes, so that no new `factor()` is needed.
+  /// \param targets one target per `Energy_terms::soft_constraints` entry, in their order.
+  /// \return false, changing nothing, if the number of targets is not that of the soft constraints or
+  /// a target is not finite.
+  bool set_soft_targets(Positions targets)
+  {
+    if(targets.size() != m_terms.soft_constraints.size())
+      return false;
+    for(const Vector3& t : targets)
+      if(!t.allFinite())
+        return false;
+    m_system.set_soft_targets(std::move(targets));
+    return true;
+  }
+
+  /// \brief The full energy of `Energy_terms`: `fitting_energy(q, R) + smoothness_energy(R) +
+  /// handle_energy(q)`.
   ///
   /// It is what `Run_report::energy_trace` records and a `Progress` callback receives (with Anderson
   /// acceleration their fitting part comes from `local_step(q, R, fitting)`'s formula).
   /// \param q the positions, one per point.
   /// \param R the rotations, one per cell.
   /// \return the energy.
-  double energy(const Positions& q, const Rotations& R) const { return fitting_energy(q, R) + smoothness_energy(R); }
+  double energy(const Positions& q, const Rotations& R) const
+  {
+    return fitting_energy(q, R) + smoothness_energy(R) + handle_energy(q);
+  }
 
   /// \brief Up to `iterations` rounds of global then local step, from `q` and `R`, with CGAL's stopping
   /// rule: after each round but the first and the last, stop when the relative change of the energy is
@@ -265,6 +316,15 @@ public:
   Run_report run(Positions& q, Rotations& R, unsigned iterations, double tolerance, bool record_trace = false,
                  const Progress& progress = Progress()) const
   {
+    if(m_system.soft_targets().size() != m_terms.soft_constraints.size())
+    {
+      Run_report report;
+      report.status = Deformation_report::failure(
+        Deformation_status::non_finite_input,
+        "the soft constraints have " + std::to_string(m_system.soft_targets().size()) + " targets for " +
+          std::to_string(m_terms.soft_constraints.size()) + " constraints; call set_soft_targets() after factor()");
+      return report;
+    }
     if(m_options.acceleration != Acceleration::none && iterations > 1 && m_system.num_free() != 0)
     {
       if(m_options.acceleration == Acceleration::lbfgs && !m_terms.has_smoothness())
@@ -292,6 +352,9 @@ public:
       if(rule || record_trace || progress)
       {
         fitting = fitting_energy(work_q, work_R);
+        // CGAL's rule reads the fitting energy; with handles it is the fitting and the handle part.
+        if(!m_terms.soft_constraints.empty())
+          fitting += handle_energy(work_q);
         full = fitting + smoothness_energy(work_R);
       }
       run.record(ite + 1, full);
@@ -436,9 +499,13 @@ private:
     // The global step in the scratch's solve buffer.
     bool global_step(Positions& q, const Rotations& R) const { return m_solver.solve_positions(q, R, m_lease->solve); }
     // The local step in the scratch's arrays.
+    // The local step in the scratch's arrays; `fitting`, if not null, receives the fitting and the
+    // handle energy, what the accelerations minimise with the smoothness.
     void local_step(const Positions& q, Rotations& R, double* fitting) const
     {
       m_solver.local_step(q, R, fitting, m_lease->local);
+      if(fitting && !m_solver.m_terms.soft_constraints.empty())
+        *fitting += m_solver.handle_energy(q);
     }
     double smoothness_energy(const Rotations& R) const { return m_solver.smoothness_energy(R); }
     // The plain first round of an accelerated run, in the scratch's state: false if its solve failed,
@@ -466,7 +533,10 @@ private:
     {
       m_report.iterations = ite;
       if(m_record_trace)
+      {
         m_report.energy_trace.push_back(energy);
+        m_report.handle_trace.push_back(m_solver.handle_energy(m_lease->q));
+      }
       if(m_progress)
         m_progress(ite, energy);
     }
@@ -550,6 +620,7 @@ private:
     std::make_unique<internal::Run_scratch>(); // held by one run at a time
   mutable std::unique_ptr<std::mutex> m_scratch_mutex = std::make_unique<std::mutex>();
   bool m_factored = false;
+  std::size_t m_factorizations = 0;
   Weight_summary m_weights;
 };
 

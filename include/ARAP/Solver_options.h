@@ -90,6 +90,9 @@ struct Run_report
   unsigned fallbacks = 0;           ///< accelerated rounds whose step was rejected for the plain one
   unsigned newton_rounds = 0;       ///< rounds that took a Newton step (`Acceleration::newton`)
   std::vector<double> energy_trace; ///< full energy after each round (when requested)
+  /// \brief The handle part of `energy_trace` (soft constraints), round by round; the rigidity part
+  /// (cell terms and smoothness) is the difference. All zero without soft constraints.
+  std::vector<double> handle_trace;
   Deformation_report status;        ///< failure reason; on failure the state passed in is unchanged
 };
 

@@ -23,9 +23,11 @@
 
 #include <Eigen/Core>
 
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <stdexcept>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -111,6 +113,7 @@ public:
 
   typedef typename Base::vertex_descriptor vertex_descriptor;                                  ///< a vertex
   typedef typename boost::graph_traits<TriangleMesh>::halfedge_descriptor halfedge_descriptor; ///< a halfedge
+  typedef typename boost::graph_traits<TriangleMesh>::face_descriptor face_descriptor;         ///< a face
   typedef typename Base::Point Point;                                                          ///< a position
   typedef typename Base::Roi_vertex_range Roi_vertex_range; ///< the ROI, in insertion order
   /// @}
@@ -164,6 +167,74 @@ public:
 
   /// \name The mesh
   /// @{
+
+  /// \name Soft control points on faces
+  /// A soft control point is a point of a face, given by barycentric coordinates, pulled towards a
+  /// target by the handle term `weight * s * |b_0 q_0 + b_1 q_1 + b_2 q_2 - target|^2` (`s` as for
+  /// `insert_soft_control_vertex()`): the handle a user clicks on a surface is rarely a vertex. The
+  /// face's vertices must be in the region of solution (ROI or fixed). Inserting or clearing points
+  /// refactors at the next `preprocess()` or `deform()`; moving their targets does not.
+  /// @{
+
+  /// \brief Adds a soft control point on face `f`.
+  ///
+  /// Its target is its current position in the deformation until `set_soft_point_target()` moves it.
+  /// \param f a triangle face of the mesh.
+  /// \param b the barycentric coordinates of the point for the vertices of `f` in the order of
+  /// `CGAL::vertices_around_face(halfedge(f, tm), tm)`: finite, summing to 1 within
+  /// `Soft_constraint::barycentric_tolerance` (1e-9).
+  /// \param weight the relative weight, positive and finite.
+  /// \return the point's index, from 0 in insertion order.
+  /// \throws std::invalid_argument if `f` is not a triangle, or `b` or `weight` is not as stated.
+  std::size_t insert_soft_control_point(face_descriptor f, const std::array<double, 3>& b, double weight)
+  {
+    if(!(weight > 0) || !std::isfinite(weight))
+      throw std::invalid_argument("the weight of a soft control point must be positive and finite, not " +
+                                  std::to_string(weight));
+    if(!std::isfinite(b[0]) || !std::isfinite(b[1]) || !std::isfinite(b[2]) ||
+       !(std::abs(b[0] + b[1] + b[2] - 1.0) <= Soft_constraint::barycentric_tolerance))
+      throw std::invalid_argument("the barycentric coordinates of a soft control point must be finite and sum to 1 "
+                                  "(within 1e-9)");
+    typename Base::Soft_point p{{0, 0, 0}, {b[0], b[1], b[2]}, weight, Eigen::Vector3d::Zero()};
+    int k = 0;
+    for(vertex_descriptor v : CGAL::vertices_around_face(halfedge(f, m_tm), m_tm))
+    {
+      if(k == 3)
+        throw std::invalid_argument("a soft control point must lie on a triangle face");
+      p.vertex[k] = vertex_index(v);
+      p.target += b[std::size_t(k)] * this->current_position(v);
+      ++k;
+    }
+    if(k != 3)
+      throw std::invalid_argument("a soft control point must lie on a triangle face");
+    this->m_soft_points.push_back(p);
+    this->m_need_factorization = true;
+    return this->m_soft_points.size() - 1;
+  }
+
+  /// \brief Sets the target of soft control point `i`; no new factorization is needed.
+  /// \param i a point's index, as `insert_soft_control_point()` returned it.
+  /// \param target the target position.
+  void set_soft_point_target(std::size_t i, const Point& target) { this->m_soft_points.at(i).target = this->to_vector(target); }
+
+  /// \brief The target of soft control point `i`.
+  /// \param i a point's index.
+  /// \return its target.
+  Point soft_point_target(std::size_t i) const { return this->to_point(this->m_soft_points.at(i).target); }
+
+  /// \brief The number of soft control points.
+  /// \return how many `insert_soft_control_point()` added since the last `clear_soft_control_points()`.
+  std::size_t number_of_soft_control_points() const { return this->m_soft_points.size(); }
+
+  /// \brief Removes every soft control point.
+  void clear_soft_control_points()
+  {
+    if(this->m_soft_points.empty())
+      return;
+    this->m_soft_points.clear();
+    this->m_need_factorization = true;
+  }
+  /// @}
 
   /// \brief The deformed mesh.
   /// \return the mesh given to the constructor.

@@ -26,6 +26,7 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <type_traits>
 #include <vector>
 
@@ -137,6 +138,18 @@ public:
       m_vim(get(tet_vertex_index, tm))
   {
     read_connectivity();
+    // Element cells read their rigidity weights here (vertex cells in the base): keyed by tetrahedron.
+    if constexpr(element_cells &&
+                 !std::is_same<typename CGAL::internal_np::Lookup_named_param_def<
+                                 internal_np::cell_weight_map_t, NamedParameters, CGAL::internal_np::Param_not_found>::type,
+                               CGAL::internal_np::Param_not_found>::value)
+    {
+      std::vector<cell_descriptor> tets;
+      for(cell_descriptor c : ARAP::cells(tm))
+        tets.push_back(c);
+      const auto map = CGAL::parameters::get_parameter(np, internal_np::cell_weight_map);
+      this->m_cell_weight = [this, map, tets](std::size_t c) { return double(get(map, tets[this->m_cell_keys[c]])); };
+    }
     if constexpr(EnergyTag::smooth_rotations)
       m_volume = tetrahedral_mesh_volume(tm, this->m_vpm);
   }

@@ -9,8 +9,11 @@
 
 #include <ARAP/Surface_deformation_3.h>
 
+#include <cstddef>
 #include <iterator>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 namespace ARAP {
 
@@ -46,9 +49,12 @@ namespace ARAP {
 /// | `ARAP::parameters::smooth_rotation_update` | `Smooth_rotation_update` | `jacobi` | SR-ARAP's update order |
 /// | `ARAP::parameters::acceleration` | `Acceleration` | `none` | plain, Anderson-accelerated, L-BFGS or Newton iteration |
 /// | `ARAP::parameters::negative_weights` | `Negative_weights` | `keep` | keep or clamp negative cotangent term weights |
+/// | `ARAP::parameters::cell_weight_map` | a property map on vertices | 1 everywhere | the rigidity weight of each vertex cell |
+/// | `ARAP::parameters::soft_controls` | `std::vector<double>` | empty: hard controls | one weight per control vertex, making it soft (`insert_soft_control_vertex()`) |
 ///
 /// \returns what the iteration did: rounds run, whether the stopping rule was met, Anderson fallbacks.
-/// \throws std::invalid_argument if `controls` and `targets` differ in length.
+/// \throws std::invalid_argument if `controls` and `targets` differ in length, or `soft_controls`
+/// does not give one positive finite weight per control vertex.
 /// \throws Deformation_error if the input cannot be deformed (empty ROI, non-finite coordinates,
 /// non-triangle or degenerate faces, a free region with no constraint, a non-finite result, ...);
 /// `tm` is then unchanged.
@@ -62,7 +68,19 @@ Run_report deform_surface(TriangleMesh& tm, const VertexRange& roi, const Contro
   if(std::distance(std::begin(controls), std::end(controls)) != std::distance(std::begin(targets), std::end(targets)))
     throw std::invalid_argument("deform_surface: controls and targets differ in length");
   deformation.insert_roi_vertices(std::begin(roi), std::end(roi));
-  deformation.insert_control_vertices(std::begin(controls), std::end(controls));
+  const std::vector<double> soft = CGAL::parameters::choose_parameter(
+    CGAL::parameters::get_parameter(np, internal_np::soft_controls), std::vector<double>());
+  if(soft.empty())
+    deformation.insert_control_vertices(std::begin(controls), std::end(controls));
+  else
+  {
+    if(std::ptrdiff_t(soft.size()) != std::distance(std::begin(controls), std::end(controls)))
+      throw std::invalid_argument("deform_surface: soft_controls has " + std::to_string(soft.size()) +
+                                  " weights; give one per control vertex");
+    std::size_t k = 0;
+    for(auto c = std::begin(controls); c != std::end(controls); ++c)
+      deformation.insert_soft_control_vertex(*c, soft[k++]);
+  }
   if(!deformation.preprocess())
     throw Deformation_error(deformation.last_report());
   auto t = std::begin(targets);

@@ -16,6 +16,8 @@
 
 #include <CGAL/Named_function_parameters.h>
 
+#include <vector>
+
 namespace ARAP {
 namespace internal_np {
 enum tolerance_t { tolerance };
@@ -24,6 +26,8 @@ enum threads_t { threads };
 enum smooth_rotation_update_t { smooth_rotation_update };
 enum acceleration_t { acceleration };
 enum negative_weights_t { negative_weights };
+enum cell_weight_map_t { cell_weight_map };
+enum soft_controls_t { soft_controls };
 } // namespace internal_np
 
 namespace parameters {
@@ -175,6 +179,49 @@ ARAP_NAMED_PARAMETER(negative_weights, Negative_weights)
 /// \param v keep or clamp; see the single-argument overload.
 /// \param np the parameters `negative_weights` is added to.
 /// \return the pack of `np`'s parameters and `negative_weights`.
+
+/// \brief The rigidity weight of each rotation cell (default 1 everywhere): a property map whose
+/// value converts to `double`, on vertices for the energies of vertex cells, on tetrahedra
+/// (`cell_descriptor`) for `Tet_elements_tag`.
+///
+/// It scales every term of a cell: its edges in the Laplacian, its share of the right-hand side and
+/// of the rotation fit, and its rotation smoothness terms. A weight of 0 frees a cell from its shape
+/// (the region must stay anchored through the other cells); negative and non-finite weights make
+/// `preprocess()` fail. Without the parameter nothing is scaled, and the results are bit for bit
+/// those of a map of ones (@ref rigidity_and_handles).
+///
+/// Read by the constructors of `Surface_deformation_3` and `Volume_deformation_3` and by
+/// `deform_surface()`.
+/// \tparam PropertyMap a readable property map.
+/// \param m the map.
+/// \return a named-parameter pack holding `m`.
+template <class PropertyMap>
+CGAL::Named_function_parameters<PropertyMap, internal_np::cell_weight_map_t> cell_weight_map(const PropertyMap& m)
+{
+  return CGAL::Named_function_parameters<PropertyMap, internal_np::cell_weight_map_t>(m);
+}
+
+/// \brief `cell_weight_map(m)` appended to the pack `np`.
+/// \tparam PropertyMap a readable property map.
+/// \param m the map.
+/// \param np the pack to extend.
+/// \return the extended pack.
+template <class PropertyMap, class T, class Tag, class Base>
+CGAL::Named_function_parameters<PropertyMap, internal_np::cell_weight_map_t, CGAL::Named_function_parameters<T, Tag, Base>>
+cell_weight_map(const PropertyMap& m, const CGAL::Named_function_parameters<T, Tag, Base>& np)
+{
+  return CGAL::Named_function_parameters<PropertyMap, internal_np::cell_weight_map_t,
+                                         CGAL::Named_function_parameters<T, Tag, Base>>(m, np);
+}
+
+/// \brief The weights that make the controls of `deform_surface()` soft (default: hard controls).
+///
+/// One positive weight per control vertex, in their order: the control pulls its vertex with the
+/// handle term `weight * s * |q - target|^2` instead of pinning it (`insert_soft_control_vertex()`,
+/// @ref rigidity_and_handles).
+/// \param v the weights, one per control vertex.
+/// \return a named-parameter pack holding `v`.
+ARAP_NAMED_PARAMETER(soft_controls, std::vector<double>)
 
 } // namespace parameters
 } // namespace ARAP

@@ -51,25 +51,56 @@ inline std::string where(const std::string& name, std::size_t line)
   return name + ":" + std::to_string(line) + ": ";
 }
 
-// Calls `f(token, line_number)` for every whitespace-separated token outside comment lines.
+// Calls `f(tokens, line_number)` for every line that is neither blank nor a comment (first non-blank
+// character '#'), `tokens` its whitespace-separated tokens.
 template <class F>
-void for_each_token(std::istream& in, const std::string& name, const F& f)
+void for_each_line(std::istream& in, const std::string& name, const F& f)
 {
   std::string line;
   std::size_t number = 0;
+  std::vector<std::string> tokens;
   while(std::getline(in, line))
   {
     ++number;
     const std::size_t first = line.find_first_not_of(" \t\r");
     if(first == std::string::npos || line[first] == '#')
       continue;
-    std::istringstream tokens(line);
-    std::string token;
-    while(tokens >> token)
-      f(token, number);
+    std::istringstream stream(line);
+    tokens.clear();
+    for(std::string token; stream >> token;)
+      tokens.push_back(token);
+    f(tokens, number);
   }
   if(in.bad())
     throw Format_error(name + ": read error");
+}
+
+// Calls `f(token, line_number)` for every whitespace-separated token outside comment lines.
+template <class F>
+void for_each_token(std::istream& in, const std::string& name, const F& f)
+{
+  for_each_line(in, name, [&](const std::vector<std::string>& tokens, std::size_t number) {
+    for(const std::string& token : tokens)
+      f(token, number);
+  });
+}
+
+// The number `token` is (as std::stod reads it, the whole token); \throws Format_error if it is none.
+inline double parse_number(const std::string& token, const std::string& name, std::size_t line)
+{
+  std::size_t used = 0;
+  double v = 0;
+  try
+  {
+    v = std::stod(token, &used);
+  }
+  catch(const std::exception&)
+  {
+    used = 0;
+  }
+  if(used != token.size())
+    throw Format_error(where(name, line) + "'" + token.substr(0, 32) + "' is not a number");
+  return v;
 }
 
 } // namespace internal
@@ -122,18 +153,7 @@ inline Eigen::Matrix4d read_transform(std::istream& in, const std::string& name 
   internal::for_each_token(in, name, [&](const std::string& token, std::size_t line) {
     if(count == 16)
       throw Format_error(internal::where(name, line) + "more than the 16 numbers of a 4x4 matrix");
-    std::size_t used = 0;
-    double v = 0;
-    try
-    {
-      v = std::stod(token, &used);
-    }
-    catch(const std::exception&)
-    {
-      used = 0;
-    }
-    if(used != token.size())
-      throw Format_error(internal::where(name, line) + "'" + token.substr(0, 32) + "' is not a number");
+    const double v = internal::parse_number(token, name, line);
     if(!std::isfinite(v))
       throw Format_error(internal::where(name, line) + "'" + token.substr(0, 32) + "' is not finite");
     m(Eigen::Index(count / 4), Eigen::Index(count % 4)) = v;

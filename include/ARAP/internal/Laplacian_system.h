@@ -265,6 +265,22 @@ public:
       if(fi && fj)
         parent[find(e.i)] = find(e.j);
     }
+    // A soft constraint of positive weight links its free points and anchors them: its term makes
+    // the Laplacian positive definite on their set (its barycentric coordinates sum to 1).
+    auto first_free = [&](const Soft_constraint& s) -> std::int64_t {
+      for(int k = 0; k < 3; ++k)
+        if(s.b[k] != 0 && m_free_index[s.point[k]] >= 0)
+          return s.point[k];
+      return -1;
+    };
+    for(const Soft_constraint& s : terms.soft_constraints)
+      if(const std::int64_t first = first_free(s); first >= 0 && s.weight > 0)
+        for(int k = 0; k < 3; ++k)
+          if(s.b[k] != 0 && m_free_index[s.point[k]] >= 0)
+            parent[find(s.point[k])] = find(std::uint32_t(first));
+    for(const Soft_constraint& s : terms.soft_constraints)
+      if(const std::int64_t first = first_free(s); first >= 0 && s.weight > 0)
+        anchored[find(std::uint32_t(first))] = 1;
     for(const Weighted_edge& e : terms.edges)
     {
       if(e.w == 0)
@@ -288,19 +304,39 @@ public:
   /// `beside` as `Laplacian_factorization::compute()`.
   Deformation_report factor(const Energy_terms& terms, unsigned threads, const std::function<void()>& beside)
   {
+    prepare_soft(terms);
     const Eigen::SparseMatrix<double> U = assemble(terms);
     return m_factorization.compute(U, threads, beside);
   }
 
   /// Row f of the right-hand side: `rotated`, its share sum_c R_c a_fc of the rotations, plus the
-  /// coupling to the constrained points.
+  /// coupling to the constrained points and the soft targets' pull.
   Vector3 right_hand_side(std::size_t f, const Vector3& rotated, const Positions& q) const
   {
     Vector3 acc = rotated;
     for(Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(m_coupling, Eigen::Index(f)); it; ++it)
       acc.noalias() += it.value() * q[std::size_t(it.col())];
+    if(!m_soft_rhs.empty())
+      acc += soft_pull(f);
     return acc;
   }
+
+  /// The soft targets' share of row f of the right-hand side: sum_s W_s b_sf t_s.
+  Vector3 soft_pull(std::size_t f) const
+  {
+    Vector3 acc = Vector3::Zero();
+    for(std::size_t k = m_soft_rhs_offsets[f]; k < m_soft_rhs_offsets[f + 1]; ++k)
+      acc.noalias() += m_soft_rhs[k].second * m_soft_targets[m_soft_rhs[k].first];
+    return acc;
+  }
+
+  /// The scale s of the soft constraints' weights (`Soft_constraint`): the mean diagonal of the
+  /// Laplacian of the cell terms over the free points, 1 when there is none or it is not positive.
+  double handle_scale() const { return m_handle_scale; }
+
+  /// The targets of the soft constraints, one each; `right_hand_side()` reads them.
+  void set_soft_targets(Positions targets) { m_soft_targets = std::move(targets); }
+  const Positions& soft_targets() const { return m_soft_targets; }
 
   /// The global step: the free entries of `q` replaced by the solution, `rotated(f)` giving the
   /// rotations' share of row f; false, leaving `q` as it was, if the solution is not finite.
@@ -321,8 +357,9 @@ public:
     return m_factorization.solve_in_place(m_free_points.size(), d, work);
   }
 
-  /// Half the gradient of the fitting energy in the free positions: L q - b per free point, the
-  /// constrained points' share of L q included, `rotated(f)` giving the rotations' share of b.
+  /// Half the gradient of the fitting and handle energy in the free positions: L q - b per free
+  /// point, the constrained points' share of L q included, `rotated(f)` giving the rotations' share
+  /// of b.
   template <class Rotated>
   Eigen::VectorXd half_gradient(const Free_rows& rows, const Positions& q, const Rotated& rotated,
                                 unsigned threads) const
@@ -332,6 +369,8 @@ public:
       for(std::size_t f = begin; f < end; ++f)
       {
         Vector3 acc = rows.diagonal[f] * q[m_free_points[f]] - rotated(f);
+        if(!m_soft_rhs.empty())
+          acc -= soft_pull(f);
         for(std::size_t k = rows.offsets[f]; k < rows.offsets[f + 1]; ++k)
           acc.noalias() -= rows.weight[k] * q[rows.point[k]];
         g.segment<3>(Eigen::Index(3 * f)) = acc;
@@ -425,6 +464,36 @@ public:
         }
         rows.weight[std::size_t(slot[p])] += e.w;
       }
+      // The soft constraints at f: W b_f b_l for each of their points l, after the cell terms so
+      // that a region without them sums as before.
+      for(std::size_t k = m_soft_by_free.empty() ? 0 : m_soft_by_free_offsets[f];
+          k < (m_soft_by_free.empty() ? 0 : m_soft_by_free_offsets[f + 1]); ++k)
+      {
+        const Soft_constraint& s = terms.soft_constraints[m_soft_by_free[k]];
+        const double W = s.weight * m_handle_scale;
+        double bf = 0;
+        for(int a = 0; a < 3; ++a)
+          if(s.point[a] == m_free_points[f])
+            bf += s.b[a];
+        for(int a = 0; a < 3; ++a)
+        {
+          const std::uint32_t p = s.point[a];
+          if(s.b[a] == 0)
+            continue;
+          if(p == m_free_points[f])
+          {
+            diagonal += W * bf * s.b[a];
+            continue;
+          }
+          if(slot[p] < 0)
+          {
+            slot[p] = std::int64_t(rows.point.size());
+            rows.point.push_back(p);
+            rows.weight.push_back(0.0);
+          }
+          rows.weight[std::size_t(slot[p])] -= W * bf * s.b[a];
+        }
+      }
       for(std::size_t k = first; k < rows.point.size(); ++k)
         slot[rows.point[k]] = -1;
       rows.diagonal[f] = diagonal;
@@ -434,6 +503,52 @@ public:
   }
 
 private:
+  // The soft constraints per free point (each once, in constraint order), their share of the
+  // right-hand side, and the scale of their weights.
+  void prepare_soft(const Energy_terms& terms)
+  {
+    const std::size_t nf = m_free_points.size();
+    m_soft_by_free_offsets.assign(nf + 1, 0);
+    m_soft_by_free.clear();
+    m_soft_rhs_offsets.assign(nf + 1, 0);
+    m_soft_rhs.clear();
+    m_handle_scale = 1;
+    if(terms.soft_constraints.empty())
+      return;
+    double diagonal = 0;
+    for(const Weighted_edge& e : terms.edges)
+      if(e.i != e.j)
+        diagonal += e.w * double((m_free_index[e.i] >= 0) + (m_free_index[e.j] >= 0));
+    if(nf > 0 && diagonal > 0 && std::isfinite(diagonal))
+      m_handle_scale = diagonal / double(nf);
+    std::vector<std::vector<std::pair<std::uint32_t, double>>> at(nf);
+    for(std::size_t c = 0; c < terms.soft_constraints.size(); ++c)
+    {
+      const Soft_constraint& s = terms.soft_constraints[c];
+      for(int a = 0; a < 3; ++a)
+      {
+        const std::int64_t f = m_free_index[s.point[a]];
+        if(s.b[a] == 0 || f < 0)
+          continue;
+        auto& list = at[std::size_t(f)];
+        if(!list.empty() && list.back().first == c)
+          list.back().second += s.weight * m_handle_scale * s.b[a];
+        else
+          list.emplace_back(std::uint32_t(c), s.weight * m_handle_scale * s.b[a]);
+      }
+    }
+    for(std::size_t f = 0; f < nf; ++f)
+    {
+      for(const auto& e : at[f])
+      {
+        m_soft_by_free.push_back(e.first);
+        m_soft_rhs.push_back(e);
+      }
+      m_soft_by_free_offsets[f + 1] = m_soft_by_free.size();
+      m_soft_rhs_offsets[f + 1] = m_soft_rhs.size();
+    }
+  }
+
   // The Laplacian restricted to the free points, as its upper triangle (column f holds rows g <= f),
   // and the coupling rows to the constrained points (m_coupling). Built row by row with a dense marker
   // over the points: linear in the number of terms, without the four triplets per term that
@@ -499,6 +614,11 @@ private:
   std::vector<std::uint32_t> m_free_points;
   Eigen::SparseMatrix<double, Eigen::RowMajor> m_coupling;
   Laplacian_factorization m_factorization;
+  std::vector<std::size_t> m_soft_by_free_offsets{0}, m_soft_rhs_offsets{0};
+  std::vector<std::uint32_t> m_soft_by_free;
+  std::vector<std::pair<std::uint32_t, double>> m_soft_rhs; // (constraint, W_s b_sf)
+  Positions m_soft_targets;
+  double m_handle_scale = 1;
   mutable std::unique_ptr<const Free_rows> m_rows; // laplacian_rows(), reset by reset_rows()
   mutable std::unique_ptr<std::mutex> m_rows_mutex = std::make_unique<std::mutex>();
 };

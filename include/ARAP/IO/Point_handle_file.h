@@ -1,0 +1,85 @@
+// Copyright (c) 2026 The ARAP project.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+
+#ifndef ARAP_IO_POINT_HANDLE_FILE_H
+#define ARAP_IO_POINT_HANDLE_FILE_H
+
+/// \file Point_handle_file.h
+/// \brief Reading soft control points on faces (the command-line tool's `--point-handles` file).
+
+#include <ARAP/Energy_terms.h>
+#include <ARAP/IO/Botsch08.h>
+
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <fstream>
+#include <istream>
+#include <string>
+#include <vector>
+
+namespace ARAP {
+namespace IO {
+
+/// A soft control point on a face: its barycentric coordinates, its target and its weight.
+struct Point_handle
+{
+  std::size_t face;          ///< the face's index, in the mesh's face order
+  std::array<double, 3> b;   ///< the barycentric coordinates, for the face's vertices in its order
+  std::array<double, 3> target; ///< where the point is pulled
+  double weight;             ///< the relative weight (`Soft_constraint`)
+};
+
+/// \brief Reads soft control points from `in`, one per line: `face b0 b1 b2 x y z weight`.
+///
+/// Comment lines (first non-blank character `#`) and blank lines are skipped. `face` is an index
+/// below `num_faces`, `b0 b1 b2` the barycentric coordinates (finite, summing to 1 within
+/// `Soft_constraint::barycentric_tolerance`), `x y z` the target (finite) and `weight` positive and finite.
+/// \param in the stream to read to its end.
+/// \param num_faces the number of faces of the mesh.
+/// \param name the file name that messages give.
+/// \return the points, in file order.
+/// \throws Format_error on a line of the wrong form or values out of range, or a read error.
+inline std::vector<Point_handle> read_point_handles(std::istream& in, std::size_t num_faces, const std::string& name)
+{
+  std::vector<Point_handle> handles;
+  internal::for_each_line(in, name, [&](const std::vector<std::string>& tokens, std::size_t number) {
+    std::vector<double> v;
+    for(const std::string& token : tokens)
+      v.push_back(internal::parse_number(token, name, number));
+    const std::string at = internal::where(name, number);
+    if(v.size() != 8)
+      throw Format_error(at + std::to_string(v.size()) + " numbers where 'face b0 b1 b2 x y z weight' needs 8");
+    for(double x : v)
+      if(!std::isfinite(x))
+        throw Format_error(at + "a number is not finite");
+    if(!(v[0] >= 0) || v[0] != std::floor(v[0]) || !(v[0] < double(num_faces)))
+      throw Format_error(at + "face " + std::to_string(v[0]) + " is not a face index below the mesh's " +
+                         std::to_string(num_faces) + " faces");
+    if(!(std::abs(v[1] + v[2] + v[3] - 1.0) <= Soft_constraint::barycentric_tolerance))
+      throw Format_error(at + "the barycentric coordinates sum to " + std::to_string(v[1] + v[2] + v[3]) +
+                         ", not 1 (within 1e-9)");
+    if(!(v[7] > 0))
+      throw Format_error(at + "the weight must be positive");
+    handles.push_back(Point_handle{std::size_t(v[0]), {v[1], v[2], v[3]}, {v[4], v[5], v[6]}, v[7]});
+  });
+  return handles;
+}
+
+/// \brief Reads the point handle file at `path`, as the stream overload does.
+/// \param path the file; messages name it.
+/// \param num_faces the number of faces of the mesh.
+/// \return the points, in file order.
+/// \throws Format_error if the file cannot be opened, or as the stream overload.
+inline std::vector<Point_handle> read_point_handles(const std::string& path, std::size_t num_faces)
+{
+  std::ifstream in(path);
+  if(!in)
+    throw Format_error(path + ": cannot open the point handle file");
+  return read_point_handles(in, num_faces, path);
+}
+
+} // namespace IO
+} // namespace ARAP
+
+#endif // ARAP_IO_POINT_HANDLE_FILE_H
