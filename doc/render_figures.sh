@@ -129,6 +129,7 @@ figure() { # figure MODEL NAME SHAPE.off...
   echo "doc/fig/${model}_${name}.png"
 }
 
+if [ "${ARAP_FIGURE_SETS:-all}" = all ]; then
 for model in ${ARAP_FIGURE_MODELS:-cactus cylinder bar plane}; do
   for energy in ${ARAP_FIGURE_ENERGIES:-spokes spokes-and-rims sr-arap}; do
     deform "$model" "$energy" "$work/$model-$energy.off"
@@ -154,3 +155,42 @@ for model in cylinder cactus; do
   fi
   figure "$model" surface-vs-volume "$work/$model-spokes-and-rims.off" "$work/$model-tet-elements.off"
 done
+fi
+
+# Rigidity weights and handle energies (doc/rigidity_and_handles.md).
+data="$root/data/botsch08"
+handles() { # handles MODEL OUT.off extra arguments...
+  local model="$1" result="$2"
+  shift 2
+  "$tool" "$data/$model.off" --iterations 300 --tolerance 1e-6 --quiet --out "$result" "$@"
+}
+#   bar_stiff-middle.png       rest | uniform rigidity | the middle third of the ROI along x at 100
+awk 'NR == FNR { if ($0 !~ /^#/ && NF) s[++n] = $1; next }
+     FNR == 2 { next } FNR > 2 && ++v <= nv { x[v] = $1; if (s[v] != 0) { if (!seen || $1 < lo) lo = $1; if (!seen || $1 > hi) hi = $1; seen = 1 } }
+     FNR == 1 { next }
+     END { a = lo + (hi - lo) / 3; b = hi - (hi - lo) / 3
+           for (i = 1; i <= n; i++) print (s[i] != 0 && x[i] > a && x[i] < b ? 100 : 1) }' \
+  nv="$(sed -n 2p "$data/bar.off" | awk '{ print $1 }')" "$data/bar.sel" "$data/bar.off" >"$work/bar.rigidity"
+handles bar "$work/bar-uniform.off"
+handles bar "$work/bar-stiff.off" --rigidity "$work/bar.rigidity"
+figure bar stiff-middle "$work/bar-uniform.off" "$work/bar-stiff.off"
+#   cactus_soft-handles.png    rest | soft handles of weight 0.1, 1, 10 | hard handles
+for w in 0.1 1 10; do handles cactus "$work/cactus-soft-$w.off" --soft-handles "$w"; done
+handles cactus "$work/cactus-hard.off"
+figure cactus soft-handles "$work/cactus-soft-0.1.off" "$work/cactus-soft-1.off" "$work/cactus-soft-10.off" \
+  "$work/cactus-hard.off"
+#   plane_point-handle.png     rest | dragged by one point of the face nearest the handle's centre, to
+#                              the handle's .def translation of it, the handle vertices left free
+awk '!/^#/ && NF { print ($1 == 2 ? 1 : $1) }' "$data/plane.sel" >"$work/plane-free.sel"
+awk 'NR == FNR { if ($0 !~ /^#/ && NF) s[++n] = $1; next }
+     FNR == 1 { next } FNR == 2 { nv = $1; next }
+     v < nv { v++; x[v] = $1; y[v] = $2; z[v] = $3; if (s[v] == 2) { cx += $1; cy += $2; cz += $3; ch++ } next }
+     { f++; a = $2 + 1; b = $3 + 1; c = $4 + 1
+       if (s[a] == 2 && s[b] == 2 && s[c] == 2) {
+         px = (x[a] + x[b] + 2 * x[c]) / 4; py = (y[a] + y[b] + 2 * y[c]) / 4; pz = (z[a] + z[b] + 2 * z[c]) / 4
+         d = (px - cx / ch) ^ 2 + (py - cy / ch) ^ 2 + (pz - cz / ch) ^ 2
+         if (!found || d < best) { found = 1; best = d; face = f - 1; bx = px; by = py; bz = pz } } }
+     END { printf "# face b0 b1 b2 x y z weight\n%d 0.25 0.25 0.5 %.9g %.9g %.9g 100\n", face, bx - 32.299956, by, bz + 56.703263 }' \
+  "$data/plane.sel" "$data/plane.off" >"$work/plane.points"
+handles plane "$work/plane-point.off" --sel "$work/plane-free.sel" --point-handles "$work/plane.points"
+figure plane point-handle "$work/plane-point.off"

@@ -20,7 +20,7 @@ if(CMAKE_VERSION VERSION_LESS 3.19)
 endif()
 set(ARAP_TOOL_TEST_CASES
     help default_run verbose progress_terminal quiet stats zero_iterations tolerance energies threads formats precision replace_existing
-    anderson anderson_energy tiny
+    anderson anderson_energy tiny rigidity_and_handles
     # exit 2: usage
     unknown_energy bad_iterations bad_tolerance bad_alpha bad_threads bad_sr_update bad_accelerate
     unknown_option two_meshes bad_out_extension out_is_input
@@ -30,7 +30,7 @@ set(ARAP_TOOL_TEST_CASES
     non_manifold_edge non_manifold_vertex nan_obj obj_bad_index garbled_ply missing_selection selection_count
     selection_status missing_transform transform_count transform_values
     ply_property_before_element truncated_ply ply_huge_count truncated_obj infinite_coordinate selection_negative
-    transform_non_finite
+    transform_non_finite bad_rigidity bad_point_handles
     # exit 4: the deformation fails
     empty_roi unconstrained degenerate_triangle isolated_vertex component_without_constraint
     # finite results from unusual but valid input

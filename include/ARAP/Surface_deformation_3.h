@@ -136,6 +136,7 @@ public:
   /// | `ARAP::parameters::smooth_rotation_update` | `Smooth_rotation_update` | `jacobi` | SR-ARAP's update order, as `set_smooth_rotation_update()` |
   /// | `ARAP::parameters::acceleration` | `Acceleration` | `none` | plain, Anderson-accelerated, L-BFGS or Newton iteration, as `set_acceleration()` |
   /// | `ARAP::parameters::negative_weights` | `Negative_weights` | `keep` | keep or clamp negative term weights, as `set_negative_weights()` |
+  /// | `ARAP::parameters::cell_weight_map` | a property map on vertices, values convertible to `double` | 1 everywhere (nothing scaled) | the rigidity weight of each vertex cell (@ref rigidity_and_handles) |
   ///
   /// \pre `tm` outlives this object, and no vertex is added to or removed from it while this object
   /// lives (the vertex count and the index map are read here, once).

@@ -126,6 +126,7 @@ public:
   /// | `ARAP::parameters::smooth_rotation_update` | `Smooth_rotation_update` | `jacobi` | tet SR-ARAP's update order, as `set_smooth_rotation_update()` |
   /// | `ARAP::parameters::acceleration` | `Acceleration` | `none` | plain, Anderson-accelerated, L-BFGS or Newton iteration, as `set_acceleration()` |
   /// | `ARAP::parameters::negative_weights` | `Negative_weights` | `keep` | keep or clamp negative term weights, as `set_negative_weights()` |
+  /// | `ARAP::parameters::cell_weight_map` | a property map on vertices (vertex cells) or on `cell_descriptor` (`Tet_elements_tag`), values convertible to `double` | 1 everywhere (nothing scaled) | the rigidity weight of each rotation cell (@ref rigidity_and_handles) |
   ///
   /// \pre `tm` outlives this object, and its connectivity (vertices and cells) does not change while
   /// this object lives.

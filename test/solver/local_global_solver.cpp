@@ -51,6 +51,46 @@ TEST(Solver, chain_follows_a_rigid_motion_of_its_ends)
   EXPECT_LE(r.energy_trace.back(), 1e-20);
 }
 
+TEST(Solver, soft_constraints_enter_the_global_step_and_the_energy)
+{
+  // Point 0 fixed, points 1 and 2 free on a chain; a soft handle at point 2, and one at the point
+  // 0.5 (q_1 + q_2). With R = I the global step minimises a quadratic whose normal equations are
+  // written out here.
+  ARAP::Energy_terms terms;
+  terms.num_points = 3;
+  terms.edges = {{0, 1, 1.0}, {1, 2, 1.0}};
+  terms.close_cell();
+  terms.soft_constraints.push_back(ARAP::Soft_constraint{{2, 2, 2}, {1.0, 0.0, 0.0}, 2.0});
+  terms.soft_constraints.push_back(ARAP::Soft_constraint{{1, 2, 0}, {0.5, 0.5, 0.0}, 4.0});
+  typedef ARAP::Local_global_solver<> Solver;
+  const Solver::Positions rest{{0, 0, 0}, {1, 0, 0}, {2, 0, 0}};
+  Solver solver;
+  ASSERT_TRUE(solver.factor(terms, rest, {0, 1, 1}));
+  // The cell terms' diagonal is 2 at point 1 and 1 at point 2: a mean of 1.5.
+  EXPECT_EQ(solver.handle_scale(), 1.5);
+  Solver::Positions q = rest;
+  Solver::Rotations R(1, Eigen::Matrix3d::Identity());
+  EXPECT_FALSE(solver.run(q, R, 1, 0).status); // no targets yet
+  const Eigen::Vector3d t0(2, 1, 0), t1(1.5, 2, 0);
+  EXPECT_FALSE(solver.set_soft_targets({t0}));
+  ASSERT_TRUE(solver.set_soft_targets({t0, t1}));
+  ASSERT_TRUE(solver.global_step(q, R));
+  // Normal equations of |q1 - q0 - e|^2 + |q2 - q1 - e|^2 + W0 |q2 - t0|^2 + W1 |(q1 + q2) / 2 - t1|^2.
+  const double W0 = 2.0 * 1.5, W1 = 4.0 * 1.5;
+  Eigen::Matrix2d A;
+  A << 2 + W1 / 4, -1 + W1 / 4, -1 + W1 / 4, 1 + W0 + W1 / 4;
+  const Eigen::Vector3d e(1, 0, 0);
+  Eigen::Matrix<double, 2, 3> b;
+  b.row(0) = (rest[0] + e - e + W1 / 2 * t1).transpose();
+  b.row(1) = (e + W0 * t0 + W1 / 2 * t1).transpose();
+  const Eigen::Matrix<double, 2, 3> x = A.ldlt().solve(b);
+  EXPECT_LE((q[1] - x.row(0).transpose()).norm(), 1e-12);
+  EXPECT_LE((q[2] - x.row(1).transpose()).norm(), 1e-12);
+  const double handle = W0 * (q[2] - t0).squaredNorm() + W1 * (0.5 * (q[1] + q[2]) - t1).squaredNorm();
+  EXPECT_NEAR(solver.handle_energy(q), handle, 1e-12 * handle);
+  EXPECT_NEAR(solver.energy(q, R), solver.fitting_energy(q, R) + handle, 1e-12 * handle);
+}
+
 // A run keeps its arrays in the solver for the next one (Run_scratch): a second run from the same
 // start, a run after a failed one, and two runs at once on one solver from two threads (one of them
 // in arrays of its own) each give, bit for bit, what the first run gave; the failed run leaves its

@@ -228,6 +228,13 @@ function(expect_failure code message)
   expect_no_temporaries()
 endfunction()
 
+# expect_bad_file(<option> <file> <text> <message>): tiny.off with <option> naming <file>, written
+# with <text>, is an input error (exit 3) with the message.
+function(expect_bad_file option file text message)
+  file(WRITE "${WORK}/${file}" "${text}")
+  expect_failure(3 "${message}" tiny.off ${option} ${file})
+endfunction()
+
 # Fixtures ---------------------------------------------------------------------------------------
 
 # A 3x3 grid in the z = 0 plane, vertex j*3+i at (i, j, 0): left column fixed, middle free, right
@@ -915,6 +922,49 @@ elseif(CASE STREQUAL "stats_unwritable")
   # to its temporary: the existing mesh must survive all the same.
   string(REPEAT "s" 250 long)
   expect_failure(5 "cannot create a temporary file" --iterations 1 --stats ${long}.json)
+
+elseif(CASE STREQUAL "rigidity_and_handles")
+  # Uniform rigidity changes nothing, bit for bit; soft and point handles run and report the
+  # handle part of the energy.
+  write_tiny(tiny)
+  expect_success(r tiny.off --iterations 20 --tolerance 0 --out plain.off --quiet)
+  file(WRITE "${WORK}/ones.rig" "# one weight per vertex\n1 1 1\n1 1 1\n1 1 1\n")
+  expect_success(r tiny.off --iterations 20 --tolerance 0 --out ones.off --rigidity ones.rig --quiet)
+  expect_same_file("${WORK}/plain.off" "${WORK}/ones.off")
+  expect_success(r tiny.off --iterations 20 --tolerance 0 --out soft.off --soft-handles 1 --stats soft.json --quiet)
+  expect_different_files("${WORK}/plain.off" "${WORK}/soft.off")
+  expect_json("${WORK}/soft.json" soft_handles 1)
+  json_get(handle "${WORK}/soft.json" final_handle_energy)
+  if(NOT handle GREATER 0)
+    fail("soft handles left a handle energy of ${handle}")
+  endif()
+  expect_non_increasing_trace("${WORK}/soft.json")
+  # The point at vertex 4 (the centre) of face 0 (0 1 4), pulled up.
+  file(WRITE "${WORK}/points.txt" "# face b0 b1 b2 x y z weight\n0 0 0 1 1 1 0.3 10\n")
+  expect_success(r tiny.off --iterations 20 --tolerance 0 --out point.off --point-handles points.txt --stats p.json
+                 --quiet)
+  json_get(handle "${WORK}/p.json" final_handle_energy)
+  if(NOT handle GREATER 0)
+    fail("a point handle left a handle energy of ${handle}")
+  endif()
+
+elseif(CASE STREQUAL "bad_rigidity")
+  write_tiny(tiny)
+  expect_bad_file(--rigidity negative.rig "1 1 1 1 -1 1 1 1 1\n" "is not a finite non-negative number")
+  expect_bad_file(--rigidity nan.rig "1 1 1 1 nan 1 1 1 1\n" "is not a finite non-negative number")
+  expect_bad_file(--rigidity short.rig "# too few\n1 1 1\n" "3 weights for a mesh of 9 vertices")
+  expect_failure(3 "cannot open the weight file" tiny.off --rigidity missing.rig)
+  expect_failure(2 "--soft-handles" tiny.off --soft-handles 0)
+  expect_failure(2 "--soft-handles" tiny.off --soft-handles -1)
+
+elseif(CASE STREQUAL "bad_point_handles")
+  write_tiny(tiny)
+  expect_bad_file(--point-handles range.txt "8 1 0 0 0 0 0 1\n" "face 8")
+  expect_bad_file(--point-handles sum.txt "# comment\n0 0.5 0.6 0 0 0 0 1\n"
+                  "sum.txt:2: the barycentric coordinates sum to")
+  expect_bad_file(--point-handles weight.txt "0 1 0 0 0 0 0 0\n" "the weight must be positive")
+  expect_bad_file(--point-handles count.txt "0 1 0 0 0 0 0\n" "7 numbers where 'face b0 b1 b2 x y z weight' needs 8")
+  expect_bad_file(--point-handles nan.txt "0 1 0 0 nan 0 0 1\n" "is not finite")
 
 else()
   fail("unknown case")

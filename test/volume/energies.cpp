@@ -8,6 +8,8 @@
 
 #include <ARAP/Volume_deformation_3.h>
 
+#include <CGAL/property_map.h>
+
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
@@ -233,4 +235,54 @@ TYPED_TEST(Monotone_energy, never_rises_in_local_global_iterations)
   for(std::size_t k = 1; k < trace.size(); ++k)
     EXPECT_LE(trace[k], trace[k - 1] * (1 + 1e-12)) << "iteration " << k + 1;
   EXPECT_LT(trace.back(), trace.front());
+}
+
+// A rigidity weight of 1 for every cell (vertices, or tetrahedra for tet elements) gives the
+// default result bit for bit; soft handles of a large weight land near the hard handles' result.
+TYPED_TEST(Volume_energy, uniform_rigidity_is_the_default_and_soft_handles_approach_hard_ones)
+{
+  const Tet_mesh base = kuhn_grid(3);
+  const bool elements = TypeParam::cells == ARAP::Rotation_cells::tetrahedra;
+  std::vector<double> ones(elements ? base.number_of_cells() : base.number_of_vertices(), 1.0);
+  auto run = [&](bool weighted, double soft) {
+    Tet_mesh mesh = base;
+    auto deform = [&](auto& deformation) {
+      for(std::size_t v = 0; v < mesh.number_of_vertices(); ++v)
+      {
+        deformation.insert_roi_vertex(v);
+        if(base.point(v).x() < 0.1)
+          deformation.insert_control_vertex(v);
+        if(base.point(v).x() > 0.9)
+        {
+          if(soft > 0)
+            deformation.insert_soft_control_vertex(v, soft);
+          else
+            deformation.insert_control_vertex(v);
+          deformation.set_target_position(v, pt(vec(base.point(v)) + Eigen::Vector3d(0, 0, 0.3)));
+        }
+      }
+      EXPECT_TRUE(deformation.deform(30, 0)) << deformation.last_report().message;
+    };
+    if(weighted)
+    {
+      ARAP::Volume_deformation_3<Tet_mesh, TypeParam> d(mesh, ARAP::parameters::cell_weight_map(CGAL::make_property_map(ones)));
+      deform(d);
+    }
+    else
+    {
+      ARAP::Volume_deformation_3<Tet_mesh, TypeParam> d(mesh);
+      deform(d);
+    }
+    return mesh.points();
+  };
+  const std::vector<Point> hard = run(false, 0);
+  const std::vector<Point> uniform = run(true, 0);
+  for(std::size_t v = 0; v < hard.size(); ++v)
+    for(int k = 0; k < 3; ++k)
+      EXPECT_EQ(hard[v][k], uniform[v][k]) << TypeParam::name() << " vertex " << v;
+  double worst = 0;
+  const std::vector<Point> soft = run(false, 1e4);
+  for(std::size_t v = 0; v < soft.size(); ++v)
+    worst = (std::max)(worst, (vec(soft[v]) - vec(hard[v])).norm());
+  EXPECT_LT(worst, 1e-2) << TypeParam::name();
 }
