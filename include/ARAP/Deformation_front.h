@@ -85,7 +85,7 @@ public:
   /// rebuilds the region and refactors the system.
   /// @{
 
-  /// \brief Empties the ROI and the control set.
+  /// \brief Empties the ROI and the control set (soft control vertices and points included).
   ///
   /// The vertices that leave the ROI go back to their rest positions when the region is next rebuilt.
   void clear_roi_vertices()
@@ -95,15 +95,17 @@ public:
     m_is_roi.assign(m_num_vertices, false);
     m_is_ctrl.assign(m_num_vertices, false);
     m_soft_weight.assign(m_num_vertices, 0.0);
+    m_soft_points.clear();
   }
 
-  /// \brief Empties the control set, soft control vertices included; the ROI stays, and its former
+  /// \brief Empties the control set, soft control vertices and points included; the ROI stays, and its former
   /// control vertices become free.
   void clear_control_vertices()
   {
     m_need_factorization = true;
     m_is_ctrl.assign(m_num_vertices, false);
     m_soft_weight.assign(m_num_vertices, 0.0);
+    m_soft_points.clear();
   }
 
   /// \brief Makes `vd` a control vertex, inserting it in the ROI if needed (as CGAL does).
@@ -423,8 +425,8 @@ public:
     return true;
   }
 
-  /// \brief Puts the ROI back to its rest positions, in the mesh too, targets included, and the
-  /// rotations to identity. The factorization is kept.
+  /// \brief Puts the ROI back to its rest positions, in the mesh too, targets included (those of
+  /// soft control vertices and points too), and the rotations to identity. The factorization is kept.
   void reset()
   {
     region_of_solution();
@@ -436,6 +438,14 @@ public:
       m_solution[i] = m_original[i];
       if(is_soft_control_vertex(vd))
         m_soft_target[id(vd)] = m_original[i];
+    }
+    for(Soft_point& p : m_soft_points)
+    {
+      Eigen::Vector3d rest = Eigen::Vector3d::Zero();
+      for(int a = 0; a < 3; ++a)
+        if(p.b[a] != 0 && m_ros_id[p.vertex[a]] != no_id)
+          rest += p.b[a] * m_original[m_ros_id[p.vertex[a]]];
+      p.target = rest;
     }
     std::fill(m_rotations.begin(), m_rotations.end(), Eigen::Matrix3d::Identity());
   }

@@ -931,9 +931,11 @@ elseif(CASE STREQUAL "rigidity_and_handles")
   file(WRITE "${WORK}/ones.rig" "# one weight per vertex\n1 1 1\n1 1 1\n1 1 1\n")
   expect_success(r tiny.off --iterations 20 --tolerance 0 --out ones.off --rigidity ones.rig --quiet)
   expect_same_file("${WORK}/plain.off" "${WORK}/ones.off")
-  expect_success(r tiny.off --iterations 20 --tolerance 0 --out soft.off --soft-handles 1 --stats soft.json --quiet)
+  # Plain rounds, stopped before the energy reaches its round-off floor: they never raise it.
+  expect_success(r tiny.off --iterations 8 --tolerance 0 --accelerate none --out soft.off --soft-handles 1
+                 --stats soft.json --quiet)
   expect_different_files("${WORK}/plain.off" "${WORK}/soft.off")
-  expect_json("${WORK}/soft.json" soft_handles 1)
+  expect_json("${WORK}/soft.json" soft_handles 1.0)
   json_get(handle "${WORK}/soft.json" final_handle_energy)
   if(NOT handle GREATER 0)
     fail("soft handles left a handle energy of ${handle}")
