@@ -164,20 +164,24 @@ handles() { # handles MODEL OUT.off extra arguments...
   shift 2
   "$tool" "$data/$model.off" --iterations 300 --tolerance 1e-6 --quiet --out "$result" "$@"
 }
-#   bar_stiff-middle.png       rest | uniform rigidity | the middle third of the ROI along x at 100
+#   bar_stiff-middle.png       rest | uniform rigidity | the middle third of the ROI along the bar's
+#                              long axis at rigidity 100 (the handle twists the bar about it)
 awk 'NR == FNR { if ($0 !~ /^#/ && NF) s[++n] = $1; next }
-     FNR == 2 { next } FNR > 2 && ++v <= nv { x[v] = $1; if (s[v] != 0) { if (!seen || $1 < lo) lo = $1; if (!seen || $1 > hi) hi = $1; seen = 1 } }
-     FNR == 1 { next }
-     END { a = lo + (hi - lo) / 3; b = hi - (hi - lo) / 3
-           for (i = 1; i <= n; i++) print (s[i] != 0 && x[i] > a && x[i] < b ? 100 : 1) }' \
-  nv="$(sed -n 2p "$data/bar.off" | awk '{ print $1 }')" "$data/bar.sel" "$data/bar.off" >"$work/bar.rigidity"
+     FNR == 1 { next } FNR == 2 { nv = $1; next }
+     v < nv { v++; for (k = 1; k <= 3; k++) { p[v, k] = $k
+                if (s[v] != 0) { if (!seen[k] || $k < lo[k]) lo[k] = $k; if (!seen[k] || $k > hi[k]) hi[k] = $k; seen[k] = 1 } } }
+     END { a = 1; for (k = 2; k <= 3; k++) if (hi[k] - lo[k] > hi[a] - lo[a]) a = k
+           from = lo[a] + (hi[a] - lo[a]) / 3; to = hi[a] - (hi[a] - lo[a]) / 3
+           for (i = 1; i <= n; i++) print (s[i] != 0 && p[i, a] > from && p[i, a] < to ? 100 : 1) }' \
+  "$data/bar.sel" "$data/bar.off" >"$work/bar.rigidity"
 handles bar "$work/bar-uniform.off"
 handles bar "$work/bar-stiff.off" --rigidity "$work/bar.rigidity"
 figure bar stiff-middle "$work/bar-uniform.off" "$work/bar-stiff.off"
-#   cactus_soft-handles.png    rest | soft handles of weight 0.1, 1, 10 | hard handles
-for w in 0.1 1 10; do handles cactus "$work/cactus-soft-$w.off" --soft-handles "$w"; done
+#   cactus_soft-handles.png    rest | soft handles of weight 1e-4, 1e-3, 1e-2 | hard handles (the
+#                              handle is hundreds of vertices, which pull together)
+for w in 1e-4 1e-3 1e-2; do handles cactus "$work/cactus-soft-$w.off" --soft-handles "$w"; done
 handles cactus "$work/cactus-hard.off"
-figure cactus soft-handles "$work/cactus-soft-0.1.off" "$work/cactus-soft-1.off" "$work/cactus-soft-10.off" \
+figure cactus soft-handles "$work/cactus-soft-1e-4.off" "$work/cactus-soft-1e-3.off" "$work/cactus-soft-1e-2.off" \
   "$work/cactus-hard.off"
 #   plane_point-handle.png     rest | dragged by one point of the face nearest the handle's centre, to
 #                              the handle's .def translation of it, the handle vertices left free
