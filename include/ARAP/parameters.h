@@ -223,6 +223,13 @@ cell_weight_map(const PropertyMap& m, const CGAL::Named_function_parameters<T, T
 /// \return a named-parameter pack holding `v`.
 ARAP_NAMED_PARAMETER(soft_controls, std::vector<double>)
 
+/// \fn template <class T, class Tag, class Base> CGAL::Named_function_parameters<std::vector<double>, internal_np::soft_controls_t, CGAL::Named_function_parameters<T, Tag, Base> > soft_controls(std::vector<double> v, const CGAL::Named_function_parameters<T, Tag, Base>& np)
+/// \brief Appends `soft_controls` to the named-parameter pack `np`: `soft_controls(v, np)` is `np` plus `soft_controls(v)`.
+/// \tparam T,Tag,Base the type of the pack `np` (deduced).
+/// \param v the weights, one per control vertex; see the single-argument overload.
+/// \param np the parameters `soft_controls` is added to.
+/// \return the pack of `np`'s parameters and `soft_controls`.
+
 } // namespace parameters
 } // namespace ARAP
 
