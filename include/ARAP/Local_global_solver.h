@@ -121,7 +121,9 @@ public:
   /// targets. Negative term weights are counted in `weights()` and, with
   /// `Negative_weights::clamp` in `options()`, set to 0 first. The factorization is Cholesky, or sparse
   /// LU if the matrix is not positive definite (`fell_back_to_lu()`).
-  /// \param terms the energy; the solver keeps it.
+  /// \param terms the energy; the solver keeps it. Its soft constraints enter the Laplacian here (their
+  /// weights scaled by `handle_scale()`); their targets, which `set_soft_targets()` gives after each
+  /// `factor()`, only the right-hand side.
   /// \param rest the rest positions `p`, one per point (`terms.num_points` entries).
   /// \param is_free per point (`terms.num_points` entries), non-zero for an unknown, 0 for a point
   /// whose position `run()` reads from `q` (a constraint).
@@ -296,8 +298,9 @@ public:
   /// `options()`, more than one round and at least one free point, it is `run_anderson()`; with
   /// `Acceleration::lbfgs` or `Acceleration::newton`, `run_lbfgs()` or `run_newton()`
   /// (`run_anderson()` for energies with a smoothness term); otherwise the
-  /// rounds are plain, and the energy of the rule is the fitting energy when smooth rotations are
-  /// updated Gauss-Seidel (as CGAL), the full energy otherwise. A plain round computes the energy only
+  /// rounds are plain, and the energy of the rule is the fitting energy (plus the handle energy of
+  /// soft constraints) when smooth rotations are updated Gauss-Seidel (as CGAL), the full energy
+  /// otherwise. A plain round computes the energy only
   /// when the rule, `record_trace` or `progress` needs it (no energy is computed when `tolerance <= 0`,
   /// `record_trace` is false and `progress` is empty).
   /// \param q the positions, one per point, the constrained ones at their targets; on success, the
@@ -312,7 +315,8 @@ public:
   /// if asked, and the status: `Deformation_status::non_finite_result` if a global step produced a
   /// non-finite position, in which case `q` and `R` are left as they were.
   /// \pre `is_factored()`; `q` has `num_points` entries and `R` has `num_cells()` entries of the
-  /// factored terms.
+  /// factored terms. With soft constraints, `set_soft_targets()` was called after `factor()` (else the
+  /// run fails with `Deformation_status::non_finite_input`, changing nothing).
   Run_report run(Positions& q, Rotations& R, unsigned iterations, double tolerance, bool record_trace = false,
                  const Progress& progress = Progress()) const
   {
@@ -498,7 +502,6 @@ private:
 
     // The global step in the scratch's solve buffer.
     bool global_step(Positions& q, const Rotations& R) const { return m_solver.solve_positions(q, R, m_lease->solve); }
-    // The local step in the scratch's arrays.
     // The local step in the scratch's arrays; `fitting`, if not null, receives the fitting and the
     // handle energy, what the accelerations minimise with the smoothness.
     void local_step(const Positions& q, Rotations& R, double* fitting) const

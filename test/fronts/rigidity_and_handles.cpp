@@ -209,6 +209,42 @@ TEST(Soft_handles, a_small_weight_lags_and_the_energy_never_rises)
   EXPECT_LT(run.handle_trace.back(), run.energy_trace.back());
 }
 
+// The accelerations minimise the whole energy: with soft handles and rigidity weights they reach
+// the same shape, and their accepted energies never rise.
+TEST(Soft_handles, every_acceleration_reaches_the_same_minimum_of_the_whole_energy)
+{
+  const Model& m = model("cactus");
+  std::vector<double> w(num_vertices(m.mesh), 1.0);
+  for(auto v : vertices(m.mesh))
+    if(v.idx() % 3 == 0)
+      w[v.idx()] = 4.0;
+  std::vector<std::vector<Point>> results;
+  for(ARAP::Acceleration a : {ARAP::Acceleration::anderson, ARAP::Acceleration::lbfgs, ARAP::Acceleration::newton})
+  {
+    Mesh g = m.mesh;
+    Handles_deformation d(g, ARAP::parameters::cell_weight_map(CGAL::make_property_map(w)));
+    for(auto v : vertices(g))
+    {
+      if(m.is_roi(v.idx()))
+        d.insert_roi_vertex(v);
+      if(m.is_control(v.idx()))
+        d.insert_soft_control_vertex(v, 0.01);
+    }
+    set_targets(d, m, g);
+    d.set_acceleration(a);
+    d.set_record_energy(true);
+    ASSERT_TRUE(d.deform(1000, 1e-10)) << d.last_report().message;
+    const std::vector<double>& trace = d.last_run().energy_trace;
+    for(std::size_t k = 1; k < trace.size(); ++k)
+      ASSERT_LE(trace[k], trace[k - 1] * (1 + 1e-12)) << int(a) << " round " << k + 1;
+    EXPECT_GT(d.last_run().handle_trace.back(), 0.0);
+    results.push_back(positions(g));
+  }
+  const double diagonal = bbox_diagonal(m.mesh);
+  EXPECT_LT(max_deviation(results[1], results[0]) / diagonal, 1e-5);
+  EXPECT_LT(max_deviation(results[2], results[0]) / diagonal, 1e-5);
+}
+
 TEST(Soft_handles, moving_a_target_does_not_refactor_and_a_new_weight_does)
 {
   Mesh g = grid();
