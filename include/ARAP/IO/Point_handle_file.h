@@ -54,7 +54,7 @@ inline std::vector<Point_handle> read_point_handles(std::istream& in, std::size_
       if(!std::isfinite(x))
         throw Format_error(at + "a number is not finite");
     if(!(v[0] >= 0) || v[0] != std::floor(v[0]) || !(v[0] < double(num_faces)))
-      throw Format_error(at + "face " + std::to_string(v[0]) + " is not a face index below the mesh's " +
+      throw Format_error(at + "face " + tokens[0].substr(0, 32) + " is not a face index below the mesh's " +
                          std::to_string(num_faces) + " faces");
     if(!(std::abs(v[1] + v[2] + v[3] - 1.0) <= Soft_constraint::barycentric_tolerance))
       throw Format_error(at + "the barycentric coordinates sum to " + std::to_string(v[1] + v[2] + v[3]) +
