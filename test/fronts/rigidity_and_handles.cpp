@@ -219,6 +219,7 @@ TEST(Soft_handles, every_acceleration_reaches_the_same_minimum_of_the_whole_ener
     if(v.idx() % 3 == 0)
       w[v.idx()] = 4.0;
   std::vector<std::vector<Point>> results;
+  std::vector<double> energies;
   for(ARAP::Acceleration a : {ARAP::Acceleration::anderson, ARAP::Acceleration::lbfgs, ARAP::Acceleration::newton})
   {
     Mesh g = m.mesh;
@@ -228,21 +229,27 @@ TEST(Soft_handles, every_acceleration_reaches_the_same_minimum_of_the_whole_ener
       if(m.is_roi(v.idx()))
         d.insert_roi_vertex(v);
       if(m.is_control(v.idx()))
-        d.insert_soft_control_vertex(v, 0.01);
+        d.insert_soft_control_vertex(v, 1.0);
     }
     set_targets(d, m, g);
     d.set_acceleration(a);
     d.set_record_energy(true);
-    ASSERT_TRUE(d.deform(1000, 1e-10)) << d.last_report().message;
+    ASSERT_TRUE(d.deform(5000, 1e-13)) << d.last_report().message;
+    EXPECT_TRUE(d.last_run().converged) << int(a);
     const std::vector<double>& trace = d.last_run().energy_trace;
     for(std::size_t k = 1; k < trace.size(); ++k)
       ASSERT_LE(trace[k], trace[k - 1] * (1 + 1e-12)) << int(a) << " round " << k + 1;
     EXPECT_GT(d.last_run().handle_trace.back(), 0.0);
     results.push_back(positions(g));
+    energies.push_back(trace.back());
   }
+  // As for the hard handles (acceleration.cpp): a relative energy change of 1e-13 leaves each method
+  // within about 1e-6 of the diagonal of the minimum.
   const double diagonal = bbox_diagonal(m.mesh);
   EXPECT_LT(max_deviation(results[1], results[0]) / diagonal, 1e-5);
   EXPECT_LT(max_deviation(results[2], results[0]) / diagonal, 1e-5);
+  EXPECT_NEAR(energies[1], energies[0], 1e-9 * energies[0]);
+  EXPECT_NEAR(energies[2], energies[0], 1e-9 * energies[0]);
 }
 
 TEST(Soft_handles, moving_a_target_does_not_refactor_and_a_new_weight_does)
