@@ -17,7 +17,11 @@
 #                              (the volume result from `arap_deform --energy tet-elements` when the tool
 #                              supports it, else from examples/ex_volume_tetgen MESH OUT.off)
 #
-# Environment: ARAP_FIGURE_MODELS, ARAP_FIGURE_ENERGIES restrict the first set; ARAP_FIGURE_SIZE
+#   bar_stiff-middle.png, cactus_soft-handles.png, plane_point-handle.png   the rigidity weights and
+#                              handle energies of doc/rigidity_and_handles.md (the last section)
+#
+# Environment: ARAP_FIGURE_SETS=handles makes only the last three; ARAP_FIGURE_MODELS,
+# ARAP_FIGURE_ENERGIES restrict the first set; ARAP_FIGURE_SIZE
 # (default 900,560) is the picture size.
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
