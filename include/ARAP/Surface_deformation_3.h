@@ -127,7 +127,7 @@ public:
   /// | `CGAL::parameters::vertex_point_map` | `Vertex_point_map` | `get(CGAL::vertex_point, tm)` | the positions the deformation reads and writes |
   /// | `CGAL::parameters::vertex_index_map` | readable map vertex -> `std::size_t` in `[0, num_vertices(tm))` | the mesh's, initialized if needed | distinct indices of the vertices, for the object's per-vertex arrays and for messages |
   /// | `CGAL::parameters::geom_traits` | a kernel whose `construct_point_3_object()(x, y, z)` makes a `Point` from three doubles | none: `Point(x, y, z)` | how deformed positions are made, for point types without a constructor from three doubles |
-  /// | `CGAL::parameters::weight_calculator` | `Weight_calculator` | `Weight_calculator()` | the halfedge weights, computed from the rest positions at preprocess time |
+  /// | `CGAL::parameters::weight_calculator` | `Weight_calculator` | `Weight_calculator()` | the halfedge weights, computed from the rest positions at preprocess time; `Weight_calculator` needs a default constructor only when none is given |
   /// | `ARAP::parameters::sr_alpha` | `double` | 0.02 | weight of the rotation smoothness term (`SR_ARAP_tag` only), as `set_sre_arap_alpha()` |
   /// | `ARAP::parameters::threads` | `unsigned` | 0 (every core) | threads of the local step, as `set_threads()`; the result does not depend on it |
   /// | `ARAP::parameters::smooth_rotation_update` | `Smooth_rotation_update` | `jacobi` | SR-ARAP's update order, as `set_smooth_rotation_update()` |
@@ -143,8 +143,10 @@ public:
                                               get_default_vpm(tm)),
            static_cast<std::size_t>(num_vertices(tm)), np),
       m_tm(tm),
-      m_weight(CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, CGAL::internal_np::weight_calculator),
-                                                  Weight_calculator()))
+      // The one-argument choose_parameter constructs Weight_calculator() only when none is given:
+      // a calculator passed in need not be default-constructible (as in CGAL).
+      m_weight(CGAL::parameters::choose_parameter<Weight_calculator>(
+        CGAL::parameters::get_parameter(np, CGAL::internal_np::weight_calculator)))
   {
     auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
     m_vertex_index = [vim](vertex_descriptor v) { return static_cast<std::size_t>(get(vim, v)); };

@@ -177,7 +177,11 @@ struct Surface_cell_context
 
   double weight_of(typename boost::graph_traits<TriangleMesh>::halfedge_descriptor h) const
   {
-    return static_cast<double>(weight(h, tm, rest_map));
+    // CGAL's SurfaceMeshDeformationWeights takes the mesh by non-const reference and calls the
+    // calculator as non-const (CGAL's own examples declare theirs so); neither is changed here, and
+    // both are the caller's mutable objects when a front builds.
+    return static_cast<double>(
+      const_cast<WeightCalculator&>(weight)(h, const_cast<TriangleMesh&>(tm), rest_map));
   }
 };
 

@@ -10,6 +10,7 @@
 #include <CGAL/boost/graph/generators.h>
 
 #include <map>
+#include <type_traits>
 #include <vector>
 
 using namespace arap_test;
@@ -49,6 +50,45 @@ TEST(Weights, user_weight_map_with_cotangents_equals_default_and_uniform_differs
   const double diag = bbox_diagonal(m.mesh);
   EXPECT_LE(max_deviation(positions(a), positions(b)) / diag, 1e-13);
   EXPECT_GT(max_deviation(positions(a), positions(c)) / diag, 1e-4);
+}
+
+// CGAL's SurfaceMeshDeformationWeights as CGAL's own example writes it: no default constructor, a
+// non-const call operator taking the mesh by non-const reference. Twice the cotangent weights give
+// the same deformation (the energy is scaled, not changed).
+class Scaled_cotangent_weight
+{
+public:
+  explicit Scaled_cotangent_weight(double scale) : m_scale(scale) {}
+  template <class VertexPointMap>
+  double operator()(Mesh::Halfedge_index h, Mesh& tm, VertexPointMap vpm)
+  {
+    return m_scale * m_cot(h, tm, vpm);
+  }
+
+private:
+  double m_scale;
+  CGAL::Weights::Single_cotangent_weight<Mesh> m_cot;
+};
+static_assert(!std::is_default_constructible<Scaled_cotangent_weight>::value, "the test needs a calculator without default constructor");
+
+TEST(Weights, a_calculator_passed_in_needs_no_default_constructor)
+{
+  const Model& m = model("cylinder");
+  Mesh a = m.mesh, b = m.mesh;
+  struct Scaled_traits : ARAP::Surface_deformation_traits<Mesh, ARAP::Spokes_and_rims_tag>
+  {
+    typedef Scaled_cotangent_weight Weight_calculator;
+  };
+  ARAP::Surface_deformation_3<Mesh> def(a);
+  ARAP::Surface_deformation_3<Mesh, ARAP::Spokes_and_rims_tag, CGAL::Default, Scaled_traits> scaled(
+    b, CGAL::parameters::weight_calculator(Scaled_cotangent_weight(2.0)));
+  select(def, m, a);
+  select(scaled, m, b);
+  set_targets(def, m, a);
+  set_targets(scaled, m, b);
+  ASSERT_TRUE(def.deform(10, 0));
+  ASSERT_TRUE(scaled.deform(10, 0)) << scaled.last_report().message;
+  EXPECT_LE(max_deviation(positions(a), positions(b)) / bbox_diagonal(m.mesh), 1e-12);
 }
 
 TEST(Weights, obtuse_triangles_give_negative_spokes_and_rims_weights_which_clamp_removes)
