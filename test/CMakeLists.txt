@@ -74,9 +74,11 @@ arap_add_gtest(test_builders builders/surface_energy.cpp builders/volume_energy.
 set(ARAP_FRONT_TESTS fronts/genericity.cpp fronts/invariants.cpp fronts/acceleration.cpp
                      fronts/implementation_choices.cpp fronts/weights.cpp fronts/bad_input.cpp
                      fronts/deform_surface.cpp)
-# The oracle (CGAL::Surface_mesh_deformation) in a translation unit of its own, beside the group.
-arap_add_gtest(test_fronts ${ARAP_FRONT_TESTS} fronts/cgal_equality.cpp)
+# The oracle (CGAL::Surface_mesh_deformation) in a translation unit of its own, beside the group,
+# with the drop-in (ARAP::Surface_mesh_deformation), whose default is the same class as the front's.
+arap_add_gtest(test_fronts ${ARAP_FRONT_TESTS} fronts/cgal_equality.cpp fronts/drop_in.cpp)
 arap_unity_group(test_fronts fronts ${ARAP_FRONT_TESTS})
+arap_unity_group(test_fronts oracle fronts/cgal_equality.cpp fronts/drop_in.cpp)
 find_package(OpenMesh CONFIG QUIET)
 if(OpenMesh_FOUND)
   target_compile_definitions(test_fronts PRIVATE ARAP_TEST_OPENMESH)
@@ -89,7 +91,7 @@ add_test(NAME install_and_consume
                  -DGENERATOR=${CMAKE_GENERATOR} -P ${CMAKE_CURRENT_SOURCE_DIR}/install_and_consume.cmake)
 set_tests_properties(install_and_consume PROPERTIES TIMEOUT 600)
 
-foreach(fragment tool.cmake sr_arap.cmake volume.cmake manual.cmake fuzz.cmake)
+foreach(fragment tool.cmake sr_arap.cmake volume.cmake manual.cmake fuzz.cmake cgal_examples.cmake)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${fragment})
     include(${CMAKE_CURRENT_SOURCE_DIR}/${fragment})
   endif()
