@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages the build and the tests need, if any is missing.
 set -euo pipefail
-packages=(build-essential cmake libcgal-dev libeigen3-dev libboost-dev libgmp-dev libmpfr-dev libtbb-dev
+# libcgal-demo: CGAL's example sources, which test/cgal_examples.cmake ports to the drop-in.
+packages=(build-essential cmake libcgal-dev libcgal-demo libeigen3-dev libboost-dev libgmp-dev libmpfr-dev libtbb-dev
           libtet1.5-dev libsuitesparse-dev libopenblas0-pthread libopenmesh-dev libcli11-dev nlohmann-json3-dev libgtest-dev doxygen valgrind)
 missing=()
 for p in "${packages[@]}"; do

@@ -6,6 +6,9 @@
 # CGAL-equality tests on the four Botsch08 models (Botsch08/...): they spend their time in CGAL's own
 # deformation, which runs 10-20x slower instrumented (over an hour in all on 2 cores), and the code of
 # ours they run is run here by the Session, Sre_arap, Invariants and tool tests on the same models.
+# CGAL's own deformation programs ported to the drop-in (test/cgal_examples.cmake, tests
+# cgal_program.*) are not built here (ARAP_BUILD_CGAL_PROGRAMS=OFF) for the same reason: they mostly
+# run CGAL's code, and the drop-in's own code is run here by the Drop_in tests.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${ARAP_SANITIZE_BUILD_DIR:-$root/build-sanitize}"
@@ -16,11 +19,11 @@ flags="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-fr
 # that the same code is checked.
 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g -DNDEBUG" \
       -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
-      -DARAP_BUILD_BENCHMARKS=OFF -DARAP_BUILD_DOC=OFF >/dev/null
+      -DARAP_BUILD_BENCHMARKS=OFF -DARAP_BUILD_DOC=OFF -DARAP_BUILD_CGAL_PROGRAMS=OFF >/dev/null
 cmake --build "$build" -j "$jobs"
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1${ASAN_OPTIONS:+:$ASAN_OPTIONS}"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1${UBSAN_OPTIONS:+:$UBSAN_OPTIONS}"
 export LSAN_OPTIONS="suppressions=$root/test/sanitizers/lsan.supp${LSAN_OPTIONS:+:$LSAN_OPTIONS}"
-exclude="^(install_and_consume|manual)$"
-[ "${ARAP_SANITIZE_ALL:-0}" = 1 ] || exclude="^(install_and_consume|manual)$|^Botsch08/"
+exclude="^(install_and_consume|manual)$|^cgal_program\."
+[ "${ARAP_SANITIZE_ALL:-0}" = 1 ] || exclude="^(install_and_consume|manual)$|^cgal_program\.|^Botsch08/"
 ctest --test-dir "$build" -j "$jobs" --output-on-failure -E "$exclude" -LE memcheck "$@"
