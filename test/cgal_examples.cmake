@@ -69,12 +69,12 @@ foreach(side cgal arap)
   add_executable(cgal_programs_${side} ${cgal_work}/${side}_programs.cpp)
   target_link_libraries(cgal_programs_${side} PRIVATE ARAP::ARAP)
   target_include_directories(cgal_programs_${side} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  # Asserts live, as in CGAL's own builds of these programs. Unoptimized: the programs run in seconds
-  # either way, and optimizing would add a third to the build of the two largest translation units.
+  # Asserts live, as in CGAL's own builds of these programs. Optimized as the rest: unoptimized, CGAL's
+  # programs take longer to run than the build would save.
   if(MSVC)
-    target_compile_options(cgal_programs_${side} PRIVATE /UNDEBUG /Od)
+    target_compile_options(cgal_programs_${side} PRIVATE /UNDEBUG)
   else()
-    target_compile_options(cgal_programs_${side} PRIVATE -UNDEBUG -O0)
+    target_compile_options(cgal_programs_${side} PRIVATE -UNDEBUG)
   endif()
   if(OpenMesh_FOUND)
     target_link_libraries(cgal_programs_${side} PRIVATE OpenMeshCore)
