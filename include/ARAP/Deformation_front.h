@@ -12,6 +12,7 @@
 #include <ARAP/Energy_list.h>
 #include <ARAP/Local_global_solver.h>
 #include <ARAP/internal/Pending_resets.h>
+#include <ARAP/internal/Soft_handles.h>
 #include <ARAP/parameters.h>
 
 #include <CGAL/Named_function_parameters.h>
@@ -27,7 +28,6 @@
 #include <functional>
 #include <limits>
 #include <sstream>
-#include <stdexcept>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -94,8 +94,7 @@ public:
     m_roi.clear();
     m_is_roi.assign(m_num_vertices, false);
     m_is_ctrl.assign(m_num_vertices, false);
-    m_soft_weight.assign(m_num_vertices, 0.0);
-    m_soft_points.clear();
+    m_soft.clear();
   }
 
   /// \brief Empties the control set, soft control vertices and points included; the ROI stays, and its former
@@ -104,8 +103,7 @@ public:
   {
     m_need_factorization = true;
     m_is_ctrl.assign(m_num_vertices, false);
-    m_soft_weight.assign(m_num_vertices, 0.0);
-    m_soft_points.clear();
+    m_soft.clear();
   }
 
   /// \brief Makes `vd` a control vertex, inserting it in the ROI if needed (as CGAL does).
@@ -121,7 +119,7 @@ public:
     m_need_factorization = true;
     insert_roi_vertex(vd);
     m_is_ctrl[id(vd)] = true;
-    m_soft_weight[id(vd)] = 0.0;
+    m_soft.set_weight(id(vd), 0.0);
     return true;
   }
 
@@ -143,18 +141,16 @@ public:
   /// \throws std::invalid_argument if `weight` is not positive and finite.
   bool insert_soft_control_vertex(vertex_descriptor vd, double weight)
   {
-    if(!(weight > 0) || !std::isfinite(weight))
-      throw std::invalid_argument("the weight of a soft control vertex must be positive and finite, not " +
-                                  std::to_string(weight));
-    if(m_soft_weight[id(vd)] == weight)
+    internal::Soft_handles::check_weight(weight, "soft control vertex");
+    if(m_soft.weight(id(vd)) == weight)
       return false;
     const bool was_soft = is_soft_control_vertex(vd);
     m_need_factorization = true;
     insert_roi_vertex(vd);
     m_is_ctrl[id(vd)] = false;
-    m_soft_weight[id(vd)] = weight;
+    m_soft.set_weight(id(vd), weight);
     if(!was_soft)
-      m_soft_target[id(vd)] = current_position(vd);
+      m_soft.target(id(vd)) = current_position(vd);
     return true;
   }
 
@@ -166,18 +162,18 @@ public:
     if(!is_soft_control_vertex(vd))
       return false;
     m_need_factorization = true;
-    m_soft_weight[id(vd)] = 0.0;
+    m_soft.set_weight(id(vd), 0.0);
     return true;
   }
 
   /// \brief Whether `vd` is a soft control vertex.
   /// \param vd a vertex of the mesh.
   /// \return true if `vd` is a soft control vertex.
-  bool is_soft_control_vertex(vertex_descriptor vd) const { return m_soft_weight[id(vd)] > 0; }
+  bool is_soft_control_vertex(vertex_descriptor vd) const { return m_soft.is_soft(id(vd)); }
   /// \brief The weight of soft control vertex `vd`.
   /// \param vd a vertex of the mesh.
   /// \return its relative weight, 0 if it is not a soft control vertex.
-  double soft_control_weight(vertex_descriptor vd) const { return m_soft_weight[id(vd)]; }
+  double soft_control_weight(vertex_descriptor vd) const { return m_soft.weight(id(vd)); }
 
   /// \brief `insert_control_vertex(v)` for every vertex `v` of the range.
   /// \tparam InputIterator an input iterator whose value type is `vertex_descriptor`.
@@ -286,7 +282,7 @@ public:
     region_of_solution();
     if(is_soft_control_vertex(vd))
     {
-      m_soft_target[id(vd)] = to_vector(target);
+      m_soft.target(id(vd)) = to_vector(target);
       return;
     }
     if(!is_control_vertex(vd))
@@ -308,7 +304,7 @@ public:
     region_of_solution();
     const Eigen::Vector3d d(CGAL::to_double(t[0]), CGAL::to_double(t[1]), CGAL::to_double(t[2]));
     if(is_soft_control_vertex(vd))
-      m_soft_target[id(vd)] += d;
+      m_soft.target(id(vd)) += d;
     else if(ros_id(vd) != no_id)
       m_solution[ros_id(vd)] += d;
   }
@@ -343,7 +339,7 @@ public:
     const bool soft = is_soft_control_vertex(vd);
     if(i == no_id && !soft)
       return;
-    Eigen::Vector3d& p = soft ? m_soft_target[id(vd)] : m_solution[i];
+    Eigen::Vector3d& p = soft ? m_soft.target(id(vd)) : m_solution[i];
     const Vect v = quat * Vect(p.x() - center[0], p.y() - center[1], p.z() - center[2]);
     p = Eigen::Vector3d(CGAL::to_double(center[0] + v[0]), CGAL::to_double(center[1] + v[1]),
                         CGAL::to_double(center[2] + v[2]));
@@ -372,7 +368,7 @@ public:
   {
     region_of_solution();
     if(is_soft_control_vertex(vd))
-      return to_point(m_soft_target[id(vd)]);
+      return to_point(m_soft.target(id(vd)));
     return to_point(m_solution[ros_id(vd)]);
   }
 
@@ -405,7 +401,7 @@ public:
         m_report = Deformation_report::failure(Deformation_status::non_finite_input, msg.str());
         return false;
       }
-    if(!m_solver.set_soft_targets(soft_targets()))
+    if(!m_solver.set_soft_targets(m_soft.template targets<typename Solver::Positions>()))
     {
       m_report = Deformation_report::failure(Deformation_status::non_finite_input,
                                              "the target of a soft control vertex or point is not finite");
@@ -437,16 +433,9 @@ public:
       put(m_vpm, vd, to_point(m_original[i]));
       m_solution[i] = m_original[i];
       if(is_soft_control_vertex(vd))
-        m_soft_target[id(vd)] = m_original[i];
+        m_soft.target(id(vd)) = m_original[i];
     }
-    for(Soft_point& p : m_soft_points)
-    {
-      Eigen::Vector3d rest = Eigen::Vector3d::Zero();
-      for(int a = 0; a < 3; ++a)
-        if(p.b[a] != 0 && m_ros_id[p.vertex[a]] != no_id)
-          rest += p.b[a] * m_original[m_ros_id[p.vertex[a]]];
-      p.target = rest;
-    }
+    m_soft.reset_point_targets(m_ros_id, m_original);
     std::fill(m_rotations.begin(), m_rotations.end(), Eigen::Matrix3d::Identity());
   }
 
@@ -585,8 +574,7 @@ protected:
   {
     m_is_roi.assign(m_num_vertices, false);
     m_is_ctrl.assign(m_num_vertices, false);
-    m_soft_weight.assign(m_num_vertices, 0.0);
-    m_soft_target.assign(m_num_vertices, Eigen::Vector3d::Zero());
+    m_soft.assign(m_num_vertices);
     m_ros_id.assign(m_num_vertices, no_id);
     if constexpr(EnergyTag::cells == Rotation_cells::vertices &&
                  !std::is_same<typename CGAL::internal_np::Lookup_named_param_def<
@@ -630,50 +618,6 @@ protected:
     if(!m_need_region && i != no_id && i < m_solution.size())
       return m_solution[i];
     return to_vector(get(m_vpm, vd));
-  }
-
-  // The soft constraints of the region: its soft control vertices in ROI order, then the points the
-  // front adds (`m_soft_points`, the surface's points on faces).
-  Deformation_report soft_constraints(std::vector<Soft_constraint>& out)
-  {
-    out.clear();
-    m_soft_order.clear();
-    for(vertex_descriptor vd : m_roi)
-      if(is_soft_control_vertex(vd))
-      {
-        const std::uint32_t i = static_cast<std::uint32_t>(ros_id(vd));
-        out.push_back(Soft_constraint{{i, i, i}, {1.0, 0.0, 0.0}, m_soft_weight[id(vd)]});
-        m_soft_order.push_back(id(vd));
-      }
-    for(std::size_t k = 0; k < m_soft_points.size(); ++k)
-    {
-      const Soft_point& p = m_soft_points[k];
-      Soft_constraint s{{0, 0, 0}, {p.b[0], p.b[1], p.b[2]}, p.weight};
-      for(int a = 0; a < 3; ++a)
-      {
-        const std::size_t i = m_ros_id[p.vertex[a]];
-        if(i == no_id && p.b[a] != 0)
-          return Deformation_report::failure(
-            Deformation_status::unconstrained_region,
-            "soft control point " + std::to_string(k) + " lies on a face whose vertex " + std::to_string(p.vertex[a]) +
-              " is outside the region of solution; insert the face's vertices in the region of interest");
-        s.point[a] = static_cast<std::uint32_t>(i == no_id ? 0 : i);
-      }
-      out.push_back(s);
-    }
-    return Deformation_report::ok();
-  }
-
-  // The targets of soft_constraints(), in their order.
-  typename Solver::Positions soft_targets() const
-  {
-    typename Solver::Positions t;
-    t.reserve(m_soft_order.size() + m_soft_points.size());
-    for(std::size_t v : m_soft_order)
-      t.push_back(m_soft_target[v]);
-    for(const Soft_point& p : m_soft_points)
-      t.push_back(p.target);
-    return t;
   }
 
   // The rigidity weights of the region's cells, checked: empty without a cell weight map.
@@ -836,7 +780,11 @@ protected:
       return r;
     if(!weights.empty())
       terms.scale_cells(weights);
-    if(Deformation_report r = soft_constraints(terms.soft_constraints); !r)
+    std::vector<std::size_t> roi_ids;
+    roi_ids.reserve(m_roi.size());
+    for(vertex_descriptor vd : m_roi)
+      roi_ids.push_back(id(vd));
+    if(Deformation_report r = m_soft.constraints(roi_ids, m_ros_id, terms.soft_constraints); !r)
       return r;
 
     std::vector<char> is_free(m_points.size(), 0);
@@ -865,20 +813,8 @@ protected:
   std::vector<vertex_descriptor> m_roi, m_ros, m_outside, m_points;
   std::vector<std::size_t> m_ros_id, m_cell_keys;
   std::vector<bool> m_is_roi, m_is_ctrl;
-  // Per vertex, the weight of a soft control vertex (0 for the others) and its target; the soft
-  // control vertices of the last factorization, in its order.
-  std::vector<double> m_soft_weight;
-  std::vector<Eigen::Vector3d> m_soft_target;
-  std::vector<std::size_t> m_soft_order;
-  // A soft constraint at a point of an element, by its vertices' indices (the surface's points on faces).
-  struct Soft_point
-  {
-    std::size_t vertex[3];
-    double b[3];
-    double weight;
-    Eigen::Vector3d target;
-  };
-  std::vector<Soft_point> m_soft_points;
+  // The soft control vertices and point handles, by vertex index.
+  internal::Soft_handles m_soft;
   // The rigidity weight of cell c of the region (`m_cell_keys`); empty: 1 everywhere, and no scaling.
   std::function<double(std::size_t)> m_cell_weight;
   typename Solver::Positions m_original, m_solution;
