@@ -195,7 +195,9 @@ void drag_session(const Model& model, int steps)
   std::size_t k = 0;
   for(auto v : vertices(model.mesh))
     if(model.is_roi(v.idx()) && k++ % 7 == 0)
+    {
       EXPECT_EQ(cgal.erase_roi_vertex(v), ours.erase_roi_vertex(v));
+    }
   cgal.set_iterations(10);
   ours.set_iterations(10);
   cgal.set_tolerance(0);
