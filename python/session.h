@@ -13,6 +13,7 @@
 #include "report.h"
 
 #include <ARAP/Deformation_status.h>
+#include <ARAP/parameters.h>
 
 #include <Eigen/Geometry>
 
@@ -49,6 +50,13 @@ public:
 
 // Session over a front of the library. `Owner` holds the mesh (it is built before the front and
 // outlives it) and says how an index is a vertex and where a vertex is.
+// The front options both kinds of deformation take from the keyword arguments.
+inline auto front_parameters(const Options& o)
+{
+  return ARAP::parameters::threads(
+    o.threads, ARAP::parameters::smooth_rotation_update(o.sr_update, ARAP::parameters::sr_alpha(o.alpha)));
+}
+
 template <class Owner>
 class Front_session : public Session, private Owner
 {
@@ -57,7 +65,7 @@ class Front_session : public Session, private Owner
 public:
   template <class... Args>
   Front_session(const Options& o, Args&&... args)
-    : Owner(std::forward<Args>(args)...), m_front(Owner::mesh(), Owner::named_parameters(o)), m_energy(o.energy)
+    : Owner(std::forward<Args>(args)...), m_front(Owner::mesh(), front_parameters(o)), m_energy(o.energy)
   {
     m_front.set_negative_weights(o.negative_weights);
   }

@@ -58,11 +58,6 @@ public:
 
 protected:
   Mesh& mesh() { return m_mesh; }
-  static auto named_parameters(const Options& o)
-  {
-    return ARAP::parameters::threads(
-      o.threads, ARAP::parameters::smooth_rotation_update(o.sr_update, ARAP::parameters::sr_alpha(o.alpha)));
-  }
   std::size_t size() const { return num_vertices(m_mesh); }
   static Vertex vertex(std::size_t i) { return Vertex(static_cast<Mesh::size_type>(i)); }
   static Point point(double x, double y, double z) { return Point(x, y, z); }

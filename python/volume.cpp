@@ -37,11 +37,6 @@ public:
 
 protected:
   Tet_mesh& mesh() { return m_mesh; }
-  static auto named_parameters(const Options& o)
-  {
-    return ARAP::parameters::threads(
-      o.threads, ARAP::parameters::smooth_rotation_update(o.sr_update, ARAP::parameters::sr_alpha(o.alpha)));
-  }
   std::size_t size() const { return m_mesh.number_of_vertices(); }
   static std::size_t vertex(std::size_t i) { return i; }
   static Point point(double x, double y, double z) { return Point(x, y, z); }
