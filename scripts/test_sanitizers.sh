@@ -12,6 +12,8 @@
 # CGAL's own deformation programs ported to the drop-in (test/cgal_examples.cmake, tests
 # cgal_program.*) are not built here (ARAP_BUILD_CGAL_PROGRAMS=OFF) either: they mostly
 # run CGAL's code (as the Botsch08 tests do), and the drop-in's own code is run here by the Drop_in tests.
+# Nor are the manual's example programs (ARAP_BUILD_EXAMPLE_PROGRAMS=OFF): one CGAL-heavy translation
+# unit each, for library paths the tests run here too. The tool is built: its tests run here.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${ARAP_SANITIZE_BUILD_DIR:-$root/build-sanitize}"
@@ -22,7 +24,8 @@ flags="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-fr
 # that the same code is checked.
 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g -DNDEBUG" \
       -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
-      -DARAP_BUILD_BENCHMARKS=OFF -DARAP_BUILD_DOC=OFF -DARAP_BUILD_PYTHON=OFF -DARAP_BUILD_CGAL_PROGRAMS=OFF >/dev/null
+      -DARAP_BUILD_BENCHMARKS=OFF -DARAP_BUILD_DOC=OFF -DARAP_BUILD_PYTHON=OFF -DARAP_BUILD_CGAL_PROGRAMS=OFF \
+      -DARAP_BUILD_EXAMPLE_PROGRAMS=OFF >/dev/null
 cmake --build "$build" -j "$jobs"
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1${ASAN_OPTIONS:+:$ASAN_OPTIONS}"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1${UBSAN_OPTIONS:+:$UBSAN_OPTIONS}"
