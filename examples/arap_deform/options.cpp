@@ -39,6 +39,7 @@ using Choices = ARAP::Option_names<Enum>;
 const Choices<ARAP::Acceleration>& accelerations = ARAP::acceleration_names();
 const Choices<ARAP::Smooth_rotation_update>& updates = ARAP::smooth_rotation_update_names();
 const Choices<ARAP::Negative_weights>& weight_modes = ARAP::negative_weights_names();
+const Choices<ARAP::Unconstrained_parts>& part_modes = ARAP::unconstrained_parts_names();
 
 template <class Enum>
 std::string name_in(const Choices<Enum>& choices, Enum value)
@@ -145,6 +146,7 @@ std::string lower_extension(const std::string& path)
 std::string name_of(ARAP::Acceleration a) { return name_in(accelerations, a); }
 std::string name_of(ARAP::Smooth_rotation_update u) { return name_in(updates, u); }
 std::string name_of(ARAP::Negative_weights w) { return name_in(weight_modes, w); }
+std::string name_of(ARAP::Unconstrained_parts u) { return name_in(part_modes, u); }
 
 void notice(const Options& o, const std::string& text)
 {
@@ -154,14 +156,14 @@ void notice(const Options& o, const std::string& text)
 
 std::optional<int> parse_command_line(int argc, char** argv, Options& o)
 {
-  CLI::App app("As-rigid-as-possible deformation of a triangle mesh (OFF, OBJ, PLY, STL).", program);
+  CLI::App app("As-rigid-as-possible deformation of a surface mesh (OFF, OBJ, PLY, STL).", program);
   app.footer(usage_footer());
   app.get_formatter()->column_width(34);
 
   const std::string smooth = smooth_energy_names();
   // The inputs are checked when read, not with CLI::ExistingFile: a missing input file is exit 3,
   // not a usage error.
-  app.add_option("MESH", o.mesh, "input triangle mesh: .off, .obj, .ply or .stl")->type_name("FILE");
+  app.add_option("MESH", o.mesh, "input mesh: .off, .obj, .ply or .stl; polygon faces deform with the surface energies")->type_name("FILE");
   app.add_option("--sel", o.selection, "vertex selection: 0 fixed, 1 region of interest, 2 handle")->type_name("FILE");
   app.add_option("--def", o.transform, "4x4 affine handle transform")->type_name("FILE");
   app.add_option("--energy", o.energy, "the energy to minimise (the list below)")
@@ -184,6 +186,10 @@ std::optional<int> parse_command_line(int argc, char** argv, Options& o)
              "MODE");
   add_choice(app, "--negative-weights", o.negative_weights, weight_modes,
              "keep (the cotangent weights as CGAL has them) or clamp (negative term weights become 0)", "MODE");
+  add_choice(app, "--unconstrained-parts", o.unconstrained_parts, part_modes,
+             "keep (hold in place, with a notice) or fail (exit 4, as CGAL) a part of the region that no fixed "
+             "or handle vertex holds (surface energies)",
+             "MODE");
   add_choice(app, "--accelerate", o.accelerate, accelerations,
              "anderson, lbfgs, newton (L-BFGS, then Newton near the minimum), or none for the plain iteration "
              "(equal to CGAL's); " + smooth + " run anderson for lbfgs and newton",

@@ -31,6 +31,8 @@ struct Options
   ARAP::Smooth_rotation_update sr_update = ARAP::Smooth_rotation_update::jacobi;
   ARAP::Acceleration accelerate = ARAP::Acceleration::anderson;
   ARAP::Negative_weights negative_weights = ARAP::Negative_weights::keep;
+  // Unlike the library class, the tool keeps the parts nothing holds (with a notice).
+  ARAP::Unconstrained_parts unconstrained_parts = ARAP::Unconstrained_parts::keep;
   std::string tetgen; // empty: ARAP::tetrahedralize()'s default switches
   unsigned threads = 0;
   std::string out;
@@ -55,6 +57,7 @@ struct Options
 std::string name_of(ARAP::Acceleration a);
 std::string name_of(ARAP::Smooth_rotation_update u);
 std::string name_of(ARAP::Negative_weights w);
+std::string name_of(ARAP::Unconstrained_parts u);
 
 // Parses the command line into `o`; returns the exit code when the program must stop here (help,
 // usage error, which it has printed).

@@ -13,6 +13,7 @@
 #include <ARAP/Local_global_solver.h>
 #include <ARAP/internal/Pending_resets.h>
 #include <ARAP/internal/Soft_handles.h>
+#include <ARAP/Unconstrained_parts.h>
 #include <ARAP/parameters.h>
 
 #include <CGAL/Named_function_parameters.h>
@@ -524,6 +525,23 @@ public:
     m_solver.options().negative_weights = w;
     m_need_factorization = true;
   }
+  /// \brief Sets what the next `preprocess()` does with a part of free vertices that no fixed vertex,
+  /// control vertex or soft constraint holds (`ARAP::parameters::unconstrained_parts`).
+  /// \param u `Unconstrained_parts::fail` (default, CGAL's behaviour: preprocessing fails with
+  /// `Deformation_status::unconstrained_region`) or `Unconstrained_parts::keep` (the part's vertices
+  /// stay where they are; `kept_parts()` and `kept_part_vertices()` count them). A new value
+  /// refactors the system at the next `preprocess()` or `deform()`.
+  void set_unconstrained_parts(Unconstrained_parts u)
+  {
+    if(u == m_unconstrained_parts)
+      return;
+    m_unconstrained_parts = u;
+    m_need_factorization = true;
+  }
+  /// \brief What `preprocess()` does with the parts that nothing holds.
+  /// \return `Unconstrained_parts::fail` unless set otherwise.
+  Unconstrained_parts unconstrained_parts() const { return m_unconstrained_parts; }
+
   /// \brief Sets how many previous rounds Anderson acceleration combines (`Solver_options::anderson_depth`).
   /// \param m the depth, 5 by default; 0 acts as 1. Without `Acceleration::anderson` it has no effect.
   void set_anderson_depth(unsigned m) { m_solver.options().anderson_depth = m; }
@@ -552,6 +570,14 @@ public:
   /// \return its rounds, whether it converged, its Anderson fallbacks and, with
   /// `set_record_energy(true)`, its energy trace.
   const Run_report& last_run() const { return m_run; }
+  /// \brief How many parts the last successful `preprocess()` held in place, with
+  /// `Unconstrained_parts::keep`.
+  /// \return the number of connected parts of free vertices that reached no fixed vertex, control
+  /// vertex or soft constraint; 0 with `Unconstrained_parts::fail`.
+  std::size_t kept_parts() const { return m_kept_parts; }
+  /// \brief How many vertices those parts have.
+  /// \return the vertices `kept_parts()` counts, held where they were.
+  std::size_t kept_part_vertices() const { return m_kept_part_vertices; }
   /// \brief The solver, for its options and `factorization()`.
   /// \return the solver of this deformation.
   const Solver& solver() const { return m_solver; }
@@ -592,6 +618,8 @@ protected:
       CGAL::parameters::get_parameter(np, internal_np::acceleration), Acceleration::none);
     options.negative_weights = CGAL::parameters::choose_parameter(
       CGAL::parameters::get_parameter(np, internal_np::negative_weights), Negative_weights::keep);
+    m_unconstrained_parts = CGAL::parameters::choose_parameter(
+      CGAL::parameters::get_parameter(np, internal_np::unconstrained_parts), Unconstrained_parts::fail);
   }
   ~Deformation_front() = default;
 
@@ -790,6 +818,9 @@ protected:
     std::vector<char> is_free(m_points.size(), 0);
     for(std::size_t i = 0; i < m_ros.size(); ++i)
       is_free[i] = is_roi_vertex(m_ros[i]) && !is_control_vertex(m_ros[i]);
+    m_kept_parts = m_kept_part_vertices = 0;
+    if(m_unconstrained_parts == Unconstrained_parts::keep)
+      hold_unconstrained_parts(terms, is_free);
     Deformation_report r = m_solver.factor(std::move(terms), m_original, is_free);
     if(!r && r.status == Deformation_status::unconstrained_region)
     {
@@ -799,6 +830,31 @@ protected:
         r.message += " (a rigidity weight of 0 removes the terms of its cell)";
     }
     return r;
+  }
+
+  // Unconstrained_parts::keep: the parts of free points that reach no fixed point, control vertex or
+  // soft constraint become fixed where they are, and are counted.
+  void hold_unconstrained_parts(const Energy_terms& terms, std::vector<char>& is_free)
+  {
+    std::vector<char> is_held(is_free.size(), 0);
+    for(const Soft_constraint& s : terms.soft_constraints)
+      for(int k = 0; k < 3; ++k)
+        if(s.b[k] != 0 && s.point[k] < is_held.size())
+          is_held[s.point[k]] = 1;
+    std::vector<std::vector<std::size_t>> parts;
+    internal::unconstrained_parts_of(
+      is_free, is_held,
+      [this](std::size_t i, const auto& f) {
+        front().for_each_neighbour(m_points[i], [&](std::size_t u, vertex_descriptor) { f(m_ros_id[u]); });
+      },
+      parts);
+    m_kept_parts = parts.size();
+    for(const std::vector<std::size_t>& part : parts)
+    {
+      m_kept_part_vertices += part.size();
+      for(std::size_t i : part)
+        is_free[i] = 0;
+    }
   }
 
   VertexPointMap m_vpm;
@@ -831,6 +887,8 @@ protected:
   typename Solver::Progress m_progress;
   Deformation_report m_report;
   Run_report m_run;
+  Unconstrained_parts m_unconstrained_parts = Unconstrained_parts::fail;
+  std::size_t m_kept_parts = 0, m_kept_part_vertices = 0;
   /// \endcond
 };
 

@@ -1,0 +1,116 @@
+// Copyright (c) 2026 The ARAP project.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+
+#ifndef ARAP_UNCONSTRAINED_PARTS_H
+#define ARAP_UNCONSTRAINED_PARTS_H
+
+/// \file Unconstrained_parts.h
+/// \brief What preprocessing does with a part of the region of interest that no fixed or control
+/// vertex holds, the named parameter that chooses it, and the search for such parts.
+
+#include <ARAP/option_names.h>
+#include <ARAP/parameters.h>
+
+#include <CGAL/Named_function_parameters.h>
+
+#include <cstddef>
+#include <vector>
+
+namespace ARAP {
+
+/// \brief What `preprocess()` does with a connected part of free vertices that reaches no fixed
+/// vertex, no control vertex and no soft constraint (a separate component of a multi-part model,
+/// say), whose position the energy leaves undetermined.
+enum class Unconstrained_parts
+{
+  fail, ///< preprocessing fails with `Deformation_status::unconstrained_region` (CGAL's behaviour, the default)
+  keep  ///< the part's vertices are held where they are, as if fixed; `kept_parts()` counts them
+};
+
+/// \brief The names of the `Unconstrained_parts` values, as the tool's `--unconstrained-parts` spells
+/// them: `keep`, `fail`.
+/// \return the table.
+inline const Option_names<Unconstrained_parts>& unconstrained_parts_names()
+{
+  static const Option_names<Unconstrained_parts> names = {{"keep", Unconstrained_parts::keep},
+                                                          {"fail", Unconstrained_parts::fail}};
+  return names;
+}
+
+namespace internal_np {
+enum unconstrained_parts_t { unconstrained_parts };
+} // namespace internal_np
+
+namespace parameters {
+
+/// \brief What preprocessing does with a part of the region of interest that nothing holds: fail, as
+/// CGAL does (the default), or keep it in place.
+///
+/// Read by the constructors of `Surface_deformation_3` and `Volume_deformation_3`, as
+/// `set_unconstrained_parts()`.
+/// \param v fail or keep.
+/// \return a named-parameter pack holding `v`, to pass as is or to extend with CGAL's member
+/// functions or another named parameter.
+ARAP_NAMED_PARAMETER(unconstrained_parts, Unconstrained_parts)
+
+/// \fn template <class T, class Tag, class Base> CGAL::Named_function_parameters<Unconstrained_parts, internal_np::unconstrained_parts_t, CGAL::Named_function_parameters<T, Tag, Base> > unconstrained_parts(Unconstrained_parts v, const CGAL::Named_function_parameters<T, Tag, Base>& np)
+/// \brief Appends `unconstrained_parts` to the named-parameter pack `np`.
+/// \tparam T,Tag,Base the type of the pack `np` (deduced).
+/// \param v fail or keep; see the single-argument overload.
+/// \param np the parameters `unconstrained_parts` is added to.
+/// \return the pack of `np`'s parameters and `unconstrained_parts`.
+
+} // namespace parameters
+
+namespace internal {
+
+// The connected parts of free points that reach no held point, through the neighbours of each
+// point. `is_free[i]` says whether point i is free; `is_held[i]` whether a soft constraint holds it;
+// `neighbours(i, f)` calls `f(j)` for every neighbour j of point i (j may be any index; those
+// outside `is_free` are ignored). Fills `parts` (one entry per unheld part, its points) and returns
+// their number.
+template <class Neighbours>
+std::size_t unconstrained_parts_of(const std::vector<char>& is_free, const std::vector<char>& is_held,
+                                   const Neighbours& neighbours, std::vector<std::vector<std::size_t>>& parts)
+{
+  parts.clear();
+  const std::size_t n = is_free.size();
+  std::vector<char> seen(n, 0);
+  std::vector<std::size_t> stack, component;
+  for(std::size_t s = 0; s < n; ++s)
+  {
+    if(!is_free[s] || seen[s])
+      continue;
+    bool anchored = false;
+    component.clear();
+    stack.assign(1, s);
+    seen[s] = 1;
+    while(!stack.empty())
+    {
+      const std::size_t i = stack.back();
+      stack.pop_back();
+      component.push_back(i);
+      anchored = anchored || is_held[i];
+      neighbours(i, [&](std::size_t j) {
+        if(j >= n)
+          return;
+        if(!is_free[j])
+          anchored = true;
+        else if(!seen[j])
+        {
+          seen[j] = 1;
+          stack.push_back(j);
+        }
+      });
+    }
+    if(!anchored)
+      parts.push_back(component);
+  }
+  return parts.size();
+}
+
+} // namespace internal
+
+} // namespace ARAP
+
+#endif // ARAP_UNCONSTRAINED_PARTS_H
