@@ -74,7 +74,9 @@ struct Surface_deformation_types
 /// fixed, the rest of the mesh is untouched. The object keeps the factorization of its region, so that
 /// moving the targets and calling `deform()` again (an interactive drag) costs only the iterations.
 ///
-/// \tparam TriangleMesh a model of `FaceGraph` and `HalfedgeListGraph` with triangle faces.
+/// \tparam TriangleMesh a model of `FaceGraph` and `HalfedgeListGraph`; faces with more than three
+/// vertices are deformed as the mean of their fan triangulations, with the default weights
+/// (`build_surface_energy()`), and are never changed.
 /// \tparam EnergyTag `Spokes_tag`, `Spokes_and_rims_tag` (default) or `SR_ARAP_tag`.
 /// \tparam VertexPointMap a read-write property map from vertices to points; default: the internal one.
 /// \tparam Traits bundles the weight calculator and the closest-rotation traits (`Surface_deformation_traits`).
@@ -243,6 +245,14 @@ public:
   /// \brief The deformed mesh (CGAL's older name of `triangle_mesh()`).
   /// \return the mesh given to the constructor.
   const Triangle_mesh& halfedge_graph() const { return m_tm; }
+
+  /// \brief How many triangles around the region's cells had zero area at the last `preprocess()`.
+  ///
+  /// Such a triangle (twice its area at most 1e-12 times the square of its longest edge) contributes
+  /// no energy, as `build_surface_energy()` says; its vertices get their positions from their other
+  /// triangles. A vertex whose every triangle has zero area makes `preprocess()` fail.
+  /// \return the count, each triangle once; 0 before the first `preprocess()`.
+  std::size_t number_of_degenerate_faces() const { return m_degenerate_faces; }
   /// @}
 
 private:
@@ -265,6 +275,11 @@ private:
     {
       const vertex_descriptor u = source(h, m_tm);
       f(vertex_index(u), u);
+      // A polygon face's cells have spokes to all its vertices (Surface_energy_builders.h).
+      if(!CGAL::is_border(h, m_tm) && next(next(next(h, m_tm), m_tm), m_tm) != h)
+        for(vertex_descriptor w : CGAL::vertices_around_face(h, m_tm))
+          if(w != vd)
+            f(vertex_index(w), w);
     }
   }
 
@@ -288,12 +303,14 @@ private:
     auto user_index = [this](vertex_descriptor v) { return vertex_index(v); };
     internal::Surface_region<TriangleMesh, decltype(local), decltype(user_index)> region{
       &this->m_points, this->m_ros.size(), &this->m_original, local, user_index};
-    return build_surface_energy<EnergyTag>(m_tm, region, this->m_vpm, m_weight, this->m_alpha, m_area, terms);
+    return build_surface_energy<EnergyTag>(m_tm, region, this->m_vpm, m_weight, this->m_alpha, m_area, terms,
+                                           &m_degenerate_faces);
   }
 
   TriangleMesh& m_tm;
   Weight_calculator m_weight;
   double m_area = 0;
+  std::size_t m_degenerate_faces = 0;
   std::function<std::size_t(vertex_descriptor)> m_vertex_index;
 };
 
