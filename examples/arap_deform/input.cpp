@@ -55,9 +55,10 @@ void check_readable(const std::string& path, const std::string& what)
 }
 
 // A soup CGAL read without complaint can still be unusable: its vertices must stay in the file's
-// order (the selection refers to them by position), every face a triangle, every edge manifold.
+// order (the selection refers to them by position), every face a triangle (or, when `triangles_only`
+// is empty, a polygon), every edge manifold. `triangles_only` says why triangles are needed.
 void check_soup(const std::string& path, const std::vector<Point>& points,
-                const std::vector<std::vector<std::size_t>>& polygons)
+                const std::vector<std::vector<std::size_t>>& polygons, const std::string& triangles_only)
 {
   if(points.empty())
     throw input_error(path + ": the mesh has no vertex");
@@ -75,19 +76,28 @@ void check_soup(const std::string& path, const std::vector<Point>& points,
   for(std::size_t f = 0; f < polygons.size(); ++f)
   {
     const std::vector<std::size_t>& face = polygons[f];
-    if(face.size() != 3)
+    if(face.size() < 3)
       throw input_error(path + ": face " + std::to_string(f) + " has " + std::to_string(face.size()) +
-                        " vertices; arap_deform needs a triangle mesh: triangulate it first "
+                        " vertices; a face needs at least three");
+    if(face.size() != 3 && !triangles_only.empty())
+      throw input_error(path + ": face " + std::to_string(f) + " has " + std::to_string(face.size()) +
+                        " vertices; " + triangles_only + ": triangulate it first "
                         "(e.g. CGAL::Polygon_mesh_processing::triangulate_faces)");
-    for(std::size_t k = 0; k < 3; ++k)
+    for(std::size_t k = 0; k < face.size(); ++k)
       if(face[k] >= points.size())
         throw input_error(path + ": face " + std::to_string(f) + " refers to vertex " + std::to_string(face[k]) +
                           ", but the mesh has " + std::to_string(points.size()) + " vertices");
-    if(face[0] == face[1] || face[1] == face[2] || face[0] == face[2])
-      throw input_error(path + ": face " + std::to_string(f) + " uses a vertex twice (" + std::to_string(face[0]) +
-                        " " + std::to_string(face[1]) + " " + std::to_string(face[2]) + ")");
-    for(std::size_t k = 0; k < 3; ++k)
-      directed_edges.push_back({face[k], face[(k + 1) % 3], f});
+    std::vector<std::size_t> sorted = face;
+    std::sort(sorted.begin(), sorted.end());
+    if(std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end())
+    {
+      std::string listed;
+      for(std::size_t v : face)
+        listed += (listed.empty() ? "" : " ") + std::to_string(v);
+      throw input_error(path + ": face " + std::to_string(f) + " uses a vertex twice (" + listed + ")");
+    }
+    for(std::size_t k = 0; k < face.size(); ++k)
+      directed_edges.push_back({face[k], face[(k + 1) % face.size()], f});
   }
   // A directed edge in two faces: three or more faces on an edge, or two with opposite orientations.
   std::sort(directed_edges.begin(), directed_edges.end());
@@ -151,7 +161,7 @@ private:
 
 } // namespace
 
-Mesh read_mesh(const std::string& path, std::vector<Point>& points)
+Mesh read_mesh(const std::string& path, std::vector<Point>& points, const std::string& triangles_only)
 {
   check_readable(path, "mesh");
   const std::string ext = lower_extension(path);
@@ -191,7 +201,7 @@ Mesh read_mesh(const std::string& path, std::vector<Point>& points)
     throw input_error(path + ": CGAL's reader found " + std::to_string(points.size()) + " vertices and " +
                       std::to_string(polygons.size()) + " faces where the file has " + std::to_string(check.vertices) +
                       " and " + std::to_string(check.faces));
-  check_soup(path, points, polygons);
+  check_soup(path, points, polygons, triangles_only);
 
   Mesh mesh;
   CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, polygons, mesh);
@@ -207,7 +217,14 @@ Surface_input read_surface_input(const Options& o)
 {
   const auto start = std::chrono::steady_clock::now();
   Surface_input in;
-  in.mesh = read_mesh(o.mesh, in.rest);
+  // Polygon faces deform with the surface energies, and are written back as they are (but to STL).
+  std::string triangles_only;
+  if(o.energy_info().family == ARAP::Energy_family::volume)
+    triangles_only = "the tet-* energies need a triangle surface (the surface energies deform polygon faces)";
+  else if(lower_extension(o.out) == ".stl")
+    triangles_only = "--out " + o.out + " is STL, which stores triangles only (.off, .obj and .ply keep the polygon "
+                     "faces)";
+  in.mesh = read_mesh(o.mesh, in.rest, triangles_only);
 
   auto defaulted = [](bool given, const char* option) {
     return given ? std::string() : std::string(" (the default ") + option + " for MESH; pass " + option + " FILE)";

@@ -43,8 +43,9 @@ struct Surface_input
   }
 };
 
-// The mesh at `path` (its vertices, in the file's order, also in `points`). \throws Tool_error (exit_input).
-Mesh read_mesh(const std::string& path, std::vector<Point>& points);
+// The mesh at `path` (its vertices, in the file's order, also in `points`); its faces may be polygons
+// unless `triangles_only` says why they may not. \throws Tool_error (exit_input).
+Mesh read_mesh(const std::string& path, std::vector<Point>& points, const std::string& triangles_only = std::string());
 
 // Checks the output locations, reads the mesh, the selection and the transform, and says what it read.
 // \throws Tool_error.

@@ -13,6 +13,7 @@
 
 #include <chrono>
 #include <optional>
+#include <string>
 #include <vector>
 
 namespace arap_tool {
@@ -34,6 +35,7 @@ Deformation_result deform_with(const Options& o, Surface_input& in)
   Deformation& deformation = *made;
   deformation.set_acceleration(o.accelerate);
   deformation.set_negative_weights(o.negative_weights);
+  deformation.set_unconstrained_parts(o.unconstrained_parts);
   std::vector<Vertex> controls;
   for(std::size_t i = 0; i < in.status.size(); ++i)
     if(in.status[i] != ARAP::IO::Selection_status::fixed)
@@ -49,6 +51,10 @@ Deformation_result deform_with(const Options& o, Surface_input& in)
     }
   for(const ARAP::IO::Point_handle& h : in.point_handles)
   {
+    const Mesh::Face_index f(static_cast<Mesh::size_type>(h.face));
+    if(in.mesh.degree(f) != 3)
+      throw Tool_error{exit_input, o.point_handles + ": face " + std::to_string(h.face) +
+                                     " is not a triangle; point handles lie on triangle faces"};
     const std::size_t k =
       deformation.insert_soft_control_point(Mesh::Face_index(static_cast<Mesh::size_type>(h.face)), h.b, h.weight);
     deformation.set_soft_point_target(k, Point(h.target[0], h.target[1], h.target[2]));
@@ -71,6 +77,17 @@ Deformation_result deform_with(const Options& o, Surface_input& in)
   result.weights = deformation.solver().weights();
   notice(o, "preprocess " + std::to_string(result.preprocess_seconds) + " s (" + result.factorization + ")");
   report_weights(o, result);
+  result.degenerate_faces = deformation.number_of_degenerate_faces();
+  result.kept_parts = deformation.kept_parts();
+  result.kept_part_vertices = deformation.kept_part_vertices();
+  if(result.degenerate_faces > 0)
+    notice(o, "note: " + std::to_string(result.degenerate_faces) +
+                " triangle(s) of the region have zero area and contribute no energy");
+  if(result.kept_parts > 0)
+    notice(o, "note: " + std::to_string(result.kept_parts) + " part(s) of the region, " +
+                std::to_string(result.kept_part_vertices) +
+                " vertices in all, have no fixed or handle vertex and stay where they are "
+                "(--unconstrained-parts fail refuses them)");
 
   for(Vertex v : controls)
     deformation.set_target_position(v, in.target(std::size_t(v)));

@@ -65,6 +65,9 @@ Stats make_stats(const Options& o, const Surface_input& in, const Deformation_re
   s["weight_terms"] = r.weights.terms;
   s["negative_weight_terms"] = r.weights.negative;
   s["clamped_weight_terms"] = r.weights.clamped;
+  s["degenerate_faces"] = r.degenerate_faces;
+  s["kept_parts"] = r.kept_parts;
+  s["kept_part_vertices"] = r.kept_part_vertices;
   s["most_negative_weight"] = r.weights.most_negative;
   s["tet_vertices"] = or_null(bool(tet), tet ? tet->vertices : 0);
   s["tets"] = or_null(bool(tet), tet ? tet->tets : 0);

@@ -10,7 +10,12 @@
 #include <CGAL/boost/graph/Euler_operations.h>
 #include <CGAL/boost/graph/generators.h>
 
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
 #include <limits>
+#include <map>
+#include <utility>
 #include <string>
 #include <vector>
 
@@ -31,25 +36,139 @@ void expect_failure(Deformation& d, const Mesh& g, ARAP::Deformation_status stat
   EXPECT_TRUE(same_bits(before, positions(g)));
 }
 
+// Uniform weights are given per mesh halfedge, none for a polygon's diagonals: polygon faces need the
+// default weights, so these deformations refuse them.
+struct Triangle_only_traits : ARAP::Surface_deformation_traits<Mesh, ARAP::Spokes_and_rims_tag>
+{
+  typedef ARAP::Uniform_weight Weight_calculator;
+};
+typedef ARAP::Surface_deformation_3<Mesh, ARAP::Spokes_and_rims_tag, CGAL::Default, Triangle_only_traits>
+  Uniform_deformation;
+
 TEST(Bad_input, non_triangle_face)
 {
   Mesh g;
   CGAL::make_grid(5, 5, g, [](std::size_t i, std::size_t j) { return Point(double(i), double(j), 0); }, false);
-  ARAP::Surface_deformation_3<Mesh> d(g);
+  Uniform_deformation d(g);
   for(auto v : vertices(g))
     d.insert_roi_vertex(v);
   d.insert_control_vertex(*vertices(g).begin());
   expect_failure(d, g, ARAP::Deformation_status::non_triangle_face, "not a triangle");
 }
 
-TEST(Bad_input, degenerate_triangle_in_roi)
+// A grid whose interior vertex v lies on the segment of two of its neighbours: two triangles (a
+// sliver of zero area and its neighbour across v's spoke) have zero area.
+Mesh grid_with_flat_triangles(Mesh::Vertex_index v)
 {
   Mesh g = grid();
-  // Put an interior vertex on the segment of two of its neighbours: two triangles get zero area.
-  const Mesh::Vertex_index v = interior_vertex();
-  ASSERT_FALSE(is_border(v, g));
   const auto h = halfedge(v, g);
   g.point(v) = CGAL::midpoint(g.point(source(h, g)), g.point(target(next(h, g), g)));
+  return g;
+}
+
+template <class Tag>
+void expect_flat_triangles_contribute_nothing()
+{
+  const Mesh::Vertex_index v = interior_vertex();
+  Mesh g = grid_with_flat_triangles(v);
+  const std::vector<Point> rest = positions(g);
+  ARAP::Surface_deformation_3<Mesh, Tag> d(g);
+  for(auto u : vertices(g))
+    if(!is_border(u, g))
+      d.insert_roi_vertex(u);
+  const Mesh::Vertex_index handle(24); // row 3, column 3
+  d.insert_control_vertex(handle);
+  ASSERT_TRUE(d.preprocess()) << d.last_report().message;
+  EXPECT_EQ(d.number_of_degenerate_faces(), 2u);
+  // The weights are finite: the flat triangles' cotangents take no part.
+  EXPECT_GT(d.solver().weights().terms, 0u);
+  // Targets at rest: the rest shape is the minimum, energy 0, nothing moves.
+  ASSERT_TRUE(d.deform(10, 0)) << d.last_report().message;
+  EXPECT_LT(max_deviation(rest, positions(g)), 1e-9);
+  // A real move: finite, the handle on its target, the border where it was.
+  const Point target = g.point(handle) + K::Vector_3(0, 0, 1.5);
+  d.set_target_position(handle, target);
+  ASSERT_TRUE(d.deform(50, 0)) << d.last_report().message;
+  EXPECT_TRUE(all_finite(g));
+  EXPECT_EQ(g.point(handle), target);
+  for(auto u : vertices(g))
+  {
+    if(is_border(u, g))
+    {
+      EXPECT_EQ(g.point(u), rest[std::size_t(u)]);
+    }
+  }
+}
+
+TEST(Degenerate_triangles, contribute_no_energy_spokes) { expect_flat_triangles_contribute_nothing<ARAP::Spokes_tag>(); }
+TEST(Degenerate_triangles, contribute_no_energy_spokes_and_rims)
+{
+  expect_flat_triangles_contribute_nothing<ARAP::Spokes_and_rims_tag>();
+}
+TEST(Degenerate_triangles, contribute_no_energy_sr_arap) { expect_flat_triangles_contribute_nothing<ARAP::SR_ARAP_tag>(); }
+
+// The spokes energy of every vertex of `m` as (cell, point) -> weight, built by build_surface_energy.
+std::map<std::pair<std::uint32_t, std::uint32_t>, double> spoke_weights(const Mesh& m, std::size_t* degenerate)
+{
+  std::vector<Mesh::Vertex_index> points(vertices(m).begin(), vertices(m).end());
+  std::vector<Eigen::Vector3d> rest;
+  for(auto u : points)
+    rest.emplace_back(m.point(u).x(), m.point(u).y(), m.point(u).z());
+  auto local = [](Mesh::Vertex_index u) { return std::uint32_t(u); };
+  auto user = [](Mesh::Vertex_index u) { return std::size_t(u); };
+  ARAP::internal::Surface_region<Mesh, decltype(local), decltype(user)> region{&points, points.size(), &rest, local,
+                                                                             user};
+  ARAP::Energy_terms terms;
+  const ARAP::Deformation_report r = ARAP::build_surface_energy<ARAP::Spokes_tag>(
+    m, region, get(CGAL::vertex_point, m), CGAL::Weights::Cotangent_weight<Mesh>(), 0, 0, terms, degenerate);
+  EXPECT_TRUE(bool(r)) << r.message;
+  std::map<std::pair<std::uint32_t, std::uint32_t>, double> w;
+  for(const ARAP::Weighted_edge& e : terms.edges)
+    w[{e.i, e.j}] = e.w;
+  return w;
+}
+
+TEST(Degenerate_triangles, spoke_weights_as_if_the_flat_triangles_were_holes)
+{
+  // A spoke of a flat triangle weighs the clamped half cotangent of its other triangle only: the
+  // weights are those of the same mesh with the flat triangles removed (CGAL's border weights).
+  Mesh g = grid_with_flat_triangles(interior_vertex());
+  std::size_t flat = 0;
+  const auto with = spoke_weights(g, &flat);
+  EXPECT_EQ(flat, 2u);
+  Mesh holed = g;
+  std::vector<Mesh::Face_index> flat_faces;
+  for(auto f : faces(holed))
+  {
+    const auto h = halfedge(f, holed);
+    const K::Vector_3 e1 = holed.point(target(h, holed)) - holed.point(source(h, holed)),
+                      e2 = holed.point(target(next(h, holed), holed)) - holed.point(source(h, holed));
+    const double longest = (std::max)({e1.squared_length(), e2.squared_length(), (e2 - e1).squared_length()});
+    if(!(std::sqrt(CGAL::cross_product(e1, e2).squared_length()) > 1e-12 * longest))
+      flat_faces.push_back(f);
+  }
+  ASSERT_EQ(flat_faces.size(), 2u);
+  for(auto f : flat_faces)
+    CGAL::Euler::remove_face(halfedge(f, holed), holed);
+  std::size_t none = 1;
+  const auto without = spoke_weights(holed, &none);
+  EXPECT_EQ(none, 0u);
+  // An edge between two flat triangles is gone from the holed mesh, and weighs 0.
+  for(const auto& [edge, w] : with)
+  {
+    ASSERT_TRUE(std::isfinite(w));
+    const auto it = without.find(edge);
+    EXPECT_NEAR(w, it == without.end() ? 0.0 : it->second, 1e-14) << "edge " << edge.first << " " << edge.second;
+  }
+}
+
+TEST(Bad_input, every_triangle_of_a_vertex_degenerate)
+{
+  // Vertex v's neighbours moved onto v: every triangle around v has zero area.
+  Mesh g = grid();
+  const Mesh::Vertex_index v = interior_vertex();
+  for(auto u : CGAL::vertices_around_target(v, g))
+    g.point(u) = g.point(v);
   ARAP::Surface_deformation_3<Mesh> d(g);
   for(auto u : vertices(g))
     if(!is_border(u, g))
@@ -120,6 +239,68 @@ TEST(Bad_input, one_component_without_constraint)
   EXPECT_NE(d.last_report().message.find("vertex " + std::to_string(d.last_report().index)), std::string::npos);
 }
 
+TEST(Unconstrained_parts, kept_in_place_and_the_rest_as_alone)
+{
+  // Two disjoint grids, all in the ROI, a control only in the first: with keep, the second stays
+  // bit for bit where it is, and the first deforms as it would alone.
+  Mesh alone = grid(), g = grid(), second = grid();
+  for(auto v : vertices(second))
+    second.point(v) = second.point(v) + K::Vector_3(10, 0, 0);
+  CGAL::copy_face_graph(second, g);
+  const std::vector<Point> before = positions(g);
+  const Point target = alone.point(Mesh::Vertex_index(0)) + K::Vector_3(0.3, -0.2, 0.5);
+
+  ARAP::Surface_deformation_3<Mesh> single(alone);
+  for(auto v : vertices(alone))
+    single.insert_roi_vertex(v);
+  single.insert_control_vertex(Mesh::Vertex_index(0));
+  single.set_target_position(Mesh::Vertex_index(0), target);
+  ASSERT_TRUE(single.deform(20, 0)) << single.last_report().message;
+
+  ARAP::Surface_deformation_3<Mesh> d(g, ARAP::parameters::unconstrained_parts(ARAP::Unconstrained_parts::keep));
+  EXPECT_EQ(d.unconstrained_parts(), ARAP::Unconstrained_parts::keep);
+  for(auto v : vertices(g))
+    d.insert_roi_vertex(v);
+  d.insert_control_vertex(Mesh::Vertex_index(0));
+  d.set_target_position(Mesh::Vertex_index(0), target);
+  ASSERT_TRUE(d.deform(20, 0)) << d.last_report().message;
+  EXPECT_EQ(d.kept_parts(), 1u);
+  EXPECT_EQ(d.kept_part_vertices(), num_vertices(second));
+
+  const std::vector<Point> after = positions(g), first = positions(alone);
+  for(std::size_t i = num_vertices(alone); i < after.size(); ++i)
+    EXPECT_EQ(after[i], before[i]) << "vertex " << i << " of the part without constraint moved";
+  double worst = 0;
+  for(std::size_t i = 0; i < first.size(); ++i)
+    worst = (std::max)(worst, std::sqrt(CGAL::squared_distance(after[i], first[i])));
+  EXPECT_LT(worst, 1e-9 * bbox_diagonal(alone));
+
+  // Back to CGAL's behaviour: the same region fails again, naming a vertex of the second grid.
+  d.set_unconstrained_parts(ARAP::Unconstrained_parts::fail);
+  EXPECT_FALSE(d.preprocess());
+  EXPECT_EQ(d.last_report().status, ARAP::Deformation_status::unconstrained_region);
+  EXPECT_GE(d.last_report().index, num_vertices(alone));
+  EXPECT_EQ(d.kept_parts(), 0u);
+}
+
+TEST(Unconstrained_parts, a_soft_handle_holds_its_part)
+{
+  // The second grid has a soft control vertex: it is held by it, not kept in place.
+  Mesh g = grid(), second = grid();
+  for(auto v : vertices(second))
+    second.point(v) = second.point(v) + K::Vector_3(10, 0, 0);
+  const std::size_t n = num_vertices(g);
+  CGAL::copy_face_graph(second, g);
+  ARAP::Surface_deformation_3<Mesh> d(g, ARAP::parameters::unconstrained_parts(ARAP::Unconstrained_parts::keep));
+  for(auto v : vertices(g))
+    d.insert_roi_vertex(v);
+  d.insert_control_vertex(Mesh::Vertex_index(0));
+  d.insert_soft_control_vertex(Mesh::Vertex_index(static_cast<Mesh::size_type>(n)), 1.0);
+  ASSERT_TRUE(d.preprocess()) << d.last_report().message;
+  EXPECT_EQ(d.kept_parts(), 0u);
+  EXPECT_EQ(d.kept_part_vertices(), 0u);
+}
+
 TEST(Bad_input, empty_roi)
 {
   Mesh g = grid();
@@ -147,8 +328,8 @@ TEST(Bad_input, control_outside_roi_is_inserted_in_roi)
 // --- Strong guarantee: a failing preprocess() or deform() after a successful deform() leaves the mesh
 // as that deform() left it, and the object usable once the cause is undone.
 
-template <class Break, class Repair>
-void expect_strong_guarantee(ARAP::Surface_deformation_3<Mesh>& d, const Mesh& g, ARAP::Deformation_status status,
+template <class Deformation, class Break, class Repair>
+void expect_strong_guarantee(Deformation& d, const Mesh& g, ARAP::Deformation_status status,
                              const Break& break_it, const Repair& repair, bool preprocess_fails = true)
 {
   ASSERT_TRUE(d.deform(5, 0)) << d.last_report().message;
@@ -165,7 +346,8 @@ void expect_strong_guarantee(ARAP::Surface_deformation_3<Mesh>& d, const Mesh& g
 }
 
 // The ROI: the interior vertices with x < 3 of a 7 x 7 grid; the handle: vertex 16 (row 2, column 2).
-void left_roi(ARAP::Surface_deformation_3<Mesh>& d, const Mesh& g)
+template <class Deformation>
+void left_roi(Deformation& d, const Mesh& g)
 {
   for(auto v : vertices(g))
     if(!is_border(v, g) && g.point(v).x() < 3)
@@ -177,10 +359,10 @@ void left_roi(ARAP::Surface_deformation_3<Mesh>& d, const Mesh& g)
 TEST(Strong_guarantee, degenerate_triangle_entering_the_roi)
 {
   Mesh g = grid();
-  // Vertex 33 (row 4, column 5) on the segment of two neighbours: its triangles are flat.
+  // Vertex 33 (row 4, column 5) with its neighbours moved onto it: every triangle around it is flat.
   const Mesh::Vertex_index flat(33);
-  const auto h = halfedge(flat, g);
-  g.point(flat) = CGAL::midpoint(g.point(source(h, g)), g.point(target(next(h, g), g)));
+  for(auto u : CGAL::vertices_around_target(flat, g))
+    g.point(u) = g.point(flat);
   ARAP::Surface_deformation_3<Mesh> d(g);
   left_roi(d, g);
   expect_strong_guarantee(d, g, ARAP::Deformation_status::degenerate_element,
@@ -203,7 +385,7 @@ TEST(Strong_guarantee, quad_entering_the_roi)
   }
   for(auto f : left)
     CGAL::Euler::split_face(halfedge(f, g), next(next(halfedge(f, g), g), g), g);
-  ARAP::Surface_deformation_3<Mesh> d(g);
+  Uniform_deformation d(g);
   left_roi(d, g);
   const Mesh::Vertex_index right(33);
   expect_strong_guarantee(d, g, ARAP::Deformation_status::non_triangle_face,

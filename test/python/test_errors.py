@@ -62,11 +62,14 @@ def test_bad_input_raises_value_error(change, match):
         arap.deform(args["V"], args["F"], args["roi"], args["controls"], args["targets"], **kwargs)
 
 
-def test_non_triangle_face_in_the_region():
+def test_quad_face_in_the_region_deforms():
+    # A polygon face is deformed as the mean of its fan triangulations (doc/surface.md).
     V = np.array([[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0], [2, 0, 0]], dtype=np.float64)
     F = np.array([[0, 1, 2, 3]])
-    with pytest.raises(ValueError, match="non-triangle face"):
-        arap.deform(V, F, [1, 2], [2], [[1, 1, 1]])
+    out = arap.deform(V, F, [1, 2], [2], [[1, 1, 1]])
+    assert np.all(np.isfinite(out))
+    assert np.array_equal(out[2], [1, 1, 1])
+    assert np.array_equal(out[[0, 3, 4]], V[[0, 3, 4]])
 
 
 def test_class_errors_change_nothing(cactus):
