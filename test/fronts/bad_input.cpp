@@ -56,8 +56,8 @@ TEST(Bad_input, non_triangle_face)
   expect_failure(d, g, ARAP::Deformation_status::non_triangle_face, "not a triangle");
 }
 
-// A grid whose interior vertex v lies on the segment of two of its neighbours: two triangles (a
-// sliver of zero area and its neighbour across v's spoke) have zero area.
+// A grid whose interior vertex v lies on the segment of two of its neighbours that share a triangle
+// with it: that triangle, a sliver, has zero area.
 Mesh grid_with_flat_triangles(Mesh::Vertex_index v)
 {
   Mesh g = grid();
@@ -79,7 +79,7 @@ void expect_flat_triangles_contribute_nothing()
   const Mesh::Vertex_index handle(24); // row 3, column 3
   d.insert_control_vertex(handle);
   ASSERT_TRUE(d.preprocess()) << d.last_report().message;
-  EXPECT_EQ(d.number_of_degenerate_faces(), 2u);
+  EXPECT_EQ(d.number_of_degenerate_faces(), 1u);
   // The weights are finite: the flat triangles' cotangents take no part.
   EXPECT_GT(d.solver().weights().terms, 0u);
   // Targets at rest: the rest shape is the minimum, energy 0, nothing moves.
@@ -131,11 +131,11 @@ std::map<std::pair<std::uint32_t, std::uint32_t>, double> spoke_weights(const Me
 TEST(Degenerate_triangles, spoke_weights_as_if_the_flat_triangles_were_holes)
 {
   // A spoke of a flat triangle weighs the clamped half cotangent of its other triangle only: the
-  // weights are those of the same mesh with the flat triangles removed (CGAL's border weights).
+  // weights are those of the same mesh with the flat triangle removed (CGAL's border weights).
   Mesh g = grid_with_flat_triangles(interior_vertex());
   std::size_t flat = 0;
   const auto with = spoke_weights(g, &flat);
-  EXPECT_EQ(flat, 2u);
+  EXPECT_EQ(flat, 1u);
   Mesh holed = g;
   std::vector<Mesh::Face_index> flat_faces;
   for(auto f : faces(holed))
@@ -147,7 +147,7 @@ TEST(Degenerate_triangles, spoke_weights_as_if_the_flat_triangles_were_holes)
     if(!(std::sqrt(CGAL::cross_product(e1, e2).squared_length()) > 1e-12 * longest))
       flat_faces.push_back(f);
   }
-  ASSERT_EQ(flat_faces.size(), 2u);
+  ASSERT_EQ(flat_faces.size(), 1u);
   for(auto f : flat_faces)
     CGAL::Euler::remove_face(halfedge(f, holed), holed);
   std::size_t none = 1;
