@@ -29,6 +29,7 @@ endfunction()
 
 arap_add_fuzz_target(selection)
 arap_add_fuzz_target(transform)
+arap_add_fuzz_target(tet_mesh_file)
 arap_add_fuzz_target(arap_deform)
 arap_use_tool_dependencies(fuzz_arap_deform_replay)
 if(TARGET fuzz_arap_deform)

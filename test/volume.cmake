@@ -5,7 +5,8 @@
 # does not build sooner.
 if(TARGET ARAP::TetGen_support)
   set(ARAP_VOLUME_TESTS volume/energies.cpp volume/through_volume.cpp volume/tetrahedral_mesh_models.cpp
-                        volume/bad_input.cpp volume/tetrahedralize.cpp)
+                        volume/bad_input.cpp volume/tetrahedralize.cpp volume/through_wrap.cpp
+                        volume/tetrahedral_mesh_files.cpp)
   arap_add_gtest(test_volume ${ARAP_VOLUME_TESTS})
   target_link_libraries(test_volume PRIVATE ARAP::TetGen_support)
   arap_unity_group(test_volume volume ${ARAP_VOLUME_TESTS})

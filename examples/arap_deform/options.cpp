@@ -191,6 +191,17 @@ std::optional<int> parse_command_line(int argc, char** argv, Options& o)
   app.add_option("--tetgen", o.tetgen, std::string("TetGen switches for the tet-* energies (default ") +
                                          default_tetgen_switches + ")")
     ->type_name("SWITCHES");
+  app.add_flag("--wrap", o.wrap,
+               "tet-* energies: deform through the solid of the surface's alpha wrap, as is done anyway when "
+               "TetGen cannot mesh the surface as it is (open, self-intersecting, several parts)");
+  app.add_option("--wrap-alpha", o.wrap_alpha,
+                 "alpha of the wrap, in the mesh's units; 0: the bounding box diagonal / 20")
+    ->check(CLI::NonNegativeNumber)
+    ->type_name("LENGTH");
+  app.add_option("--wrap-offset", o.wrap_offset,
+                 "distance of the wrap from the surface, in the mesh's units; 0: alpha / 30")
+    ->check(CLI::NonNegativeNumber)
+    ->type_name("LENGTH");
   // More threads than this only adds scheduling overhead and is almost certainly a typo.
   app.add_option("--threads", o.threads, "threads of the local step, 0 = every core")
     ->check(CLI::Range(0u, 1024u))
@@ -296,6 +307,8 @@ void complete_options(Options& o)
     if(o.energy_info().family != ARAP::Energy_family::volume)
       notice(o, "note: --tetgen only affects the tet-* energies; ignored");
   }
+  if((o.wrap || o.wrap_alpha > 0 || o.wrap_offset > 0) && o.energy_info().family != ARAP::Energy_family::volume)
+    notice(o, "note: --wrap, --wrap-alpha and --wrap-offset only affect the tet-* energies; ignored");
 }
 
 } // namespace arap_tool

@@ -32,6 +32,9 @@ struct Options
   ARAP::Acceleration accelerate = ARAP::Acceleration::anderson;
   ARAP::Negative_weights negative_weights = ARAP::Negative_weights::keep;
   std::string tetgen; // empty: ARAP::tetrahedralize()'s default switches
+  bool wrap = false;       // --wrap: through the alpha wrap even if the surface could be meshed as it is
+  double wrap_alpha = 0;   // --wrap-alpha; 0: ARAP::parameters::wrap_alpha's default
+  double wrap_offset = 0;  // --wrap-offset; 0: ARAP::parameters::wrap_offset's default
   unsigned threads = 0;
   std::string out;
   std::string stats;

@@ -26,6 +26,15 @@ struct Tetrahedralization
   std::size_t tets = 0;
   std::string switches;
   double seconds = 0;
+  // The solid: "surface" (the input's inside) or "wrap" (the inside of its alpha wrap, below).
+  std::string path = "surface";
+  double wrap_alpha = 0;
+  double wrap_offset = 0;
+  std::size_t wrap_vertices = 0;
+  std::size_t wrap_faces = 0;
+  double wrap_seconds = 0;
+  std::size_t unconstrained_parts = 0; // parts of the wrapped solid left in place
+  double peak_memory_mb = 0;           // the process's peak resident memory after meshing
 };
 
 struct Deformation_result

@@ -10,11 +10,13 @@
 
 #if defined(ARAP_TETGEN_ENABLED)
 #include <ARAP/deform_surface_through_volume.h>
+#include <ARAP/deform_surface_through_wrap.h>
 #include <ARAP/volume_energy_tags.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
 #include <fcntl.h>
+#include <sys/resource.h>
 #include <unistd.h>
 #endif
 
@@ -59,6 +61,42 @@ private:
   int m_saved = -1;
 };
 
+// The named parameters of both volume paths, from the options.
+auto volume_parameters(const Options& o, Progress_display& progress)
+{
+  return ARAP::parameters::tetgen_switches(
+  o.tetgen,
+  ARAP::parameters::record_energy(
+    !o.stats.empty(),
+    ARAP::parameters::progress(
+      ARAP::Progress_callback(progress.callback()),
+      ARAP::parameters::threads(
+        o.threads,
+        ARAP::parameters::sr_alpha(
+          o.alpha,
+          ARAP::parameters::smooth_rotation_update(
+            o.sr_update,
+            ARAP::parameters::acceleration(
+              o.accelerate,
+              ARAP::parameters::negative_weights(
+                o.negative_weights,
+                ARAP::parameters::tolerance(o.tolerance,
+                                            CGAL::parameters::number_of_iterations(o.iterations))))))))));
+}
+
+// Thrown by deform_through_volume() when TetGen cannot mesh the surface as it is but its alpha wrap can
+// stand in for it: why, for the notice.
+struct Needs_wrap
+{
+  std::string why;
+};
+
+double peak_memory_mb()
+{
+  struct rusage usage;
+  return ::getrusage(RUSAGE_SELF, &usage) == 0 ? double(usage.ru_maxrss) / 1024 : 0.0;
+}
+
 // The surface deformed as the boundary of its inside: TetGen tetrahedralizes it (surface vertex i is
 // tetrahedral vertex i), the surface statuses apply to the surface vertices, every interior vertex
 // is free.
@@ -99,24 +137,7 @@ Deformation_result deform_through_volume(const Options& o, Surface_input& in)
   }
 
   Progress_display progress(o.verbosity, o.iterations);
-  const auto np = ARAP::parameters::tetgen_switches(
-    o.tetgen,
-    ARAP::parameters::record_energy(
-      !o.stats.empty(),
-      ARAP::parameters::progress(
-        ARAP::Progress_callback(progress.callback()),
-        ARAP::parameters::threads(
-          o.threads,
-          ARAP::parameters::sr_alpha(
-            o.alpha,
-            ARAP::parameters::smooth_rotation_update(
-              o.sr_update,
-              ARAP::parameters::acceleration(
-                o.accelerate,
-                ARAP::parameters::negative_weights(
-                  o.negative_weights,
-                  ARAP::parameters::tolerance(o.tolerance,
-                                              CGAL::parameters::number_of_iterations(o.iterations))))))))));
+  const auto np = volume_parameters(o, progress);
 
   notice(o, "tetrahedralizing the inside with TetGen (switches " +
               (o.tetgen.empty() ? std::string(default_tetgen_switches) : o.tetgen) + ")");
@@ -134,6 +155,10 @@ Deformation_result deform_through_volume(const Options& o, Surface_input& in)
     std::string message = e.what();
     if(message.compare(0, 16, "tetrahedralize: ") == 0)
       message.erase(0, 16);
+    // What the wrap repairs: anything about the surface's shape, and TetGen's failures on it.
+    if(e.reason() != Error::non_finite && e.reason() != Error::invalid_switches &&
+       !(e.reason() == Error::too_small && num_faces(in.mesh) == 0))
+      throw Needs_wrap{message.substr(0, message.find(';'))};
     // A surface that bounds no volume is an invalid input; one TetGen cannot mesh (or not with
     // these switches) is a deformation that cannot be computed.
     const bool bad_surface = e.reason() != Error::tetgen_failed;
@@ -153,9 +178,9 @@ Deformation_result deform_through_volume(const Options& o, Surface_input& in)
   {
     std::string message = std::string("deformation through the volume failed (") + ARAP::to_string(e.status()) +
                           "): " + e.what();
+    // The wrap leaves a part without a constraint in place, or says there is none at all.
     if(e.status() == ARAP::Deformation_status::unconstrained_region)
-      message += " (vertex numbers from " + std::to_string(in.rest.size()) +
-                 " up are interior vertices of the tetrahedral mesh)";
+      throw Needs_wrap{"a part of the solid has no fixed or control vertex"};
     throw Tool_error{exit_deform, context + message};
   }
 
@@ -174,10 +199,89 @@ Deformation_result deform_through_volume(const Options& o, Surface_input& in)
   report_weights(o, result);
   const ARAP::Tetrahedralization_report& meshing = report.meshing;
   result.tetrahedralization = Tetrahedralization{meshing.vertices, meshing.cells, meshing.switches, meshing.seconds};
+  result.tetrahedralization->peak_memory_mb = peak_memory_mb();
   notice(o, "TetGen: " + std::to_string(meshing.vertices) + " vertices (" +
               std::to_string(meshing.vertices - in.rest.size()) + " inside), " + std::to_string(meshing.cells) +
               " tetrahedra in " + std::to_string(meshing.seconds) + " s; preprocess " +
               std::to_string(result.preprocess_seconds) + " s (" + result.factorization + ")");
+  return result;
+}
+
+// The surface deformed through the solid of its alpha wrap (ARAP::deform_surface_through_wrap): every
+// mesh vertex is a tetrahedral vertex, the selection applies to them, the wrap's and interior
+// vertices are free.
+template <class EnergyTag>
+Deformation_result deform_through_wrap(const Options& o, Surface_input& in)
+{
+  std::vector<Vertex> roi, controls;
+  std::vector<Point> targets;
+  for(std::size_t i = 0; i < in.status.size(); ++i)
+  {
+    const Vertex v(static_cast<Mesh::size_type>(i));
+    if(in.status[i] == ARAP::IO::Selection_status::roi)
+      roi.push_back(v);
+    else if(in.status[i] == ARAP::IO::Selection_status::control)
+    {
+      controls.push_back(v);
+      targets.push_back(in.target(i));
+    }
+  }
+  Progress_display progress(o.verbosity, o.iterations);
+  const auto np = ARAP::parameters::wrap_alpha(o.wrap_alpha, ARAP::parameters::wrap_offset(o.wrap_offset, volume_parameters(o, progress)));
+  const std::string context = o.mesh + ": --energy " + o.energy + " through the alpha wrap: ";
+  ARAP::Through_wrap_report report;
+  // The mesh is deformed in place only on success; a copy keeps `in` whole if anything throws.
+  Mesh deformed = in.mesh;
+  try
+  {
+    Stdout_to_stderr redirect(o.quiet());
+    report = ARAP::deform_surface_through_wrap<EnergyTag>(deformed, roi, controls, targets, np);
+    progress.finish();
+  }
+  catch(const ARAP::Tetrahedralization_error& e)
+  {
+    throw Tool_error{exit_deform, context + "cannot tetrahedralize the wrap: " + e.what()};
+  }
+  catch(const ARAP::Deformation_error& e)
+  {
+    throw Tool_error{exit_deform, context + "deformation through the volume failed (" + ARAP::to_string(e.status()) +
+                                    "): " + e.what() +
+                                    (e.status() == ARAP::Deformation_status::unconstrained_region
+                                       ? " (vertex numbers are the wrapped solid's; no vertex is fixed or a control)"
+                                       : "")};
+  }
+  catch(const std::invalid_argument& e)
+  {
+    throw Tool_error{exit_input, context + e.what()};
+  }
+  in.mesh = std::move(deformed);
+
+  Deformation_result result;
+  result.run = std::move(report.run);
+  result.preprocess_seconds = report.preprocess_seconds;
+  result.deform_seconds = (std::max)(0.0, report.deform_seconds - report.preprocess_seconds);
+  result.factorization = report.factorization;
+  result.weights = report.weights;
+  report_weights(o, result);
+  const ARAP::Wrap_report& w = report.wrap;
+  Tetrahedralization tet{w.meshing.vertices, w.meshing.cells, w.meshing.switches, w.meshing.seconds};
+  tet.path = "wrap";
+  tet.wrap_alpha = w.alpha;
+  tet.wrap_offset = w.offset;
+  tet.wrap_vertices = w.wrap_vertices;
+  tet.wrap_faces = w.wrap_faces;
+  tet.wrap_seconds = w.wrap_seconds;
+  tet.unconstrained_parts = report.unconstrained_parts;
+  tet.peak_memory_mb = peak_memory_mb();
+  result.tetrahedralization = tet;
+  notice(o, "alpha wrap (alpha " + std::to_string(w.alpha) + ", offset " + std::to_string(w.offset) + "): " +
+              std::to_string(w.wrap_vertices) + " vertices, " + std::to_string(w.wrap_faces) + " faces in " +
+              std::to_string(w.wrap_seconds) + " s; TetGen: " + std::to_string(w.meshing.vertices) + " vertices, " +
+              std::to_string(w.meshing.cells) + " tetrahedra in " + std::to_string(w.meshing.seconds) +
+              " s; preprocess " + std::to_string(result.preprocess_seconds) + " s (" + result.factorization + ")");
+  if(report.unconstrained_parts > 0)
+    notice(o, "note: " + std::to_string(report.unconstrained_parts) +
+                " part(s) of the wrapped solid have no fixed or control vertex and stay in place");
   return result;
 }
 } // namespace
@@ -192,8 +296,21 @@ int run_volume(const Options& o)
     throw Tool_error{exit_deform, "preprocessing failed (empty ROI): the region of interest is empty; insert ROI or "
                                   "control vertices first (" + o.selection + " gives no vertex the status 1 or 2)"};
   Deformation_result result;
-  if(!with_energy(ARAP::Volume_energies(), o.energy,
-                  [&](auto tag) { result = deform_through_volume<decltype(tag)>(o, in); }))
+  if(!with_energy(ARAP::Volume_energies(), o.energy, [&](auto tag) {
+        if(!o.wrap)
+          try
+          {
+            result = deform_through_volume<decltype(tag)>(o, in);
+            return;
+          }
+          catch(const Needs_wrap& n)
+          {
+            notice(o, "TetGen cannot mesh the surface as it is (" + n.why + "): deforming through its alpha wrap");
+          }
+        else
+          notice(o, "--wrap: deforming through the surface's alpha wrap");
+        result = deform_through_wrap<decltype(tag)>(o, in);
+      }))
     throw Tool_error{exit_internal, "energy '" + o.energy + "' is not a volume energy"};
   finish(o, in, result);
   return exit_success;

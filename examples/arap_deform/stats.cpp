@@ -70,6 +70,15 @@ Stats make_stats(const Options& o, const Surface_input& in, const Deformation_re
   s["tets"] = or_null(bool(tet), tet ? tet->tets : 0);
   s["tetgen_switches"] = or_null(bool(tet), tet ? tet->switches : std::string());
   s["tetgen_seconds"] = or_null(bool(tet), tet ? tet->seconds : 0.0);
+  const bool wrapped = tet && tet->path == "wrap";
+  s["volume_path"] = or_null(bool(tet), tet ? tet->path : std::string());
+  s["wrap_alpha"] = or_null(wrapped, wrapped ? tet->wrap_alpha : 0.0);
+  s["wrap_offset"] = or_null(wrapped, wrapped ? tet->wrap_offset : 0.0);
+  s["wrap_vertices"] = or_null(wrapped, wrapped ? tet->wrap_vertices : 0);
+  s["wrap_faces"] = or_null(wrapped, wrapped ? tet->wrap_faces : 0);
+  s["wrap_seconds"] = or_null(wrapped, wrapped ? tet->wrap_seconds : 0.0);
+  s["unconstrained_parts"] = or_null(wrapped, wrapped ? tet->unconstrained_parts : 0);
+  s["meshing_peak_memory_mb"] = or_null(bool(tet), tet ? tet->peak_memory_mb : 0.0);
   s["read_seconds"] = in.read_seconds;
   s["preprocess_seconds"] = r.preprocess_seconds;
   s["deform_seconds"] = r.deform_seconds;

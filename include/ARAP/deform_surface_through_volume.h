@@ -86,6 +86,46 @@ struct Through_volume_report
   Run_report run;
 };
 
+namespace internal {
+// The volume part of deform_surface_through_volume() and deform_surface_through_wrap(): `volume`
+// deformed with `free_vertices` free, `control_vertices` going to `targets` (same order), any other
+// vertex fixed; fills `report` but for `meshing`. \throws Deformation_error, `volume` then unchanged
+// in the caller's eyes (it is the caller's own copy).
+template <class EnergyTag, class Tet_mesh, class PointRange, class NamedParameters>
+void deform_tet_mesh(Tet_mesh& volume, const std::vector<std::size_t>& free_vertices,
+                     const std::vector<std::size_t>& control_vertices, const PointRange& targets,
+                     const NamedParameters& np, Through_volume_report& report)
+{
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  typedef typename Tet_mesh::Point_3 Tet_point;
+  const auto start = std::chrono::steady_clock::now();
+  // The named parameters go to the volume as they are, but for the point map, which is the
+  // tetrahedral mesh's own (the first match in a pack wins).
+  Volume_deformation_3<Tet_mesh, EnergyTag> deformation(volume, np.vertex_point_map(get(tet_vertex_point, volume)));
+  for(std::size_t v : free_vertices)
+    deformation.insert_roi_vertex(v);
+  for(std::size_t v : control_vertices)
+    deformation.insert_control_vertex(v);
+  if(!deformation.preprocess())
+    throw Deformation_error(deformation.last_report());
+  report.preprocess_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  report.factorization = deformation.solver().factorization();
+  report.weights = deformation.solver().weights();
+  auto t = std::begin(targets);
+  for(auto c = control_vertices.begin(); c != control_vertices.end(); ++c, ++t)
+    deformation.set_target_position(*c, Tet_point(CGAL::to_double((*t)[0]), CGAL::to_double((*t)[1]), CGAL::to_double((*t)[2])));
+  const unsigned iterations = choose_parameter(get_parameter(np, CGAL::internal_np::number_of_iterations), 5u);
+  const double tolerance = choose_parameter(get_parameter(np, internal_np::tolerance), 1e-4);
+  deformation.set_record_energy(choose_parameter(get_parameter(np, internal_np::record_energy), true));
+  deformation.set_progress(choose_parameter(get_parameter(np, internal_np::progress), Progress_callback()));
+  if(!deformation.deform(iterations, tolerance))
+    throw Deformation_error(deformation.last_report());
+  report.deform_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  report.run = deformation.last_run();
+}
+} // namespace internal
+
 /// \ingroup PkgARAPRef
 /// \brief Deforms the closed triangle surface `surface` in place as the boundary of its inside.
 ///
@@ -160,33 +200,14 @@ Through_volume_report deform_surface_through_volume(TriangleMesh& surface, const
   Through_volume_report report;
   report.meshing = meshing;
 
-  const auto start = std::chrono::steady_clock::now();
-  // The named parameters go to the volume as they are, but for the point map, which is the
-  // tetrahedral mesh's own (the first match in a pack wins).
-  Volume_deformation_3<Tet_mesh, EnergyTag> deformation(volume, np.vertex_point_map(get(tet_vertex_point, volume)));
+  std::vector<std::size_t> free_vertices, control_vertices;
   for(auto v : roi)
-    deformation.insert_roi_vertex(static_cast<std::size_t>(get(vim, v)));
+    free_vertices.push_back(static_cast<std::size_t>(get(vim, v)));
   for(std::size_t i = meshing.surface_vertices; i < volume.number_of_vertices(); ++i)
-    deformation.insert_roi_vertex(i);
+    free_vertices.push_back(i);
   for(auto v : controls)
-    deformation.insert_control_vertex(static_cast<std::size_t>(get(vim, v)));
-  if(!deformation.preprocess())
-    throw Deformation_error(deformation.last_report());
-  report.preprocess_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  report.factorization = deformation.solver().factorization();
-  report.weights = deformation.solver().weights();
-  auto t = std::begin(targets);
-  for(auto c = std::begin(controls); c != std::end(controls); ++c, ++t)
-    deformation.set_target_position(static_cast<std::size_t>(get(vim, *c)),
-                                    Tet_point(CGAL::to_double((*t)[0]), CGAL::to_double((*t)[1]), CGAL::to_double((*t)[2])));
-  const unsigned iterations = choose_parameter(get_parameter(np, CGAL::internal_np::number_of_iterations), 5u);
-  const double tolerance = choose_parameter(get_parameter(np, internal_np::tolerance), 1e-4);
-  deformation.set_record_energy(choose_parameter(get_parameter(np, internal_np::record_energy), true));
-  deformation.set_progress(choose_parameter(get_parameter(np, internal_np::progress), Progress_callback()));
-  if(!deformation.deform(iterations, tolerance))
-    throw Deformation_error(deformation.last_report());
-  report.deform_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  report.run = deformation.last_run();
+    control_vertices.push_back(static_cast<std::size_t>(get(vim, v)));
+  internal::deform_tet_mesh<EnergyTag>(volume, free_vertices, control_vertices, targets, np, report);
 
   // Nothing can fail from here on: the surface changes only once the deformation has succeeded.
   auto write_back = [&](auto v) {

@@ -38,6 +38,8 @@
 #include <cstddef>
 #include <iomanip>
 #include <limits>
+#include <map>
+#include <array>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -304,7 +306,16 @@ struct Epick_point_map
 /// (`Tetrahedralization_error::reason()` says which); `out` is then unchanged.
 template <class TriangleMesh, class Point, class NamedParameters = CGAL::parameters::Default_named_parameters>
 Tetrahedralization_report tetrahedralize(const TriangleMesh& surface, Tetrahedral_mesh_3<Point>& out,
-                                         const NamedParameters& np = CGAL::parameters::default_values())
+                                         const NamedParameters& np = CGAL::parameters::default_values());
+
+namespace internal {
+// tetrahedralize(), with `added` (x, y, z triples, strictly inside the surface) inserted as vertices
+// by TetGen's -i: `added_index[k]` is the tetrahedral vertex at added point k, or -1 if TetGen did
+// not insert it (it fell on another vertex, or outside).
+template <class TriangleMesh, class Point, class NamedParameters>
+Tetrahedralization_report tetrahedralize_with_points(const TriangleMesh& surface, Tetrahedral_mesh_3<Point>& out,
+                                                     const NamedParameters& np, const std::vector<double>& added,
+                                                     std::vector<std::ptrdiff_t>& added_index)
 {
   using CGAL::parameters::choose_parameter;
   using CGAL::parameters::get_parameter;
@@ -450,6 +461,16 @@ Tetrahedralization_report tetrahedralize(const TriangleMesh& surface, Tetrahedra
       facet.polygonlist[0].vertexlist[k++] = static_cast<int>(get(vim, target(h, surface)));
   }
 
+  tetgenio addin;
+  if(!added.empty())
+  {
+    addin.firstnumber = 0;
+    addin.numberofpoints = static_cast<int>(added.size() / 3);
+    addin.pointlist = new REAL[added.size()];
+    std::copy(added.begin(), added.end(), addin.pointlist);
+    // After the check: 'i' is refused from a user, as it reads a file in TetGen's program.
+    switches.insert(switches.begin() + 1, 'i');
+  }
   tetgenbehavior behavior;
   std::vector<char> buffer(switches.begin(), switches.end());
   buffer.push_back('\0');
@@ -461,7 +482,7 @@ Tetrahedralization_report tetrahedralize(const TriangleMesh& surface, Tetrahedra
     if(!behavior.plc)
       throw Error(Error::tetgen_failed, "tetrahedralize: the switches \"" + switches +
                                           "\" do not mesh a surface; they must include 'p'");
-    ::tetrahedralize(&behavior, &in, &result);
+    ::tetrahedralize(&behavior, &in, &result, added.empty() ? nullptr : &addin);
   }
   catch(int code)
   {
@@ -510,10 +531,39 @@ Tetrahedralization_report tetrahedralize(const TriangleMesh& surface, Tetrahedra
                                             " is in no tetrahedron (TetGen merged it with another at the same position); merge "
                                             "duplicate points first (e.g. through a polygon soup and "
                                             "CGAL::Polygon_mesh_processing::merge_duplicate_points_in_polygon_soup)");
+  // TetGen numbers the inserted points among its Steiner points: found back by their coordinates,
+  // which it copies unchanged. A point is inserted only if a tetrahedron uses it.
+  added_index.assign(added.size() / 3, -1);
+  if(!added.empty())
+  {
+    std::vector<char> in_cell(mesh.number_of_vertices(), 0);
+    for(const auto& cell : mesh.cells())
+      for(std::size_t v : cell)
+        in_cell[v] = 1;
+    std::map<std::array<double, 3>, std::size_t> at;
+    for(std::size_t v = n; v < mesh.number_of_vertices(); ++v)
+      if(in_cell[v])
+        at.emplace(std::array<double, 3>{result.pointlist[3 * v], result.pointlist[3 * v + 1], result.pointlist[3 * v + 2]}, v);
+    for(std::size_t k = 0; k < added_index.size(); ++k)
+    {
+      const auto found = at.find(std::array<double, 3>{added[3 * k], added[3 * k + 1], added[3 * k + 2]});
+      if(found != at.end())
+        added_index[k] = static_cast<std::ptrdiff_t>(found->second);
+    }
+  }
   report.vertices = mesh.number_of_vertices();
   report.cells = mesh.number_of_cells();
   out = std::move(mesh);
   return report;
+}
+} // namespace internal
+
+template <class TriangleMesh, class Point, class NamedParameters>
+Tetrahedralization_report tetrahedralize(const TriangleMesh& surface, Tetrahedral_mesh_3<Point>& out,
+                                         const NamedParameters& np)
+{
+  std::vector<std::ptrdiff_t> none;
+  return internal::tetrahedralize_with_points(surface, out, np, std::vector<double>(), none);
 }
 
 } // namespace ARAP

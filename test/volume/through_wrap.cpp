@@ -1,0 +1,254 @@
+// Copyright (c) 2026 The ARAP project.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+
+// ARAP::deform_surface_through_wrap on surfaces ARAP::tetrahedralize refuses: an open disk, two
+// overlapping spheres, a box of quads, two tetrahedra touching at a vertex. Every input vertex must
+// be a tetrahedral vertex, so controls land exactly on target and fixed vertices stay exactly put.
+#include "volume/volume_support.h"
+
+#include <ARAP/deform_surface_through_wrap.h>
+
+#include <CGAL/boost/graph/generators.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+using namespace arap_tet_test;
+
+namespace {
+
+typedef Surface::Vertex_index V;
+
+struct Wrap_problem
+{
+  Surface surface;
+  std::vector<V> roi, controls;
+  std::vector<Point> targets;
+};
+
+// The vertices with x below `fix_below` fixed, above `move_above` controls lifted by `lift` in z,
+// the others free.
+Wrap_problem roles(Surface s, double fix_below, double move_above, double lift)
+{
+  Wrap_problem p;
+  p.surface = std::move(s);
+  for(V v : vertices(p.surface))
+  {
+    const Point& q = p.surface.point(v);
+    if(q.x() < fix_below)
+      continue;
+    p.roi.push_back(v);
+    if(q.x() > move_above)
+    {
+      p.controls.push_back(v);
+      p.targets.push_back(Point(q.x(), q.y(), q.z() + lift));
+    }
+  }
+  return p;
+}
+
+template <class Tag = ARAP::Tet_elements_tag>
+ARAP::Through_wrap_report deform_and_check(Wrap_problem& p)
+{
+  const Surface rest = p.surface;
+  const ARAP::Through_wrap_report r = ARAP::deform_surface_through_wrap<Tag>(
+    p.surface, p.roi, p.controls, p.targets, ARAP::parameters::tolerance(0.0, CGAL::parameters::number_of_iterations(15u)));
+  EXPECT_EQ(num_vertices(p.surface), num_vertices(rest));
+  EXPECT_EQ(num_faces(p.surface), num_faces(rest));
+  for(std::size_t k = 0; k < p.controls.size(); ++k)
+    EXPECT_EQ(p.surface.point(p.controls[k]), p.targets[k]) << "control " << std::size_t(p.controls[k]);
+  // 0 fixed, 1 free, 2 control
+  std::vector<char> free(num_vertices(rest), 0);
+  for(V v : p.roi)
+    free[std::size_t(v)] = 1;
+  for(V v : p.controls)
+    free[std::size_t(v)] = 2;
+  std::size_t moved = 0;
+  for(V v : vertices(rest))
+  {
+    const Point& q = p.surface.point(v);
+    EXPECT_TRUE(std::isfinite(q.x()) && std::isfinite(q.y()) && std::isfinite(q.z()));
+    if(!free[std::size_t(v)])
+      EXPECT_EQ(q, rest.point(v)) << "fixed vertex " << std::size_t(v) << " moved";
+    else if(free[std::size_t(v)] == 1 && CGAL::squared_distance(q, rest.point(v)) > 1e-12)
+      ++moved;
+  }
+  EXPECT_GT(moved, 0u) << "no free vertex followed the controls";
+  // The plain local-global iteration never raises the energy (up to rounding).
+  const std::vector<double>& e = r.run.energy_trace;
+  EXPECT_FALSE(e.empty());
+  for(std::size_t k = 1; k < e.size(); ++k)
+    EXPECT_LE(e[k], e[k - 1] * (1 + 1e-9)) << "round " << k;
+  EXPECT_GT(r.wrap.wrap_faces, 0u);
+  EXPECT_GE(r.meshing.vertices, r.wrap.wrap_vertices + num_vertices(rest) / 2);
+  return r;
+}
+
+Surface open_disk()
+{
+  Surface s;
+  const int n = 9;
+  std::vector<V> grid;
+  for(int j = 0; j < n; ++j)
+    for(int i = 0; i < n; ++i)
+    {
+      const double x = -1 + 2.0 * i / (n - 1), y = -1 + 2.0 * j / (n - 1);
+      grid.push_back(s.add_vertex(Point(x, y, 0.05 * (x * x + y * y))));
+    }
+  for(int j = 0; j + 1 < n; ++j)
+    for(int i = 0; i + 1 < n; ++i)
+    {
+      s.add_face(grid[std::size_t(j * n + i)], grid[std::size_t(j * n + i + 1)], grid[std::size_t((j + 1) * n + i + 1)]);
+      s.add_face(grid[std::size_t(j * n + i)], grid[std::size_t((j + 1) * n + i + 1)], grid[std::size_t((j + 1) * n + i)]);
+    }
+  return s;
+}
+
+Surface sphere(const Point& center, double radius)
+{
+  Surface s;
+  CGAL::make_icosahedron(s, center, radius);
+  return s;
+}
+
+} // namespace
+
+TEST(Through_wrap, tetrahedralize_refuses_the_test_surfaces)
+{
+  Tet_mesh mesh;
+  EXPECT_THROW(ARAP::tetrahedralize(open_disk(), mesh), ARAP::Tetrahedralization_error);
+}
+
+TEST(Through_wrap, open_disk)
+{
+  Wrap_problem p = roles(open_disk(), -0.7, 0.7, 0.3);
+  const ARAP::Through_wrap_report r = deform_and_check(p);
+  EXPECT_EQ(r.unconstrained_parts, 0u);
+  // The documented defaults: alpha the bounding box diagonal over 20, the offset alpha over 30.
+  const double diagonal = std::sqrt(4.0 + 4.0 + 0.1 * 0.1);
+  EXPECT_NEAR(r.wrap.alpha, diagonal / 20, 1e-12);
+  EXPECT_NEAR(r.wrap.offset, r.wrap.alpha / 30, 1e-12);
+}
+
+TEST(Through_wrap, open_disk_spokes_and_rims)
+{
+  Wrap_problem p = roles(open_disk(), -0.7, 0.7, 0.2);
+  deform_and_check<ARAP::Tet_spokes_and_rims_tag>(p);
+}
+
+TEST(Through_wrap, two_overlapping_spheres)
+{
+  Surface s = sphere(Point(0, 0, 0), 1);
+  Surface other = sphere(Point(1.2, 0, 0), 1);
+  CGAL::copy_face_graph(other, s);
+  Tet_mesh mesh;
+  try
+  {
+    ARAP::tetrahedralize(s, mesh);
+    ADD_FAILURE() << "tetrahedralize meshed two overlapping spheres";
+  }
+  catch(const ARAP::Tetrahedralization_error& e)
+  {
+    EXPECT_EQ(e.reason(), ARAP::Tetrahedralization_error::self_intersecting);
+  }
+  Wrap_problem p = roles(std::move(s), -0.5, 1.8, 0.3);
+  ASSERT_FALSE(p.controls.empty());
+  deform_and_check(p);
+}
+
+TEST(Through_wrap, quad_box)
+{
+  Surface box;
+  CGAL::make_hexahedron(Point(0, 0, 0), Point(3, 0, 0), Point(3, 1, 0), Point(0, 1, 0), Point(0, 1, 1), Point(0, 0, 1),
+                        Point(3, 0, 1), Point(3, 1, 1), box);
+  Tet_mesh mesh;
+  try
+  {
+    ARAP::tetrahedralize(box, mesh);
+    ADD_FAILURE() << "tetrahedralize meshed quads";
+  }
+  catch(const ARAP::Tetrahedralization_error& e)
+  {
+    EXPECT_EQ(e.reason(), ARAP::Tetrahedralization_error::not_triangle_mesh);
+  }
+  Wrap_problem p = roles(std::move(box), 0.5, 2.5, 0.5);
+  deform_and_check(p);
+}
+
+TEST(Through_wrap, tetrahedra_touching_at_a_vertex)
+{
+  // A bow tie: two tetrahedra whose apexes are two vertices at one position, which share a
+  // tetrahedral vertex.
+  Surface s;
+  CGAL::make_tetrahedron(Point(0, 0, 0), Point(1, 0, 0), Point(0, 1, 0), Point(0.3, 0.3, 1), s);
+  Surface other;
+  CGAL::make_tetrahedron(Point(0.3, 0.3, 1), Point(1, 0, 2), Point(0, 1, 2), Point(0, 0, 2), other);
+  CGAL::copy_face_graph(other, s);
+  Tet_mesh volume;
+  std::vector<std::size_t> vertex_of;
+  ARAP::wrap_and_tetrahedralize(s, volume, vertex_of);
+  ASSERT_EQ(vertex_of.size(), 8u);
+  std::size_t shared = 0;
+  for(std::size_t i = 0; i < 8; ++i)
+  {
+    EXPECT_EQ(volume.point(vertex_of[i]), s.point(V(static_cast<Surface::size_type>(i))));
+    for(std::size_t j = i + 1; j < 8; ++j)
+      shared += vertex_of[i] == vertex_of[j] ? 1 : 0;
+  }
+  EXPECT_EQ(shared, 1u);
+  // The lower base fixed, the upper base moved, the apexes free.
+  Wrap_problem p;
+  p.surface = std::move(s);
+  for(V v : vertices(p.surface))
+    if(p.surface.point(v).z() > 1.5)
+    {
+      p.controls.push_back(v);
+      p.targets.push_back(Point(p.surface.point(v).x() + 0.3, p.surface.point(v).y(), p.surface.point(v).z()));
+    }
+    else if(p.surface.point(v).z() > 0.5)
+      p.roi.push_back(v);
+  for(V v : p.controls)
+    p.roi.push_back(v);
+  deform_and_check(p);
+}
+
+TEST(Through_wrap, part_without_constraint_stays)
+{
+  Surface s = sphere(Point(0, 0, 0), 1);
+  CGAL::copy_face_graph(sphere(Point(5, 0, 0), 1), s);
+  Wrap_problem p;
+  p.surface = s;
+  for(V v : vertices(s))
+  {
+    const Point& q = s.point(v);
+    if(q.x() > -0.5) // the far sphere is free: nothing holds it
+      p.roi.push_back(v);
+    if(q.x() > 0.9 && q.x() < 3)
+    {
+      p.controls.push_back(v);
+      p.targets.push_back(Point(q.x() + 0.2, q.y(), q.z()));
+    }
+  }
+  const ARAP::Through_wrap_report r = ARAP::deform_surface_through_wrap<ARAP::Tet_elements_tag>(
+    p.surface, p.roi, p.controls, p.targets, CGAL::parameters::number_of_iterations(5));
+  EXPECT_EQ(r.unconstrained_parts, 1u);
+  for(V v : vertices(s))
+    if(s.point(v).x() > 3)
+      EXPECT_EQ(p.surface.point(v), s.point(v));
+  for(std::size_t k = 0; k < p.controls.size(); ++k)
+    EXPECT_EQ(p.surface.point(p.controls[k]), p.targets[k]);
+}
+
+TEST(Through_wrap, bad_parameters)
+{
+  Wrap_problem p = roles(open_disk(), -0.7, 0.7, 0.3);
+  const Surface rest = p.surface;
+  EXPECT_THROW(ARAP::deform_surface_through_wrap(p.surface, p.roi, p.controls, p.targets, ARAP::parameters::wrap_alpha(-1)),
+               std::invalid_argument);
+  std::vector<Point> short_targets(p.targets.begin(), p.targets.end() - 1);
+  EXPECT_THROW(ARAP::deform_surface_through_wrap(p.surface, p.roi, p.controls, short_targets), std::invalid_argument);
+  for(V v : vertices(rest))
+    EXPECT_EQ(p.surface.point(v), rest.point(v));
+}
