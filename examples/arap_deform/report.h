@@ -34,6 +34,7 @@ struct Tetrahedralization
   std::size_t wrap_faces = 0;
   double wrap_seconds = 0;
   std::size_t unconstrained_parts = 0; // parts of the wrapped solid left in place
+  std::size_t embedded_vertices = 0;   // mesh vertices TetGen did not insert, embedded in a tetrahedron
   double peak_memory_mb = 0;           // the process's peak resident memory after meshing
 };
 

@@ -272,6 +272,7 @@ Deformation_result deform_through_wrap(const Options& o, Surface_input& in)
   tet.wrap_faces = w.wrap_faces;
   tet.wrap_seconds = w.wrap_seconds;
   tet.unconstrained_parts = report.unconstrained_parts;
+  tet.embedded_vertices = w.embedded.size();
   tet.peak_memory_mb = peak_memory_mb();
   result.tetrahedralization = tet;
   notice(o, "alpha wrap (alpha " + std::to_string(w.alpha) + ", offset " + std::to_string(w.offset) + "): " +
@@ -279,6 +280,9 @@ Deformation_result deform_through_wrap(const Options& o, Surface_input& in)
               std::to_string(w.wrap_seconds) + " s; TetGen: " + std::to_string(w.meshing.vertices) + " vertices, " +
               std::to_string(w.meshing.cells) + " tetrahedra in " + std::to_string(w.meshing.seconds) +
               " s; preprocess " + std::to_string(result.preprocess_seconds) + " s (" + result.factorization + ")");
+  if(!w.embedded.empty())
+    notice(o, "note: TetGen did not insert " + std::to_string(w.embedded.size()) +
+                " mesh vertices (too close to others for it); they follow their tetrahedra");
   if(report.unconstrained_parts > 0)
     notice(o, "note: " + std::to_string(report.unconstrained_parts) +
                 " part(s) of the wrapped solid have no fixed or control vertex and stay in place");

@@ -78,6 +78,7 @@ Stats make_stats(const Options& o, const Surface_input& in, const Deformation_re
   s["wrap_faces"] = or_null(wrapped, wrapped ? tet->wrap_faces : 0);
   s["wrap_seconds"] = or_null(wrapped, wrapped ? tet->wrap_seconds : 0.0);
   s["unconstrained_parts"] = or_null(wrapped, wrapped ? tet->unconstrained_parts : 0);
+  s["wrap_embedded_vertices"] = or_null(wrapped, wrapped ? tet->embedded_vertices : 0);
   s["meshing_peak_memory_mb"] = or_null(bool(tet), tet ? tet->peak_memory_mb : 0.0);
   s["read_seconds"] = in.read_seconds;
   s["preprocess_seconds"] = r.preprocess_seconds;

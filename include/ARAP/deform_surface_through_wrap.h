@@ -7,7 +7,7 @@
 /// \file deform_surface_through_wrap.h
 /// \brief Any surface (open, self-intersecting, in several parts, with polygon faces) deformed through
 /// the solid its alpha wrap encloses: CGAL's 3D alpha wrapping gives a closed surface around it, TetGen
-/// meshes that surface's inside with the input's vertices inserted as tetrahedral vertices. Needs
+/// meshes that surface's inside with the input's vertices as tetrahedral vertices. Needs
 /// TetGen (link `ARAP::TetGen_support`).
 
 #include <ARAP/deform_surface_through_volume.h>
@@ -80,6 +80,14 @@ ARAP_NAMED_PARAMETER(wrap_offset, double)
 
 } // namespace parameters
 
+/// \brief An input vertex TetGen did not insert, as a combination of the tetrahedron that contains it.
+struct Wrap_embedding
+{
+  std::size_t input_vertex = 0;          ///< the vertex index in the input surface
+  std::array<std::size_t, 4> tet{};      ///< the containing tetrahedron's vertices
+  std::array<double, 4> weights{};       ///< its barycentric coordinates there (sum 1)
+};
+
 /// \brief What `wrap_and_tetrahedralize()` did: the wrap and the tetrahedral mesh of its inside.
 struct Wrap_report
 {
@@ -89,6 +97,9 @@ struct Wrap_report
   std::size_t wrap_faces = 0;      ///< triangles of the wrap
   double wrap_seconds = 0;         ///< wall time of the alpha wrap
   Tetrahedralization_report meshing; ///< TetGen's run on the wrap, with the input's vertices inserted
+  /// the input vertices TetGen did not keep (closer to another vertex than it resolves), embedded
+  /// instead; their `vertex_of` is `std::size_t(-1)`
+  std::vector<Wrap_embedding> embedded;
 };
 
 /// \ingroup PkgARAPRef
@@ -98,10 +109,13 @@ struct Wrap_report
 /// For a surface `tetrahedralize()` refuses (open, self-intersecting, in several parts, with polygon
 /// faces, non-manifold): `CGAL::alpha_wrap_3()` wraps its faces (polygons split into fans of triangles)
 /// into a closed, manifold surface free of self-intersections at distance `offset` outside it; TetGen
-/// meshes the wrap's inside with the input's distinct positions inserted (TetGen `-i`). Inserted
-/// points keep their coordinates exactly, so nothing is interpolated: vertex `v` of `surface` is
+/// meshes the wrap's inside with the input's distinct positions as extra input points (on no facet,
+/// so inside the solid). TetGen copies their coordinates exactly, so nothing is interpolated: vertex `v` of `surface` is
 /// tetrahedral vertex `vertex_of[get(vertex_index_map, v)]`, at the same position. Vertices at the
-/// same position share a tetrahedral vertex.
+/// same position share a tetrahedral vertex. A point TetGen does not keep (merged with a vertex
+/// closer than its tolerance) is embedded instead, by
+/// their barycentric coordinates in the tetrahedron that contains them (`Wrap_report::embedded`,
+/// `vertex_of` `std::size_t(-1)`).
 ///
 /// \tparam PolygonMesh a model of CGAL's `FaceListGraph` and `VertexListGraph`, e.g. `CGAL::Surface_mesh`.
 /// \tparam Point the tetrahedral mesh's point type, constructible from three `double`s.
@@ -115,7 +129,7 @@ struct Wrap_report
 /// `tetrahedralize()`, applied to the wrap).
 /// \return the alpha and offset used, the wrap's size and time, TetGen's report.
 /// \throws Tetrahedralization_error with reason `too_small` (no face), `non_finite`, `invalid_switches`,
-/// `tetgen_failed`, or `surface_changed` if TetGen could not insert an input vertex (it names it);
+/// `tetgen_failed`, or `surface_changed` if an input vertex is in no tetrahedron (it names it);
 /// std::invalid_argument for a negative or non-finite alpha or offset.
 template <class PolygonMesh, class Point, class NamedParameters = CGAL::parameters::Default_named_parameters>
 Wrap_report wrap_and_tetrahedralize(const PolygonMesh& surface, Tetrahedral_mesh_3<Point>& out,
@@ -137,7 +151,7 @@ Wrap_report wrap_and_tetrahedralize(const PolygonMesh& surface, Tetrahedral_mesh
                                     std::to_string(faces(surface).size()) + " faces; there is nothing to wrap");
 
   std::vector<Epick_point> points(n);
-  double lo[3], hi[3];
+  double lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0};
   bool first = true;
   for(auto v : vertices(surface))
   {
@@ -212,12 +226,46 @@ Wrap_report wrap_and_tetrahedralize(const PolygonMesh& surface, Tetrahedral_mesh
   std::vector<std::size_t> result(n);
   for(std::size_t i = 0; i < n; ++i)
   {
-    if(added_index[position_of[i]] < 0)
-      throw Error(Error::surface_changed,
-                  "wrap_and_tetrahedralize: TetGen did not insert surface vertex " + std::to_string(i) +
-                    " into the wrap's tetrahedral mesh (it is too close to another vertex for TetGen's tolerance "
-                    "-T, 1e-8 times the bounding box); merge near-duplicate vertices or pass a larger --wrap-offset");
-    result[i] = static_cast<std::size_t>(added_index[position_of[i]]);
+    if(added_index[position_of[i]] >= 0)
+    {
+      result[i] = static_cast<std::size_t>(added_index[position_of[i]]);
+      continue;
+    }
+    // A point TetGen did not keep (merged with another closer than its tolerance): embedded in the
+    // tetrahedron containing it, by exact orientation tests.
+    result[i] = std::size_t(-1);
+    Wrap_embedding e;
+    e.input_vertex = i;
+    auto tp = [&](std::size_t v) {
+      const Point& q = mesh.point(v);
+      return Epick_point(CGAL::to_double(q[0]), CGAL::to_double(q[1]), CGAL::to_double(q[2]));
+    };
+    const Epick_point& q = points[i];
+    auto volume6 = [](const Epick_point& a, const Epick_point& b, const Epick_point& c, const Epick_point& d) {
+      return CGAL::determinant(b.x() - a.x(), b.y() - a.y(), b.z() - a.z(), c.x() - a.x(), c.y() - a.y(), c.z() - a.z(),
+                               d.x() - a.x(), d.y() - a.y(), d.z() - a.z());
+    };
+    bool found = false;
+    for(const auto& cell : mesh.cells())
+    {
+      const Epick_point a = tp(cell[0]), b = tp(cell[1]), c = tp(cell[2]), d = tp(cell[3]);
+      const CGAL::Orientation o = CGAL::orientation(a, b, c, d);
+      if(o == CGAL::COPLANAR)
+        continue;
+      if(CGAL::orientation(q, b, c, d) == -o || CGAL::orientation(a, q, c, d) == -o ||
+         CGAL::orientation(a, b, q, d) == -o || CGAL::orientation(a, b, c, q) == -o)
+        continue;
+      const double whole = volume6(a, b, c, d);
+      e.tet = cell;
+      e.weights = {volume6(q, b, c, d) / whole, volume6(a, q, c, d) / whole, volume6(a, b, q, d) / whole,
+                   volume6(a, b, c, q) / whole};
+      found = true;
+      break;
+    }
+    if(!found)
+      throw Error(Error::surface_changed, "wrap_and_tetrahedralize: surface vertex " + std::to_string(i) +
+                                            " is in no tetrahedron of the wrap's mesh; pass a larger wrap offset");
+    report.embedded.push_back(e);
   }
   out = std::move(mesh);
   vertex_of = std::move(result);
@@ -240,7 +288,9 @@ struct Through_wrap_report : Through_volume_report
 /// `wrap_and_tetrahedralize()` makes a tetrahedral mesh of which every vertex of `surface` is a
 /// vertex; the volume energy `EnergyTag` deforms it; the surface's vertices take their tetrahedral
 /// vertices' positions, its faces and vertex order unchanged. Controls therefore land exactly on
-/// their targets and fixed vertices stay exactly in place.
+/// their targets and fixed vertices stay exactly in place. The few vertices TetGen declines to insert
+/// (`Wrap_report::embedded`) keep that guarantee too (a control is put on its target, a fixed vertex
+/// left in place, but neither then holds the solid); a free one follows its tetrahedron linearly.
 ///
 /// Roles as in `deform_surface_through_volume()`: a vertex of `roi` is free, of `controls` goes to its
 /// target, any other vertex of `surface` is fixed; the wrap's vertices and TetGen's Steiner points
@@ -297,17 +347,24 @@ Through_wrap_report deform_surface_through_wrap(PolygonMesh& surface, const Vert
     listed[static_cast<std::size_t>(get(vim, v))] = 1;
   for(auto v : controls)
     listed[static_cast<std::size_t>(get(vim, v))] = 1;
+  const std::size_t none = std::size_t(-1);
   for(auto v : vertices(surface))
-    if(!listed[static_cast<std::size_t>(get(vim, v))])
+    if(!listed[static_cast<std::size_t>(get(vim, v))] && vertex_of[static_cast<std::size_t>(get(vim, v))] != none)
       role[vertex_of[static_cast<std::size_t>(get(vim, v))]] = 1;
   std::vector<std::size_t> control_vertices;
   std::vector<Tet_point> control_targets;
   std::map<std::size_t, std::size_t> control_at;
+  std::map<std::size_t, Tet_point> embedded_target; // the controls TetGen did not insert
   auto t = std::begin(targets);
   for(auto c = std::begin(controls); c != std::end(controls); ++c, ++t)
   {
     const std::size_t tv = vertex_of[static_cast<std::size_t>(get(vim, *c))];
     const Tet_point target(CGAL::to_double((*t)[0]), CGAL::to_double((*t)[1]), CGAL::to_double((*t)[2]));
+    if(tv == none)
+    {
+      embedded_target[static_cast<std::size_t>(get(vim, *c))] = target;
+      continue;
+    }
     const auto seen = control_at.emplace(tv, control_vertices.size());
     if(!seen.second)
     {
@@ -354,10 +411,36 @@ Through_wrap_report deform_surface_through_wrap(PolygonMesh& surface, const Vert
   internal::deform_tet_mesh<EnergyTag>(volume, free_vertices, control_vertices, control_targets, np, report);
 
   // Nothing can fail from here on: the surface changes only once the deformation has succeeded.
+  // An embedded vertex: a control goes to its target, a fixed one stays, a free one follows its
+  // tetrahedron.
+  std::vector<const Wrap_embedding*> embedding_of(vertex_of.size(), nullptr);
+  for(const Wrap_embedding& e : report.wrap.embedded)
+    embedding_of[e.input_vertex] = &e;
+  std::vector<char> in_roi(vertex_of.size(), 0);
+  for(auto v : roi)
+    in_roi[static_cast<std::size_t>(get(vim, v))] = 1;
   for(auto v : vertices(surface))
   {
-    const Tet_point& p = volume.point(vertex_of[static_cast<std::size_t>(get(vim, v))]);
-    put(vpm, v, Surface_point(p.x(), p.y(), p.z()));
+    const std::size_t i = static_cast<std::size_t>(get(vim, v));
+    if(vertex_of[i] != none)
+    {
+      const Tet_point& p = volume.point(vertex_of[i]);
+      put(vpm, v, Surface_point(p.x(), p.y(), p.z()));
+    }
+    else if(embedded_target.count(i))
+    {
+      const Tet_point& p = embedded_target[i];
+      put(vpm, v, Surface_point(p.x(), p.y(), p.z()));
+    }
+    else if(in_roi[i])
+    {
+      const Wrap_embedding& e = *embedding_of[i];
+      double c[3] = {0, 0, 0};
+      for(std::size_t k = 0; k < 4; ++k)
+        for(int j = 0; j < 3; ++j)
+          c[j] += e.weights[k] * CGAL::to_double(volume.point(e.tet[k])[j]);
+      put(vpm, v, Surface_point(c[0], c[1], c[2]));
+    }
   }
   return report;
 }

@@ -309,9 +309,11 @@ Tetrahedralization_report tetrahedralize(const TriangleMesh& surface, Tetrahedra
                                          const NamedParameters& np = CGAL::parameters::default_values());
 
 namespace internal {
-// tetrahedralize(), with `added` (x, y, z triples, strictly inside the surface) inserted as vertices
-// by TetGen's -i: `added_index[k]` is the tetrahedral vertex at added point k, or -1 if TetGen did
-// not insert it (it fell on another vertex, or outside).
+// tetrahedralize(), with `added` (x, y, z triples, strictly inside the surface) as vertices too:
+// `added_index[k]` is the tetrahedral vertex at added point k, or -1 if TetGen did not keep it (it
+// merged it with another vertex, or it fell outside). They are input points on no facet, which
+// TetGen's Delaunay step inserts with the surface's: its -i switch (insertion after meshing)
+// crashes TetGen 1.5 in point location (seen on the wrap of a box of quads).
 template <class TriangleMesh, class Point, class NamedParameters>
 Tetrahedralization_report tetrahedralize_with_points(const TriangleMesh& surface, Tetrahedral_mesh_3<Point>& out,
                                                      const NamedParameters& np, const std::vector<double>& added,
@@ -441,9 +443,10 @@ Tetrahedralization_report tetrahedralize_with_points(const TriangleMesh& surface
 
   tetgenio in, result;
   in.firstnumber = 0;
-  in.numberofpoints = static_cast<int>(n);
-  in.pointlist = new REAL[3 * n];
+  in.numberofpoints = static_cast<int>(n + added.size() / 3);
+  in.pointlist = new REAL[3 * n + added.size()];
   std::copy(coordinates.begin(), coordinates.end(), in.pointlist);
+  std::copy(added.begin(), added.end(), in.pointlist + 3 * n);
   in.numberoffacets = static_cast<int>(faces(surface).size());
   in.facetlist = new tetgenio::facet[std::size_t(in.numberoffacets)];
   int f_index = 0;
@@ -461,16 +464,6 @@ Tetrahedralization_report tetrahedralize_with_points(const TriangleMesh& surface
       facet.polygonlist[0].vertexlist[k++] = static_cast<int>(get(vim, target(h, surface)));
   }
 
-  tetgenio addin;
-  if(!added.empty())
-  {
-    addin.firstnumber = 0;
-    addin.numberofpoints = static_cast<int>(added.size() / 3);
-    addin.pointlist = new REAL[added.size()];
-    std::copy(added.begin(), added.end(), addin.pointlist);
-    // After the check: 'i' is refused from a user, as it reads a file in TetGen's program.
-    switches.insert(switches.begin() + 1, 'i');
-  }
   tetgenbehavior behavior;
   std::vector<char> buffer(switches.begin(), switches.end());
   buffer.push_back('\0');
@@ -482,7 +475,7 @@ Tetrahedralization_report tetrahedralize_with_points(const TriangleMesh& surface
     if(!behavior.plc)
       throw Error(Error::tetgen_failed, "tetrahedralize: the switches \"" + switches +
                                           "\" do not mesh a surface; they must include 'p'");
-    ::tetrahedralize(&behavior, &in, &result, added.empty() ? nullptr : &addin);
+    ::tetrahedralize(&behavior, &in, &result);
   }
   catch(int code)
   {
@@ -531,8 +524,9 @@ Tetrahedralization_report tetrahedralize_with_points(const TriangleMesh& surface
                                             " is in no tetrahedron (TetGen merged it with another at the same position); merge "
                                             "duplicate points first (e.g. through a polygon soup and "
                                             "CGAL::Polygon_mesh_processing::merge_duplicate_points_in_polygon_soup)");
-  // TetGen numbers the inserted points among its Steiner points: found back by their coordinates,
-  // which it copies unchanged. A point is inserted only if a tetrahedron uses it.
+  // With 'J' TetGen keeps the input points at their indices; found back by their coordinates all the
+  // same, which it copies unchanged, so that other switches cannot mislead. A point counts only if a
+  // tetrahedron uses it.
   added_index.assign(added.size() / 3, -1);
   if(!added.empty())
   {

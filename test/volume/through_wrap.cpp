@@ -193,6 +193,7 @@ TEST(Through_wrap, tetrahedra_touching_at_a_vertex)
   std::size_t shared = 0;
   for(std::size_t i = 0; i < 8; ++i)
   {
+    ASSERT_NE(vertex_of[i], std::size_t(-1)) << "TetGen declined vertex " << i;
     EXPECT_EQ(volume.point(vertex_of[i]), s.point(V(static_cast<Surface::size_type>(i))));
     for(std::size_t j = i + 1; j < 8; ++j)
       shared += vertex_of[i] == vertex_of[j] ? 1 : 0;
@@ -235,8 +236,10 @@ TEST(Through_wrap, part_without_constraint_stays)
     p.surface, p.roi, p.controls, p.targets, CGAL::parameters::number_of_iterations(5));
   EXPECT_EQ(r.unconstrained_parts, 1u);
   for(V v : vertices(s))
+  {
     if(s.point(v).x() > 3)
       EXPECT_EQ(p.surface.point(v), s.point(v));
+  }
   for(std::size_t k = 0; k < p.controls.size(); ++k)
     EXPECT_EQ(p.surface.point(p.controls[k]), p.targets[k]);
 }
