@@ -16,14 +16,20 @@ import json, math, os, subprocess, sys, tempfile, time
 
 
 def read_off(path):
-    tokens = []
+    """The vertex positions of an OFF file (COFF and NOFF too: the first three numbers of each vertex line)."""
+    lines = []
     with open(path, errors="replace") as f:
         for line in f:
-            tokens += line.split("#")[0].split()
-    k = 1 if tokens and tokens[0].endswith("OFF") else 0
-    n = int(tokens[k])
-    k += 3
-    return [tuple(float(t) for t in tokens[k + 3 * i:k + 3 * i + 3]) for i in range(n)]
+            line = line.split("#")[0].split()
+            if line:
+                lines.append(line)
+    k = 0
+    if lines[0][0].endswith("OFF"):
+        lines[0] = lines[0][1:]
+        if not lines[0]:
+            k = 1
+    n = int(lines[k][0])
+    return [tuple(float(t) for t in lines[k + 1 + i][:3]) for i in range(n)]
 
 
 def selection(points):

@@ -65,17 +65,23 @@ ARAP::Through_wrap_report deform_and_check(Wrap_problem& p)
     free[std::size_t(v)] = 1;
   for(V v : p.controls)
     free[std::size_t(v)] = 2;
-  std::size_t moved = 0;
+  std::size_t moved = 0, free_count = 0;
   for(V v : vertices(rest))
   {
     const Point& q = p.surface.point(v);
     EXPECT_TRUE(std::isfinite(q.x()) && std::isfinite(q.y()) && std::isfinite(q.z()));
     if(!free[std::size_t(v)])
       EXPECT_EQ(q, rest.point(v)) << "fixed vertex " << std::size_t(v) << " moved";
-    else if(free[std::size_t(v)] == 1 && CGAL::squared_distance(q, rest.point(v)) > 1e-12)
-      ++moved;
+    else if(free[std::size_t(v)] == 1)
+    {
+      ++free_count;
+      moved += CGAL::squared_distance(q, rest.point(v)) > 1e-12 ? 1 : 0;
+    }
   }
-  EXPECT_GT(moved, 0u) << "no free vertex followed the controls";
+  if(free_count > 0)
+  {
+    EXPECT_GT(moved, 0u) << "no free vertex followed the controls";
+  }
   // The plain local-global iteration never raises the energy (up to rounding).
   const std::vector<double>& e = r.run.energy_trace;
   EXPECT_FALSE(e.empty());
@@ -160,9 +166,18 @@ TEST(Through_wrap, two_overlapping_spheres)
 
 TEST(Through_wrap, quad_box)
 {
+  // A 3 x 1 x 1 box of 14 quads: 16 vertices, the 8 at x = 1 and x = 2 free.
   Surface box;
-  CGAL::make_hexahedron(Point(0, 0, 0), Point(3, 0, 0), Point(3, 1, 0), Point(0, 1, 0), Point(0, 1, 1), Point(0, 0, 1),
-                        Point(3, 0, 1), Point(3, 1, 1), box);
+  std::vector<V> ring[4];
+  for(int i = 0; i < 4; ++i)
+    for(const auto& yz : {std::pair<int, int>{0, 0}, {1, 0}, {1, 1}, {0, 1}})
+      ring[i].push_back(box.add_vertex(Point(i, yz.first, yz.second)));
+  for(int i = 0; i < 3; ++i)
+    for(std::size_t k = 0; k < 4; ++k)
+      box.add_face(ring[i][k], ring[i][(k + 1) % 4], ring[i + 1][(k + 1) % 4], ring[i + 1][k]);
+  box.add_face(ring[0][3], ring[0][2], ring[0][1], ring[0][0]);
+  box.add_face(ring[3][0], ring[3][1], ring[3][2], ring[3][3]);
+  ASSERT_TRUE(CGAL::is_closed(box));
   Tet_mesh mesh;
   try
   {
@@ -236,10 +251,10 @@ TEST(Through_wrap, part_without_constraint_stays)
     p.surface, p.roi, p.controls, p.targets, CGAL::parameters::number_of_iterations(5));
   EXPECT_EQ(r.unconstrained_parts, 1u);
   for(V v : vertices(s))
-  {
     if(s.point(v).x() > 3)
+    {
       EXPECT_EQ(p.surface.point(v), s.point(v));
-  }
+    }
   for(std::size_t k = 0; k < p.controls.size(); ++k)
     EXPECT_EQ(p.surface.point(p.controls[k]), p.targets[k]);
 }
