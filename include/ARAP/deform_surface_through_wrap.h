@@ -304,7 +304,8 @@ struct Through_wrap_report : Through_volume_report
 ///
 /// \tparam EnergyTag `Tet_spokes_tag`, `Tet_spokes_and_rims_tag` (default), `Tet_elements_tag` or `Tet_SR_ARAP_tag`.
 /// \tparam PolygonMesh a model of CGAL's `FaceListGraph`, e.g. `CGAL::Surface_mesh`.
-/// \tparam VertexRange, ControlRange ranges of vertex descriptors of `PolygonMesh`.
+/// \tparam VertexRange a range of vertex descriptors of `PolygonMesh`.
+/// \tparam ControlRange a range of vertex descriptors of `PolygonMesh`.
 /// \tparam PointRange a range of points with `p[0]`, `p[1]`, `p[2]` convertible by `CGAL::to_double`.
 /// \tparam NamedParameters a sequence of named parameters (deduced).
 /// \param surface the surface, deformed in place through its vertex point map.

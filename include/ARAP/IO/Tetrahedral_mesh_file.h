@@ -263,7 +263,8 @@ Tetrahedral_mesh_3<Point> read_MEDIT(std::istream& in, const std::string& name)
 /// \tparam Point constructible from three `double`s.
 /// \param node the `.node` stream.
 /// \param ele the `.ele` stream.
-/// \param node_name, ele_name the file names messages give.
+/// \param node_name the `.node` file's name, for messages.
+/// \param ele_name the `.ele` file's name, for messages.
 /// \return the mesh, checked by `check_tetrahedral_mesh()`.
 /// \throws Format_error naming the problem.
 template <class Point>
@@ -405,6 +406,7 @@ Tetrahedral_mesh_3<Point> read_VTK(std::istream& in, const std::string& name)
 }
 
 /// \brief Writes `mesh` as MEDIT `.mesh` (ASCII, references 0, coordinates with 17 digits).
+/// \tparam Point the mesh's point type.
 /// \param out the stream.
 /// \param mesh the mesh.
 /// \return `out`.
@@ -421,7 +423,9 @@ std::ostream& write_MEDIT(std::ostream& out, const Tetrahedral_mesh_3<Point>& me
 }
 
 /// \brief Writes `mesh` as TetGen's `.node` and `.ele` (indices from 0).
-/// \param node, ele the two streams.
+/// \tparam Point the mesh's point type.
+/// \param node the `.node` stream.
+/// \param ele the `.ele` stream.
 /// \param mesh the mesh.
 template <class Point>
 void write_TetGen(std::ostream& node, std::ostream& ele, const Tetrahedral_mesh_3<Point>& mesh)
@@ -441,6 +445,7 @@ void write_TetGen(std::ostream& node, std::ostream& ele, const Tetrahedral_mesh_
 }
 
 /// \brief Writes `mesh` as a legacy VTK ASCII unstructured grid of tetrahedra.
+/// \tparam Point the mesh's point type.
 /// \param out the stream.
 /// \param mesh the mesh.
 /// \return `out`.
