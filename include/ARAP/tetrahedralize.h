@@ -38,6 +38,8 @@
 #include <cstddef>
 #include <iomanip>
 #include <limits>
+#include <map>
+#include <array>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -304,7 +306,18 @@ struct Epick_point_map
 /// (`Tetrahedralization_error::reason()` says which); `out` is then unchanged.
 template <class TriangleMesh, class Point, class NamedParameters = CGAL::parameters::Default_named_parameters>
 Tetrahedralization_report tetrahedralize(const TriangleMesh& surface, Tetrahedral_mesh_3<Point>& out,
-                                         const NamedParameters& np = CGAL::parameters::default_values())
+                                         const NamedParameters& np = CGAL::parameters::default_values());
+
+namespace internal {
+// tetrahedralize(), with `added` (x, y, z triples, strictly inside the surface) as vertices too:
+// `added_index[k]` is the tetrahedral vertex at added point k, or -1 if TetGen did not keep it (it
+// merged it with another vertex, or it fell outside). They are input points on no facet, which
+// TetGen's Delaunay step inserts with the surface's: its -i switch (insertion after meshing)
+// crashes TetGen 1.5 in point location (seen on the wrap of a box of quads).
+template <class TriangleMesh, class Point, class NamedParameters>
+Tetrahedralization_report tetrahedralize_with_points(const TriangleMesh& surface, Tetrahedral_mesh_3<Point>& out,
+                                                     const NamedParameters& np, const std::vector<double>& added,
+                                                     std::vector<std::ptrdiff_t>& added_index)
 {
   using CGAL::parameters::choose_parameter;
   using CGAL::parameters::get_parameter;
@@ -430,9 +443,10 @@ Tetrahedralization_report tetrahedralize(const TriangleMesh& surface, Tetrahedra
 
   tetgenio in, result;
   in.firstnumber = 0;
-  in.numberofpoints = static_cast<int>(n);
-  in.pointlist = new REAL[3 * n];
+  in.numberofpoints = static_cast<int>(n + added.size() / 3);
+  in.pointlist = new REAL[3 * n + added.size()];
   std::copy(coordinates.begin(), coordinates.end(), in.pointlist);
+  std::copy(added.begin(), added.end(), in.pointlist + 3 * n);
   in.numberoffacets = static_cast<int>(faces(surface).size());
   in.facetlist = new tetgenio::facet[std::size_t(in.numberoffacets)];
   int f_index = 0;
@@ -510,10 +524,40 @@ Tetrahedralization_report tetrahedralize(const TriangleMesh& surface, Tetrahedra
                                             " is in no tetrahedron (TetGen merged it with another at the same position); merge "
                                             "duplicate points first (e.g. through a polygon soup and "
                                             "CGAL::Polygon_mesh_processing::merge_duplicate_points_in_polygon_soup)");
+  // With 'J' TetGen keeps the input points at their indices; found back by their coordinates all the
+  // same, which it copies unchanged, so that other switches cannot mislead. A point counts only if a
+  // tetrahedron uses it.
+  added_index.assign(added.size() / 3, -1);
+  if(!added.empty())
+  {
+    std::vector<char> in_cell(mesh.number_of_vertices(), 0);
+    for(const auto& cell : mesh.cells())
+      for(std::size_t v : cell)
+        in_cell[v] = 1;
+    std::map<std::array<double, 3>, std::size_t> at;
+    for(std::size_t v = n; v < mesh.number_of_vertices(); ++v)
+      if(in_cell[v])
+        at.emplace(std::array<double, 3>{result.pointlist[3 * v], result.pointlist[3 * v + 1], result.pointlist[3 * v + 2]}, v);
+    for(std::size_t k = 0; k < added_index.size(); ++k)
+    {
+      const auto found = at.find(std::array<double, 3>{added[3 * k], added[3 * k + 1], added[3 * k + 2]});
+      if(found != at.end())
+        added_index[k] = static_cast<std::ptrdiff_t>(found->second);
+    }
+  }
   report.vertices = mesh.number_of_vertices();
   report.cells = mesh.number_of_cells();
   out = std::move(mesh);
   return report;
+}
+} // namespace internal
+
+template <class TriangleMesh, class Point, class NamedParameters>
+Tetrahedralization_report tetrahedralize(const TriangleMesh& surface, Tetrahedral_mesh_3<Point>& out,
+                                         const NamedParameters& np)
+{
+  std::vector<std::ptrdiff_t> none;
+  return internal::tetrahedralize_with_points(surface, out, np, std::vector<double>(), none);
 }
 
 } // namespace ARAP
