@@ -217,11 +217,10 @@ Surface_input read_surface_input(const Options& o)
 {
   const auto start = std::chrono::steady_clock::now();
   Surface_input in;
-  // Polygon faces deform with the surface energies, and are written back as they are (but to STL).
+  // Polygon faces deform with the surface energies and through the volume (by the alpha wrap), and are
+  // written back as they are (but to STL).
   std::string triangles_only;
-  if(o.energy_info().family == ARAP::Energy_family::volume)
-    triangles_only = "the tet-* energies need a triangle surface (the surface energies deform polygon faces)";
-  else if(lower_extension(o.out) == ".stl")
+  if(lower_extension(o.out) == ".stl")
     triangles_only = "--out " + o.out + " is STL, which stores triangles only (.off, .obj and .ply keep the polygon "
                      "faces)";
   in.mesh = read_mesh(o.mesh, in.rest, triangles_only);

@@ -14,6 +14,7 @@
 #include <ARAP/volume_energy_tags.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/boost/graph/helpers.h>
 
 #include <fcntl.h>
 #include <sys/resource.h>
@@ -300,8 +301,12 @@ int run_volume(const Options& o)
     throw Tool_error{exit_deform, "preprocessing failed (empty ROI): the region of interest is empty; insert ROI or "
                                   "control vertices first (" + o.selection + " gives no vertex the status 1 or 2)"};
   Deformation_result result;
+  // TetGen meshes the inside of triangles only; the wrap takes polygon faces (fan-split).
+  const bool polygon_faces = !CGAL::is_triangle_mesh(in.mesh);
   if(!with_energy(ARAP::Volume_energies(), o.energy, [&](auto tag) {
-        if(!o.wrap)
+        if(polygon_faces && !o.wrap)
+          notice(o, "the surface has polygon faces, which TetGen does not mesh: deforming through its alpha wrap");
+        else if(!o.wrap)
           try
           {
             result = deform_through_volume<decltype(tag)>(o, in);

@@ -636,6 +636,23 @@ elseif(CASE STREQUAL "tet_open_mesh")
     fail("t.json: wrap_faces ${wrap_faces}, max_displacement ${moved}")
   endif()
   expect_failure(2 "--wrap-alpha: Value -1 not in range" "${DATA}/botsch08/bar.off" --energy tet-elements --wrap-alpha -1)
+elseif(CASE STREQUAL "tet_quad_faces")
+  # A cube of six quads: TetGen meshes triangles only, the wrap takes the quads; the output keeps them.
+  file(WRITE "${WORK}/cube.off"
+       "OFF\n8 6 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n0 0 1\n1 0 1\n1 1 1\n0 1 1\n"
+       "4 0 3 2 1\n4 4 5 6 7\n4 0 1 5 4\n4 1 2 6 5\n4 2 3 7 6\n4 3 0 4 7\n")
+  file(WRITE "${WORK}/cube.sel" "0\n0\n2\n2\n0\n0\n2\n2\n")
+  file(WRITE "${WORK}/cube.def" "${TINY_DEF}")
+  expect_success(r cube.off --energy tet-elements --iterations 3 --out cube_out.off --stats t.json)
+  expect_contains("${r_err}" "the surface has polygon faces, which TetGen does not mesh: deforming through its alpha wrap"
+                  "stderr")
+  expect_json("${WORK}/t.json" volume_path wrap)
+  expect_off_counts("${WORK}/cube_out.off" 8 6)
+  file(READ "${WORK}/cube_out.off" cube_text)
+  string(REGEX MATCH "\n4 +1 +2 +6 +5[ \r]*\n" quad_line "${cube_text}")
+  if(NOT quad_line)
+    fail("the quad 1 2 6 5 is not in the output:\n${cube_text}")
+  endif()
 elseif(CASE STREQUAL "tet_self_intersecting")
   # Two closed tetrahedra, the second shifted into the first.
   file(WRITE "${WORK}/two.off"
