@@ -172,9 +172,17 @@ std::optional<int> parse_command_line(int argc, char** argv, Options& o)
     ->check(CLI::Range(0u, std::numeric_limits<unsigned>::max()))
     ->type_name("N")
     ->capture_default_str();
-  app.add_option("--tolerance", o.tolerance, "stop when the relative energy change is below T; 0 runs all N")
+  app.add_option("--tolerance", o.tolerance,
+                 "stop when the relative energy change is below T (CGAL's rule; given alone it replaces the "
+                 "default --converge-to); 0 runs all N")
     ->check(finite_non_negative)
     ->type_name("T")
+    ->capture_default_str();
+  app.add_option("--converge-to", o.converge_to,
+                 "stop when the estimated distance to the minimum is below D of the bounding-box diagonal "
+                 "(default without --tolerance); 0: --tolerance's rule")
+    ->check(finite_non_negative)
+    ->type_name("D")
     ->capture_default_str();
   app.add_option("--alpha", o.alpha, "rotation smoothness weight of " + smooth)
     ->check(finite_non_negative)
@@ -185,8 +193,9 @@ std::optional<int> parse_command_line(int argc, char** argv, Options& o)
   add_choice(app, "--negative-weights", o.negative_weights, weight_modes,
              "keep (the cotangent weights as CGAL has them) or clamp (negative term weights become 0)", "MODE");
   add_choice(app, "--accelerate", o.accelerate, accelerations,
-             "anderson, lbfgs, newton (L-BFGS, then Newton near the minimum), or none for the plain iteration "
-             "(equal to CGAL's); " + smooth + " run anderson for lbfgs and newton",
+             "automatic (newton, or anderson for " + smooth + "), anderson, lbfgs, newton (L-BFGS, then Newton "
+             "near the minimum), or none for the plain iteration (equal to CGAL's); " + smooth +
+               " run anderson for lbfgs and newton",
              "METHOD");
   app.add_option("--tetgen", o.tetgen, std::string("TetGen switches for the tet-* energies (default ") +
                                          default_tetgen_switches + ")")
@@ -232,6 +241,10 @@ std::optional<int> parse_command_line(int argc, char** argv, Options& o)
   o.selection_given = app.count("--sel") > 0;
   o.transform_given = app.count("--def") > 0;
   o.alpha_given = app.count("--alpha") > 0;
+  o.tolerance_given = app.count("--tolerance") > 0;
+  o.converge_to_given = app.count("--converge-to") > 0;
+  if(o.tolerance_given && !o.converge_to_given)
+    o.converge_to = 0;
   o.sr_update_given = app.count("--sr-update") > 0;
   o.tetgen_given = app.count("--tetgen") > 0;
   return std::nullopt;

@@ -29,7 +29,10 @@ struct Options
   double tolerance = 1e-6;
   double alpha = 0.02;
   ARAP::Smooth_rotation_update sr_update = ARAP::Smooth_rotation_update::jacobi;
-  ARAP::Acceleration accelerate = ARAP::Acceleration::anderson;
+  ARAP::Acceleration accelerate = ARAP::Acceleration::automatic;
+  // The distance rule: without --tolerance and --converge-to, 1e-4 of the diagonal; an explicit
+  // --tolerance alone makes it 0, CGAL's relative-energy rule.
+  double converge_to = ARAP::recommended_converge_to;
   ARAP::Negative_weights negative_weights = ARAP::Negative_weights::keep;
   std::string tetgen; // empty: ARAP::tetrahedralize()'s default switches
   unsigned threads = 0;
@@ -41,6 +44,8 @@ struct Options
   Verbosity verbosity = Verbosity::normal;
 
   bool alpha_given = false;
+  bool tolerance_given = false;
+  bool converge_to_given = false;
   bool sr_update_given = false;
   bool tetgen_given = false;
   bool mesh_given = false;

@@ -9,10 +9,12 @@ namespace arap_tool {
 
 ARAP::Acceleration acceleration_run(const Options& o)
 {
-  if((o.accelerate == ARAP::Acceleration::lbfgs || o.accelerate == ARAP::Acceleration::newton) &&
-     o.energy_info().smooth_rotations)
+  // As Local_global_solver::acceleration_run(), from the energy's declaration.
+  if(o.accelerate == ARAP::Acceleration::none || o.accelerate == ARAP::Acceleration::anderson)
+    return o.accelerate;
+  if(o.energy_info().smooth_rotations)
     return ARAP::Acceleration::anderson;
-  return o.accelerate;
+  return o.accelerate == ARAP::Acceleration::automatic ? ARAP::Acceleration::newton : o.accelerate;
 }
 
 std::string acceleration_notice(const Options& o)
@@ -25,8 +27,11 @@ std::string acceleration_notice(const Options& o)
     case ARAP::Acceleration::anderson: notice = ", Anderson acceleration"; break;
     case ARAP::Acceleration::lbfgs: notice = ", L-BFGS"; break;
     case ARAP::Acceleration::newton: notice = ", L-BFGS then Newton"; break;
+    case ARAP::Acceleration::automatic: break; // acceleration_run() resolves it
   }
-  if(run != o.accelerate)
+  if(o.accelerate == ARAP::Acceleration::automatic)
+    notice += " (--accelerate automatic)";
+  else if(run != o.accelerate)
     notice += " (--accelerate " + name_of(o.accelerate) + " needs an energy without smooth rotations)";
   return notice;
 }

@@ -33,6 +33,7 @@ Deformation_result deform_with(const Options& o, Surface_input& in)
     made.emplace(in.mesh, ARAP::parameters::cell_weight_map(CGAL::make_property_map(in.rigidity), np));
   Deformation& deformation = *made;
   deformation.set_acceleration(o.accelerate);
+  deformation.set_converge_to(o.converge_to);
   deformation.set_negative_weights(o.negative_weights);
   std::vector<Vertex> controls;
   for(std::size_t i = 0; i < in.status.size(); ++i)

@@ -115,8 +115,10 @@ Deformation_result deform_through_volume(const Options& o, Surface_input& in)
                 o.accelerate,
                 ARAP::parameters::negative_weights(
                   o.negative_weights,
-                  ARAP::parameters::tolerance(o.tolerance,
-                                              CGAL::parameters::number_of_iterations(o.iterations))))))))));
+                  ARAP::parameters::converge_to(
+                    o.converge_to,
+                    ARAP::parameters::tolerance(o.tolerance,
+                                                CGAL::parameters::number_of_iterations(o.iterations)))))))))));
 
   notice(o, "tetrahedralizing the inside with TetGen (switches " +
               (o.tetgen.empty() ? std::string(default_tetgen_switches) : o.tetgen) + ")");

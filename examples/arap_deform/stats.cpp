@@ -57,9 +57,15 @@ Stats make_stats(const Options& o, const Surface_input& in, const Deformation_re
   s["threads_used"] = 1;
 #endif
   s["max_iterations"] = o.iterations;
+  // Which rule the run was asked to stop on: the distance rule reads converge_to, CGAL's the tolerance.
   s["tolerance"] = o.tolerance;
+  s["converge_to"] = o.converge_to;
+  s["stopping_rule"] = o.converge_to > 0 ? "distance" : "energy";
   s["iterations"] = run.iterations;
   s["converged"] = run.converged;
+  s["stop_reason"] = ARAP::to_string(run.stop);
+  s["estimated_distance"] = run.estimated_distance;
+  s["gradient_norm"] = run.gradient_norm;
   s["factorization"] = r.factorization;
   s["negative_weights"] = name_of(o.negative_weights);
   s["weight_terms"] = r.weights.terms;
@@ -85,7 +91,32 @@ Stats make_stats(const Options& o, const Surface_input& in, const Deformation_re
   s["bbox_diagonal"] = diagonal;
   s["energy_trace"] = run.energy_trace;
   s["handle_trace"] = run.handle_trace;
+  s["distance_trace"] = run.distance_trace;
+  s["gradient_trace"] = run.gradient_trace;
   return s;
+}
+
+// Why the run stopped, for the summary line: "converged" only when the rule asked for held.
+std::string stop_summary(const Options& o, const ARAP::Run_report& run)
+{
+  std::ostringstream m;
+  switch(run.stop)
+  {
+    case ARAP::Stop_reason::distance_rule:
+      m << "converged: estimated distance to the minimum " << run.estimated_distance << " of the diagonal";
+      break;
+    case ARAP::Stop_reason::energy_rule:
+      m << "converged by the relative-energy rule; estimated distance to the minimum " << run.estimated_distance
+        << " of the diagonal";
+      break;
+    case ARAP::Stop_reason::budget:
+    case ARAP::Stop_reason::failed:
+      if(o.converge_to > 0 || o.tolerance > 0)
+        m << "iteration limit reached, ";
+      m << "estimated distance to the minimum " << run.estimated_distance << " of the diagonal";
+      break;
+  }
+  return m.str();
 }
 
 } // namespace
@@ -111,10 +142,7 @@ void finish(const Options& o, const Surface_input& in, const Deformation_result&
   const unsigned iterations = r.run.iterations;
   std::ostringstream summary;
   summary << iterations << (iterations == 1 ? " iteration" : " iterations") << " in " << r.deform_seconds << " s";
-  if(r.run.converged)
-    summary << " (converged)";
-  else if(o.tolerance > 0)
-    summary << " (iteration limit reached)";
+  summary << " (" << stop_summary(o, r.run) << ")";
   summary << "; largest displacement " << max_displacement;
   if(diagonal > 0)
     summary << " (" << 100 * max_displacement / diagonal << "% of the bounding-box diagonal)";

@@ -530,6 +530,12 @@ public:
   /// \brief Sets how many previous steps L-BFGS keeps (`Solver_options::lbfgs_depth`).
   /// \param m the depth, 5 by default; 0 acts as 1. Without `Acceleration::lbfgs` it has no effect.
   void set_lbfgs_depth(unsigned m) { m_solver.options().lbfgs_depth = m; }
+  /// \brief Sets the distance rule of `deform()` (`Solver_options::converge_to`; see
+  /// @ref acceleration "the acceleration page").
+  /// \param d 0 (default) keeps CGAL's relative-energy rule with `deform()`'s tolerance; d > 0 stops
+  /// only when the estimated distance to the minimum is at most d times the bounding-box diagonal of
+  /// the region's rest positions (`ARAP::recommended_converge_to` is 1e-4).
+  void set_converge_to(double d) { m_solver.options().converge_to = d; }
 
   /// \brief Whether `deform()` records the energy after every round in `last_run().energy_trace`.
   /// \param on true to record (it costs about a local step per round); false (default) not to.
@@ -592,6 +598,8 @@ protected:
       CGAL::parameters::get_parameter(np, internal_np::acceleration), Acceleration::none);
     options.negative_weights = CGAL::parameters::choose_parameter(
       CGAL::parameters::get_parameter(np, internal_np::negative_weights), Negative_weights::keep);
+    options.converge_to =
+      CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, internal_np::converge_to), 0.0);
   }
   ~Deformation_front() = default;
 

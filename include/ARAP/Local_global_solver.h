@@ -12,6 +12,7 @@
 #include <ARAP/Energy_terms.h>
 #include <ARAP/Solver_options.h>
 #include <ARAP/internal/Anderson.h>
+#include <ARAP/internal/Distance_rule.h>
 #include <ARAP/internal/Laplacian_system.h>
 #include <ARAP/internal/Lbfgs.h>
 #include <ARAP/internal/Local_step.h>
@@ -115,6 +116,25 @@ public:
   /// \return the counts of the last `factor()`, also when it failed.
   const Weight_summary& weights() const { return m_weights; }
 
+  /// \brief The method `run()` uses for the options' acceleration and the factored terms: energies
+  /// with a smoothness term run `Acceleration::anderson` for `lbfgs`, `newton` and `automatic`
+  /// (their rotations have no closed-form minimiser), and `automatic` is `newton` for the others.
+  /// \return `Acceleration::none`, `anderson`, `lbfgs` or `newton`.
+  Acceleration acceleration_run() const
+  {
+    const Acceleration a = m_options.acceleration;
+    if(a == Acceleration::none || a == Acceleration::anderson)
+      return a;
+    if(m_terms.has_smoothness())
+      return Acceleration::anderson;
+    return a == Acceleration::automatic ? Acceleration::newton : a;
+  }
+
+  /// \brief The length the distance rule's fractions are of: the bounding-box diagonal of the rest
+  /// positions of the last `factor()` (1 if they are all equal).
+  /// \return the diagonal.
+  double diagonal() const { return m_diagonal; }
+
   /// \brief Assembles the weighted Laplacian of `terms` restricted to the free points, and factors it.
   ///
   /// Call it once per region and constraint set; `run()` then reuses the factorization for any
@@ -145,6 +165,7 @@ public:
     // The rest positions, not the rest edges: three times fewer to store (a spokes-and-rims cell has
     // 18 terms over 7 points), and the same differences when they are taken.
     m_rest = rest;
+    m_diagonal = internal::bounding_box_diagonal(m_rest);
 
     if(Deformation_report r = m_system.check_constrained(t); !r)
       return r;
@@ -329,11 +350,12 @@ public:
           std::to_string(m_terms.soft_constraints.size()) + " constraints; call set_soft_targets() after factor()");
       return report;
     }
-    if(m_options.acceleration != Acceleration::none && iterations > 1 && m_system.num_free() != 0)
+    const Acceleration a = acceleration_run();
+    if(a != Acceleration::none && iterations > 1 && m_system.num_free() != 0)
     {
-      if(m_options.acceleration == Acceleration::lbfgs && !m_terms.has_smoothness())
+      if(a == Acceleration::lbfgs)
         return run_lbfgs(q, R, iterations, tolerance, record_trace, progress);
-      if(m_options.acceleration == Acceleration::newton && !m_terms.has_smoothness())
+      if(a == Acceleration::newton)
         return run_newton(q, R, iterations, tolerance, record_trace, progress);
       return run_anderson(q, R, iterations, tolerance, record_trace, progress);
     }
@@ -342,17 +364,23 @@ public:
     Rotations& work_R = run.scratch().R;
     Run_report& report = run.report();
     const bool cgal_rule = m_options.smooth_update == Smooth_rotation_update::gauss_seidel;
+    const bool distance_rule = m_options.converge_to > 0;
     double energy_this = 0, energy_last = 0;
     for(unsigned ite = 0; ite < iterations; ++ite)
     {
+      // The step of the round is the fixed-point residual at the positions it starts from.
+      m_system.gather_free(work_q, run.scratch().x);
       if(!run.global_step(work_q, work_R))
         return run.fail(ite + 1);
       run.local_step(work_q, work_R, nullptr);
       report.iterations = ite + 1;
+      m_system.gather_free(work_q, run.scratch().x_next);
+      const double move = internal::largest_point_move(run.scratch().x_next, run.scratch().x);
+      run.note_move(move, false, move);
 
       double fitting = std::numeric_limits<double>::quiet_NaN();
       double full = fitting;
-      const bool rule = tolerance > 0.0 && (ite + 1) < iterations;
+      const bool rule = !distance_rule && tolerance > 0.0 && (ite + 1) < iterations;
       if(rule || record_trace || progress)
       {
         fitting = fitting_energy(work_q, work_R);
@@ -362,6 +390,8 @@ public:
         full = fitting + smoothness_energy(work_R);
       }
       run.record(ite + 1, full);
+      if(distance_rule && run.distance_rule_holds())
+        break;
       if(rule)
       {
         energy_last = energy_this;
@@ -369,6 +399,7 @@ public:
         if(ite != 0 && std::abs((energy_last - energy_this) / energy_this) < tolerance)
         {
           report.converged = true;
+          report.stop = Stop_reason::energy_rule;
           break;
         }
       }
@@ -493,7 +524,7 @@ private:
   public:
     Run(const Local_global_solver& solver, Positions& q, Rotations& R, bool record_trace, const Progress& progress)
         : m_solver(solver), m_q(q), m_R(R), m_record_trace(record_trace), m_progress(progress),
-          m_lease(*solver.m_scratch, *solver.m_scratch_mutex, q, R)
+          m_lease(*solver.m_scratch, *solver.m_scratch_mutex, q, R), m_distance(solver.m_diagonal)
     {}
 
     internal::Run_scratch& scratch() const { return *m_lease; }
@@ -513,12 +544,49 @@ private:
     double smoothness_energy(const Rotations& R) const { return m_solver.smoothness_energy(R); }
     // The plain first round of an accelerated run, in the scratch's state: false if its solve failed,
     // else `fitting` receives the fitting energy after it.
-    bool first_round(double& fitting) const
+    bool first_round(double& fitting)
     {
+      const Eigen::VectorXd before = system().gather_free(m_lease->q);
       if(!global_step(m_lease->q, m_lease->R))
         return false;
       local_step(m_lease->q, m_lease->R, &fitting);
+      const double move = internal::largest_point_move(system().gather_free(m_lease->q), before);
+      note_move(move, false, move);
       return true;
+    }
+
+    // The round about to be recorded moved the free points by at most `move` (a Newton round if
+    // `quadratic`); `residual`, if not negative, is the length of x - G(x) it saw (NaN: not known).
+    void note_move(double move, bool quadratic, double residual)
+    {
+      m_distance.add_round(move, quadratic);
+      m_report.estimated_distance = m_distance.estimate();
+      if(!(residual < 0))
+        m_report.gradient_norm = residual / m_distance.diagonal();
+    }
+    // The fixed-point residual at the result, when it is computed after its round was recorded.
+    void note_residual(double residual) { m_report.gradient_norm = residual / m_distance.diagonal(); }
+    // The fixed-point residual's length at the positions q, from the half gradient g there (one solve).
+    double residual_of(const Eigen::VectorXd& g) const
+    {
+      Eigen::VectorXd d = g;
+      if(!apply_laplacian_inverse(d))
+        return std::numeric_limits<double>::quiet_NaN();
+      return internal::largest_point_length(d);
+    }
+    // Whether the trace is recorded (L-BFGS and Newton then compute the residual every round).
+    bool records_trace() const { return m_record_trace; }
+    // The distance rule after a round: true, the run marked converged, if the estimate is at most
+    // `Solver_options::converge_to`.
+    bool distance_rule_holds()
+    {
+      if(m_distance.estimate() <= m_solver.m_options.converge_to)
+      {
+        m_report.converged = true;
+        m_report.stop = Stop_reason::distance_rule;
+        return true;
+      }
+      return false;
     }
 
     // The rows of the Laplacian, half the gradient L q - b(R) over them, and d := L^-1 d (L-BFGS, Newton).
@@ -539,6 +607,8 @@ private:
       {
         m_report.energy_trace.push_back(energy);
         m_report.handle_trace.push_back(m_solver.handle_energy(m_lease->q));
+        m_report.distance_trace.push_back(m_report.estimated_distance);
+        m_report.gradient_trace.push_back(m_report.gradient_norm);
       }
       if(m_progress)
         m_progress(ite, energy);
@@ -550,13 +620,17 @@ private:
       m_lease->R.swap(m_lease->candidate_R);
       record(ite, energy);
     }
-    // CGAL's stopping rule after an accelerated round `ite` of `iterations`, from the energy before it
-    // and after: true, the run marked converged, if the relative change is below `tolerance`.
+    // The stopping rule after an accelerated round `ite` of `iterations`: the distance rule with
+    // `Solver_options::converge_to` > 0, else CGAL's, from the energy before the round and after:
+    // true, the run marked converged, if the relative change is below `tolerance`.
     bool stops(unsigned ite, unsigned iterations, double tolerance, double energy_last, double energy)
     {
+      if(m_solver.m_options.converge_to > 0)
+        return distance_rule_holds();
       if(tolerance > 0.0 && ite < iterations && std::abs((energy_last - energy) / energy) < tolerance)
       {
         m_report.converged = true;
+        m_report.stop = Stop_reason::energy_rule;
         return true;
       }
       return false;
@@ -564,6 +638,7 @@ private:
     // The report of a run whose linear solve of round `ite` failed.
     Run_report fail(unsigned ite)
     {
+      m_report.stop = Stop_reason::failed;
       m_report.status = Deformation_report::failure(Deformation_status::non_finite_result,
                                                     "the linear solve produced a non-finite position at iteration " +
                                                       std::to_string(ite) + "; the input was left unchanged");
@@ -584,6 +659,7 @@ private:
     bool m_record_trace;
     const Progress& m_progress;
     const internal::Scratch_lease m_lease;
+    internal::Distance_estimate m_distance;
     Run_report m_report;
   };
 
@@ -622,6 +698,7 @@ private:
   mutable std::unique_ptr<internal::Run_scratch> m_scratch =
     std::make_unique<internal::Run_scratch>(); // held by one run at a time
   mutable std::unique_ptr<std::mutex> m_scratch_mutex = std::make_unique<std::mutex>();
+  double m_diagonal = 1.0;
   bool m_factored = false;
   std::size_t m_factorizations = 0;
   Weight_summary m_weights;

@@ -39,8 +39,37 @@ enum class Acceleration
   /// factorization in time and memory), so it pays where the other rounds crawl, as on flat surfaces
   /// bent out of their plane.
   /// Energies with a smoothness term run `anderson` instead.
-  newton
+  newton,
+  /// The method that reaches the minimum soonest for the energy: `newton` (L-BFGS rounds, Newton
+  /// rounds once the energy stalls) for energies without a smoothness term, `anderson` for those
+  /// with one. Meant with the distance rule (`Solver_options::converge_to`).
+  automatic
 };
+
+/// \brief Why `Local_global_solver::run()` stopped (`Run_report::stop`).
+enum class Stop_reason
+{
+  budget,      ///< it ran every round it was given (no rule held, or none was asked)
+  energy_rule, ///< CGAL's rule: the relative energy change fell below the tolerance
+  distance_rule, ///< the estimated distance to the minimum fell below `Solver_options::converge_to`
+  failed       ///< a round failed (`Run_report::status` says why)
+};
+
+/// \brief A short stable name for a stop reason, as the command-line tool prints it in its stats:
+/// `"budget"`, `"energy_rule"`, `"distance_rule"`, `"failed"`.
+/// \param r the reason.
+/// \return a static string.
+inline const char* to_string(Stop_reason r)
+{
+  switch(r)
+  {
+    case Stop_reason::budget: return "budget";
+    case Stop_reason::energy_rule: return "energy_rule";
+    case Stop_reason::distance_rule: return "distance_rule";
+    case Stop_reason::failed: return "failed";
+  }
+  return "unknown";
+}
 
 /// \brief What `Local_global_solver::factor()` does with energy terms of negative weight.
 ///
@@ -66,7 +95,7 @@ struct Weight_summary
 /// \brief Options of `Local_global_solver`, with their defaults.
 struct Solver_options
 {
-  /// Plain rounds (CGAL's iteration) or Anderson-accelerated ones.
+  /// Plain rounds (CGAL's iteration) or accelerated ones.
   Acceleration acceleration = Acceleration::none;
   /// Number of previous rounds Anderson acceleration combines.
   unsigned anderson_depth = 5;
@@ -80,19 +109,45 @@ struct Solver_options
   Smooth_rotation_update smooth_update = Smooth_rotation_update::jacobi;
   /// What `factor()` does with negative term weights; read by `factor()` only.
   Negative_weights negative_weights = Negative_weights::keep;
+  /// \brief The distance rule (@ref acceleration "the acceleration page"): 0 (default) stops on CGAL's
+  /// relative-energy rule with `run()`'s tolerance; D > 0 stops, whatever the acceleration, only
+  /// when the estimated distance of the positions to the minimum is at most D times the bounding-box
+  /// diagonal of the rest positions (`run()`'s tolerance is then not read).
+  ///
+  /// `recommended_converge_to` (1e-4) is the documented default for accelerated runs, and the
+  /// command-line tool's.
+  double converge_to = 0;
 };
+
+/// \brief The distance rule's recommended bound, for accelerated runs (`Solver_options::converge_to`):
+/// 1e-4 of the bounding-box diagonal, well below what the eye sees and what a drag needs.
+constexpr double recommended_converge_to = 1e-4;
 
 /// \brief What `Local_global_solver::run()` did.
 struct Run_report
 {
   unsigned iterations = 0;          ///< local-global rounds run
-  bool converged = false;           ///< the relative-energy stopping rule was met
+  /// the stopping rule asked for held: CGAL's relative-energy rule, or the distance rule with
+  /// `Solver_options::converge_to` (`stop` says which)
+  bool converged = false;
+  Stop_reason stop = Stop_reason::budget; ///< why the run stopped
+  /// \brief The estimated distance of the result to the minimum over the bounding-box diagonal of
+  /// the rest positions (@ref acceleration): the last round's largest point move m times
+  /// rho / (1 - rho), rho the rounds' observed contraction rate; infinite after a single round.
+  double estimated_distance = 0;
+  /// \brief The fixed-point residual over the diagonal: the largest point length of x - G(x), G the
+  /// plain local-global round (x - G(x) = L^-1 times the gradient of the energy with the rotations at
+  /// their closest). Plain and Anderson rounds give it at the positions the last round started from,
+  /// L-BFGS and Newton rounds at the result.
+  double gradient_norm = 0;
   unsigned fallbacks = 0;           ///< accelerated rounds whose step was rejected for the plain one
   unsigned newton_rounds = 0;       ///< rounds that took a Newton step (`Acceleration::newton`)
   std::vector<double> energy_trace; ///< full energy after each round (when requested)
   /// \brief The handle part of `energy_trace` (soft constraints), round by round; the rigidity part
   /// (cell terms and smoothness) is the difference. All zero without soft constraints.
   std::vector<double> handle_trace;
+  std::vector<double> distance_trace; ///< `estimated_distance` after each round (when requested)
+  std::vector<double> gradient_trace; ///< `gradient_norm` after each round (when requested)
   Deformation_report status;        ///< failure reason; on failure the state passed in is unchanged
 };
 

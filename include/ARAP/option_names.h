@@ -21,11 +21,12 @@ namespace ARAP {
 template <class Enum>
 using Option_names = std::vector<std::pair<std::string, Enum>>;
 
-/// \brief The names of the accelerations: `anderson`, `lbfgs`, `newton`, `none`.
+/// \brief The names of the accelerations: `automatic`, `anderson`, `lbfgs`, `newton`, `none`.
 /// \return the table, in the order help texts list it.
 inline const Option_names<Acceleration>& acceleration_names()
 {
-  static const Option_names<Acceleration> names = {{"anderson", Acceleration::anderson},
+  static const Option_names<Acceleration> names = {{"automatic", Acceleration::automatic},
+                                                   {"anderson", Acceleration::anderson},
                                                    {"lbfgs", Acceleration::lbfgs},
                                                    {"newton", Acceleration::newton},
                                                    {"none", Acceleration::none}};

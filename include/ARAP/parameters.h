@@ -28,6 +28,7 @@ enum acceleration_t { acceleration };
 enum negative_weights_t { negative_weights };
 enum cell_weight_map_t { cell_weight_map };
 enum soft_controls_t { soft_controls };
+enum converge_to_t { converge_to };
 } // namespace internal_np
 
 namespace parameters {
@@ -222,6 +223,24 @@ cell_weight_map(const PropertyMap& m, const CGAL::Named_function_parameters<T, T
 /// \param v the weights, one per control vertex.
 /// \return a named-parameter pack holding `v`.
 ARAP_NAMED_PARAMETER(soft_controls, std::vector<double>)
+
+/// \brief The distance rule (default 0: off): stop when the estimated distance of the shape to the
+/// energy's minimum is at most `v` times the bounding-box diagonal (`Solver_options::converge_to`,
+/// @ref acceleration "the acceleration page"); `tolerance` is then not read.
+///
+/// `ARAP::recommended_converge_to` (1e-4) with `Acceleration::automatic` reaches the minimum
+/// soonest. Read by the constructors of `Surface_deformation_3` and `Volume_deformation_3`, by
+/// `deform_surface()` and by `deform_surface_through_volume()`.
+/// \param v the bound, a fraction of the diagonal; 0 (or less) keeps CGAL's relative-energy rule.
+/// \return a named-parameter pack holding `v`.
+ARAP_NAMED_PARAMETER(converge_to, double)
+
+/// \fn template <class T, class Tag, class Base> CGAL::Named_function_parameters<double, internal_np::converge_to_t, CGAL::Named_function_parameters<T, Tag, Base> > converge_to(double v, const CGAL::Named_function_parameters<T, Tag, Base>& np)
+/// \brief Appends `converge_to` to the named-parameter pack `np`: `converge_to(v, np)` is `np` plus `converge_to(v)`.
+/// \tparam T,Tag,Base the type of the pack `np` (deduced).
+/// \param v the bound; see the single-argument overload.
+/// \param np the parameters `converge_to` is added to.
+/// \return the pack of `np`'s parameters and `converge_to`.
 
 /// \fn template <class T, class Tag, class Base> CGAL::Named_function_parameters<std::vector<double>, internal_np::soft_controls_t, CGAL::Named_function_parameters<T, Tag, Base> > soft_controls(std::vector<double> v, const CGAL::Named_function_parameters<T, Tag, Base>& np)
 /// \brief Appends `soft_controls` to the named-parameter pack `np`: `soft_controls(v, np)` is `np` plus `soft_controls(v)`.

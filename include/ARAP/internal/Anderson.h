@@ -9,6 +9,7 @@
 /// driver of `Local_global_solver`.
 
 #include <ARAP/Solver_options.h>
+#include <ARAP/internal/Distance_rule.h>
 
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
@@ -101,6 +102,7 @@ Run_report anderson_rounds(Run& run, unsigned iterations, double tolerance, unsi
       have_prev = false;
       ++report.fallbacks;
     }
+    run.note_move(largest_point_move(x_next, x), false, largest_point_length(f));
     x.swap(x_next);
     run.accept_candidate(ite + 1, energy_next);
     const double energy_last = energy_accepted;

@@ -10,6 +10,7 @@
 /// are tried inside these rounds, so the loop is here once, for both.
 
 #include <ARAP/Solver_options.h>
+#include <ARAP/internal/Distance_rule.h>
 
 #include <Eigen/Core>
 
@@ -63,12 +64,14 @@ Run_report quasi_newton_rounds(Run& run, unsigned iterations, double tolerance, 
   candidate_q = work_q;
   candidate_R = work_R;
   double energy_next = energy;
+  double step = 1.0; // the fraction of the direction the last line search took
   // Tries `d` from x, halving it until the energy falls by the Armijo amount; `slope` is 2 g.d.
   auto line_search = [&](const Eigen::VectorXd& d, double slope) {
     if(!d.allFinite() || !(slope < 0))
       return false;
     for(double t = 1.0; t > 1e-3; t *= 0.5)
     {
+      step = t;
       run.system().scatter_free(x + t * d, candidate_q);
       candidate_R = work_R;
       run.local_step(candidate_q, candidate_R, &energy_next);
@@ -146,6 +149,11 @@ Run_report quasi_newton_rounds(Run& run, unsigned iterations, double tolerance, 
       rho[newest] = 1.0 / sy;
       stored = (std::min)(stored + 1, depth);
     }
+    // The residual x - G(x) = L^-1 g costs a solve: every round only for the trace, else at the end.
+    const bool last = ite + 1 == iterations;
+    const double residual = run.records_trace() || last ? run.residual_of(g_next) : -1.0;
+    // A whole Newton step is in the quadratic regime; a shortened one is not yet.
+    run.note_move(largest_point_move(x_next, x), newton_round && step == 1.0, residual);
     x.swap(x_next);
     g.swap(g_next);
     run.accept_candidate(ite + 1, energy_next);
@@ -154,7 +162,11 @@ Run_report quasi_newton_rounds(Run& run, unsigned iterations, double tolerance, 
     // A Newton round is followed by another; an L-BFGS round by a try once the energy stalls.
     newton_now = newton_round || energy_last - energy < 1e-4 * std::abs(energy);
     if(run.stops(ite + 1, iterations, tolerance, energy_last, energy))
+    {
+      if(!run.records_trace() && !last)
+        run.note_residual(run.residual_of(g));
       break;
+    }
   }
   return run.finish();
 }

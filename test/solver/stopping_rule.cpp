@@ -1,0 +1,229 @@
+// The distance stopping rule (Solver_options::converge_to) on hand-made terms: a rigid motion of
+// the constraints converges in one round and the next confirms it; the stopping round does not
+// depend on the scale or the numbering of the points; each stop reason is reported.
+#include <ARAP/Local_global_solver.h>
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <numeric>
+#include <vector>
+
+#include "cgal_free.h"
+
+namespace {
+
+typedef ARAP::Local_global_solver<> Solver;
+
+const ARAP::Acceleration every_acceleration[] = {ARAP::Acceleration::none, ARAP::Acceleration::anderson,
+                                                 ARAP::Acceleration::lbfgs, ARAP::Acceleration::newton,
+                                                 ARAP::Acceleration::automatic};
+
+// A block of nx * ny * nz points, one cell per point holding the edges to its lattice neighbours;
+// `label[k]` is the index of lattice point k (a relabelling of the points and of the cells).
+struct Block
+{
+  ARAP::Energy_terms terms;
+  Solver::Positions rest;
+  std::vector<char> is_free;
+  std::vector<std::uint32_t> label;
+};
+
+Block make_block(const std::vector<std::uint32_t>& label, double scale)
+{
+  const std::uint32_t nx = 4, ny = 4, nz = 6, n = nx * ny * nz;
+  Block b;
+  b.label = label;
+  std::vector<std::uint32_t> lattice_of(n);
+  for(std::uint32_t k = 0; k < n; ++k)
+    lattice_of[label[k]] = k;
+  b.terms.num_points = n;
+  b.rest.resize(n);
+  b.is_free.assign(n, 1);
+  for(std::uint32_t c = 0; c < n; ++c)
+  {
+    const std::uint32_t k = lattice_of[c], x = k % nx, y = (k / nx) % ny, z = k / (nx * ny);
+    b.rest[c] = scale * Eigen::Vector3d(x + 0.1 * std::sin(1.0 * k), y + 0.1 * std::cos(2.0 * k), 1.2 * z);
+    b.is_free[c] = (z == 0 || z == nz - 1) ? 0 : 1;
+    auto link = [&](bool inside, std::uint32_t neighbour) {
+      if(inside)
+        b.terms.edges.push_back(ARAP::Weighted_edge{c, label[neighbour], 1.0 + 0.05 * ((k + neighbour) % 3)});
+    };
+    link(x > 0, k - 1);
+    link(x + 1 < nx, k + 1);
+    link(y > 0, k - nx);
+    link(y + 1 < ny, k + nx);
+    link(z > 0, k - nx * ny);
+    link(z + 1 < nz, k + nx * ny);
+    b.terms.close_cell();
+  }
+  return b;
+}
+
+std::vector<std::uint32_t> identity_labels() { std::vector<std::uint32_t> l(96); std::iota(l.begin(), l.end(), 0u); return l; }
+
+// The top layer bent over and shifted: a deformation that takes tens of plain rounds.
+Solver::Positions bent_targets(const Block& b, double scale)
+{
+  Solver::Positions q = b.rest;
+  const Eigen::Matrix3d turn = Eigen::AngleAxisd(0.9, Eigen::Vector3d(1, 0, 0)).toRotationMatrix();
+  for(std::size_t c = 0; c < q.size(); ++c)
+    if(!b.is_free[c] && b.rest[c].z() > 0)
+      q[c] = turn * b.rest[c] + scale * Eigen::Vector3d(1.5, 0, 0);
+  return q;
+}
+
+ARAP::Run_report run_block(const Block& b, const Solver::Positions& start, ARAP::Acceleration a, double converge_to,
+                           unsigned iterations, double tolerance, Solver::Positions* result = nullptr)
+{
+  ARAP::Solver_options options;
+  options.acceleration = a;
+  options.converge_to = converge_to;
+  options.threads = 1;
+  Solver solver(options);
+  EXPECT_TRUE(solver.factor(b.terms, b.rest, b.is_free));
+  Solver::Positions q = start;
+  Solver::Rotations R(b.terms.num_cells(), Eigen::Matrix3d::Identity());
+  const ARAP::Run_report r = solver.run(q, R, iterations, tolerance, true);
+  if(result)
+    *result = q;
+  return r;
+}
+
+TEST(Stopping_rule, a_translation_of_every_constraint_converges_in_one_round)
+{
+  const Block b = make_block(identity_labels(), 1.0);
+  const Eigen::Vector3d shift(0.3, -2.0, 0.7);
+  Solver::Positions start = b.rest;
+  for(std::size_t c = 0; c < start.size(); ++c)
+    if(!b.is_free[c])
+      start[c] += shift;
+  for(ARAP::Acceleration a : every_acceleration)
+  {
+    Solver::Positions q;
+    const ARAP::Run_report r = run_block(b, start, a, 1e-8, 100, 0, &q);
+    ASSERT_TRUE(r.status);
+    // The first round lands on the rigid image; the second moves nothing, which the rule reads.
+    EXPECT_EQ(r.iterations, 2u) << "acceleration " << int(a);
+    EXPECT_TRUE(r.converged);
+    EXPECT_EQ(r.stop, ARAP::Stop_reason::distance_rule);
+    EXPECT_LE(r.estimated_distance, 1e-8);
+    EXPECT_LE(r.gradient_norm, 1e-12);
+    ASSERT_EQ(r.distance_trace.size(), 2u);
+    EXPECT_TRUE(std::isinf(r.distance_trace[0])); // one round gives no rate
+    for(std::size_t c = 0; c < q.size(); ++c)
+      EXPECT_LE((q[c] - (b.rest[c] + shift)).norm(), 1e-12);
+  }
+}
+
+TEST(Stopping_rule, a_rigid_motion_started_at_its_rotations_converges_in_one_round)
+{
+  const Block b = make_block(identity_labels(), 1.0);
+  const Eigen::Matrix3d turn = Eigen::AngleAxisd(1.1, Eigen::Vector3d(0.2, 1, 0.3).normalized()).toRotationMatrix();
+  Solver::Positions start = b.rest;
+  for(std::size_t c = 0; c < start.size(); ++c)
+    if(!b.is_free[c])
+      start[c] = turn * b.rest[c];
+  ARAP::Solver_options options;
+  options.converge_to = 1e-8;
+  Solver solver(options);
+  ASSERT_TRUE(solver.factor(b.terms, b.rest, b.is_free));
+  Solver::Positions q = start;
+  Solver::Rotations R(b.terms.num_cells(), turn);
+  const ARAP::Run_report r = solver.run(q, R, 100, 0);
+  ASSERT_TRUE(r.status);
+  EXPECT_EQ(r.iterations, 2u);
+  EXPECT_EQ(r.stop, ARAP::Stop_reason::distance_rule);
+  for(std::size_t c = 0; c < q.size(); ++c)
+    EXPECT_LE((q[c] - turn * b.rest[c]).norm(), 1e-12);
+}
+
+TEST(Stopping_rule, scaled_and_relabelled_blocks_stop_at_the_same_round)
+{
+  // A relabelling that interleaves the layers, so that neither the points nor the cells keep their order.
+  std::vector<std::uint32_t> shuffled = identity_labels();
+  for(std::uint32_t k = 0; k < shuffled.size(); ++k)
+    shuffled[k] = (k * 37u) % 96u;
+  for(ARAP::Acceleration a : every_acceleration)
+  {
+    unsigned rounds[3];
+    double distances[3];
+    int v = 0;
+    for(const auto& [labels, scale] : {std::pair<std::vector<std::uint32_t>, double>{identity_labels(), 1.0},
+                                       {identity_labels(), 250.0},
+                                       {shuffled, 1.0}})
+    {
+      const Block b = make_block(labels, scale);
+      const ARAP::Run_report r = run_block(b, bent_targets(b, scale), a, 1e-5, 5000, 0);
+      ASSERT_TRUE(r.status);
+      EXPECT_EQ(r.stop, ARAP::Stop_reason::distance_rule);
+      rounds[v] = r.iterations;
+      distances[v] = r.estimated_distance;
+      ++v;
+    }
+    EXPECT_GT(rounds[0], 3u) << "acceleration " << int(a);
+    EXPECT_EQ(rounds[1], rounds[0]) << "scaled, acceleration " << int(a);
+    EXPECT_EQ(rounds[2], rounds[0]) << "relabelled, acceleration " << int(a);
+    EXPECT_NEAR(distances[1], distances[0], 1e-6 * distances[0]);
+    EXPECT_NEAR(distances[2], distances[0], 1e-6 * distances[0]);
+  }
+}
+
+TEST(Stopping_rule, the_estimate_bounds_the_distance_to_the_minimum)
+{
+  const Block b = make_block(identity_labels(), 1.0);
+  const Solver::Positions start = bent_targets(b, 1.0);
+  Solver::Positions minimum, q;
+  ASSERT_TRUE(run_block(b, start, ARAP::Acceleration::newton, 0, 5000, 1e-15, &minimum).status);
+  const double diagonal = ARAP::internal::bounding_box_diagonal(b.rest);
+  for(ARAP::Acceleration a : every_acceleration)
+  {
+    const ARAP::Run_report r = run_block(b, start, a, 1e-4, 5000, 0, &q);
+    double distance = 0;
+    for(std::size_t c = 0; c < q.size(); ++c)
+      distance = std::max(distance, (q[c] - minimum[c]).norm() / diagonal);
+    EXPECT_EQ(r.stop, ARAP::Stop_reason::distance_rule);
+    EXPECT_LE(distance, 1e-4) << "acceleration " << int(a) << ", " << r.iterations << " rounds";
+  }
+}
+
+TEST(Stopping_rule, each_stop_reason_is_reported)
+{
+  const Block b = make_block(identity_labels(), 1.0);
+  const Solver::Positions start = bent_targets(b, 1.0);
+  for(ARAP::Acceleration a : every_acceleration)
+  {
+    // The budget runs out first: the report says how far the estimate still is.
+    const ARAP::Run_report budget = run_block(b, start, a, 1e-12, 4, 0);
+    EXPECT_EQ(budget.stop, ARAP::Stop_reason::budget);
+    EXPECT_FALSE(budget.converged);
+    EXPECT_EQ(budget.iterations, 4u);
+    EXPECT_GT(budget.estimated_distance, 1e-12);
+    EXPECT_TRUE(std::isfinite(budget.estimated_distance));
+    EXPECT_GT(budget.gradient_norm, 0);
+    // CGAL's rule, without the distance rule.
+    const ARAP::Run_report energy = run_block(b, start, a, 0, 5000, 1e-3);
+    EXPECT_EQ(energy.stop, ARAP::Stop_reason::energy_rule);
+    EXPECT_TRUE(energy.converged);
+    // The distance rule.
+    const ARAP::Run_report distance = run_block(b, start, a, 1e-3, 5000, 0);
+    EXPECT_EQ(distance.stop, ARAP::Stop_reason::distance_rule);
+    EXPECT_TRUE(distance.converged);
+    EXPECT_LE(distance.estimated_distance, 1e-3);
+    // A target that makes the solve non-finite fails, and says so.
+    Solver::Positions bad = start;
+    bad[b.rest.size() - 1] = Eigen::Vector3d(std::numeric_limits<double>::max(), 0, 0);
+    bad[b.rest.size() - 2] = Eigen::Vector3d(-std::numeric_limits<double>::max(), 0, 0);
+    const ARAP::Run_report failed = run_block(b, bad, a, 1e-3, 50, 0);
+    EXPECT_FALSE(failed.status);
+    EXPECT_EQ(failed.stop, ARAP::Stop_reason::failed);
+    EXPECT_FALSE(failed.converged);
+  }
+  EXPECT_STREQ(ARAP::to_string(ARAP::Stop_reason::distance_rule), "distance_rule");
+}
+
+} // namespace
