@@ -9,6 +9,12 @@
 //
 // Usage: convergence [--models bar,cactus,cylinder,plane] [--energy spokes|spokes-and-rims]
 //                    [--budget SECONDS] [--max-rounds N] [--plain-budget SECONDS] [--plain-rounds N]
+//        convergence --defaults [--models bar,cactus,cylinder,plane,cactus+loop] [--energy ...]
+//
+// --defaults prints one table instead: our default run (Acceleration::automatic with the distance
+// rule at ARAP::recommended_converge_to, at most 1000 rounds) and CGAL's deform(1000, 1e-5), each
+// with its rounds, seconds and largest distance to the converged shape over the diagonal. A model
+// name ending in +loop is that model Loop-subdivided once.
 //
 // --plain-budget and --plain-rounds (default: --budget and --max-rounds) let ours plain run further
 // than CGAL: its rounds equal CGAL's, so the rounds it needs are CGAL's too, and CGAL's time is
@@ -140,6 +146,54 @@ std::string ratio(const Reach& cgal, const Reach& plain, const Reach& ours, int 
 }
 
 std::vector<std::string> rows[2];
+std::vector<std::string> default_rows;
+
+template <class F>
+double seconds_of(const F& f)
+{
+  const auto t0 = std::chrono::steady_clock::now();
+  f();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// Our default run and CGAL's stop at its tolerance 1e-5, against the converged shape.
+template <CGAL::Deformation_algorithm_tag tag>
+void run_defaults(const Problem& p)
+{
+  typedef typename ARAP::Energy_tag_of<tag>::type Tag;
+  Mesh reference = p.mesh;
+  {
+    ARAP::Surface_deformation_3<Mesh, Tag> d(reference, ARAP::parameters::acceleration(ARAP::Acceleration::newton));
+    setup(d, p, reference);
+    d.deform(200000, 1e-13);
+  }
+  Mesh ours = p.mesh;
+  ARAP::Surface_deformation_3<Mesh, Tag> d(
+    ours, ARAP::parameters::acceleration(ARAP::Acceleration::automatic,
+                                         ARAP::parameters::converge_to(ARAP::recommended_converge_to)));
+  setup(d, p, ours);
+  const double ours_seconds = seconds_of([&] { d.deform(1000, 0); });
+  const ARAP::Run_report& run = d.last_run();
+  Mesh cgal_mesh = p.mesh;
+  CGAL::Surface_mesh_deformation<Mesh, CGAL::Default, CGAL::Default, tag> c(cgal_mesh);
+  setup(c, p, cgal_mesh);
+  // CGAL's deform() does not say how many rounds it ran: count them by the energy rule's own stop,
+  // running ours plain (whose rounds equal CGAL's) with the same arguments.
+  const double cgal_seconds = seconds_of([&] { c.deform(1000, 1e-5); });
+  Mesh plain_mesh = p.mesh;
+  ARAP::Surface_deformation_3<Mesh, Tag> plain(plain_mesh);
+  setup(plain, p, plain_mesh);
+  plain.deform(1000, 1e-5);
+  const double ours_distance = max_distance(ours, reference) / p.diagonal();
+  const double cgal_distance = max_distance(cgal_mesh, reference) / p.diagonal();
+  char buf[1024];
+  std::snprintf(buf, sizeof buf, "| %s | %s | %zu | %u (%u Newton) / %.2f s | %s | %.1e | %.1e | %u / %.2f s | %.1e | %.1f |",
+                p.name.c_str(), Tag::name(), std::size_t(num_vertices(p.mesh)), run.iterations, run.newton_rounds,
+                ours_seconds, ARAP::to_string(run.stop), run.estimated_distance, ours_distance,
+                plain.last_run().iterations, cgal_seconds, cgal_distance, cgal_seconds / ours_seconds);
+  default_rows.push_back(buf);
+  std::fprintf(stderr, "%s\n", buf);
+}
 
 template <CGAL::Deformation_algorithm_tag tag>
 void run(const Problem& p, double budget, long max_rounds, double plain_budget, long plain_rounds)
@@ -192,9 +246,22 @@ int main(int argc, char** argv)
   long max_rounds = 20000;
   double plain_budget = -1;
   long plain_rounds = -1;
-  for(int i = 1; i + 1 < argc; i += 2)
+  bool defaults = false;
+  for(int i = 1; i < argc; i += 2)
   {
-    const std::string a = argv[i], v = argv[i + 1];
+    const std::string a = argv[i];
+    if(a == "--defaults")
+    {
+      defaults = true;
+      --i;
+      continue;
+    }
+    if(i + 1 >= argc)
+    {
+      std::fprintf(stderr, "%s needs a value\n", a.c_str());
+      return 2;
+    }
+    const std::string v = argv[i + 1];
     if(a == "--models")
       models = split(v);
     else if(a == "--energy")
@@ -217,6 +284,26 @@ int main(int argc, char** argv)
     plain_budget = budget;
   if(plain_rounds < 0)
     plain_rounds = max_rounds;
+  if(defaults)
+  {
+    for(const std::string& name : models)
+    {
+      const bool loop = name.size() > 5 && name.compare(name.size() - 5, 5, "+loop") == 0;
+      Problem p = load(loop ? name.substr(0, name.size() - 5) : name);
+      if(loop)
+        subdivide(p);
+      if(energy == "spokes")
+        run_defaults<CGAL::ORIGINAL_ARAP>(p);
+      else
+        run_defaults<CGAL::SPOKES_AND_RIMS>(p);
+    }
+    std::printf("\n| model | energy | vertices | ours default: rounds / seconds | stop | estimated distance | "
+                "distance | CGAL 1e-5: rounds / seconds | distance | CGAL / ours |\n");
+    std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
+    for(const std::string& row : default_rows)
+      std::printf("%s\n", row.c_str());
+    return 0;
+  }
   for(const std::string& name : models)
   {
     const Problem p = load(name);

@@ -87,4 +87,33 @@ TEST(Accelerated, smooth_rotations_run_anderson_for_lbfgs_and_newton)
   EXPECT_EQ(max_deviation(positions(results[0]), positions(results[2])), 0.0);
 }
 
+// The default of the tool and the recommended one of the library (Acceleration::automatic, the
+// distance rule at 1e-4) stops within 1e-4 of the diagonal of the minimum on the four Botsch08
+// models. The minimum is Newton's rounds continued from the result to a relative energy change of
+// 1e-13 (a second deform() goes on from the first one's positions).
+TEST(Accelerated, the_default_run_stops_within_its_bound_of_the_minimum)
+{
+  for(const char* name : {"cactus", "cylinder", "bar", "plane"})
+  {
+    const Model& m = model(name);
+    Mesh g = m.mesh;
+    ARAP::Surface_deformation_3<Mesh, ARAP::Spokes_and_rims_tag> d(
+      g, ARAP::parameters::acceleration(ARAP::Acceleration::automatic,
+                                        ARAP::parameters::converge_to(ARAP::recommended_converge_to)));
+    select(d, m, g);
+    set_targets(d, m, g);
+    ASSERT_TRUE(d.deform(1000, 0));
+    const ARAP::Run_report run = d.last_run();
+    EXPECT_EQ(run.stop, ARAP::Stop_reason::distance_rule) << name;
+    EXPECT_LE(run.estimated_distance, ARAP::recommended_converge_to) << name;
+    const std::vector<Point> result = positions(g);
+    d.set_acceleration(ARAP::Acceleration::newton);
+    d.set_converge_to(0);
+    ASSERT_TRUE(d.deform(5000, 1e-13));
+    EXPECT_EQ(d.last_run().stop, ARAP::Stop_reason::energy_rule) << name;
+    EXPECT_LE(max_deviation(result, positions(g)) / bbox_diagonal(m.mesh), ARAP::recommended_converge_to)
+      << name << ": " << run.iterations << " rounds, estimated " << run.estimated_distance;
+  }
+}
+
 } // namespace
