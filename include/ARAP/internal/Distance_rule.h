@@ -60,8 +60,9 @@ double bounding_box_diagonal(const Positions& points)
 /// The estimate after each round. A round moves the free points by `move` (largest point
 /// displacement over the diagonal). If the rounds contract at the rate rho, the points still have to
 /// move move * rho / (1 - rho): that is the estimated distance. rho is the largest ratio of
-/// successive moves over the last `window` rounds (a single ratio after a Newton round, whose
-/// convergence is quadratic, so that its last ratio bounds the next ones), capped at `max_rate` so
+/// successive moves over the last `window` rounds (the last ratio alone between two whole Newton
+/// steps, whose convergence is quadratic, so that it bounds the next ones; a Newton step after
+/// another kind of round may still be far from that regime), capped at `max_rate` so
 /// that a round whose step grew does not make the estimate infinite. Before two rounds there is no
 /// rate, and the estimate is infinite.
 class Distance_estimate
@@ -77,9 +78,12 @@ public:
   /// The length that a distance of 1 is.
   double diagonal() const { return m_diagonal; }
 
-  /// A round moved the free points by at most `move` (a length); `quadratic` if it was a Newton round.
+  /// A round moved the free points by at most `move` (a length); `quadratic` if it was a whole
+  /// Newton step.
   void add_round(double move, bool quadratic)
   {
+    const bool newton_pair = quadratic && m_last_quadratic;
+    m_last_quadratic = quadratic;
     const double m = move / m_diagonal;
     if(m_rounds > 0)
     {
@@ -96,7 +100,7 @@ public:
       return;
     }
     const double rate =
-      quadratic ? m_ratios.back() : *std::max_element(m_ratios.begin(), m_ratios.end());
+      newton_pair ? m_ratios.back() : *std::max_element(m_ratios.begin(), m_ratios.end());
     const double rho = (std::min)(rate, max_rate);
     m_estimate = m * rho / (1.0 - rho);
   }
@@ -111,6 +115,7 @@ private:
   double m_last = 0;
   double m_estimate = std::numeric_limits<double>::infinity();
   std::size_t m_rounds = 0;
+  bool m_last_quadratic = false;
   std::vector<double> m_ratios;
 };
 
