@@ -60,9 +60,9 @@ double bounding_box_diagonal(const Positions& points)
 /// The estimate after each round. A round moves the free points by `move` (largest point
 /// displacement over the diagonal). If the rounds contract at the rate rho, the points still have to
 /// move move * rho / (1 - rho): that is the estimated distance. rho is the largest ratio of
-/// successive moves over the last `window` rounds (the last ratio alone between two whole Newton
-/// steps, whose convergence is quadratic, so that it bounds the next ones; a Newton step after
-/// another kind of round may still be far from that regime), capped at `max_rate` so
+/// successive moves over the last `window` rounds (the larger of the last two alone between two
+/// whole Newton steps, whose convergence is quadratic, so that they bound the next ones; a Newton
+/// step after another kind of round may still be far from that regime), capped at `max_rate` so
 /// that a round whose step grew does not make the estimate infinite. Before two rounds there is no
 /// rate, and the estimate is infinite.
 class Distance_estimate
@@ -99,8 +99,10 @@ public:
       m_estimate = m == 0 ? 0.0 : std::numeric_limits<double>::infinity();
       return;
     }
-    const double rate =
-      newton_pair ? m_ratios.back() : *std::max_element(m_ratios.begin(), m_ratios.end());
+    // Between Newton steps, the larger of the last two ratios: steps that alternate long and short
+    // are not yet quadratic convergence, though every other ratio is small.
+    const double rate = newton_pair ? (std::max)(m_ratios.back(), m_ratios[m_ratios.size() > 1 ? m_ratios.size() - 2 : 0])
+                                    : *std::max_element(m_ratios.begin(), m_ratios.end());
     const double rho = (std::min)(rate, max_rate);
     m_estimate = m * rho / (1.0 - rho);
   }
