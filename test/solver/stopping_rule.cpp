@@ -168,8 +168,10 @@ TEST(Stopping_rule, scaled_and_relabelled_blocks_stop_at_the_same_round)
     EXPECT_GT(rounds[0], 3u) << "acceleration " << int(a);
     EXPECT_EQ(rounds[1], rounds[0]) << "scaled, acceleration " << int(a);
     EXPECT_EQ(rounds[2], rounds[0]) << "relabelled, acceleration " << int(a);
-    EXPECT_NEAR(distances[1], distances[0], 1e-6 * distances[0]);
-    EXPECT_NEAR(distances[2], distances[0], 1e-6 * distances[0]);
+    // The estimates agree to their rounding: after Newton steps they reach round-off (1e-14 to 1e-9
+    // here, where the summation order of a relabelling shows), three orders below the bound.
+    EXPECT_NEAR(distances[1], distances[0], 1e-6 * distances[0] + 1e-8);
+    EXPECT_NEAR(distances[2], distances[0], 1e-6 * distances[0] + 1e-8);
   }
 }
 
