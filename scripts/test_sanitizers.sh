@@ -12,6 +12,9 @@
 # CGAL's own deformation programs ported to the drop-in (test/cgal_examples.cmake, tests
 # cgal_program.*) are not built here (ARAP_BUILD_CGAL_PROGRAMS=OFF) either: they mostly
 # run CGAL's code (as the Botsch08 tests do), and the drop-in's own code is run here by the Drop_in tests.
+# Accelerated.the_default_run_stops_within_its_bound_of_the_minimum is left out for the same reason as
+# the Botsch08 tests (Newton to 1e-13 on the four models, a minute in the release build); the stopping
+# rule's own tests (Stopping_rule.*, test/solver/stopping_rule.cpp) run here.
 # Nor are the manual's example programs (ARAP_BUILD_EXAMPLE_PROGRAMS=OFF): one CGAL-heavy translation
 # unit each, for library paths the tests run here too. The tool is built: its tests run here.
 set -euo pipefail
@@ -31,5 +34,6 @@ export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1:dete
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1${UBSAN_OPTIONS:+:$UBSAN_OPTIONS}"
 export LSAN_OPTIONS="suppressions=$root/test/sanitizers/lsan.supp${LSAN_OPTIONS:+:$LSAN_OPTIONS}"
 exclude="^(install_and_consume|manual)$|^cgal_program\."
-[ "${ARAP_SANITIZE_ALL:-0}" = 1 ] || exclude="^(install_and_consume|manual)$|^cgal_program\.|^Botsch08/"
+[ "${ARAP_SANITIZE_ALL:-0}" = 1 ] ||
+  exclude="^(install_and_consume|manual)$|^cgal_program\.|^Botsch08/|^Accelerated\.the_default_run_stops"
 ctest --test-dir "$build" -j "$jobs" --output-on-failure -E "$exclude" -LE memcheck "$@"

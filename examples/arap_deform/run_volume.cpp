@@ -81,8 +81,10 @@ auto volume_parameters(const Options& o, Progress_display& progress)
               o.accelerate,
               ARAP::parameters::negative_weights(
                 o.negative_weights,
-                ARAP::parameters::tolerance(o.tolerance,
-                                            CGAL::parameters::number_of_iterations(o.iterations))))))))));
+                ARAP::parameters::converge_to(
+                  o.converge_to,
+                  ARAP::parameters::tolerance(o.tolerance,
+                                              CGAL::parameters::number_of_iterations(o.iterations)))))))))));
 }
 
 // Thrown by deform_through_volume() when TetGen cannot mesh the surface as it is but its alpha wrap can
