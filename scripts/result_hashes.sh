@@ -9,11 +9,12 @@
 #   scripts/result_hashes.sh build/examples/arap_deform | diff before.txt -
 #
 # scripts/result_hashes.expected is the table of 434b863, before the library was split by concern,
-# on an AMD EPYC processor with AVX2 and FMA: on such a processor,
+# but for the tet-* rows of the open bar and plane, which deform through their alpha wrap since
+# 06c3226 (a failed run before), on an AMD EPYC processor with AVX2 and FMA: on such a processor,
 #   scripts/result_hashes.sh build/examples/arap_deform | diff scripts/result_hashes.expected -
 # prints nothing as long as the numerics are unchanged.
 #
-# A row whose run fails records the exit code instead of a hash (TetGen cannot mesh the open plane).
+# A row whose run fails records the exit code instead of a hash.
 set -euo pipefail
 tool="${1:?usage: result_hashes.sh PATH/TO/arap_deform [ITERATIONS]}"
 iterations="${2:-40}"

@@ -28,6 +28,7 @@
 #include <iterator>
 #include <map>
 #include <numeric>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -88,6 +89,12 @@ struct Wrap_embedding
   std::array<double, 4> weights{};       ///< its barycentric coordinates there (sum 1)
 };
 
+/// \brief The largest coordinate magnitude `wrap_and_tetrahedralize()` accepts. The alpha wrap's
+/// circumcenters are computed from products of up to four coordinates in interval arithmetic; beyond
+/// this they overflow to infinity, which CGAL's exact fallback cannot convert (GMP then raises
+/// SIGFPE and ends the process). A surface beyond it is refused with `Tetrahedralization_error::out_of_range`.
+constexpr double max_wrap_coordinate = 1e50;
+
 /// \brief What `wrap_and_tetrahedralize()` did: the wrap and the tetrahedral mesh of its inside.
 struct Wrap_report
 {
@@ -128,7 +135,7 @@ struct Wrap_report
 /// `radius_edge_ratio`, `maximum_volume`, `preserve_surface`, `tetgen_quiet`, `tetgen_switches` (as
 /// `tetrahedralize()`, applied to the wrap).
 /// \return the alpha and offset used, the wrap's size and time, TetGen's report.
-/// \throws Tetrahedralization_error with reason `too_small` (no face), `non_finite`, `invalid_switches`,
+/// \throws Tetrahedralization_error with reason `too_small` (no face), `non_finite`, `out_of_range` (a coordinate beyond `max_wrap_coordinate`), `invalid_switches`,
 /// `tetgen_failed`, or `surface_changed` if an input vertex is in no tetrahedron (it names it);
 /// std::invalid_argument for a negative or non-finite alpha or offset.
 template <class PolygonMesh, class Point, class NamedParameters = CGAL::parameters::Default_named_parameters>
@@ -163,6 +170,14 @@ Wrap_report wrap_and_tetrahedralize(const PolygonMesh& surface, Tetrahedral_mesh
       if(!std::isfinite(c[k]))
         throw Error(Error::non_finite, "wrap_and_tetrahedralize: vertex " + std::to_string(i) +
                                          " has a non-finite coordinate; fix the surface");
+      if(std::abs(c[k]) > max_wrap_coordinate)
+      {
+        std::ostringstream m;
+        m << "wrap_and_tetrahedralize: vertex " << i << " has the coordinate " << c[k] << ", beyond "
+          << max_wrap_coordinate << " in magnitude, where the alpha wrap's circumcenters overflow; "
+          << "scale or translate the surface first";
+        throw Error(Error::out_of_range, m.str());
+      }
       lo[k] = first ? c[k] : (std::min)(lo[k], c[k]);
       hi[k] = first ? c[k] : (std::max)(hi[k], c[k]);
     }

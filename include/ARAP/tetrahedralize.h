@@ -70,7 +70,9 @@ public:
                        ///< size of the bounding box: TetGen 1.5 cannot tell its ends apart, and can crash
     tetgen_failed,     ///< TetGen rejected the switches, gave up or returned an unusable mesh; `tetgen_code()`
                        ///< is its code
-    surface_changed    ///< TetGen's output does not keep surface vertex i as vertex i
+    surface_changed,   ///< TetGen's output does not keep surface vertex i as vertex i
+    out_of_range       ///< a coordinate is too large for the alpha wrap's constructions
+                       ///< (`wrap_and_tetrahedralize()`, bound `max_wrap_coordinate`)
   };
 
   /// \brief An error of the given reason, as `tetrahedralize()` makes them.

@@ -13,10 +13,14 @@ import arap
 from conftest import CLOSED_MODELS, MODELS, problem, read_off, tool
 
 
+# The module's deform() defaults, given to the tool, whose own default run stops on the distance rule.
+MODULE_DEFAULTS = ("--accelerate", "anderson", "--tolerance", "1e-6", "--iterations", "1000")
+
+
 def run_tool(p, energy, tmp_path, *options):
     out, stats = tmp_path / "out.off", tmp_path / "stats.json"
     subprocess.run([tool(), str(p.off), "--sel", str(p.sel), "--def", str(p.def_), "--energy", energy, "--out", str(out),
-                    "--stats", str(stats), "--quiet", *options], check=True)
+                    "--stats", str(stats), "--quiet", *(options or MODULE_DEFAULTS)], check=True)
     return read_off(out)[0], json.load(open(stats))
 
 

@@ -270,3 +270,25 @@ TEST(Through_wrap, bad_parameters)
   for(V v : vertices(rest))
     EXPECT_EQ(p.surface.point(v), rest.point(v));
 }
+
+// A coordinate beyond max_wrap_coordinate is refused before CGAL's alpha wrap runs (its
+// circumcenters would overflow and GMP end the process), the surface left as it was.
+TEST(Through_wrap, a_coordinate_too_large_for_the_wrap_is_refused)
+{
+  Wrap_problem p = roles(open_disk(), -0.7, 0.7, 0.3);
+  Surface& s = p.surface;
+  const V far = *vertices(s).begin();
+  s.point(far) = Point(s.point(far).x(), -2 * ARAP::max_wrap_coordinate, s.point(far).z());
+  const Surface rest = s;
+  try
+  {
+    ARAP::deform_surface_through_wrap(s, p.roi, p.controls, p.targets);
+    ADD_FAILURE() << "no error";
+  }
+  catch(const ARAP::Tetrahedralization_error& e)
+  {
+    EXPECT_EQ(e.reason(), ARAP::Tetrahedralization_error::out_of_range) << e.what();
+  }
+  for(V v : vertices(rest))
+    EXPECT_EQ(s.point(v), rest.point(v));
+}
