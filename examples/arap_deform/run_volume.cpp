@@ -100,6 +100,26 @@ double peak_memory_mb()
   return ::getrusage(RUSAGE_SELF, &usage) == 0 ? double(usage.ru_maxrss) / 1024 : 0.0;
 }
 
+// The selection as the through-volume functions take it: the ROI vertices, the controls and their
+// targets, by vertex index, in the vertex and point types of the mesh they are given.
+template <class VertexIndex, class TargetPoint>
+void split_selection(const Surface_input& in, std::vector<VertexIndex>& roi, std::vector<VertexIndex>& controls,
+                     std::vector<TargetPoint>& targets)
+{
+  for(std::size_t i = 0; i < in.status.size(); ++i)
+  {
+    const VertexIndex v(static_cast<typename VertexIndex::size_type>(i));
+    if(in.status[i] == ARAP::IO::Selection_status::roi)
+      roi.push_back(v);
+    else if(in.status[i] == ARAP::IO::Selection_status::control)
+    {
+      controls.push_back(v);
+      const Point t = in.target(i);
+      targets.push_back(TargetPoint(t.x(), t.y(), t.z()));
+    }
+  }
+}
+
 // The surface deformed as the boundary of its inside: TetGen tetrahedralizes it (surface vertex i is
 // tetrahedral vertex i), the surface statuses apply to the surface vertices, every interior vertex
 // is free.
@@ -126,18 +146,7 @@ Deformation_result deform_through_volume(const Options& o, Surface_input& in)
 
   std::vector<Exact_vertex> roi, controls;
   std::vector<Exact_point> targets;
-  for(std::size_t i = 0; i < in.status.size(); ++i)
-  {
-    const Exact_vertex v(static_cast<Exact_mesh::size_type>(i));
-    if(in.status[i] == ARAP::IO::Selection_status::roi)
-      roi.push_back(v);
-    else if(in.status[i] == ARAP::IO::Selection_status::control)
-    {
-      controls.push_back(v);
-      const Point t = in.target(i);
-      targets.push_back(Exact_point(t.x(), t.y(), t.z()));
-    }
-  }
+  split_selection(in, roi, controls, targets);
 
   Progress_display progress(o.verbosity, o.iterations);
   const auto np = volume_parameters(o, progress);
@@ -218,17 +227,7 @@ Deformation_result deform_through_wrap(const Options& o, Surface_input& in)
 {
   std::vector<Vertex> roi, controls;
   std::vector<Point> targets;
-  for(std::size_t i = 0; i < in.status.size(); ++i)
-  {
-    const Vertex v(static_cast<Mesh::size_type>(i));
-    if(in.status[i] == ARAP::IO::Selection_status::roi)
-      roi.push_back(v);
-    else if(in.status[i] == ARAP::IO::Selection_status::control)
-    {
-      controls.push_back(v);
-      targets.push_back(in.target(i));
-    }
-  }
+  split_selection(in, roi, controls, targets);
   Progress_display progress(o.verbosity, o.iterations);
   const auto np = ARAP::parameters::wrap_alpha(o.wrap_alpha, ARAP::parameters::wrap_offset(o.wrap_offset, volume_parameters(o, progress)));
   const std::string context = o.mesh + ": --energy " + o.energy + " through the alpha wrap: ";
