@@ -8,10 +8,12 @@
 /// \brief What the two fronts share: the region of interest, the controls and their targets,
 /// `deform()`, `reset()`, the options and the reports, on dense indices and the solver.
 
+#include <ARAP/Deformation_parameters.h>
 #include <ARAP/Deformation_status.h>
 #include <ARAP/Energy_list.h>
 #include <ARAP/Local_global_solver.h>
 #include <ARAP/internal/Pending_resets.h>
+#include <ARAP/internal/Region_growth.h>
 #include <ARAP/internal/Soft_handles.h>
 #include <ARAP/Unconstrained_parts.h>
 #include <ARAP/parameters.h>
@@ -30,6 +32,7 @@
 #include <limits>
 #include <sstream>
 #include <string>
+#include <tuple>
 #include <type_traits>
 #include <vector>
 
@@ -60,9 +63,15 @@ namespace ARAP {
 /// the factorization).
 template <class Front, class FrontTypes>
 class Deformation_front
+  : public Deformation_parameters<
+      Local_global_solver<typename FrontTypes::Deformation_traits::Closest_rotation_traits>,
+      typename FrontTypes::Energy_tag>
 {
   typedef typename FrontTypes::Vertex_point_map VertexPointMap;
   typedef typename FrontTypes::Energy_tag EnergyTag;
+  typedef Deformation_parameters<Local_global_solver<typename FrontTypes::Deformation_traits::Closest_rotation_traits>,
+                                 EnergyTag>
+    Parameters;
 
 public:
   /// \name Types
@@ -460,111 +469,6 @@ public:
   }
   /// @}
 
-  /// \name Parameters
-  /// None of them needs a new factorization, except `set_sre_arap_alpha()` for the energies with
-  /// smooth rotations.
-  /// @{
-
-  /// \brief The maximum number of rounds of `deform()` without arguments.
-  /// \return the number of rounds (default 5, as CGAL).
-  unsigned int iterations() const { return m_iterations; }
-  /// \brief The tolerance of `deform()` without arguments: the relative energy change below which it stops.
-  /// \return the tolerance (default 1e-4, as CGAL).
-  double tolerance() const { return m_tolerance; }
-  /// \brief Sets `iterations()`.
-  /// \param iterations the maximum number of rounds.
-  void set_iterations(unsigned int iterations) { m_iterations = iterations; }
-  /// \brief Sets `tolerance()`.
-  /// \param tolerance the relative energy change below which `deform()` stops; 0 or less runs every round.
-  void set_tolerance(double tolerance) { m_tolerance = tolerance; }
-
-  /// \brief Sets the weight alpha of the rotation smoothness term of SR-ARAP and tet SR-ARAP (CGAL's setter).
-  ///
-  /// With an energy whose tag has `smooth_rotations` (`SR_ARAP_tag`, `Tet_SR_ARAP_tag`), a new value
-  /// refactors the system at the next `preprocess()` or `deform()`; the other energies ignore it.
-  /// \param a alpha, 0.02 by default (`ARAP::parameters::sr_alpha`).
-  void set_sre_arap_alpha(double a)
-  {
-    if(a == m_alpha)
-      return;
-    m_alpha = a;
-    if(EnergyTag::smooth_rotations)
-      m_need_factorization = true;
-  }
-  /// \brief The weight alpha of the rotation smoothness term of SR-ARAP and tet SR-ARAP.
-  /// \return alpha (default 0.02), whatever the energy.
-  double sre_arap_alpha() const { return m_alpha; }
-
-  /// \brief Sets the number of threads of the local step and of the right-hand side
-  /// (`Solver_options::threads`).
-  /// \param threads 0 (default) for every core, 1 for the calling thread only; the result does not
-  /// depend on it.
-  void set_threads(unsigned threads) { m_solver.options().threads = threads; }
-  /// \brief Sets how the local step of energies with smooth rotations reads the neighbours' rotations
-  /// (`Solver_options::smooth_update`).
-  /// \param u `Smooth_rotation_update::jacobi` (default: order-independent, parallel) or
-  /// `Smooth_rotation_update::gauss_seidel` (CGAL's sequential update in cell order). Ignored by the
-  /// other energies.
-  void set_smooth_rotation_update(Smooth_rotation_update u) { m_solver.options().smooth_update = u; }
-  /// \brief Sets how `deform()` iterates (`Solver_options::acceleration`; see
-  /// @ref acceleration "the acceleration page").
-  /// \param a `Acceleration::none` (default) is CGAL's plain iteration; `Acceleration::anderson`
-  /// reaches the converged shape in far fewer rounds (no longer equal to CGAL round by round).
-  /// `Acceleration::lbfgs` and `Acceleration::newton` (L-BFGS, then Newton rounds near the minimum)
-  /// reach it too on energies without smooth rotations, and run `anderson` on those with them.
-  void set_acceleration(Acceleration a) { m_solver.options().acceleration = a; }
-  /// \brief Sets what the next `preprocess()` does with negative term weights
-  /// (`Solver_options::negative_weights`, `ARAP::parameters::negative_weights`).
-  /// \param w `Negative_weights::keep` (default, CGAL's weights) or `Negative_weights::clamp` (each
-  /// negative term weight becomes 0). A new value refactors the system at the next `preprocess()` or
-  /// `deform()`.
-  void set_negative_weights(Negative_weights w)
-  {
-    if(w == m_solver.options().negative_weights)
-      return;
-    m_solver.options().negative_weights = w;
-    m_need_factorization = true;
-  }
-  /// \brief Sets what the next `preprocess()` does with a part of free vertices that no fixed vertex,
-  /// control vertex or soft constraint holds (`ARAP::parameters::unconstrained_parts`).
-  /// \param u `Unconstrained_parts::fail` (default, CGAL's behaviour: preprocessing fails with
-  /// `Deformation_status::unconstrained_region`) or `Unconstrained_parts::keep` (the part's vertices
-  /// stay where they are; `kept_parts()` and `kept_part_vertices()` count them). A new value
-  /// refactors the system at the next `preprocess()` or `deform()`.
-  void set_unconstrained_parts(Unconstrained_parts u)
-  {
-    if(u == m_unconstrained_parts)
-      return;
-    m_unconstrained_parts = u;
-    m_need_factorization = true;
-  }
-  /// \brief What `preprocess()` does with the parts that nothing holds.
-  /// \return `Unconstrained_parts::fail` unless set otherwise.
-  Unconstrained_parts unconstrained_parts() const { return m_unconstrained_parts; }
-
-  /// \brief Sets how many previous rounds Anderson acceleration combines (`Solver_options::anderson_depth`).
-  /// \param m the depth, 5 by default; 0 acts as 1. Without `Acceleration::anderson` it has no effect.
-  void set_anderson_depth(unsigned m) { m_solver.options().anderson_depth = m; }
-  /// \brief Sets how many previous steps L-BFGS keeps (`Solver_options::lbfgs_depth`).
-  /// \param m the depth, 5 by default; 0 acts as 1. Without `Acceleration::lbfgs` it has no effect.
-  void set_lbfgs_depth(unsigned m) { m_solver.options().lbfgs_depth = m; }
-  /// \brief Sets the distance rule of `deform()` (`Solver_options::converge_to`; see
-  /// @ref acceleration "the acceleration page").
-  /// \param d 0 (default) keeps CGAL's relative-energy rule with `deform()`'s tolerance; d > 0 stops
-  /// only when the estimated distance to the minimum is at most d times the bounding-box diagonal of
-  /// the region's rest positions (`ARAP::recommended_converge_to` is 1e-4).
-  void set_converge_to(double d) { m_solver.options().converge_to = d; }
-
-  /// \brief Whether `deform()` records the energy after every round in `last_run().energy_trace`.
-  /// \param on true to record (it costs about a local step per round); false (default) not to.
-  void set_record_energy(bool on) { m_record_energy = on; }
-  /// \brief A function `deform()` calls after every round, e.g. to show progress or to log the energy.
-  /// \param progress called with the round number (from 1) and the energy after the round; a callback
-  /// makes `deform()` evaluate the energy at every round (about a local step each). An empty function
-  /// (the default) is not called.
-  void set_progress(typename Solver::Progress progress) { m_progress = std::move(progress); }
-  /// @}
-
   /// \name Results and diagnostics
   /// @{
 
@@ -595,13 +499,22 @@ public:
   /// \cond SKIP_IN_MANUAL
   // The state and the steps the fronts share, and the hooks they provide: not part of the API.
 protected:
-  static constexpr std::size_t no_id = (std::numeric_limits<std::size_t>::max)();
+  using Parameters::m_alpha;
+  using Parameters::m_iterations;
+  using Parameters::m_need_factorization;
+  using Parameters::m_progress;
+  using Parameters::m_record_energy;
+  using Parameters::m_solver;
+  using Parameters::m_tolerance;
+  using Parameters::m_unconstrained_parts;
+
+  static constexpr std::size_t no_id = internal::no_region_id;
 
   // The front's mesh-independent options, from the named parameters both constructors take.
   template <class NamedParameters>
   Deformation_front(const VertexPointMap& vpm, std::size_t num_vertices, const NamedParameters& np)
-    : m_vpm(vpm),
-      m_alpha(CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, internal_np::sr_alpha), 0.02)),
+    : Parameters(np),
+      m_vpm(vpm),
       m_num_vertices(num_vertices)
   {
     m_is_roi.assign(m_num_vertices, false);
@@ -616,18 +529,6 @@ protected:
       const auto map = CGAL::parameters::get_parameter(np, internal_np::cell_weight_map);
       m_cell_weight = [this, map](std::size_t c) { return double(get(map, m_ros[c])); };
     }
-    Solver_options& options = m_solver.options();
-    options.threads = CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, internal_np::threads), 0u);
-    options.smooth_update = CGAL::parameters::choose_parameter(
-      CGAL::parameters::get_parameter(np, internal_np::smooth_rotation_update), Smooth_rotation_update::jacobi);
-    options.acceleration = CGAL::parameters::choose_parameter(
-      CGAL::parameters::get_parameter(np, internal_np::acceleration), Acceleration::none);
-    options.negative_weights = CGAL::parameters::choose_parameter(
-      CGAL::parameters::get_parameter(np, internal_np::negative_weights), Negative_weights::keep);
-    options.converge_to =
-      CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, internal_np::converge_to), 0.0);
-    m_unconstrained_parts = CGAL::parameters::choose_parameter(
-      CGAL::parameters::get_parameter(np, internal_np::unconstrained_parts), Unconstrained_parts::fail);
   }
   ~Deformation_front() = default;
 
@@ -715,37 +616,14 @@ protected:
       if(!is_roi_vertex(vd))
         defer_reset(vd, old_original[old_ros_id[id(vd)]]);
 
-    m_ros.assign(m_roi.begin(), m_roi.end());
-    m_ros_id.assign(m_num_vertices, no_id);
-    for(std::size_t i = 0; i < m_roi.size(); ++i)
-      ros_id(m_roi[i]) = i;
-    // Ids follow the order of discovery: the ROI, the ring around it, then the outer ring.
-    auto ring = [this](vertex_descriptor vd, std::vector<vertex_descriptor>& out, std::size_t first_id) {
-      front().for_each_neighbour(vd, [&](std::size_t u, vertex_descriptor uv) {
-        if(m_ros_id[u] == no_id)
-        {
-          m_ros_id[u] = first_id + out.size();
-          out.push_back(uv);
-        }
-      });
-    };
-    for(std::size_t i = 0; i < m_roi.size(); ++i)
-      ring(m_roi[i], m_ros, 0);
-    m_outside.clear();
-    if(EnergyTag::cells == Rotation_cells::vertices)
-      for(std::size_t i = m_roi.size(); i < m_ros.size(); ++i)
-        ring(m_ros[i], m_outside, m_ros.size());
+    internal::grow_region(
+      m_roi, m_num_vertices, EnergyTag::cells == Rotation_cells::vertices, [this](vertex_descriptor vd) { return id(vd); },
+      [this](vertex_descriptor vd, const auto& f) { front().for_each_neighbour(vd, f); }, m_ros, m_outside, m_ros_id);
     m_points = m_ros;
     m_points.insert(m_points.end(), m_outside.begin(), m_outside.end());
 
     const std::size_t key_space = front().region_cells(m_cell_keys);
-    std::vector<std::size_t> old_cell(key_space, no_id);
-    for(std::size_t c = 0; c < old_cell_keys.size() && c < old_rotations.size(); ++c)
-      old_cell[old_cell_keys[c]] = c;
-    m_rotations.assign(m_cell_keys.size(), Eigen::Matrix3d::Identity());
-    for(std::size_t c = 0; c < m_cell_keys.size(); ++c)
-      if(old_cell[m_cell_keys[c]] != no_id)
-        m_rotations[c] = old_rotations[old_cell[m_cell_keys[c]]];
+    m_rotations = internal::carry_over_rotations(old_cell_keys, old_rotations, m_cell_keys, key_space);
 
     m_solution.resize(m_points.size());
     m_original.resize(m_points.size());
@@ -828,7 +706,12 @@ protected:
       is_free[i] = is_roi_vertex(m_ros[i]) && !is_control_vertex(m_ros[i]);
     m_kept_parts = m_kept_part_vertices = 0;
     if(m_unconstrained_parts == Unconstrained_parts::keep)
-      hold_unconstrained_parts(terms, is_free);
+      std::tie(m_kept_parts, m_kept_part_vertices) = internal::hold_unconstrained_parts(
+        terms.soft_constraints,
+        [this](std::size_t i, const auto& f) {
+          front().for_each_neighbour(m_points[i], [&](std::size_t u, vertex_descriptor) { f(m_ros_id[u]); });
+        },
+        is_free);
     Deformation_report r = m_solver.factor(std::move(terms), m_original, is_free);
     if(!r && r.status == Deformation_status::unconstrained_region)
     {
@@ -840,33 +723,7 @@ protected:
     return r;
   }
 
-  // Unconstrained_parts::keep: the parts of free points that reach no fixed point, control vertex or
-  // soft constraint become fixed where they are, and are counted.
-  void hold_unconstrained_parts(const Energy_terms& terms, std::vector<char>& is_free)
-  {
-    std::vector<char> is_held(is_free.size(), 0);
-    for(const Soft_constraint& s : terms.soft_constraints)
-      for(int k = 0; k < 3; ++k)
-        if(s.b[k] != 0 && s.point[k] < is_held.size())
-          is_held[s.point[k]] = 1;
-    std::vector<std::vector<std::size_t>> parts;
-    internal::unconstrained_parts_of(
-      is_free, is_held,
-      [this](std::size_t i, const auto& f) {
-        front().for_each_neighbour(m_points[i], [&](std::size_t u, vertex_descriptor) { f(m_ros_id[u]); });
-      },
-      parts);
-    m_kept_parts = parts.size();
-    for(const std::vector<std::size_t>& part : parts)
-    {
-      m_kept_part_vertices += part.size();
-      for(std::size_t i : part)
-        is_free[i] = 0;
-    }
-  }
-
   VertexPointMap m_vpm;
-  double m_alpha;
   // Makes a point from three doubles when the point type has no such constructor (the surface
   // front's geometric traits); empty: Point(x, y, z).
   std::function<Point(double, double, double)> m_make_point;
@@ -884,18 +741,11 @@ protected:
   typename Solver::Positions m_original, m_solution;
   typename Solver::Rotations m_rotations;
 
-  Solver m_solver;
-  unsigned int m_iterations = 5;
-  double m_tolerance = 1e-4;
-  bool m_need_factorization = true;
   bool m_need_region = true;
   bool m_last_preprocess_successful = false;
   internal::Pending_resets<vertex_descriptor> m_pending_resets; // vertices that left the ROI
-  bool m_record_energy = false;
-  typename Solver::Progress m_progress;
   Deformation_report m_report;
   Run_report m_run;
-  Unconstrained_parts m_unconstrained_parts = Unconstrained_parts::fail;
   std::size_t m_kept_parts = 0, m_kept_part_vertices = 0;
   /// \endcond
 };

@@ -8,12 +8,14 @@
 /// \brief What preprocessing does with a part of the region of interest that no fixed or control
 /// vertex holds, the named parameter that chooses it, and the search for such parts.
 
+#include <ARAP/Energy_terms.h>
 #include <ARAP/option_names.h>
 #include <ARAP/parameters.h>
 
 #include <CGAL/Named_function_parameters.h>
 
 #include <cstddef>
+#include <utility>
 #include <vector>
 
 namespace ARAP {
@@ -107,6 +109,31 @@ std::size_t unconstrained_parts_of(const std::vector<char>& is_free, const std::
       parts.push_back(component);
   }
   return parts.size();
+}
+
+// Unconstrained_parts::keep: the parts of free points that reach no fixed point, control vertex or
+// soft constraint become fixed where they are (`is_free[i]` becomes 0 on them). Returns the number
+// of parts and of their points.
+template <class Neighbours>
+std::pair<std::size_t, std::size_t> hold_unconstrained_parts(const std::vector<Soft_constraint>& soft_constraints,
+                                                             const Neighbours& neighbours,
+                                                             std::vector<char>& is_free)
+{
+  std::vector<char> is_held(is_free.size(), 0);
+  for(const Soft_constraint& s : soft_constraints)
+    for(int k = 0; k < 3; ++k)
+      if(s.b[k] != 0 && s.point[k] < is_held.size())
+        is_held[s.point[k]] = 1;
+  std::vector<std::vector<std::size_t>> parts;
+  unconstrained_parts_of(is_free, is_held, neighbours, parts);
+  std::size_t points = 0;
+  for(const std::vector<std::size_t>& part : parts)
+  {
+    points += part.size();
+    for(std::size_t i : part)
+      is_free[i] = 0;
+  }
+  return {parts.size(), points};
 }
 
 } // namespace internal
