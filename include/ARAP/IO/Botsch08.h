@@ -13,6 +13,8 @@
 /// - `.def`: lines starting with `#` are comments; then 16 numbers, the 4x4 affine handle transform row
 ///   by row, mapping each handle vertex's rest position to its target. The last row must be 0 0 0 1.
 
+#include <ARAP/IO/Text_file.h>
+
 #include <Eigen/Core>
 #include <Eigen/LU>
 
@@ -28,14 +30,6 @@
 namespace ARAP {
 namespace IO {
 
-/// \brief A malformed `.sel` or `.def` file, or one that cannot be opened or read; `what()` names the
-/// file, the line (when there is one) and the problem.
-class Format_error : public std::runtime_error
-{
-public:
-  using std::runtime_error::runtime_error;
-};
-
 /// Vertex status of a selection file.
 enum class Selection_status : std::uint8_t
 {
@@ -44,66 +38,6 @@ enum class Selection_status : std::uint8_t
   control = 2 ///< 2: a handle, in the region of interest and moved to its target
 };
 
-namespace internal {
-
-inline std::string where(const std::string& name, std::size_t line)
-{
-  return name + ":" + std::to_string(line) + ": ";
-}
-
-// Calls `f(tokens, line_number)` for every line that is neither blank nor a comment (first non-blank
-// character '#'), `tokens` its whitespace-separated tokens.
-template <class F>
-void for_each_line(std::istream& in, const std::string& name, const F& f)
-{
-  std::string line;
-  std::size_t number = 0;
-  std::vector<std::string> tokens;
-  while(std::getline(in, line))
-  {
-    ++number;
-    const std::size_t first = line.find_first_not_of(" \t\r");
-    if(first == std::string::npos || line[first] == '#')
-      continue;
-    std::istringstream stream(line);
-    tokens.clear();
-    for(std::string token; stream >> token;)
-      tokens.push_back(token);
-    f(tokens, number);
-  }
-  if(in.bad())
-    throw Format_error(name + ": read error");
-}
-
-// Calls `f(token, line_number)` for every whitespace-separated token outside comment lines.
-template <class F>
-void for_each_token(std::istream& in, const std::string& name, const F& f)
-{
-  for_each_line(in, name, [&](const std::vector<std::string>& tokens, std::size_t number) {
-    for(const std::string& token : tokens)
-      f(token, number);
-  });
-}
-
-// The number `token` is (as std::stod reads it, the whole token); \throws Format_error if it is none.
-inline double parse_number(const std::string& token, const std::string& name, std::size_t line)
-{
-  std::size_t used = 0;
-  double v = 0;
-  try
-  {
-    v = std::stod(token, &used);
-  }
-  catch(const std::exception&)
-  {
-    used = 0;
-  }
-  if(used != token.size())
-    throw Format_error(where(name, line) + "'" + token.substr(0, 32) + "' is not a number");
-  return v;
-}
-
-} // namespace internal
 
 /// \brief Reads a selection from `in`: one status per vertex, in the mesh's vertex order.
 ///
@@ -180,9 +114,7 @@ inline Eigen::Matrix4d read_transform(std::istream& in, const std::string& name 
 /// \throws Format_error if the file cannot be opened, or as the stream overload.
 inline std::vector<Selection_status> read_selection(const std::string& path, std::size_t expected_vertices = 0)
 {
-  std::ifstream in(path);
-  if(!in)
-    throw Format_error(path + ": cannot open the selection file");
+  std::ifstream in = internal::open_input(path, "selection file");
   return read_selection(in, expected_vertices, path);
 }
 
@@ -193,9 +125,7 @@ inline std::vector<Selection_status> read_selection(const std::string& path, std
 /// \throws Format_error if the file cannot be opened, or as the stream overload.
 inline Eigen::Matrix4d read_transform(const std::string& path)
 {
-  std::ifstream in(path);
-  if(!in)
-    throw Format_error(path + ": cannot open the transform file");
+  std::ifstream in = internal::open_input(path, "transform file");
   return read_transform(in, path);
 }
 

@@ -8,7 +8,7 @@
 /// \brief Reading soft control points on faces (the command-line tool's `--point-handles` file).
 
 #include <ARAP/Energy_terms.h>
-#include <ARAP/IO/Botsch08.h>
+#include <ARAP/IO/Text_file.h>
 
 #include <array>
 #include <cmath>
@@ -73,9 +73,7 @@ inline std::vector<Point_handle> read_point_handles(std::istream& in, std::size_
 /// \throws Format_error if the file cannot be opened, or as the stream overload.
 inline std::vector<Point_handle> read_point_handles(const std::string& path, std::size_t num_faces)
 {
-  std::ifstream in(path);
-  if(!in)
-    throw Format_error(path + ": cannot open the point handle file");
+  std::ifstream in = internal::open_input(path, "point handle file");
   return read_point_handles(in, num_faces, path);
 }
 

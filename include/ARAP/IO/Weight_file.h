@@ -8,7 +8,7 @@
 /// \brief Reading a weight per vertex (the command-line tool's `--rigidity` file), with the comment
 /// and layout rules of the selection files (`Botsch08.h`).
 
-#include <ARAP/IO/Botsch08.h>
+#include <ARAP/IO/Text_file.h>
 
 #include <cmath>
 #include <cstddef>
@@ -56,9 +56,7 @@ inline std::vector<double> read_vertex_weights(std::istream& in, std::size_t exp
 /// \throws Format_error if the file cannot be opened, or as the stream overload.
 inline std::vector<double> read_vertex_weights(const std::string& path, std::size_t expected)
 {
-  std::ifstream in(path);
-  if(!in)
-    throw Format_error(path + ": cannot open the weight file");
+  std::ifstream in = internal::open_input(path, "weight file");
   return read_vertex_weights(in, expected, path);
 }
 
