@@ -28,6 +28,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <string>
 #include <vector>
 
@@ -156,6 +157,16 @@ double seconds_of(const F& f)
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
+// The processor time of the process (every thread's) that f takes: on a loaded machine the wall
+// time says more about the other processes than about f.
+template <class F>
+double cpu_seconds_of(const F& f)
+{
+  const std::clock_t t0 = std::clock();
+  f();
+  return double(std::clock() - t0) / CLOCKS_PER_SEC;
+}
+
 // Our default run and CGAL's stop at its tolerance 1e-5, against the converged shape.
 template <CGAL::Deformation_algorithm_tag tag>
 void run_defaults(const Problem& p)
@@ -172,14 +183,16 @@ void run_defaults(const Problem& p)
     ours, ARAP::parameters::acceleration(ARAP::Acceleration::automatic,
                                          ARAP::parameters::converge_to(ARAP::recommended_converge_to)));
   setup(d, p, ours);
-  const double ours_seconds = seconds_of([&] { d.deform(1000, 0); });
+  double ours_cpu = 0;
+  const double ours_seconds = seconds_of([&] { ours_cpu = cpu_seconds_of([&] { d.deform(1000, 0); }); });
   const ARAP::Run_report& run = d.last_run();
   Mesh cgal_mesh = p.mesh;
   CGAL::Surface_mesh_deformation<Mesh, CGAL::Default, CGAL::Default, tag> c(cgal_mesh);
   setup(c, p, cgal_mesh);
   // CGAL's deform() does not say how many rounds it ran: count them by the energy rule's own stop,
   // running ours plain (whose rounds equal CGAL's) with the same arguments.
-  const double cgal_seconds = seconds_of([&] { c.deform(1000, 1e-5); });
+  double cgal_cpu = 0;
+  const double cgal_seconds = seconds_of([&] { cgal_cpu = cpu_seconds_of([&] { c.deform(1000, 1e-5); }); });
   Mesh plain_mesh = p.mesh;
   ARAP::Surface_deformation_3<Mesh, Tag> plain(plain_mesh);
   setup(plain, p, plain_mesh);
@@ -187,10 +200,13 @@ void run_defaults(const Problem& p)
   const double ours_distance = max_distance(ours, reference) / p.diagonal();
   const double cgal_distance = max_distance(cgal_mesh, reference) / p.diagonal();
   char buf[1024];
-  std::snprintf(buf, sizeof buf, "| %s | %s | %zu | %u (%u Newton) / %.2f s | %s | %.1e | %.1e | %u / %.2f s | %.1e | %.1f |",
+  std::snprintf(buf, sizeof buf,
+                "| %s | %s | %zu | %u (%u Newton) / %.2f s (%.2f s CPU) | %s | %.1e | %.1e | %u / %.2f s (%.2f s CPU) | %.1e | "
+                "%.1f | %.1f |",
                 p.name.c_str(), Tag::name(), std::size_t(num_vertices(p.mesh)), run.iterations, run.newton_rounds,
-                ours_seconds, ARAP::to_string(run.stop), run.estimated_distance, ours_distance,
-                plain.last_run().iterations, cgal_seconds, cgal_distance, cgal_seconds / ours_seconds);
+                ours_seconds, ours_cpu, ARAP::to_string(run.stop), run.estimated_distance, ours_distance,
+                plain.last_run().iterations, cgal_seconds, cgal_cpu, cgal_distance, cgal_seconds / ours_seconds,
+                cgal_cpu / ours_cpu);
   default_rows.push_back(buf);
   std::fprintf(stderr, "%s\n", buf);
 }
@@ -298,8 +314,8 @@ int main(int argc, char** argv)
         run_defaults<CGAL::SPOKES_AND_RIMS>(p);
     }
     std::printf("\n| model | energy | vertices | ours default: rounds / seconds | stop | estimated distance | "
-                "distance | CGAL 1e-5: rounds / seconds | distance | CGAL / ours |\n");
-    std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
+                "distance | CGAL 1e-5: rounds / seconds | distance | CGAL / ours | CGAL / ours, CPU |\n");
+    std::printf("|---|---|---|---|---|---|---|---|---|---|---|\n");
     for(const std::string& row : default_rows)
       std::printf("%s\n", row.c_str());
     return 0;

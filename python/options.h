@@ -8,6 +8,7 @@
 // command-line tool uses: the energies' from their tags, the others from ARAP/option_names.h.
 
 #include <ARAP/Energy_list.h>
+#include <ARAP/Solver_options.h>
 #include <ARAP/option_names.h>
 
 #include <pybind11/pybind11.h>
@@ -66,6 +67,20 @@ void dispatch_energy(List list, const std::string& name, F&& f)
   if(!ARAP::with_energy(list, name, std::forward<F>(f)))
     throw pybind11::value_error("energy '" + name + "' is not one of " + energy_names(list));
 }
+
+// The stopping rule of one deformation, from the keywords tolerance and converge_to as arap_deform
+// reads --tolerance and --converge-to: neither given (None), the distance rule at
+// ARAP::recommended_converge_to; tolerance alone, CGAL's relative-energy rule (converge_to 0);
+// converge_to given, the distance rule at it (0: tolerance's rule).
+struct Stop_rule
+{
+  double tolerance = 1e-6;
+  double converge_to = ARAP::recommended_converge_to;
+};
+
+// The stopping rule from the keywords (None: not given), checked: ValueError unless finite and
+// non-negative.
+Stop_rule make_stop_rule(const pybind11::object& tolerance, const pybind11::object& converge_to);
 
 // The options from the keyword arguments, checked.
 Options make_options(const std::string& energy, double alpha, unsigned threads, const std::string& sr_update,

@@ -26,6 +26,12 @@ double seconds_per_iteration(const Report& r)
   return r.iterations > 0 ? r.deform_seconds / r.iterations : std::numeric_limits<double>::quiet_NaN();
 }
 
+// As arap_deform's stats: which rule the run was asked to stop on.
+const char* stopping_rule(const Report& r)
+{
+  return r.converge_to > 0 ? "distance" : "energy";
+}
+
 py::dict as_dict(const Report& r)
 {
   py::dict d;
@@ -33,8 +39,13 @@ py::dict as_dict(const Report& r)
   d["accelerate"] = r.accelerate;
   d["max_iterations"] = r.max_iterations;
   d["tolerance"] = r.tolerance;
+  d["converge_to"] = r.converge_to;
+  d["stopping_rule"] = stopping_rule(r);
   d["iterations"] = r.iterations;
   d["converged"] = r.converged;
+  d["stop_reason"] = ARAP::to_string(r.stop);
+  d["estimated_distance"] = r.estimated_distance;
+  d["gradient_norm"] = r.gradient_norm;
   d["fallbacks"] = r.fallbacks;
   d["newton_rounds"] = r.newton_rounds;
   d["factorization"] = r.factorization;
@@ -64,9 +75,19 @@ void bind_report(py::module_& m)
     .def_readonly("energy", &Report::energy, "the energy's name")
     .def_readonly("accelerate", &Report::accelerate, "the acceleration requested")
     .def_readonly("max_iterations", &Report::max_iterations, "the round limit given")
-    .def_readonly("tolerance", &Report::tolerance, "the relative energy change given")
+    .def_readonly("tolerance", &Report::tolerance, "the relative energy change of CGAL's rule")
+    .def_readonly("converge_to", &Report::converge_to,
+                  "the distance rule's bound over the bounding-box diagonal (0: CGAL's rule instead)")
+    .def_property_readonly("stopping_rule", &stopping_rule, "'distance' or 'energy': the rule the run was asked for")
     .def_readonly("iterations", &Report::iterations, "local-global rounds run")
-    .def_readonly("converged", &Report::converged, "whether the relative-energy stopping rule was met")
+    .def_readonly("converged", &Report::converged, "whether the stopping rule asked for held")
+    .def_property_readonly(
+      "stop_reason", [](const Report& r) { return std::string(ARAP::to_string(r.stop)); },
+      "why the rounds stopped: budget, energy_rule, distance_rule or failed")
+    .def_readonly("estimated_distance", &Report::estimated_distance,
+                  "the estimated distance to the minimum over the bounding-box diagonal at the end")
+    .def_readonly("gradient_norm", &Report::gradient_norm,
+                  "the last fixed-point residual's largest point length over the diagonal (NaN: not computed)")
     .def_readonly("fallbacks", &Report::fallbacks, "accelerated rounds rejected for the plain one")
     .def_readonly("newton_rounds", &Report::newton_rounds, "rounds that took a Newton step")
     .def_readonly("factorization", &Report::factorization, "the sparse factorization used")
@@ -87,7 +108,8 @@ void bind_report(py::module_& m)
     .def("as_dict", &as_dict, "the report as a dict")
     .def("__repr__", [](const Report& r) {
       return "<arap.Report energy=" + r.energy + " iterations=" + std::to_string(r.iterations) +
-             " converged=" + (r.converged ? "True" : "False") + " deform_seconds=" + std::to_string(r.deform_seconds) +
+             " converged=" + (r.converged ? "True" : "False") + " stop_reason=" + ARAP::to_string(r.stop) +
+             " deform_seconds=" + std::to_string(r.deform_seconds) +
              ">";
     });
 }

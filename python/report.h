@@ -6,6 +6,8 @@
 
 // What a deformation did, under the names of arap_deform's statistics (doc/arap_deform.md).
 
+#include "options.h"
+
 #include <ARAP/Solver_options.h>
 
 #include <cstddef>
@@ -21,8 +23,12 @@ struct Report
   std::string accelerate;
   unsigned max_iterations = 0;
   double tolerance = 0;
+  double converge_to = 0;
   unsigned iterations = 0;
   bool converged = false;
+  ARAP::Stop_reason stop = ARAP::Stop_reason::budget;
+  double estimated_distance = 0;
+  double gradient_norm = 0;
   unsigned fallbacks = 0;
   unsigned newton_rounds = 0;
   std::string factorization;
@@ -35,10 +41,18 @@ struct Report
   std::optional<std::string> tetgen_switches;
   std::optional<double> tetgen_seconds;
 
+  void set_rule(const Stop_rule& rule)
+  {
+    tolerance = rule.tolerance;
+    converge_to = rule.converge_to;
+  }
   void set_run(const ARAP::Run_report& run)
   {
     iterations = run.iterations;
     converged = run.converged;
+    stop = run.stop;
+    estimated_distance = run.estimated_distance;
+    gradient_norm = run.gradient_norm;
     fallbacks = run.fallbacks;
     newton_rounds = run.newton_rounds;
     energy_trace = run.energy_trace;

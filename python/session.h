@@ -38,7 +38,8 @@ public:
   virtual void translate(const Checked_array& indices, const Eigen::Vector3d& t) = 0;
   virtual void rotate(const Checked_array& indices, const Eigen::Vector3d& center, const Eigen::Quaterniond& q) = 0;
   // Without the GIL. Throws as preprocess().
-  virtual Report deform(unsigned iterations, double tolerance, ARAP::Acceleration acceleration, bool record_energy) = 0;
+  virtual Report deform(unsigned iterations, const Stop_rule& rule, ARAP::Acceleration acceleration,
+                        bool record_energy) = 0;
   // out: num_vertices() rows of 3 doubles.
   virtual void copy_positions(double* out) const = 0;
   virtual void reset() = 0;
@@ -116,16 +117,18 @@ public:
       m_front.rotate(Owner::vertex(indices.index(i)), center, q);
   }
 
-  Report deform(unsigned iterations, double tolerance, ARAP::Acceleration acceleration, bool record_energy) override
+  Report deform(unsigned iterations, const Stop_rule& rule, ARAP::Acceleration acceleration,
+                bool record_energy) override
   {
     m_front.set_acceleration(acceleration);
+    m_front.set_converge_to(rule.converge_to);
     m_front.set_record_energy(record_energy);
     bool ok;
     double seconds;
     {
       pybind11::gil_scoped_release release;
       const auto start = std::chrono::steady_clock::now();
-      ok = m_front.deform(iterations, tolerance);
+      ok = m_front.deform(iterations, rule.tolerance);
       seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     }
     if(!ok)
@@ -133,7 +136,7 @@ public:
     Report r = base_report();
     r.accelerate = choice_name(ARAP::acceleration_names(), acceleration);
     r.max_iterations = iterations;
-    r.tolerance = tolerance;
+    r.set_rule(rule);
     r.deform_seconds = seconds;
     r.set_run(m_front.last_run());
     return r;

@@ -75,6 +75,25 @@ ARAP::Acceleration acceleration_argument(const std::string& name)
   return parse_choice(ARAP::acceleration_names(), name, "acceleration");
 }
 
+Stop_rule make_stop_rule(const py::object& tolerance, const py::object& converge_to)
+{
+  const auto value = [](const py::object& v, const char* name) {
+    const double d = v.cast<double>();
+    if(!(std::isfinite(d) && d >= 0))
+      throw py::value_error(std::string(name) + " must be finite and non-negative");
+    return d;
+  };
+  Stop_rule rule;
+  if(!tolerance.is_none())
+  {
+    rule.tolerance = value(tolerance, "tolerance");
+    rule.converge_to = 0;
+  }
+  if(!converge_to.is_none())
+    rule.converge_to = value(converge_to, "converge_to");
+  return rule;
+}
+
 Options make_options(const std::string& energy, double alpha, unsigned threads, const std::string& sr_update,
                      const std::string& negative_weights)
 {

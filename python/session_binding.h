@@ -122,17 +122,19 @@ void add_session_methods(py::class_<Handle>& c)
       "3x3 rotation matrix), then translates them.")
     .def(
       "deform",
-      [](Handle& h, unsigned iterations, double tolerance, const std::string& acceleration, bool record_energy) {
-        if(!std::isfinite(tolerance))
-          throw py::value_error("tolerance must be finite");
+      [](Handle& h, unsigned iterations, const py::object& tolerance, const py::object& converge_to,
+         const std::string& acceleration, bool record_energy) {
+        const Stop_rule rule = make_stop_rule(tolerance, converge_to);
         const ARAP::Acceleration a = acceleration_argument(acceleration);
         typename Handle::Use s(h);
-        return s->deform(iterations, tolerance, a, record_energy);
+        return s->deform(iterations, rule, a, record_energy);
       },
-      py::arg("iterations") = 1000, py::arg("tolerance") = 1e-6, py::kw_only(), py::arg("acceleration") = "anderson",
-      py::arg("record_energy") = false,
-      "Deforms towards the targets from the last solution, releasing the GIL; returns a Report. Raises "
-      "RuntimeError (state unchanged) if the iteration fails.")
+      py::arg("iterations") = 1000, py::arg("tolerance") = py::none(), py::kw_only(),
+      py::arg("converge_to") = py::none(), py::arg("acceleration") = "automatic", py::arg("record_energy") = false,
+      "Deforms towards the targets from the last solution, releasing the GIL; returns a Report. The stopping "
+      "rule is arap_deform's: without tolerance and converge_to, the distance rule at 1e-4 of the diagonal; "
+      "tolerance alone, CGAL's relative-energy rule. Raises RuntimeError (state unchanged) if the iteration "
+      "fails.")
     .def_property_readonly(
       "positions",
       [](Handle& h) {

@@ -107,12 +107,11 @@ void bind_surface(py::module_& m)
   m.def(
     "deform",
     [](py::handle V, py::handle F, py::handle roi, py::handle controls, py::handle targets, const std::string& energy,
-       unsigned iterations, double tolerance, const std::string& acceleration, double alpha, unsigned threads,
-       const std::string& sr_update, const std::string& negative_weights, bool record_energy,
-       bool return_report) -> py::object {
+       unsigned iterations, const py::object& tolerance, const py::object& converge_to,
+       const std::string& acceleration, double alpha, unsigned threads, const std::string& sr_update,
+       const std::string& negative_weights, bool record_energy, bool return_report) -> py::object {
       const Options o = make_options(energy, alpha, threads, sr_update, negative_weights);
-      if(!std::isfinite(tolerance))
-        throw py::value_error("tolerance must be finite");
+      const Stop_rule rule = make_stop_rule(tolerance, converge_to);
       const ARAP::Acceleration a = acceleration_argument(acceleration);
       const Checked_array v = Checked_array(V, "V").points();
       const Checked_array r = Checked_array(roi, "roi").indices(v.rows());
@@ -123,7 +122,7 @@ void bind_surface(py::module_& m)
       s->insert_controls(c);
       const Report pre = s->preprocess();
       s->set_targets(c, t);
-      Report report = s->deform(iterations, tolerance, a, record_energy);
+      Report report = s->deform(iterations, rule, a, record_energy);
       report.preprocess_seconds = pre.preprocess_seconds;
       py::array_t<double> out({py::ssize_t(s->num_vertices()), py::ssize_t(3)});
       s->copy_positions(out.mutable_data());
@@ -132,8 +131,8 @@ void bind_surface(py::module_& m)
       return std::move(out);
     },
     py::arg("V"), py::arg("F"), py::arg("roi"), py::arg("controls"), py::arg("targets"), py::kw_only(),
-    py::arg("energy") = "spokes-and-rims", py::arg("iterations") = 1000, py::arg("tolerance") = 1e-6,
-    py::arg("acceleration") = "anderson", py::arg("alpha") = 0.02, py::arg("threads") = 0u,
+    py::arg("energy") = "spokes-and-rims", py::arg("iterations") = 1000, py::arg("tolerance") = py::none(),
+    py::arg("converge_to") = py::none(), py::arg("acceleration") = "automatic", py::arg("alpha") = 0.02, py::arg("threads") = 0u,
     py::arg("sr_update") = "jacobi", py::arg("negative_weights") = "keep", py::arg("record_energy") = true,
     py::arg("return_report") = false,
     ("One deformation of the surface (V, F), as ARAP::deform_surface and arap_deform: roi free, controls moved "

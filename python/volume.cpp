@@ -169,12 +169,12 @@ void bind_volume(py::module_& m)
   m.def(
     "deform_through_volume",
     [](py::handle V, py::handle F, py::handle roi, py::handle controls, py::handle targets, const std::string& energy,
-       unsigned iterations, double tolerance, const std::string& acceleration, double alpha, unsigned threads,
-       const std::string& sr_update, const std::string& negative_weights, py::object switches, bool record_energy,
+       unsigned iterations, const py::object& tolerance, const py::object& converge_to,
+       const std::string& acceleration, double alpha, unsigned threads, const std::string& sr_update,
+       const std::string& negative_weights, py::object switches, bool record_energy,
        bool return_report) -> py::object {
       const Options o = make_options(energy, alpha, threads, sr_update, negative_weights);
-      if(!std::isfinite(tolerance))
-        throw py::value_error("tolerance must be finite");
+      const Stop_rule rule = make_stop_rule(tolerance, converge_to);
       const ARAP::Acceleration a = acceleration_argument(acceleration);
       const Checked_array v = Checked_array(V, "V").points();
       const Checked_array r = Checked_array(roi, "roi").indices(v.rows());
@@ -201,8 +201,11 @@ void bind_volume(py::module_& m)
                             o.sr_update, ARAP::parameters::acceleration(
                                            a, ARAP::parameters::negative_weights(
                                                 o.negative_weights,
-                                                ARAP::parameters::tolerance(
-                                                  tolerance, CGAL::parameters::number_of_iterations(iterations)))))))));
+                                                ARAP::parameters::converge_to(
+                                                  rule.converge_to,
+                                                  ARAP::parameters::tolerance(
+                                                    rule.tolerance,
+                                                    CGAL::parameters::number_of_iterations(iterations))))))))));
       ARAP::Through_volume_report through;
       try
       {
@@ -233,7 +236,7 @@ void bind_volume(py::module_& m)
       report.energy = o.energy;
       report.accelerate = choice_name(ARAP::acceleration_names(), a);
       report.max_iterations = iterations;
-      report.tolerance = tolerance;
+      report.set_rule(rule);
       report.set_run(through.run);
       report.factorization = through.factorization;
       report.weights = through.weights;
@@ -246,8 +249,8 @@ void bind_volume(py::module_& m)
       return py::make_tuple(out, report);
     },
     py::arg("V"), py::arg("F"), py::arg("roi"), py::arg("controls"), py::arg("targets"), py::kw_only(),
-    py::arg("energy") = "tet-spokes-and-rims", py::arg("iterations") = 1000, py::arg("tolerance") = 1e-6,
-    py::arg("acceleration") = "anderson", py::arg("alpha") = 0.02, py::arg("threads") = 0u,
+    py::arg("energy") = "tet-spokes-and-rims", py::arg("iterations") = 1000, py::arg("tolerance") = py::none(),
+    py::arg("converge_to") = py::none(), py::arg("acceleration") = "automatic", py::arg("alpha") = 0.02, py::arg("threads") = 0u,
     py::arg("sr_update") = "jacobi", py::arg("negative_weights") = "keep", py::arg("switches") = py::none(),
     py::arg("record_energy") = true, py::arg("return_report") = false,
     ("The closed surface (V, F) deformed as the boundary of its inside, as "

@@ -12,9 +12,7 @@ ARAP::Acceleration acceleration_run(const Options& o)
   // As Local_global_solver::acceleration_run(), from the energy's declaration.
   if(o.accelerate == ARAP::Acceleration::none || o.accelerate == ARAP::Acceleration::anderson)
     return o.accelerate;
-  if(o.energy_info().smooth_rotations)
-    return ARAP::Acceleration::anderson;
-  return o.accelerate == ARAP::Acceleration::automatic ? ARAP::Acceleration::newton : o.accelerate;
+  return o.energy_info().smooth_rotations ? ARAP::Acceleration::anderson : o.accelerate;
 }
 
 std::string acceleration_notice(const Options& o)
@@ -27,9 +25,9 @@ std::string acceleration_notice(const Options& o)
     case ARAP::Acceleration::anderson: notice = ", Anderson acceleration"; break;
     case ARAP::Acceleration::lbfgs: notice = ", L-BFGS"; break;
     case ARAP::Acceleration::newton: notice = ", L-BFGS then Newton"; break;
-    case ARAP::Acceleration::automatic: break; // acceleration_run() resolves it
+    case ARAP::Acceleration::automatic: notice = ", L-BFGS with Newton's Hessian once it stalls"; break;
   }
-  if(o.accelerate == ARAP::Acceleration::automatic)
+  if(o.accelerate == ARAP::Acceleration::automatic && run != o.accelerate)
     notice += " (--accelerate automatic)";
   else if(run != o.accelerate)
     notice += " (--accelerate " + name_of(o.accelerate) + " needs an energy without smooth rotations)";

@@ -18,6 +18,7 @@
 #include <ARAP/internal/Local_step.h>
 #include <ARAP/internal/Newton.h>
 #include <ARAP/internal/Run_scratch.h>
+#include <ARAP/internal/Solver_run.h>
 #include <ARAP/internal/Spd_factorization.h>
 #include <ARAP/internal/parallel.h>
 
@@ -118,16 +119,14 @@ public:
 
   /// \brief The method `run()` uses for the options' acceleration and the factored terms: energies
   /// with a smoothness term run `Acceleration::anderson` for `lbfgs`, `newton` and `automatic`
-  /// (their rotations have no closed-form minimiser), and `automatic` is `newton` for the others.
-  /// \return `Acceleration::none`, `anderson`, `lbfgs` or `newton`.
+  /// (their rotations have no closed-form minimiser); the others run the acceleration asked for.
+  /// \return `Acceleration::none`, `anderson`, `lbfgs`, `newton` or `automatic` (`run_automatic()`).
   Acceleration acceleration_run() const
   {
     const Acceleration a = m_options.acceleration;
     if(a == Acceleration::none || a == Acceleration::anderson)
       return a;
-    if(m_terms.has_smoothness())
-      return Acceleration::anderson;
-    return a == Acceleration::automatic ? Acceleration::newton : a;
+    return m_terms.has_smoothness() ? Acceleration::anderson : a;
   }
 
   /// \brief The length the distance rule's fractions are of: the bounding-box diagonal of the rest
@@ -317,8 +316,8 @@ public:
   ///
   /// This is the deformation itself; the fronts' `deform()` calls it. With `Acceleration::anderson` in
   /// `options()`, more than one round and at least one free point, it is `run_anderson()`; with
-  /// `Acceleration::lbfgs` or `Acceleration::newton`, `run_lbfgs()` or `run_newton()`
-  /// (`run_anderson()` for energies with a smoothness term); otherwise the
+  /// `Acceleration::lbfgs`, `Acceleration::newton` or `Acceleration::automatic`, `run_lbfgs()`,
+  /// `run_newton()` or `run_automatic()` (`run_anderson()` for energies with a smoothness term); otherwise the
   /// rounds are plain, and the energy of the rule is the fitting energy (plus the handle energy of
   /// soft constraints) when smooth rotations are updated Gauss-Seidel (as CGAL), the full energy
   /// otherwise. A plain round computes the energy only
@@ -357,6 +356,8 @@ public:
         return run_lbfgs(q, R, iterations, tolerance, record_trace, progress);
       if(a == Acceleration::newton)
         return run_newton(q, R, iterations, tolerance, record_trace, progress);
+      if(a == Acceleration::automatic)
+        return run_automatic(q, R, iterations, tolerance, record_trace, progress);
       return run_anderson(q, R, iterations, tolerance, record_trace, progress);
     }
     Run run(*this, q, R, record_trace, progress);
@@ -514,154 +515,45 @@ public:
     return internal::quasi_newton_rounds(run, iterations, tolerance, m_options.lbfgs_depth, &newton);
   }
 
-private:
-  // The set-up and the services of one run, plain or accelerated (internal/Anderson.h,
-  // internal/Lbfgs.h): it leases the scratch and copies q and R into it, runs the steps in the
-  // scratch's arrays, records the rounds, and on success swaps the result into q and R. On failure q
-  // and R are left as they were.
-  class Run
+  /// \brief L-BFGS rounds whose initial Hessian becomes Newton's once the energy stalls: what `run()`
+  /// does with `Acceleration::automatic` for energies without a smoothness term.
+  ///
+  /// The rounds start as `run_lbfgs()`'s, L the initial Hessian. When a round lowers the energy by
+  /// less than 1e-4 of it, the next one factors Newton's Hessian (`run_newton()`) at its positions;
+  /// if it is positive definite, it replaces L as the initial Hessian and the history restarts, so
+  /// that this round's direction is the Newton step, searched as any L-BFGS direction. The rounds that
+  /// follow reuse that factorization, one solve each; a round that moves the points by more than half
+  /// the move of the round before it, or whose step was shortened, has the next one factor the
+  /// Hessian again at its positions. A Hessian that is not positive definite leaves L the initial
+  /// Hessian, and the next try waits as in `run_newton()`. A factorization therefore serves as many
+  /// rounds as it keeps the contraction fast, where `run_newton()` factors at every round once it
+  /// has started.
+  ///
+  /// `run()` calls it only for more than one round, at least one free point and no smoothness term;
+  /// called directly it always runs the first round, even for `iterations` 0.
+  /// \param q the positions, one per point, the constrained ones at their targets; on success, the
+  /// positions after the last round.
+  /// \param R the rotations, one per cell, from which the first global step starts; on success, those
+  /// after the last round.
+  /// \param iterations the maximum number of rounds.
+  /// \param tolerance the relative energy change below which the rounds stop; 0 (or less) runs every round.
+  /// \param record_trace whether to record the energy after every round in `Run_report::energy_trace`.
+  /// \param progress if not empty, called after every round (see `Progress`).
+  /// \return as `run()`; `Run_report::newton_rounds` counts the rounds that factored the Hessian,
+  /// `Run_report::fallbacks` the rounds that took the plain step.
+  /// \pre as `run()`, and the terms have no smoothness term.
+  Run_report run_automatic(Positions& q, Rotations& R, unsigned iterations, double tolerance, bool record_trace,
+                           const Progress& progress) const
   {
-  public:
-    Run(const Local_global_solver& solver, Positions& q, Rotations& R, bool record_trace, const Progress& progress)
-        : m_solver(solver), m_q(q), m_R(R), m_record_trace(record_trace), m_progress(progress),
-          m_lease(*solver.m_scratch, *solver.m_scratch_mutex, q, R), m_distance(solver.m_diagonal)
-    {}
+    Run run(*this, q, R, record_trace, progress);
+    internal::Newton_direction newton(m_terms, m_local.layout(), m_system);
+    return internal::quasi_newton_rounds(run, iterations, tolerance, m_options.lbfgs_depth, &newton, true);
+  }
 
-    internal::Run_scratch& scratch() const { return *m_lease; }
-    Run_report& report() { return m_report; }
-    const internal::Laplacian_system& system() const { return m_solver.m_system; }
-
-    // The global step in the scratch's solve buffer.
-    bool global_step(Positions& q, const Rotations& R) const { return m_solver.solve_positions(q, R, m_lease->solve); }
-    // The local step in the scratch's arrays; `fitting`, if not null, receives the fitting and the
-    // handle energy, what the accelerations minimise with the smoothness.
-    void local_step(const Positions& q, Rotations& R, double* fitting) const
-    {
-      m_solver.local_step(q, R, fitting, m_lease->local);
-      if(fitting && !m_solver.m_terms.soft_constraints.empty())
-        *fitting += m_solver.handle_energy(q);
-    }
-    double smoothness_energy(const Rotations& R) const { return m_solver.smoothness_energy(R); }
-    // The plain first round of an accelerated run, in the scratch's state: false if its solve failed,
-    // else `fitting` receives the fitting energy after it.
-    bool first_round(double& fitting)
-    {
-      const Eigen::VectorXd before = system().gather_free(m_lease->q);
-      if(!global_step(m_lease->q, m_lease->R))
-        return false;
-      local_step(m_lease->q, m_lease->R, &fitting);
-      const double move = internal::largest_point_move(system().gather_free(m_lease->q), before);
-      note_move(move, false, move);
-      return true;
-    }
-
-    // The round about to be recorded moved the free points by at most `move` (a Newton round if
-    // `quadratic`); `residual`, if not negative, is the length of x - G(x) it saw (NaN: not known).
-    void note_move(double move, bool quadratic, double residual)
-    {
-      m_distance.add_round(move, quadratic);
-      m_report.estimated_distance = m_distance.estimate();
-      if(!(residual < 0))
-        m_report.gradient_norm = residual / m_distance.diagonal();
-    }
-    // The fixed-point residual at the result, when it is computed after its round was recorded.
-    void note_residual(double residual) { m_report.gradient_norm = residual / m_distance.diagonal(); }
-    // The fixed-point residual's length at the positions q, from the half gradient g there (one solve).
-    double residual_of(const Eigen::VectorXd& g) const
-    {
-      Eigen::VectorXd d = g;
-      if(!apply_laplacian_inverse(d))
-        return std::numeric_limits<double>::quiet_NaN();
-      return internal::largest_point_length(d);
-    }
-    // Whether the trace is recorded (L-BFGS and Newton then compute the residual every round).
-    bool records_trace() const { return m_record_trace; }
-    // The distance rule after a round: true, the run marked converged, if the estimate is at most
-    // `Solver_options::converge_to`.
-    bool distance_rule_holds()
-    {
-      if(m_distance.estimate() <= m_solver.m_options.converge_to)
-      {
-        m_report.converged = true;
-        m_report.stop = Stop_reason::distance_rule;
-        return true;
-      }
-      return false;
-    }
-
-    // The rows of the Laplacian, half the gradient L q - b(R) over them, and d := L^-1 d (L-BFGS, Newton).
-    const internal::Free_rows& laplacian_rows() const { return m_solver.m_system.laplacian_rows(m_solver.m_terms); }
-    Eigen::VectorXd half_gradient(const internal::Free_rows& rows, const Positions& q, const Rotations& R) const
-    {
-      return m_solver.m_system.half_gradient(
-        rows, q, [&](std::size_t f) { return m_solver.m_local.layout().rotated_rest(f, R); },
-        m_solver.m_options.threads);
-    }
-    bool apply_laplacian_inverse(Eigen::VectorXd& d) const { return m_solver.m_system.apply_inverse(d, m_lease->solve); }
-
-    // Round `ite` (from 1) is done, with energy `energy`.
-    void record(unsigned ite, double energy)
-    {
-      m_report.iterations = ite;
-      if(m_record_trace)
-      {
-        m_report.energy_trace.push_back(energy);
-        m_report.handle_trace.push_back(m_solver.handle_energy(m_lease->q));
-        m_report.distance_trace.push_back(m_report.estimated_distance);
-        m_report.gradient_trace.push_back(m_report.gradient_norm);
-      }
-      if(m_progress)
-        m_progress(ite, energy);
-    }
-    // An accelerated round `ite` keeps its candidate, of energy `energy`: it becomes the run's state.
-    void accept_candidate(unsigned ite, double energy)
-    {
-      m_lease->q.swap(m_lease->candidate_q);
-      m_lease->R.swap(m_lease->candidate_R);
-      record(ite, energy);
-    }
-    // The stopping rule after an accelerated round `ite` of `iterations`: the distance rule with
-    // `Solver_options::converge_to` > 0, else CGAL's, from the energy before the round and after:
-    // true, the run marked converged, if the relative change is below `tolerance`.
-    bool stops(unsigned ite, unsigned iterations, double tolerance, double energy_last, double energy)
-    {
-      if(m_solver.m_options.converge_to > 0)
-        return distance_rule_holds();
-      if(tolerance > 0.0 && ite < iterations && std::abs((energy_last - energy) / energy) < tolerance)
-      {
-        m_report.converged = true;
-        m_report.stop = Stop_reason::energy_rule;
-        return true;
-      }
-      return false;
-    }
-    // The report of a run whose linear solve of round `ite` failed.
-    Run_report fail(unsigned ite)
-    {
-      m_report.stop = Stop_reason::failed;
-      m_report.status = Deformation_report::failure(Deformation_status::non_finite_result,
-                                                    "the linear solve produced a non-finite position at iteration " +
-                                                      std::to_string(ite) + "; the input was left unchanged");
-      return m_report;
-    }
-    // The report of a run that went to its end: q and R receive the scratch's positions and rotations.
-    Run_report finish()
-    {
-      m_q.swap(m_lease->q);
-      m_R.swap(m_lease->R);
-      return m_report;
-    }
-
-  private:
-    const Local_global_solver& m_solver;
-    Positions& m_q;
-    Rotations& m_R;
-    bool m_record_trace;
-    const Progress& m_progress;
-    const internal::Scratch_lease m_lease;
-    internal::Distance_estimate m_distance;
-    Run_report m_report;
-  };
+private:
+  // The driver of one run (internal/Solver_run.h) reads the solver's state.
+  typedef internal::Solver_run<Local_global_solver> Run;
+  friend class internal::Solver_run<Local_global_solver>;
 
   // global_step() with a work buffer owned by the caller, so that the rounds of run() do not allocate.
   bool solve_positions(Positions& q, const Rotations& R, std::vector<internal::Padded_row3>& work) const
