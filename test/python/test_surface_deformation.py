@@ -19,7 +19,7 @@ def test_class_equals_one_off_function(cactus, energy):
     p = cactus
     d = session(p, energy)
     d.set_targets(p.controls, p.targets)
-    report = d.deform(1000, 1e-6, acceleration="anderson", record_energy=True)
+    report = d.deform(record_energy=True)  # the defaults: the one-off function's
     P, expected = arap.deform(p.V, p.F, p.roi, p.controls, p.targets, energy=energy, return_report=True)
     assert np.array_equal(d.positions, P)
     assert report.iterations == expected.iterations and report.energy_trace == expected.energy_trace

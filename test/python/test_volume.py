@@ -28,7 +28,7 @@ def test_volume_class_equals_deform_through_volume(cactus, energy):
     d.insert_controls(p.controls)
     d.preprocess()
     d.set_targets(p.controls, p.targets)
-    report = d.deform(1000, 1e-6, acceleration="anderson", record_energy=True)
+    report = d.deform(record_energy=True)  # the defaults: the one-off function's
     expected, through = arap.deform_through_volume(p.V, p.F, p.free, p.controls, p.targets, energy=energy,
                                                    return_report=True)
     assert np.array_equal(d.positions[: len(p.V)], expected)
