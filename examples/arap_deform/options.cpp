@@ -199,7 +199,7 @@ std::optional<int> parse_command_line(int argc, char** argv, Options& o)
              "or handle vertex holds (surface energies)",
              "MODE");
   add_choice(app, "--accelerate", o.accelerate, accelerations,
-             "automatic (L-BFGS on Newton's Hessian once it stalls, or anderson for " + smooth + "), anderson, lbfgs, newton (L-BFGS, then Newton "
+             "automatic (newton, or anderson for " + smooth + "), anderson, lbfgs, newton (L-BFGS, then Newton "
              "near the minimum), or none for the plain iteration (equal to CGAL's); " + smooth +
                " run anderson for lbfgs and newton",
              "METHOD");

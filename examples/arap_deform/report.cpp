@@ -12,7 +12,9 @@ ARAP::Acceleration acceleration_run(const Options& o)
   // As Local_global_solver::acceleration_run(), from the energy's declaration.
   if(o.accelerate == ARAP::Acceleration::none || o.accelerate == ARAP::Acceleration::anderson)
     return o.accelerate;
-  return o.energy_info().smooth_rotations ? ARAP::Acceleration::anderson : o.accelerate;
+  if(o.energy_info().smooth_rotations)
+    return ARAP::Acceleration::anderson;
+  return o.accelerate == ARAP::Acceleration::automatic ? ARAP::Acceleration::newton : o.accelerate;
 }
 
 std::string acceleration_notice(const Options& o)
@@ -25,9 +27,9 @@ std::string acceleration_notice(const Options& o)
     case ARAP::Acceleration::anderson: notice = ", Anderson acceleration"; break;
     case ARAP::Acceleration::lbfgs: notice = ", L-BFGS"; break;
     case ARAP::Acceleration::newton: notice = ", L-BFGS then Newton"; break;
-    case ARAP::Acceleration::automatic: notice = ", L-BFGS with Newton's Hessian once it stalls"; break;
+    case ARAP::Acceleration::automatic: break; // acceleration_run() resolves it
   }
-  if(o.accelerate == ARAP::Acceleration::automatic && run != o.accelerate)
+  if(o.accelerate == ARAP::Acceleration::automatic)
     notice += " (--accelerate automatic)";
   else if(run != o.accelerate)
     notice += " (--accelerate " + name_of(o.accelerate) + " needs an energy without smooth rotations)";

@@ -119,14 +119,16 @@ public:
 
   /// \brief The method `run()` uses for the options' acceleration and the factored terms: energies
   /// with a smoothness term run `Acceleration::anderson` for `lbfgs`, `newton` and `automatic`
-  /// (their rotations have no closed-form minimiser); the others run the acceleration asked for.
-  /// \return `Acceleration::none`, `anderson`, `lbfgs`, `newton` or `automatic` (`run_automatic()`).
+  /// (their rotations have no closed-form minimiser), and `automatic` is `newton` for the others.
+  /// \return `Acceleration::none`, `anderson`, `lbfgs` or `newton`.
   Acceleration acceleration_run() const
   {
     const Acceleration a = m_options.acceleration;
     if(a == Acceleration::none || a == Acceleration::anderson)
       return a;
-    return m_terms.has_smoothness() ? Acceleration::anderson : a;
+    if(m_terms.has_smoothness())
+      return Acceleration::anderson;
+    return a == Acceleration::automatic ? Acceleration::newton : a;
   }
 
   /// \brief The length the distance rule's fractions are of: the bounding-box diagonal of the rest
@@ -316,8 +318,8 @@ public:
   ///
   /// This is the deformation itself; the fronts' `deform()` calls it. With `Acceleration::anderson` in
   /// `options()`, more than one round and at least one free point, it is `run_anderson()`; with
-  /// `Acceleration::lbfgs`, `Acceleration::newton` or `Acceleration::automatic`, `run_lbfgs()`,
-  /// `run_newton()` or `run_automatic()` (`run_anderson()` for energies with a smoothness term); otherwise the
+  /// `Acceleration::lbfgs` or `Acceleration::newton`, `run_lbfgs()` or `run_newton()`
+  /// (`run_anderson()` for energies with a smoothness term); otherwise the
   /// rounds are plain, and the energy of the rule is the fitting energy (plus the handle energy of
   /// soft constraints) when smooth rotations are updated Gauss-Seidel (as CGAL), the full energy
   /// otherwise. A plain round computes the energy only
@@ -356,8 +358,6 @@ public:
         return run_lbfgs(q, R, iterations, tolerance, record_trace, progress);
       if(a == Acceleration::newton)
         return run_newton(q, R, iterations, tolerance, record_trace, progress);
-      if(a == Acceleration::automatic)
-        return run_automatic(q, R, iterations, tolerance, record_trace, progress);
       return run_anderson(q, R, iterations, tolerance, record_trace, progress);
     }
     Run run(*this, q, R, record_trace, progress);
@@ -513,41 +513,6 @@ public:
     Run run(*this, q, R, record_trace, progress);
     internal::Newton_direction newton(m_terms, m_local.layout(), m_system);
     return internal::quasi_newton_rounds(run, iterations, tolerance, m_options.lbfgs_depth, &newton);
-  }
-
-  /// \brief L-BFGS rounds whose initial Hessian becomes Newton's once the energy stalls: what `run()`
-  /// does with `Acceleration::automatic` for energies without a smoothness term.
-  ///
-  /// The rounds start as `run_lbfgs()`'s, L the initial Hessian. When a round lowers the energy by
-  /// less than 1e-4 of it, the next one factors Newton's Hessian (`run_newton()`) at its positions;
-  /// if it is positive definite, it replaces L as the initial Hessian and the history restarts, so
-  /// that this round's direction is the Newton step, searched as any L-BFGS direction. The rounds that
-  /// follow reuse that factorization, one solve each; a round that moves the points by more than half
-  /// the move of the round before it, or whose step was shortened, has the next one factor the
-  /// Hessian again at its positions. A Hessian that is not positive definite leaves L the initial
-  /// Hessian, and the next try waits as in `run_newton()`. A factorization therefore serves as many
-  /// rounds as it keeps the contraction fast, where `run_newton()` factors at every round once it
-  /// has started.
-  ///
-  /// `run()` calls it only for more than one round, at least one free point and no smoothness term;
-  /// called directly it always runs the first round, even for `iterations` 0.
-  /// \param q the positions, one per point, the constrained ones at their targets; on success, the
-  /// positions after the last round.
-  /// \param R the rotations, one per cell, from which the first global step starts; on success, those
-  /// after the last round.
-  /// \param iterations the maximum number of rounds.
-  /// \param tolerance the relative energy change below which the rounds stop; 0 (or less) runs every round.
-  /// \param record_trace whether to record the energy after every round in `Run_report::energy_trace`.
-  /// \param progress if not empty, called after every round (see `Progress`).
-  /// \return as `run()`; `Run_report::newton_rounds` counts the rounds that factored the Hessian,
-  /// `Run_report::fallbacks` the rounds that took the plain step.
-  /// \pre as `run()`, and the terms have no smoothness term.
-  Run_report run_automatic(Positions& q, Rotations& R, unsigned iterations, double tolerance, bool record_trace,
-                           const Progress& progress) const
-  {
-    Run run(*this, q, R, record_trace, progress);
-    internal::Newton_direction newton(m_terms, m_local.layout(), m_system);
-    return internal::quasi_newton_rounds(run, iterations, tolerance, m_options.lbfgs_depth, &newton, true);
   }
 
 private:

@@ -40,10 +40,9 @@ enum class Acceleration
   /// bent out of their plane.
   /// Energies with a smoothness term run `anderson` instead.
   newton,
-  /// The method that reaches the minimum soonest for the energy: for energies without a smoothness
-  /// term, `lbfgs` rounds that factor Newton's Hessian once they stall and keep that factorization
-  /// as their initial Hessian while the rounds contract fast (`Local_global_solver::run_automatic()`);
-  /// `anderson` for those with one. Meant with the distance rule (`Solver_options::converge_to`).
+  /// The method that reaches the minimum soonest for the energy: `newton` (L-BFGS rounds, Newton
+  /// rounds once the energy stalls) for energies without a smoothness term, `anderson` for those
+  /// with one. Meant with the distance rule (`Solver_options::converge_to`).
   automatic
 };
 

@@ -16,8 +16,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstddef>
-#include <vector>
 
 namespace ARAP {
 namespace internal {
@@ -30,13 +28,6 @@ struct No_second_order
   {
     return false;
   }
-  template <class Rows, class Positions>
-  bool factor(const Rows&, const Positions&)
-  {
-    return false;
-  }
-  bool has_factor() const { return false; }
-  void apply_inverse(Eigen::VectorXd&) const {}
 };
 
 /// The rounds of `Local_global_solver::run_lbfgs()` and, with `newton` not null, of
@@ -44,14 +35,9 @@ struct No_second_order
 /// `newton->direction(rows, q, g, d)` sets `d` to the Newton direction at `q` for the half gradient
 /// `g`, or returns false if the Hessian is not positive definite. `run` is the solver's run driver,
 /// as for `anderson_rounds()`.
-///
-/// With `automatic` (`Acceleration::automatic`, see `Local_global_solver::run_automatic()`), a Newton
-/// round does not take the Newton step on its own: it factors the Hessian, which then replaces L as
-/// the initial Hessian of the L-BFGS rounds that follow (the history restarts), until the rounds'
-/// contraction slows and the next round factors it again.
 template <class Run, class Second_order>
 Run_report quasi_newton_rounds(Run& run, unsigned iterations, double tolerance, unsigned depth_option,
-                               Second_order* newton, bool automatic = false)
+                               Second_order* newton)
 {
   auto& scratch = run.scratch();
   auto& work_q = scratch.q;
@@ -97,32 +83,10 @@ Run_report quasi_newton_rounds(Run& run, unsigned iterations, double tolerance, 
 
   bool newton_now = false;
   unsigned wait = 0, backoff = 16;
-  double last_move = -1; // the move of the round before, for `automatic`'s contraction
-  // `automatic`: the distance estimates of the last `stall_rounds` rounds, oldest first; the rounds
-  // stall when the estimate has not halved over them.
-  constexpr std::size_t stall_rounds = 10;
-  std::vector<double> estimates;
   for(unsigned ite = 1; ite < iterations; ++ite)
   {
     bool accepted = false;
-    bool refactored = false;
-    if(automatic && newton && newton_now && wait == 0)
-    {
-      // The Hessian at x becomes the initial Hessian; with no history the round's direction is
-      // then the Newton step.
-      if(newton->factor(rows, work_q))
-      {
-        refactored = true;
-        stored = 0;
-        ++report.newton_rounds;
-      }
-      else
-      {
-        wait = backoff;
-        backoff *= 2;
-      }
-    }
-    else if(!automatic && newton && newton_now && wait == 0)
+    if(newton && newton_now && wait == 0)
     {
       Eigen::VectorXd d;
       if(newton->direction(rows, work_q, g, d))
@@ -135,7 +99,6 @@ Run_report quasi_newton_rounds(Run& run, unsigned iterations, double tolerance, 
         backoff *= 2;
       }
     }
-    const bool preconditioned = automatic && newton->has_factor();
     const bool newton_round = accepted;
     if(!accepted)
     {
@@ -148,9 +111,7 @@ Run_report quasi_newton_rounds(Run& run, unsigned iterations, double tolerance, 
         alpha[i] = rho[i] * steps.col(i).dot(d);
         d.noalias() -= alpha[i] * changes.col(i);
       }
-      if(preconditioned)
-        newton->apply_inverse(d);
-      else if(!run.apply_laplacian_inverse(d))
+      if(!run.apply_laplacian_inverse(d))
         return run.fail(ite + 1);
       for(Eigen::Index k = stored - 1; k >= 0; --k)
       {
@@ -158,9 +119,8 @@ Run_report quasi_newton_rounds(Run& run, unsigned iterations, double tolerance, 
         const double beta = rho[i] * changes.col(i).dot(d);
         d.noalias() += (alpha[i] - beta) * steps.col(i);
       }
-      // With no history the direction is the plain round's, taken whole below (the Hessian's step
-      // is searched as any).
-      if(stored > 0 || preconditioned)
+      // With no history the direction is the plain round's, taken whole below.
+      if(stored > 0)
         accepted = line_search(d, 2.0 * g.dot(d));
       if(!accepted)
       {
@@ -193,30 +153,14 @@ Run_report quasi_newton_rounds(Run& run, unsigned iterations, double tolerance, 
     const bool last = ite + 1 == iterations;
     const double residual = run.records_trace() || last ? run.residual_of(g_next) : -1.0;
     // A whole Newton step is in the quadratic regime; a shortened one is not yet.
-    const double move = largest_point_move(x_next, x);
-    const bool whole_newton = automatic ? refactored && accepted && step == 1.0 : newton_round && step == 1.0;
-    run.note_move(move, whole_newton, residual);
-    // `automatic`: the rounds contract slowly, by more than half the last move, or took a shortened step.
-    const bool slow = last_move >= 0 && (move > 0.5 * last_move || (accepted && step < 1.0));
-    last_move = move;
+    run.note_move(largest_point_move(x_next, x), newton_round && step == 1.0, residual);
     x.swap(x_next);
     g.swap(g_next);
     run.accept_candidate(ite + 1, energy_next);
     const double energy_last = energy;
     energy = energy_next;
     // A Newton round is followed by another; an L-BFGS round by a try once the energy stalls.
-    if(automatic)
-    {
-      estimates.push_back(report.estimated_distance);
-      if(estimates.size() > stall_rounds)
-        estimates.erase(estimates.begin());
-      const bool stalled = estimates.size() == stall_rounds && !(estimates.back() < 0.5 * estimates.front());
-      newton_now = preconditioned ? slow : stalled || energy_last - energy < 1e-4 * std::abs(energy);
-      if(refactored)
-        estimates.clear();
-    }
-    else
-      newton_now = newton_round || energy_last - energy < 1e-4 * std::abs(energy);
+    newton_now = newton_round || energy_last - energy < 1e-4 * std::abs(energy);
     if(run.stops(ite + 1, iterations, tolerance, energy_last, energy))
     {
       if(!run.records_trace() && !last)

@@ -44,26 +44,15 @@ public:
   /// definite.
   bool direction(const Free_rows& rows, const Positions& q, const Eigen::VectorXd& g, Eigen::VectorXd& d)
   {
-    if(!factor(rows, q))
+    if(!m_hessian)
+      m_hessian = pattern();
+    fill(*m_hessian, rows, q);
+    if(!m_hessian->factorize())
       return false;
     d = -g;
     m_hessian->solve(d);
     return true;
   }
-
-  /// Factors the Hessian at `q`; false (and no factor kept) if it is not positive definite.
-  bool factor(const Free_rows& rows, const Positions& q)
-  {
-    if(!m_hessian)
-      m_hessian = pattern();
-    fill(*m_hessian, rows, q);
-    m_factored = m_hessian->factorize();
-    return m_factored;
-  }
-  /// Whether the last `factor()` succeeded.
-  bool has_factor() const { return m_factored; }
-  /// d := H^-1 d, H the Hessian of the last successful `factor()`.
-  void apply_inverse(Eigen::VectorXd& d) const { m_hessian->solve(d); }
 
 private:
   // The pattern of Newton's Hessian: the points of each cell (its reference point first, then the
@@ -138,7 +127,6 @@ private:
   const Cell_layout& m_layout;
   const Laplacian_system& m_system;
   std::unique_ptr<Block_hessian> m_hessian;
-  bool m_factored = false;
 };
 
 } // namespace internal
