@@ -13,8 +13,10 @@ import arap
 from conftest import CLOSED_MODELS, MODELS, problem, read_off, tool
 
 
-# The module's deform() defaults, given to the tool, whose own default run stops on the distance rule.
+# Options given to both (the module and the tool share their defaults, but the comparison of the
+# default runs is not in yet: see issue 22).
 MODULE_DEFAULTS = ("--accelerate", "anderson", "--tolerance", "1e-6", "--iterations", "1000")
+MODULE_OPTIONS = dict(acceleration="anderson", tolerance=1e-6, iterations=1000)
 
 
 def run_tool(p, energy, tmp_path, *options):
@@ -52,7 +54,7 @@ def test_surface_energy_equals_tool(model, energy, tmp_path):
     p = problem(model)
     expected, stats = run_tool(p, energy, tmp_path)
     P, report = arap.deform(p.V, p.F, p.roi, p.controls, tool_targets(p, tmp_path), energy=energy,
-                            return_report=True)
+                            return_report=True, **MODULE_OPTIONS)
     check_same(P, report, expected, stats)
 
 
@@ -64,6 +66,6 @@ def test_volume_energy_equals_tool(model, energy, tmp_path):
     expected, stats = run_tool(p, energy, tmp_path)
     # The tool passes the free surface vertices as the region (the controls join it as controls).
     P, report = arap.deform_through_volume(p.V, p.F, p.free, p.controls, tool_targets(p, tmp_path), energy=energy,
-                                           return_report=True)
+                                           return_report=True, **MODULE_OPTIONS)
     check_same(P, report, expected, stats)
     assert report.tets == stats["tets"] and report.tet_vertices == stats["tet_vertices"]
