@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The real-meshes sweep: arap_deform over the .off meshes of CGAL's demo data, each with a generated
-# selection, and a table of what happened (doc/benchmarks.md, "Real meshes", shows its summary).
+# selection, and a table of what happened (doc/benchmarks.md, "Real meshes" and "Volume energies on
+# real meshes", show its summaries). Surface and volume energies alike.
 #
 # Usage: benchmark/real_meshes.sh [ARAP_DEFORM] [ENERGIES] [MESH_DIR] [-- EXTRA TOOL OPTIONS...]
 #   ARAP_DEFORM  the tool (default build/examples/arap_deform)
@@ -18,8 +19,12 @@
 #
 # Outcome "ok" means the tool succeeded and the output was checked: finite, the fixed vertices where
 # they were, the handles at their targets (to 1e-6 of the diagonal); "FAIL(check)" names what was not;
-# otherwise the exit status and the first line of the tool's error. The exit status of the script is 0
-# when the table is complete, whatever the outcomes.
+# otherwise the exit status and the first line of the tool's error. Columns: mesh, vertices, faces,
+# energy, seconds (wall, the whole run), outcome, then from the run's --stats: the volume path
+# (surface: TetGen on the surface itself; wrap: through its alpha wrap; - for surface energies), the
+# alpha wrap's and TetGen's seconds and the peak memory (MiB, the tool's maximum resident set after
+# meshing). The summary counts, per energy, the meshes with a fixed and a handle vertex and how many of
+# them ended "ok". The exit status of the script is 0 when the table is complete, whatever the outcomes.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 tool="${1:-$root/build/examples/arap_deform}"
@@ -92,7 +97,7 @@ with open(sel, "w") as f:
 with open(deff, "w") as f:
     for row in m:
         f.write(" ".join("%.17g" % v for v in row) + "\n")
-print(nv, nf)
+print(nv, nf, int(2 in status and 0 in status))
 '
 
 # Checks the output against the input and the selection; prints "ok" or what is wrong.
@@ -127,10 +132,21 @@ elif worst_handle > tol:
     print("FAIL(check: a handle is %.3g off its target)" % worst_handle)
 else:
     print("ok")
+'''
+
+# The volume path, wrap and TetGen seconds and peak memory of a --stats file (- where they do not apply).
+stats_py='
+import json, sys
+s = json.load(open(sys.argv[1]))
+def f(k, fmt):
+    v = s.get(k)
+    return "-" if v is None else fmt % v
+print(f("volume_path", "%s"), f("wrap_seconds", "%.2f"), f("tetgen_seconds", "%.2f"), f("meshing_peak_memory_mb", "%.0f"))
 '
 
-printf '%-28s %8s %8s %-16s %8s  %s\n' mesh vertices faces energy seconds outcome
-declare -A total ok
+row() { printf '%-28s %8s %8s %-16s %8s %-7s %7s %7s %7s  %s\n' "$@"; }
+row mesh vertices faces energy seconds path wrap_s tet_s mem_mb outcome
+declare -A total ok constrained constrained_ok
 IFS=',' read -r -a energy_list <<< "$energies"
 for mesh in "$dir"/*.off; do
   name="$(basename "$mesh" .off)"
@@ -139,14 +155,15 @@ for mesh in "$dir"/*.off; do
   for energy in "${energy_list[@]}"; do
     total[$energy]=$(( ${total[$energy]:-0} + 1 ))
     if [[ "$sizes" == unreadable* ]]; then
-      printf '%-28s %8s %8s %-16s %8s  %s\n' "$name" - - "$energy" - "skipped ($sizes)"
+      row "$name" - - "$energy" - - - - - "skipped ($sizes)"
       continue
     fi
-    read -r nv nf <<< "$sizes"
-    out="$keep/${name}_$energy.off"
+    read -r nv nf both <<< "$sizes"
+    out="$keep/${name}_$energy.off" stats="$keep/${name}_$energy.json"
+    rm -f "$stats"
     start=$(date +%s.%N)
     set +e
-    err="$(timeout "$timeout_s" "$tool" "$mesh" --sel "$sel" --def "$def" --energy "$energy" --out "$out" --quiet \
+    err="$(timeout "$timeout_s" "$tool" "$mesh" --sel "$sel" --def "$def" --energy "$energy" --out "$out" --stats "$stats" --quiet \
            "${extra[@]}" 2>&1 >/dev/null)"
     rc=$?
     set -e
@@ -158,11 +175,19 @@ for mesh in "$dir"/*.off; do
     else
       outcome="exit $rc: $(printf '%s' "$err" | head -n 1 | sed 's/^arap_deform: error: //' | cut -c1-160)"
     fi
+    measures="- - - -"
+    [ $rc -eq 0 ] && [ -f "$stats" ] && measures="$(python3 -c "$stats_py" "$stats")"
+    read -r path wrap_s tet_s mem <<< "$measures"
     [ "$outcome" = ok ] && ok[$energy]=$(( ${ok[$energy]:-0} + 1 ))
-    printf '%-28s %8s %8s %-16s %8s  %s\n' "$name" "$nv" "$nf" "$energy" "$seconds" "$outcome"
+    if [ "$both" = 1 ]; then
+      constrained[$energy]=$(( ${constrained[$energy]:-0} + 1 ))
+      [ "$outcome" = ok ] && constrained_ok[$energy]=$(( ${constrained_ok[$energy]:-0} + 1 ))
+    fi
+    row "$name" "$nv" "$nf" "$energy" "$seconds" "$path" "$wrap_s" "$tet_s" "$mem" "$outcome"
   done
 done
 echo
 for energy in "${energy_list[@]}"; do
-  echo "summary $energy: ${ok[$energy]:-0} ok of ${total[$energy]:-0} meshes"
+  echo "summary $energy: ${ok[$energy]:-0} ok of ${total[$energy]:-0} meshes;" \
+       "${constrained_ok[$energy]:-0} ok of the ${constrained[$energy]:-0} readable ones with a fixed and a handle vertex"
 done

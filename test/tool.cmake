@@ -43,7 +43,8 @@ if(TARGET ARAP::TetGen_support)
   list(APPEND ARAP_TOOL_TEST_CASES
        tet_spokes tet_spokes_and_rims tet_elements tet_sr_arap tet_switches tet_notes
        # exit 2, 3, 4
-       tet_bad_switches tet_open_mesh tet_quad_faces tet_self_intersecting tet_empty_roi tet_unconstrained)
+       tet_bad_switches tet_open_mesh tet_quad_faces tet_self_intersecting tet_empty_roi tet_unconstrained
+       tet_meshing_crash tet_isolated_outside_wrap)
 else()
   list(APPEND ARAP_TOOL_TEST_CASES volume_energy_unsupported)
 endif()

@@ -2,7 +2,9 @@
 // SPDX-License-Identifier: LGPL-3.0-or-later
 
 // The volume driver: the closed surface deformed as the boundary of its inside, which TetGen
-// tetrahedralizes, with the tag of --energy (ARAP::deform_surface_through_volume).
+// tetrahedralizes, with the tag of --energy (ARAP::deform_surface_through_volume), or through its
+// alpha wrap. TetGen and the alpha wrap run first in a child process (meshed_in_child()), so that a
+// crash in them ends the child, not the tool.
 
 #include "progress.h"
 #include "report.h"
@@ -11,13 +13,23 @@
 #if defined(ARAP_TETGEN_ENABLED)
 #include <ARAP/deform_surface_through_volume.h>
 #include <ARAP/deform_surface_through_wrap.h>
+#include <ARAP/Tetrahedral_mesh_3.h>
+#include <ARAP/tetrahedralize.h>
 #include <ARAP/volume_energy_tags.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Simple_cartesian.h>
 #include <CGAL/boost/graph/helpers.h>
 
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <iostream>
+
 #include <fcntl.h>
+#include <string.h> // strsignal (POSIX)
 #include <sys/resource.h>
+#include <sys/wait.h>
 #include <unistd.h>
 #endif
 
@@ -61,6 +73,52 @@ public:
 private:
   int m_saved = -1;
 };
+
+// Runs `meshing` (TetGen, or the alpha wrap and TetGen, on the input the deformation will give them)
+// in a forked child and waits for it. TetGen can crash on inputs no check up front catches, and a
+// signal cannot be caught in process: in the child it ends only the child, and the tool stops with
+// exit 4 before writing anything. The child's result is not sent back: TetGen and the wrap are
+// deterministic, so the tool meshes again in process once the child has survived, and an exception
+// there (a refused surface, a TetGen failure) is met again in process, where the callers turn it
+// into its message. The price is the meshing time twice.
+template <class Meshing>
+void meshed_in_child(const std::string& context, const std::string& what, const std::string& hint, Meshing&& meshing)
+{
+  std::cout.flush();
+  std::cerr.flush();
+  std::fflush(nullptr);
+  const pid_t child = ::fork();
+  if(child < 0)
+    throw Tool_error{exit_internal, context + "cannot start a process for " + what + ": " + std::strerror(errno)};
+  if(child == 0)
+  {
+    // Only the crash matters here: standard output is discarded (TetGen prints with printf) and any
+    // exception is the in-process run's to report. _exit: no exit handler or destructor of the
+    // parent's state runs twice.
+    const int null = ::open("/dev/null", O_WRONLY);
+    if(null >= 0)
+      ::dup2(null, STDOUT_FILENO);
+    try
+    {
+      meshing();
+    }
+    catch(...)
+    {
+    }
+    ::_exit(0);
+  }
+  int status = 0;
+  while(::waitpid(child, &status, 0) < 0)
+    if(errno != EINTR)
+      throw Tool_error{exit_internal, context + "lost the process running " + what + ": " + std::strerror(errno)};
+  if(WIFEXITED(status) && WEXITSTATUS(status) == 0)
+    return;
+  const std::string how = WIFSIGNALED(status)
+                            ? "signal " + std::to_string(WTERMSIG(status)) + ", " + ::strsignal(WTERMSIG(status))
+                            : "exit status " + std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1);
+  throw Tool_error{exit_deform, context + what + " crashed on this surface (" + how +
+                                  "); nothing was written; " + hint};
+}
 
 // The named parameters of both volume paths, from the options.
 auto volume_parameters(const Options& o, Progress_display& progress)
@@ -154,6 +212,10 @@ Deformation_result deform_through_volume(const Options& o, Surface_input& in)
   notice(o, "tetrahedralizing the inside with TetGen (switches " +
               (o.tetgen.empty() ? std::string(default_tetgen_switches) : o.tetgen) + ")");
   const std::string context = o.mesh + ": --energy " + o.energy + ": ";
+  meshed_in_child(context, "TetGen", "try --wrap, other --tetgen switches, or a surface energy", [&] {
+    ARAP::Tetrahedral_mesh_3<CGAL::Simple_cartesian<double>::Point_3> volume;
+    ARAP::tetrahedralize(surface, volume, np);
+  });
   ARAP::Through_volume_report report;
   try
   {
@@ -231,9 +293,15 @@ Deformation_result deform_through_wrap(const Options& o, Surface_input& in)
   Progress_display progress(o.verbosity, o.iterations);
   const auto np = ARAP::parameters::wrap_alpha(o.wrap_alpha, ARAP::parameters::wrap_offset(o.wrap_offset, volume_parameters(o, progress)));
   const std::string context = o.mesh + ": --energy " + o.energy + " through the alpha wrap: ";
-  ARAP::Through_wrap_report report;
   // The mesh is deformed in place only on success; a copy keeps `in` whole if anything throws.
   Mesh deformed = in.mesh;
+  meshed_in_child(context, "the alpha wrap or TetGen",
+                  "try other --wrap-alpha, --wrap-offset or --tetgen switches, or a surface energy", [&] {
+    ARAP::Tetrahedral_mesh_3<CGAL::Simple_cartesian<double>::Point_3> volume;
+    std::vector<std::size_t> vertex_of;
+    ARAP::wrap_and_tetrahedralize(deformed, volume, vertex_of, np);
+  });
+  ARAP::Through_wrap_report report;
   try
   {
     Stdout_to_stderr redirect(o.quiet());
@@ -285,6 +353,9 @@ Deformation_result deform_through_wrap(const Options& o, Surface_input& in)
   if(!w.embedded.empty())
     notice(o, "note: TetGen did not insert " + std::to_string(w.embedded.size()) +
                 " mesh vertices (too close to others for it); they follow their tetrahedra");
+  if(!w.isolated.empty())
+    notice(o, "note: " + std::to_string(w.isolated.size()) +
+                " mesh vertices are in no face and outside the wrap; they stay in place (a handle goes to its target)");
   if(report.unconstrained_parts > 0)
     notice(o, "note: " + std::to_string(report.unconstrained_parts) +
                 " part(s) of the wrapped solid have no fixed or control vertex and stay in place");

@@ -107,6 +107,11 @@ struct Wrap_report
   /// the input vertices TetGen did not keep (closer to another vertex than it resolves), embedded
   /// instead; their `vertex_of` is `std::size_t(-1)`
   std::vector<Wrap_embedding> embedded;
+  /// tetrahedra of TetGen's output with four coplanar corners (zero volume), left out of the mesh
+  std::size_t flat_cells = 0;
+  /// the input vertices in no face and outside the wrap (which encloses faces only): neither
+  /// tetrahedral vertices nor embedded (`vertex_of` `std::size_t(-1)`)
+  std::vector<std::size_t> isolated;
 };
 
 /// \ingroup PkgARAPRef
@@ -122,7 +127,8 @@ struct Wrap_report
 /// same position share a tetrahedral vertex. A point TetGen does not keep (merged with a vertex
 /// closer than its tolerance) is embedded instead, by
 /// their barycentric coordinates in the tetrahedron that contains them (`Wrap_report::embedded`,
-/// `vertex_of` `std::size_t(-1)`).
+/// `vertex_of` `std::size_t(-1)`). The wrap encloses faces only: a vertex in no face that is also in no
+/// tetrahedron is listed in `Wrap_report::isolated`, its `vertex_of` `std::size_t(-1)`.
 ///
 /// \tparam PolygonMesh a model of CGAL's `FaceListGraph` and `VertexListGraph`, e.g. `CGAL::Surface_mesh`.
 /// \tparam Point the tetrahedral mesh's point type, constructible from three `double`s.
@@ -136,7 +142,7 @@ struct Wrap_report
 /// `tetrahedralize()`, applied to the wrap).
 /// \return the alpha and offset used, the wrap's size and time, TetGen's report.
 /// \throws Tetrahedralization_error with reason `too_small` (no face), `non_finite`, `out_of_range` (a coordinate beyond `max_wrap_coordinate`), `invalid_switches`,
-/// `tetgen_failed`, or `surface_changed` if an input vertex is in no tetrahedron (it names it);
+/// `tetgen_failed`, or `surface_changed` if an input vertex of a face is in no tetrahedron (it names it);
 /// std::invalid_argument for a negative or non-finite alpha or offset.
 template <class PolygonMesh, class Point, class NamedParameters = CGAL::parameters::Default_named_parameters>
 Wrap_report wrap_and_tetrahedralize(const PolygonMesh& surface, Tetrahedral_mesh_3<Point>& out,
@@ -197,11 +203,15 @@ Wrap_report wrap_and_tetrahedralize(const PolygonMesh& surface, Tetrahedral_mesh
   report.offset = given_offset > 0 ? given_offset : report.alpha / 30;
 
   std::vector<std::array<std::size_t, 3>> triangles;
+  std::vector<char> in_a_face(n, 0);
   for(auto f : faces(surface))
   {
     std::vector<std::size_t> corners;
     for(auto v : CGAL::vertices_around_face(halfedge(f, surface), surface))
+    {
       corners.push_back(static_cast<std::size_t>(get(vim, v)));
+      in_a_face[corners.back()] = 1;
+    }
     for(std::size_t k = 1; k + 1 < corners.size(); ++k)
       triangles.push_back({corners[0], corners[k], corners[k + 1]});
   }
@@ -238,6 +248,21 @@ Wrap_report wrap_and_tetrahedralize(const PolygonMesh& surface, Tetrahedral_mesh
   Tetrahedral_mesh_3<Point> mesh;
   std::vector<std::ptrdiff_t> added_index;
   report.meshing = internal::tetrahedralize_with_points(wrap, mesh, tetgen_np, added, added_index);
+  // A tetrahedron with four coplanar corners (exactly, by CGAL's predicate) has no volume and so no
+  // energy, but no inverse rest shape either, which the energies refuse: it is dropped instead.
+  auto epick = [&](std::size_t v) {
+    const Point& q = mesh.point(v);
+    return Epick_point(CGAL::to_double(q[0]), CGAL::to_double(q[1]), CGAL::to_double(q[2]));
+  };
+  const std::size_t before_flat = mesh.cells().size();
+  mesh.cells().erase(std::remove_if(mesh.cells().begin(), mesh.cells().end(),
+                                    [&](const auto& cell) {
+                                      return CGAL::orientation(epick(cell[0]), epick(cell[1]), epick(cell[2]),
+                                                               epick(cell[3])) == CGAL::COPLANAR;
+                                    }),
+                     mesh.cells().end());
+  report.flat_cells = before_flat - mesh.cells().size();
+  report.meshing.cells = mesh.cells().size();
   std::vector<std::size_t> result(n);
   for(std::size_t i = 0; i < n; ++i)
   {
@@ -251,10 +276,6 @@ Wrap_report wrap_and_tetrahedralize(const PolygonMesh& surface, Tetrahedral_mesh
     result[i] = std::size_t(-1);
     Wrap_embedding e;
     e.input_vertex = i;
-    auto tp = [&](std::size_t v) {
-      const Point& q = mesh.point(v);
-      return Epick_point(CGAL::to_double(q[0]), CGAL::to_double(q[1]), CGAL::to_double(q[2]));
-    };
     const Epick_point& q = points[i];
     auto volume6 = [](const Epick_point& a, const Epick_point& b, const Epick_point& c, const Epick_point& d) {
       return CGAL::determinant(b.x() - a.x(), b.y() - a.y(), b.z() - a.z(), c.x() - a.x(), c.y() - a.y(), c.z() - a.z(),
@@ -263,7 +284,7 @@ Wrap_report wrap_and_tetrahedralize(const PolygonMesh& surface, Tetrahedral_mesh
     bool found = false;
     for(const auto& cell : mesh.cells())
     {
-      const Epick_point a = tp(cell[0]), b = tp(cell[1]), c = tp(cell[2]), d = tp(cell[3]);
+      const Epick_point a = epick(cell[0]), b = epick(cell[1]), c = epick(cell[2]), d = epick(cell[3]);
       const CGAL::Orientation o = CGAL::orientation(a, b, c, d);
       if(o == CGAL::COPLANAR)
         continue;
@@ -276,6 +297,11 @@ Wrap_report wrap_and_tetrahedralize(const PolygonMesh& surface, Tetrahedral_mesh
                    volume6(a, b, c, q) / whole};
       found = true;
       break;
+    }
+    if(!found && !in_a_face[i])
+    {
+      report.isolated.push_back(i);
+      continue;
     }
     if(!found)
       throw Error(Error::surface_changed, "wrap_and_tetrahedralize: surface vertex " + std::to_string(i) +
@@ -306,6 +332,8 @@ struct Through_wrap_report : Through_volume_report
 /// their targets and fixed vertices stay exactly in place. The few vertices TetGen declines to insert
 /// (`Wrap_report::embedded`) keep that guarantee too (a control is put on its target, a fixed vertex
 /// left in place, but neither then holds the solid); a free one follows its tetrahedron linearly.
+/// A vertex in no face outside the wrap (`Wrap_report::isolated`): a control goes to its target, any
+/// other stays in place.
 ///
 /// Roles as in `deform_surface_through_volume()`: a vertex of `roi` is free, of `controls` goes to its
 /// target, any other vertex of `surface` is fixed; the wrap's vertices and TetGen's Steiner points
@@ -448,7 +476,7 @@ Through_wrap_report deform_surface_through_wrap(PolygonMesh& surface, const Vert
       const Tet_point& p = embedded_target[i];
       put(vpm, v, Surface_point(p.x(), p.y(), p.z()));
     }
-    else if(in_roi[i])
+    else if(in_roi[i] && embedding_of[i])
     {
       const Wrap_embedding& e = *embedding_of[i];
       double c[3] = {0, 0, 0};

@@ -5,8 +5,9 @@
 // iterations, writing), run in process through arap_deform_main(); linked with the tool's sources
 // (arap_use_tool_dependencies() in examples/tool_dependencies.cmake).
 //
-// Input: a first line "<format> <energy>" (format off, obj, ply or stl; energy one of the tool's; an
-// unknown word falls back to off / spokes-and-rims), then the mesh file, then a line "%%sel" and
+// Input: a first line "<format> <energy> [wrap]" (format off, obj, ply or stl; energy one of the
+// tool's; an unknown word falls back to off / spokes-and-rims; "wrap" adds --wrap, the volume
+// energies through the alpha wrap whatever the surface), then the mesh file, then a line "%%sel" and
 // the selection file, then a line "%%def" and the transform file.
 //
 // What must hold, else the target aborts: the exit status is 0 (done), 3 (invalid input) or 4
@@ -40,6 +41,7 @@ struct Fuzz_case
 {
   std::string format = "off";
   std::string energy = "spokes-and-rims";
+  bool wrap = false;
   std::string mesh, selection, transform;
 };
 
@@ -65,8 +67,9 @@ Fuzz_case parse_case(const std::uint8_t* data, std::size_t size)
   std::string text(reinterpret_cast<const char*>(data), size);
   const std::size_t eol = text.find('\n');
   std::istringstream header(text.substr(0, eol));
-  std::string format, energy;
-  header >> format >> energy;
+  std::string format, energy, wrap;
+  header >> format >> energy >> wrap;
+  c.wrap = wrap == "wrap";
   if(format == "off" || format == "obj" || format == "ply" || format == "stl")
     c.format = format;
   if(arap_tool::find_energy(energy))
@@ -137,6 +140,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
                                    "--energy",    c.energy,     "--iterations", "3",     "--tolerance", "0",
                                    "--threads",   "1",          "--out",      out,       "--stats",   stats,
                                    "--quiet"};
+  if(c.wrap)
+    args.push_back("--wrap");
   std::vector<char*> argv;
   for(std::string& a : args)
     argv.push_back(a.data());

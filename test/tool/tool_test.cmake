@@ -686,6 +686,43 @@ elseif(CASE STREQUAL "tet_self_intersecting")
   expect_success(r two.off --energy tet-elements --iterations 3 --stats t.json)
   expect_contains("${r_err}" "TetGen cannot mesh the surface as it is (the surface self-intersects" "stderr")
   expect_json("${WORK}/t.json" volume_path wrap)
+elseif(CASE STREQUAL "tet_meshing_crash")
+  # The meshing runs first in a child process: a signal there (here SIGXCPU, the child's CPU time
+  # limit of 1 s, inherited and counted from the fork, against a wrap with a small alpha that takes
+  # longer) is exit 4 with the signal named, and the existing output untouched.
+  file(WRITE "${WORK}/out.off" "existing\n")
+  execute_process(COMMAND sh -c "ulimit -t 1 && exec \"$0\" \"$@\"" "${TOOL}" "${CACTUS}.off" --sel "${CACTUS}.sel"
+                          --def "${CACTUS}.def" --energy tet-elements --wrap --wrap-alpha 0.002 --out out.off
+                  WORKING_DIRECTORY "${WORK}" RESULT_VARIABLE rc ERROR_VARIABLE err OUTPUT_QUIET)
+  if(NOT rc STREQUAL "4")
+    fail("exit '${rc}' instead of 4; stderr:\n${err}")
+  endif()
+  expect_contains("${err}" "the alpha wrap or TetGen crashed on this surface (signal " "stderr")
+  expect_contains("${err}" "nothing was written" "stderr")
+  file(READ "${WORK}/out.off" kept)
+  if(NOT kept STREQUAL "existing\n")
+    fail("out.off changed")
+  endif()
+  expect_no_temporaries()
+elseif(CASE STREQUAL "tet_isolated_outside_wrap")
+  # CGAL's cube-ouvert: an open box and a vertex in no face above it, outside the wrap of the faces.
+  # The box deforms through the wrap; the lone vertex, a handle, goes to its target.
+  file(WRITE "${WORK}/box.off"
+       "OFF\n9 10 0\n-1 -1 -1\n-1 1 -1\n1 1 -1\n1 -1 -1\n-1 -1 1\n-1 1 1\n1 1 1\n1 -1 1\n1 2 1\n"
+       "3 0 1 3\n3 3 1 2\n3 0 4 1\n3 1 4 5\n3 3 2 7\n3 7 2 6\n3 4 0 3\n3 7 4 3\n3 6 4 7\n3 6 5 4\n")
+  file(WRITE "${WORK}/box.sel" "0\n2\n2\n0\n0\n2\n2\n0\n2\n")
+  file(WRITE "${WORK}/box.def" "1 0 0 0.5\n0 1 0 0\n0 0 1 0\n0 0 0 1\n")
+  expect_success(r box.off --energy tet-elements --iterations 3 --out box_out.off --stats t.json)
+  expect_contains("${r_err}" "note: 1 mesh vertices are in no face and outside the wrap" "stderr")
+  expect_json("${WORK}/t.json" volume_path wrap)
+  file(STRINGS "${WORK}/box_out.off" lines)
+  list(GET lines 11 lone) # OFF, the counts, an empty line, vertices 0 to 8
+  string(REGEX REPLACE "[ \t]+" ";" lone "${lone}")
+  list(GET lone 0 x)
+  list(GET lone 1 y)
+  if(NOT x EQUAL 1.5 OR NOT y EQUAL 2)
+    fail("the lone handle is at ${lone}, not at its target 1.5 2 1")
+  endif()
 elseif(CASE STREQUAL "tet_empty_roi")
   string(REPEAT "0\n" ${CACTUS_VERTICES} zeros)
   file(WRITE "${WORK}/none.sel" "${zeros}")
