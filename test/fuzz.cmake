@@ -2,6 +2,9 @@
 # test replaying its committed corpus and regression inputs. With ARAP_BUILD_FUZZERS=ON and clang:
 # the libFuzzer executables fuzz_<target>, instrumented with ASan and UBSan.
 option(ARAP_BUILD_FUZZERS "Build the libFuzzer targets (needs clang and libclang-rt-dev)" OFF)
+# The sanitizers the libFuzzer executables are built with; empty for plain libFuzzer builds, several
+# times faster to compile and run (a crash is still caught, memory errors that do not crash are not).
+set(ARAP_FUZZ_SANITIZERS "address,undefined" CACHE STRING "Sanitizers of the libFuzzer targets, comma-separated")
 set(ARAP_FUZZ_DIR ${CMAKE_CURRENT_SOURCE_DIR}/fuzz)
 include(${PROJECT_SOURCE_DIR}/examples/tool_dependencies.cmake)
 
@@ -21,9 +24,15 @@ function(arap_add_fuzz_target name)
     endif()
     add_executable(fuzz_${name} ${source})
     target_link_libraries(fuzz_${name} PRIVATE ARAP::ARAP ARAP_warnings)
-    target_compile_options(fuzz_${name} PRIVATE -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
-                                                -fno-omit-frame-pointer -g)
-    target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer,address,undefined)
+    set(sanitizers fuzzer)
+    if(ARAP_FUZZ_SANITIZERS)
+      string(APPEND sanitizers ",${ARAP_FUZZ_SANITIZERS}")
+    endif()
+    target_compile_options(fuzz_${name} PRIVATE -fsanitize=${sanitizers} -fno-omit-frame-pointer -g)
+    if(ARAP_FUZZ_SANITIZERS MATCHES "undefined")
+      target_compile_options(fuzz_${name} PRIVATE -fno-sanitize-recover=undefined)
+    endif()
+    target_link_options(fuzz_${name} PRIVATE -fsanitize=${sanitizers})
   endif()
 endfunction()
 

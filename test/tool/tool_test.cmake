@@ -687,11 +687,12 @@ elseif(CASE STREQUAL "tet_self_intersecting")
   expect_contains("${r_err}" "TetGen cannot mesh the surface as it is (the surface self-intersects" "stderr")
   expect_json("${WORK}/t.json" volume_path wrap)
 elseif(CASE STREQUAL "tet_meshing_crash")
-  # The meshing runs first in a child process: a signal there (here SIGXCPU, the child's CPU time
-  # limit of 1 s, inherited and counted from the fork, against a wrap with a small alpha that takes
-  # longer) is exit 4 with the signal named, and the existing output untouched.
+  # The meshing runs first in a child process: a signal there (here the kernel's at the CPU time
+  # limit of 3 s, which the child inherits and counts from the fork; the wrap of the cactus with
+  # this small alpha takes minutes, reading it well under a second) is exit 4 with the signal named,
+  # and the existing output untouched.
   file(WRITE "${WORK}/out.off" "existing\n")
-  execute_process(COMMAND sh -c "ulimit -t 1 && exec \"$0\" \"$@\"" "${TOOL}" "${CACTUS}.off" --sel "${CACTUS}.sel"
+  execute_process(COMMAND sh -c "ulimit -t 3 && exec \"$0\" \"$@\"" "${TOOL}" "${CACTUS}.off" --sel "${CACTUS}.sel"
                           --def "${CACTUS}.def" --energy tet-elements --wrap --wrap-alpha 0.002 --out out.off
                   WORKING_DIRECTORY "${WORK}" RESULT_VARIABLE rc ERROR_VARIABLE err OUTPUT_QUIET)
   if(NOT rc STREQUAL "4")
