@@ -2,8 +2,8 @@
 # test replaying its committed corpus and regression inputs. With ARAP_BUILD_FUZZERS=ON and clang:
 # the libFuzzer executables fuzz_<target>, instrumented with ASan and UBSan.
 option(ARAP_BUILD_FUZZERS "Build the libFuzzer targets (needs clang and libclang-rt-dev)" OFF)
-# The sanitizers the libFuzzer executables are built with; empty for plain libFuzzer builds, several
-# times faster to compile and run (a crash is still caught, memory errors that do not crash are not).
+# The sanitizers the libFuzzer executables are built with; empty for plain libFuzzer builds, faster
+# to compile and run (a crash is still caught, memory errors that do not crash are not).
 set(ARAP_FUZZ_SANITIZERS "address,undefined" CACHE STRING "Sanitizers of the libFuzzer targets, comma-separated")
 set(ARAP_FUZZ_DIR ${CMAKE_CURRENT_SOURCE_DIR}/fuzz)
 include(${PROJECT_SOURCE_DIR}/examples/tool_dependencies.cmake)
