@@ -2,7 +2,7 @@
 // SPDX-License-Identifier: LGPL-3.0-or-later
 
 // libFuzzer target: the tetrahedral mesh readers (ARAP/IO/Tetrahedral_mesh_file.h). The first line
-// names the format (medit, tetgen or vtk; anything else: medit); for tetgen the .node and the .ele
+// names the format (medit, tetgen, vtk or vtu; anything else: medit); for tetgen the .node and the .ele
 // are split at a line "%%ele". A Format_error naming the file is an accepted answer; a returned mesh
 // must be what the readers promise (indices in range, four distinct vertices per tetrahedron), and
 // writing it in the same format and reading it back must give it again, bitwise.
@@ -35,6 +35,8 @@ Mesh read(const std::string& format, const std::string& text, const std::string&
     return ARAP::IO::read_TetGen<Point>(in, in_ele, "fuzz.node", "fuzz.ele");
   if(format == "vtk")
     return ARAP::IO::read_VTK<Point>(in, "fuzz.vtk");
+  if(format == "vtu")
+    return ARAP::IO::read_VTU<Point>(in, "fuzz.vtu");
   return ARAP::IO::read_MEDIT<Point>(in, "fuzz.mesh");
 }
 
@@ -83,6 +85,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     ARAP::IO::write_TetGen(out, out_ele, mesh);
   else if(format == "vtk")
     ARAP::IO::write_VTK(out, mesh);
+  else if(format == "vtu")
+    ARAP::IO::write_VTU(out, mesh);
   else
     ARAP::IO::write_MEDIT(out, mesh);
   Mesh again;

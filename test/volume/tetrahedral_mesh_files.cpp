@@ -82,6 +82,81 @@ TEST(Tetrahedral_mesh_files, round_trips)
   ARAP::IO::write_VTK(vtk, mesh);
   std::istringstream vtk_in(vtk.str());
   expect_equal_meshes(ARAP::IO::read_VTK<Point>(vtk_in, "t.vtk"), mesh);
+
+  std::ostringstream vtu;
+  ARAP::IO::write_VTU(vtu, mesh);
+  std::istringstream vtu_in(vtu.str());
+  expect_equal_meshes(ARAP::IO::read_VTU<Point>(vtu_in, "t.vtu"), mesh);
+}
+
+namespace {
+
+// Two tetrahedra as a VTK XML unstructured grid, `%` where a test puts something else.
+std::string vtu_with(const std::string& piece_attributes, const std::string& points, const std::string& connectivity,
+                     const std::string& offsets, const std::string& types, const std::string& encoding = "ascii")
+{
+  return "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"0.1\">\n<UnstructuredGrid>\n"
+         "<Piece " + piece_attributes + ">\n<PointData><DataArray Name=\"s\" format=\"ascii\">1 2</DataArray></PointData>\n"
+         "<Points><DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"" + encoding + "\">" + points +
+         "</DataArray></Points>\n<Cells>\n<DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">" +
+         connectivity + "</DataArray>\n<DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">" + offsets +
+         "</DataArray>\n<DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">" + types +
+         "</DataArray>\n</Cells>\n</Piece>\n</UnstructuredGrid>\n</VTKFile>\n";
+}
+
+const char* const vtu_points = "0 0 0 1 0 0 0 1 0 0 0 1 1 1 1";
+const char* const vtu_counts = "NumberOfPoints=\"5\" NumberOfCells=\"2\"";
+
+void expect_vtu_refused(const std::string& text, const std::string& message)
+{
+  std::istringstream in(text);
+  try
+  {
+    ARAP::IO::read_VTU<Point>(in, "t.vtu");
+    ADD_FAILURE() << "accepted a file that should give: " << message;
+  }
+  catch(const ARAP::IO::Format_error& e)
+  {
+    EXPECT_EQ(std::string(e.what()).rfind("t.vtu", 0), 0u) << e.what();
+    EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << e.what();
+  }
+}
+
+} // namespace
+
+TEST(Tetrahedral_mesh_files, vtu_reads_what_paraview_writes_and_refuses_the_rest)
+{
+  std::istringstream good(vtu_with(vtu_counts, vtu_points, "0 1 2 3 1 2 3 4", "4 8", "10 10"));
+  const Tet_mesh m = ARAP::IO::read_VTU<Point>(good, "t.vtu");
+  ASSERT_EQ(m.number_of_vertices(), 5u);
+  ASSERT_EQ(m.number_of_cells(), 2u);
+  EXPECT_EQ(m.cells()[1], (Tet_mesh::Cell{1, 2, 3, 4}));
+  EXPECT_EQ(m.point(4), Point(1, 1, 1));
+
+  expect_vtu_refused(vtu_with(vtu_counts, vtu_points, "0 1 2 3 1 2 4 3", "4 8", "10 10"), "tetrahedron 1 is inverted");
+  expect_vtu_refused(vtu_with(vtu_counts, vtu_points, "0 1 2 3 1 2 3 5", "4 8", "10 10"),
+                     "tetrahedron 1 has vertex index 5, out of range 0..4");
+  expect_vtu_refused(vtu_with(vtu_counts, vtu_points, "0 1 2 3 1 2 3 3", "4 8", "10 10"), "repeats vertex");
+  expect_vtu_refused(vtu_with(vtu_counts, "0 0 0 1 0 0 0 1 0 1 1 0 1 1 1", "0 1 2 3 1 2 3 4", "4 8", "10 10"),
+                     "tetrahedron 0 is degenerate");
+  expect_vtu_refused(vtu_with(vtu_counts, "0 0 0 1 0 0 0 1 0 0 0 1", "0 1 2 3 1 2 3 4", "4 8", "10 10"),
+                     "holds 12 numbers for 5 points");
+  expect_vtu_refused(vtu_with(vtu_counts, vtu_points, "0 1 2 3 1 2 3", "4 8", "10 10"), "beyond the 7 connectivity");
+  expect_vtu_refused(vtu_with(vtu_counts, vtu_points, "0 1 2 3 1 2 3 4", "4", "10"), "1 offsets and 1 types for 2 cells");
+  expect_vtu_refused(vtu_with(vtu_counts, "0 0 0 1 0 0 0 1 0 0 0 1 1 1 nan", "0 1 2 3 1 2 3 4", "4 8", "10 10"),
+                     "not finite");
+  expect_vtu_refused(vtu_with(vtu_counts, vtu_points, "0 1 2 3 1 2 3 4", "4 8", "10 5"), "only tetrahedra (VTK_TETRA, 10)");
+  expect_vtu_refused(vtu_with(vtu_counts, "AAAA", "0 1 2 3 1 2 3 4", "4 8", "10 10", "binary"),
+                     "format=\"binary\" (base64 binary encoding), which is not read");
+  expect_vtu_refused(vtu_with(vtu_counts, "", "0 1 2 3 1 2 3 4", "4 8", "10 10", "appended"), "appended raw or base64");
+  expect_vtu_refused(vtu_with("NumberOfPoints=\"-5\" NumberOfCells=\"2\"", vtu_points, "0", "4", "10"), "negative");
+  const std::string whole = vtu_with(vtu_counts, vtu_points, "0 1 2 3 1 2 3 4", "4 8", "10 10");
+  expect_vtu_refused(whole.substr(0, whole.find("</Points>")), "not well-formed XML");
+  expect_vtu_refused("<VTKFile type=\"PolyData\"></VTKFile>", "only UnstructuredGrid");
+  expect_vtu_refused("<VTKFile type=\"UnstructuredGrid\" compressor=\"vtkZLibDataCompressor\"></VTKFile>",
+                     "compressed data (vtkZLibDataCompressor) is not read");
+  expect_vtu_refused("<VTKFile type=\"UnstructuredGrid\"><UnstructuredGrid><Piece/><Piece/></UnstructuredGrid></VTKFile>",
+                     "2 Piece elements");
 }
 
 TEST(Tetrahedral_mesh_files, skips_other_sections_and_reads_tetgen_from_one)
