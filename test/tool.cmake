@@ -36,7 +36,10 @@ set(ARAP_TOOL_TEST_CASES
     # finite results from unusual but valid input
     duplicated_vertices huge_coordinates tiny_coordinates
     # exit 5: unwritable output
-    out_directory_missing out_is_directory stats_unwritable)
+    out_directory_missing out_is_directory stats_unwritable
+    # tetrahedral mesh files, deformed as they are (no TetGen): success, then exit 2, 3, 4
+    tet_mesh_file tet_mesh_formats tet_mesh_options tet_mesh_inverted tet_mesh_degenerate tet_mesh_index_out_of_range
+    tet_mesh_truncated tet_mesh_bad_formats)
 # The tet-* energies deform through the volume when the tool links ARAP::TetGen_support
 # (examples/tool.cmake), and are a usage error otherwise.
 if(TARGET ARAP::TetGen_support)

@@ -6,9 +6,14 @@
 if(TARGET ARAP::TetGen_support)
   set(ARAP_VOLUME_TESTS volume/energies.cpp volume/through_volume.cpp volume/tetrahedral_mesh_models.cpp
                         volume/bad_input.cpp volume/tetrahedralize.cpp volume/through_wrap.cpp
-                        volume/tetrahedral_mesh_files.cpp)
+                        volume/tetrahedral_mesh_files.cpp volume/tool_tet_mesh_file.cpp)
   arap_add_gtest(test_volume ${ARAP_VOLUME_TESTS})
   target_link_libraries(test_volume PRIVATE ARAP::TetGen_support)
+  # volume/tool_tet_mesh_file.cpp runs the tool on a tetrahedral mesh file.
+  if(TARGET arap_deform)
+    target_compile_definitions(test_volume PRIVATE ARAP_DEFORM_TOOL="$<TARGET_FILE:arap_deform>")
+    add_dependencies(test_volume arap_deform)
+  endif()
   arap_unity_group(test_volume volume ${ARAP_VOLUME_TESTS})
 else()
   message(STATUS "TetGen not found: test_volume is not built")

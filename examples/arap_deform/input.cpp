@@ -225,6 +225,24 @@ Surface_input read_surface_input(const Options& o)
                      "faces)";
   in.mesh = read_mesh(o.mesh, in.rest, triangles_only);
 
+  read_selection_files(o, in, in.rest.size(), "vertices");
+  try
+  {
+    if(!o.point_handles.empty())
+      in.point_handles = ARAP::IO::read_point_handles(o.point_handles, std::size_t(num_faces(in.mesh)));
+  }
+  catch(const ARAP::IO::Format_error& e)
+  {
+    throw input_error(e.what());
+  }
+  in.read_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return in;
+}
+
+} // namespace
+
+void read_selection_files(const Options& o, Selection_input& in, std::size_t cells, const std::string& cells_what)
+{
   auto defaulted = [](bool given, const char* option) {
     return given ? std::string() : std::string(" (the default ") + option + " for MESH; pass " + option + " FILE)";
   };
@@ -247,24 +265,31 @@ Surface_input read_surface_input(const Options& o)
   try
   {
     if(!o.rigidity.empty())
-      in.rigidity = ARAP::IO::read_vertex_weights(o.rigidity, in.rest.size());
-    if(!o.point_handles.empty())
-      in.point_handles = ARAP::IO::read_point_handles(o.point_handles, std::size_t(num_faces(in.mesh)));
+      in.rigidity = ARAP::IO::read_vertex_weights(o.rigidity, cells);
   }
   catch(const ARAP::IO::Format_error& e)
   {
-    throw input_error(e.what());
+    std::string message = e.what();
+    // The reader counts vertices; element cells are tetrahedra.
+    if(cells_what != "vertices")
+      for(std::size_t at; (at = message.find("vertices")) != std::string::npos;)
+        message.replace(at, 8, cells_what);
+    throw input_error(message);
   }
   for(ARAP::IO::Selection_status s : in.status)
   {
     in.roi += s != ARAP::IO::Selection_status::fixed;
     in.control += s == ARAP::IO::Selection_status::control;
   }
-  in.read_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  return in;
 }
 
-} // namespace
+void say_what_is_read(const Options& o, const Selection_input& in, const std::string& mesh_summary)
+{
+  if(in.control == 0)
+    notice(o, "note: " + o.selection + " has no handle (status 2) vertex; the region of interest stays at rest");
+  notice(o, o.mesh + ": " + mesh_summary + "; region of interest " + std::to_string(in.roi) + " vertices, " +
+              std::to_string(in.control) + " handles; energy " + o.energy + acceleration_notice(o));
+}
 
 Surface_input read_checked_input(const Options& o)
 {
@@ -272,11 +297,8 @@ Surface_input read_checked_input(const Options& o)
   if(!o.stats.empty())
     check_output_location(o.stats, "--stats");
   Surface_input in = read_surface_input(o);
-  if(in.control == 0)
-    notice(o, "note: " + o.selection + " has no handle (status 2) vertex; the region of interest stays at rest");
-  notice(o, o.mesh + ": " + std::to_string(in.rest.size()) + " vertices, " + std::to_string(num_faces(in.mesh)) +
-              " faces; region of interest " + std::to_string(in.roi) + " vertices, " + std::to_string(in.control) +
-              " handles; energy " + o.energy + acceleration_notice(o));
+  say_what_is_read(o, in, std::to_string(in.rest.size()) + " vertices, " + std::to_string(num_faces(in.mesh)) +
+                            " faces");
   return in;
 }
 

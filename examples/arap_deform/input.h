@@ -20,14 +20,14 @@
 
 namespace arap_tool {
 
-struct Surface_input
+// What a run reads besides the mesh, whatever the mesh: the rest positions, the selection, the
+// transform and the rigidity weights.
+struct Selection_input
 {
-  Mesh mesh;
   std::vector<Point> rest;
   std::vector<ARAP::IO::Selection_status> status;
   Eigen::Matrix4d transform;
-  std::vector<double> rigidity;                      // --rigidity, one per vertex; empty without it
-  std::vector<ARAP::IO::Point_handle> point_handles; // --point-handles
+  std::vector<double> rigidity; // --rigidity, one per rotation cell; empty without it
   std::size_t roi = 0;
   std::size_t control = 0;
   double read_seconds = 0;
@@ -42,6 +42,19 @@ struct Surface_input
     return Point(t.x(), t.y(), t.z());
   }
 };
+
+struct Surface_input : Selection_input
+{
+  Mesh mesh;
+  std::vector<ARAP::IO::Point_handle> point_handles; // --point-handles
+};
+
+// Reads --sel and --def for `in.rest.size()` vertices, and --rigidity for `cells` rotation cells
+// (`cells_what` names them in messages); counts the ROI and the handles. \throws Tool_error (exit_input).
+void read_selection_files(const Options& o, Selection_input& in, std::size_t cells, const std::string& cells_what);
+
+// The note on a selection without handles and the line saying what is deformed.
+void say_what_is_read(const Options& o, const Selection_input& in, const std::string& mesh_summary);
 
 // The mesh at `path` (its vertices, in the file's order, also in `points`); its faces may be polygons
 // unless `triangles_only` says why they may not. \throws Tool_error (exit_input).

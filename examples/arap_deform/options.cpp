@@ -106,6 +106,9 @@ their rest positions, the other ROI (status 1) vertices are free, the rest is fi
 
 The tet-* energies deform the closed surface as the boundary of its inside, which
 TetGen tetrahedralizes (--tetgen replaces its switches); interior vertices are free.
+A tetrahedral MESH (.mesh, .node/.ele, .vtk, .vtu) is deformed as it is by the
+tet-* energies (default tet-spokes-and-rims), its .sel over all its vertices; --out
+writes it as .mesh, .node, .vtk, .vtu, or its boundary as .off, .obj, .ply, .stl.
 
 Progress: on a terminal, one line updated in place; otherwise a line at the first
 iteration, then every tenth of --iterations or every 5 s; --verbose prints every
@@ -143,6 +146,20 @@ std::string lower_extension(const std::string& path)
   return ext;
 }
 
+bool is_tetrahedral_mesh_file(const std::string& path)
+{
+  const std::string ext = lower_extension(path);
+  return ext == ".mesh" || ext == ".node" || ext == ".ele" || ext == ".vtk" || ext == ".vtu";
+}
+
+std::string tetgen_companion_of(const std::string& path)
+{
+  const std::string ext = lower_extension(path);
+  if(ext != ".node" && ext != ".ele")
+    return std::string();
+  return fs::path(path).replace_extension(ext == ".node" ? ".ele" : ".node").string();
+}
+
 std::string name_of(ARAP::Acceleration a) { return name_in(accelerations, a); }
 std::string name_of(ARAP::Smooth_rotation_update u) { return name_in(updates, u); }
 std::string name_of(ARAP::Negative_weights w) { return name_in(weight_modes, w); }
@@ -156,14 +173,19 @@ void notice(const Options& o, const std::string& text)
 
 std::optional<int> parse_command_line(int argc, char** argv, Options& o)
 {
-  CLI::App app("As-rigid-as-possible deformation of a surface mesh (OFF, OBJ, PLY, STL).", program);
+  CLI::App app("As-rigid-as-possible deformation of a surface mesh (OFF, OBJ, PLY, STL) or a tetrahedral mesh "
+               "(MEDIT .mesh, TetGen .node/.ele, VTK .vtk/.vtu).",
+               program);
   app.footer(usage_footer());
   app.get_formatter()->column_width(34);
 
   const std::string smooth = smooth_energy_names();
   // The inputs are checked when read, not with CLI::ExistingFile: a missing input file is exit 3,
   // not a usage error.
-  app.add_option("MESH", o.mesh, "input mesh: .off, .obj, .ply or .stl; polygon faces deform with the surface energies")->type_name("FILE");
+  app.add_option("MESH", o.mesh,
+                 "input mesh: a surface (.off, .obj, .ply or .stl; polygon faces deform with the surface energies) or a "
+                 "tetrahedral mesh (.mesh, .node with its .ele, .vtk, .vtu), deformed as it is by the tet-* energies")
+    ->type_name("FILE");
   app.add_option("--sel", o.selection, "vertex selection: 0 fixed, 1 region of interest, 2 handle")->type_name("FILE");
   app.add_option("--def", o.transform, "4x4 affine handle transform")->type_name("FILE");
   app.add_option("--energy", o.energy, "the energy to minimise (the list below)")
@@ -232,7 +254,10 @@ std::optional<int> parse_command_line(int argc, char** argv, Options& o)
   app.add_option("--point-handles", o.point_handles,
                  "soft handles at points of faces: lines 'face b0 b1 b2 x y z weight' (surface energies)")
     ->type_name("FILE");
-  app.add_option("--out", o.out, "deformed mesh; the extension chooses the format")->type_name("FILE");
+  app.add_option("--out", o.out,
+                 "deformed mesh; the extension chooses the format (a tetrahedral MESH: .mesh, .node, .vtk, .vtu, or "
+                 ".off, .obj, .ply, .stl for its boundary surface)")
+    ->type_name("FILE");
   app.add_option("--stats", o.stats, "write timings, iterations and energies as JSON")->type_name("FILE.json");
   CLI::Option* quiet = app.add_flag_callback(
     "--quiet", [&o] { o.verbosity = Verbosity::quiet; }, "no progress or notices on stderr (errors are still printed)");
@@ -255,6 +280,7 @@ std::optional<int> parse_command_line(int argc, char** argv, Options& o)
     return exit_usage;
   }
   o.mesh_given = app.count("MESH") > 0;
+  o.energy_given = app.count("--energy") > 0;
   o.selection_given = app.count("--sel") > 0;
   o.transform_given = app.count("--def") > 0;
   o.alpha_given = app.count("--alpha") > 0;
@@ -274,37 +300,70 @@ void complete_options(Options& o)
     o.mesh = std::string(ARAP_DATA_DIR) + "/botsch08/cactus.off";
   if(o.mesh.empty())
     throw usage("the MESH argument is empty");
+  o.tet_input = is_tetrahedral_mesh_file(o.mesh);
+  if(o.tet_input)
+  {
+    if(!o.energy_given)
+      o.energy = "tet-spokes-and-rims";
+    else if(o.energy_info().family != ARAP::Energy_family::volume)
+      throw usage("MESH " + o.mesh + " is a tetrahedral mesh, and --energy " + o.energy +
+                  " deforms surfaces; choose a volume energy (" + energy_names_of(ARAP::Energy_family::volume) +
+                  "), or give the surface (.off, .obj, .ply, .stl) instead");
+  }
   if(!o.selection_given)
     o.selection = fs::path(o.mesh).replace_extension(".sel").string();
   if(!o.transform_given)
     o.transform = fs::path(o.mesh).replace_extension(".def").string();
   if(o.out.empty())
-    o.out = fs::path(o.mesh).stem().string() + "_deformed.off";
+  {
+    const std::string ext = lower_extension(o.mesh);
+    o.out = fs::path(o.mesh).stem().string() + "_deformed" + (!o.tet_input ? ".off" : ext == ".ele" ? ".node" : ext);
+  }
 
   const std::string ext = lower_extension(o.out);
-  if(ext != ".off" && ext != ".obj" && ext != ".ply" && ext != ".stl")
-    throw usage("--out " + o.out + ": unsupported extension '" + fs::path(o.out).extension().string() +
-                "'; use .off, .obj, .ply or .stl");
-  for(const std::string* input : {&o.mesh, &o.selection, &o.transform})
+  const bool surface_out = ext == ".off" || ext == ".obj" || ext == ".ply" || ext == ".stl";
+  if(is_tetrahedral_mesh_file(o.out) && !o.tet_input)
+    throw usage("--out " + o.out + ": a tetrahedral mesh is written only from a tetrahedral MESH (.mesh, .node, "
+                ".vtk, .vtu); for a surface use .off, .obj, .ply or .stl");
+  if(ext == ".ele")
+    throw usage("--out " + o.out + ": name the TetGen output by its .node; the .ele is written beside it");
+  if(!surface_out && !is_tetrahedral_mesh_file(o.out))
+    throw usage("--out " + o.out + ": unsupported extension '" + fs::path(o.out).extension().string() + "'; use " +
+                (o.tet_input ? ".mesh, .node, .vtk, .vtu (or .off, .obj, .ply, .stl for the boundary surface)"
+                             : ".off, .obj, .ply or .stl"));
+  // The files read and written, a TetGen pair counting as both of its files.
+  std::vector<std::string> inputs{o.mesh, o.selection, o.transform}, outputs{o.out};
+  if(!tetgen_companion_of(o.mesh).empty())
+    inputs.push_back(tetgen_companion_of(o.mesh));
+  if(!tetgen_companion_of(o.out).empty())
+    outputs.push_back(tetgen_companion_of(o.out));
+  for(const std::string& input : inputs)
   {
-    if(same_file(o.out, *input))
-      throw usage("--out " + o.out + " is the input file " + *input + "; arap_deform never overwrites its inputs");
-    if(!o.stats.empty() && same_file(o.stats, *input))
-      throw usage("--stats " + o.stats + " is the input file " + *input + "; arap_deform never overwrites its inputs");
+    for(const std::string& output : outputs)
+      if(same_file(output, input))
+        throw usage("--out " + o.out + " is the input file " + input + "; arap_deform never overwrites its inputs");
+    if(!o.stats.empty() && same_file(o.stats, input))
+      throw usage("--stats " + o.stats + " is the input file " + input + "; arap_deform never overwrites its inputs");
   }
-  if(!o.stats.empty() && same_file(o.stats, o.out))
-    throw usage("--stats and --out name the same file " + o.out);
+  for(const std::string& output : outputs)
+    if(!o.stats.empty() && same_file(o.stats, output))
+      throw usage("--stats and --out name the same file " + output);
 
-  if(o.energy_info().family == ARAP::Energy_family::volume)
+  if(o.energy_info().family == ARAP::Energy_family::volume && !o.tet_input)
     for(const auto& [given, option] : {std::pair<bool, const char*>{!o.rigidity.empty(), "--rigidity"},
                                        {o.soft_handles > 0, "--soft-handles"},
                                        {!o.point_handles.empty(), "--point-handles"}})
       if(given)
         throw usage(std::string(option) + " applies to the surface energies only: the tet-* energies deform the "
                     "vertices TetGen makes; choose a surface --energy");
+  if(o.tet_input && !o.point_handles.empty())
+    throw usage("--point-handles: points on surface faces; a tetrahedral MESH has handles by vertex only (status 2 "
+                "in --sel, made soft by --soft-handles)");
   for(const std::string* input : {&o.rigidity, &o.point_handles})
-    if(!input->empty() && (same_file(o.out, *input) || (!o.stats.empty() && same_file(o.stats, *input))))
-      throw usage("an output file is the input file " + *input + "; arap_deform never overwrites its inputs");
+    if(!input->empty())
+      for(const std::string& output : outputs)
+        if(same_file(output, *input) || (!o.stats.empty() && same_file(o.stats, *input)))
+          throw usage("an output file is the input file " + *input + "; arap_deform never overwrites its inputs");
 
   if(!o.energy_info().smooth_rotations)
   {
@@ -325,9 +384,13 @@ void complete_options(Options& o)
       throw usage("--tetgen: " + problem);
     if(o.energy_info().family != ARAP::Energy_family::volume)
       notice(o, "note: --tetgen only affects the tet-* energies; ignored");
+    else if(o.tet_input)
+      notice(o, "note: --tetgen: a tetrahedral MESH is deformed as it is, TetGen does not run; ignored");
   }
   if((o.wrap || o.wrap_alpha > 0 || o.wrap_offset > 0) && o.energy_info().family != ARAP::Energy_family::volume)
     notice(o, "note: --wrap, --wrap-alpha and --wrap-offset only affect the tet-* energies; ignored");
+  else if((o.wrap || o.wrap_alpha > 0 || o.wrap_offset > 0) && o.tet_input)
+    notice(o, "note: --wrap, --wrap-alpha and --wrap-offset: a tetrahedral MESH is deformed as it is; ignored");
 }
 
 } // namespace arap_tool

@@ -48,6 +48,10 @@ struct Options
   std::string point_handles; // --point-handles: soft control points on faces; empty: none
   Verbosity verbosity = Verbosity::normal;
 
+  // MESH is a tetrahedral mesh file (.mesh, .node/.ele, .vtk, .vtu), deformed as it is.
+  bool tet_input = false;
+
+  bool energy_given = false;
   bool alpha_given = false;
   bool tolerance_given = false;
   bool converge_to_given = false;
@@ -70,6 +74,12 @@ std::string name_of(ARAP::Unconstrained_parts u);
 // Parses the command line into `o`; returns the exit code when the program must stop here (help,
 // usage error, which it has printed).
 std::optional<int> parse_command_line(int argc, char** argv, Options& o);
+
+// Whether `path` names a tetrahedral mesh file by its extension (.mesh, .node, .ele, .vtk, .vtu).
+bool is_tetrahedral_mesh_file(const std::string& path);
+
+// The other file of a TetGen pair (.node <-> .ele), or empty if `path` is neither.
+std::string tetgen_companion_of(const std::string& path);
 
 // Checks what depends on several options and fills in the defaults that depend on others.
 // \throws Tool_error (exit_usage).

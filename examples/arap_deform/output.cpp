@@ -18,6 +18,7 @@
 #include <limits>
 #include <optional>
 #include <sstream>
+#include <vector>
 #include <system_error>
 
 #include <unistd.h>
@@ -65,30 +66,52 @@ void check_output_location(const std::string& path, const char* option)
                                     ": " + std::strerror(errno)};
 }
 
-// Both files are complete on disk before either replaces anything, so that a failure leaves both
-// old files in place.
-void write_outputs(const Options& o, const Mesh& mesh, const Stats* stats)
+void write_files(const std::vector<Output_file>& files)
 {
   try
   {
-    Atomic_output out(o.out);
-    out.write(mesh_text(mesh, o.out));
-    out.finish();
-    std::optional<Atomic_output> stats_out;
-    if(stats)
+    std::vector<std::optional<Atomic_output>> outputs(files.size());
+    for(std::size_t i = 0; i < files.size(); ++i)
     {
-      stats_out.emplace(o.stats);
-      stats_out->write(json_text(*stats));
-      stats_out->finish();
+      outputs[i].emplace(files[i].path);
+      outputs[i]->write(files[i].text);
+      outputs[i]->finish();
     }
-    out.commit();
-    if(stats_out)
-      stats_out->commit();
+    for(std::optional<Atomic_output>& out : outputs)
+      out->commit();
   }
   catch(const Write_error& e)
   {
     throw Tool_error{exit_output, e.what()};
   }
+}
+
+void write_outputs(const Options& o, const Mesh& mesh, const Stats* stats)
+{
+  std::vector<Output_file> files{{o.out, mesh_text(mesh, o.out)}};
+  if(stats)
+    files.push_back({o.stats, json_text(*stats)});
+  write_files(files);
+}
+
+std::string polygon_soup_text(const std::vector<Point>& points, const std::vector<std::array<std::size_t, 3>>& triangles,
+                              const std::string& path)
+{
+  std::ostringstream os;
+  const auto np = CGAL::parameters::stream_precision(std::numeric_limits<double>::max_digits10);
+  const std::string ext = lower_extension(path);
+  bool ok = false;
+  if(ext == ".off")
+    ok = CGAL::IO::write_OFF(os, points, triangles, np);
+  else if(ext == ".obj")
+    ok = CGAL::IO::write_OBJ(os, points, triangles, np);
+  else if(ext == ".ply")
+    ok = CGAL::IO::write_PLY(os, points, triangles, np);
+  else if(ext == ".stl")
+    ok = CGAL::IO::write_STL(os, points, triangles, np);
+  if(!ok)
+    throw Tool_error{exit_output, "cannot format the deformed boundary surface for " + path};
+  return os.str();
 }
 
 } // namespace arap_tool

@@ -10,7 +10,10 @@
 #include "options.h"
 #include "tool.h"
 
+#include <array>
+#include <cstddef>
 #include <string>
+#include <vector>
 
 namespace arap_tool {
 
@@ -18,9 +21,26 @@ namespace arap_tool {
 // \throws Tool_error (exit_output).
 void check_output_location(const std::string& path, const char* option);
 
+// One output file and its whole text.
+struct Output_file
+{
+  std::string path;
+  std::string text;
+};
+
+// Writes every file, all or nothing: each is complete on disk before any replaces what was there,
+// so that a failure leaves every old file in place. \throws Tool_error (exit_output).
+void write_files(const std::vector<Output_file>& files);
+
 // Writes --out (and --stats when `stats` is given); on failure neither file changes.
 // \throws Tool_error (exit_output).
 void write_outputs(const Options& o, const Mesh& mesh, const Stats* stats);
+
+// A surface given as points and triangles (vertex i is points[i]; unused points are written too) in
+// the format of `path`'s extension (.off, .obj, .ply, .stl), 17 significant digits.
+// \throws Tool_error (exit_output) if CGAL cannot format it.
+std::string polygon_soup_text(const std::vector<Point>& points, const std::vector<std::array<std::size_t, 3>>& triangles,
+                              const std::string& path);
 
 } // namespace arap_tool
 

@@ -8,14 +8,17 @@
 // (report.cpp), the statistics and the summary (stats.cpp).
 
 #include "input.h"
+#include "json_text.h"
 #include "options.h"
 
 #include <ARAP/Surface_deformation_3.h>
 
 #include <chrono>
 #include <cstddef>
+#include <functional>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace arap_tool {
 
@@ -26,7 +29,8 @@ struct Tetrahedralization
   std::size_t tets = 0;
   std::string switches;
   double seconds = 0;
-  // The solid: "surface" (the input's inside) or "wrap" (the inside of its alpha wrap, below).
+  // The solid: "surface" (the input's inside), "wrap" (the inside of its alpha wrap, below) or
+  // "tet-mesh-file" (the input itself, a tetrahedral mesh: no meshing, switches and seconds unused).
   std::string path = "surface";
   double wrap_alpha = 0;
   double wrap_offset = 0;
@@ -65,7 +69,12 @@ std::string acceleration_notice(const Options& o);
 // Negative weights are legitimate (obtuse angles) but can fold the result: the user should know.
 void report_weights(const Options& o, const Deformation_result& r);
 
-// Measures the result, writes the outputs (with the statistics for --stats) and prints the summary.
+// Measures the result (`current`, vertex i moved from in.rest[i]), has `write` write the outputs (with
+// the statistics for --stats, null without) and prints the summary; `faces` is the stats' face count.
+void finish_deformation(const Options& o, const Selection_input& in, const std::vector<Point>& current,
+                        std::size_t faces, const Deformation_result& r, const std::function<void(const Stats*)>& write);
+
+// finish_deformation() for a surface: --out is the deformed surface.
 void finish(const Options& o, const Surface_input& in, const Deformation_result& r);
 
 } // namespace arap_tool

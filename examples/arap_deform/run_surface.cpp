@@ -3,15 +3,11 @@
 
 // The surface driver: ARAP::Surface_deformation_3 with the tag of --energy.
 
-#include "progress.h"
-#include "report.h"
+#include "front_run.h"
 #include "run.h"
 
 #include <ARAP/Surface_deformation_3.h>
 
-#include <CGAL/property_map.h>
-
-#include <chrono>
 #include <optional>
 #include <string>
 #include <vector>
@@ -24,32 +20,10 @@ template <class EnergyTag>
 Deformation_result deform_with(const Options& o, Surface_input& in)
 {
   typedef ARAP::Surface_deformation_3<Mesh, EnergyTag> Deformation;
-  const auto np = ARAP::parameters::threads(
-    o.threads, ARAP::parameters::smooth_rotation_update(o.sr_update, ARAP::parameters::sr_alpha(o.alpha)));
-  // Without --rigidity the deformation takes no weight map at all: nothing is scaled.
   std::optional<Deformation> made;
-  if(in.rigidity.empty())
-    made.emplace(in.mesh, np);
-  else
-    made.emplace(in.mesh, ARAP::parameters::cell_weight_map(CGAL::make_property_map(in.rigidity), np));
-  Deformation& deformation = *made;
-  deformation.set_acceleration(o.accelerate);
-  deformation.set_converge_to(o.converge_to);
-  deformation.set_negative_weights(o.negative_weights);
-  deformation.set_unconstrained_parts(o.unconstrained_parts);
-  std::vector<Vertex> controls;
-  for(std::size_t i = 0; i < in.status.size(); ++i)
-    if(in.status[i] != ARAP::IO::Selection_status::fixed)
-      deformation.insert_roi_vertex(Vertex(static_cast<Mesh::size_type>(i)));
-  for(std::size_t i = 0; i < in.status.size(); ++i)
-    if(in.status[i] == ARAP::IO::Selection_status::control)
-    {
-      controls.push_back(Vertex(static_cast<Mesh::size_type>(i)));
-      if(o.soft_handles > 0)
-        deformation.insert_soft_control_vertex(controls.back(), o.soft_handles);
-      else
-        deformation.insert_control_vertex(controls.back());
-    }
+  Deformation& deformation = make_front(o, in.mesh, in.rigidity, made);
+  auto vertex_of = [](std::size_t i) { return Vertex(static_cast<Mesh::size_type>(i)); };
+  const std::vector<std::size_t> controls = set_up_front(o, deformation, in, vertex_of);
   for(const ARAP::IO::Point_handle& h : in.point_handles)
   {
     const Mesh::Face_index f(static_cast<Mesh::size_type>(h.face));
@@ -60,51 +34,12 @@ Deformation_result deform_with(const Options& o, Surface_input& in)
       deformation.insert_soft_control_point(Mesh::Face_index(static_cast<Mesh::size_type>(h.face)), h.b, h.weight);
     deformation.set_soft_point_target(k, Point(h.target[0], h.target[1], h.target[2]));
   }
-
-  auto failure = [&deformation, &o](const char* stage) {
-    const ARAP::Deformation_report& r = deformation.last_report();
-    std::string message = std::string(stage) + " failed (" + ARAP::to_string(r.status) + "): " + r.message;
-    if(r.status == ARAP::Deformation_status::empty_roi)
-      message += " (" + o.selection + " gives no vertex the status 1 or 2)";
-    return Tool_error{exit_deform, message};
-  };
-
-  Deformation_result result;
-  auto start = std::chrono::steady_clock::now();
-  if(!deformation.preprocess())
-    throw failure("preprocessing");
-  result.preprocess_seconds = seconds_since(start);
-  result.factorization = deformation.solver().factorization();
-  result.weights = deformation.solver().weights();
-  notice(o, "preprocess " + std::to_string(result.preprocess_seconds) + " s (" + result.factorization + ")");
-  report_weights(o, result);
-  result.degenerate_faces = deformation.number_of_degenerate_faces();
-  result.kept_parts = deformation.kept_parts();
-  result.kept_part_vertices = deformation.kept_part_vertices();
-  if(result.degenerate_faces > 0)
-    notice(o, "note: " + std::to_string(result.degenerate_faces) +
-                " triangle(s) of the region have zero area and contribute no energy");
-  if(result.kept_parts > 0)
-    notice(o, "note: " + std::to_string(result.kept_parts) + " part(s) of the region, " +
-                std::to_string(result.kept_part_vertices) +
-                " vertices in all, have no fixed or handle vertex and stay where they are "
-                "(--unconstrained-parts fail refuses them)");
-
-  for(Vertex v : controls)
-    deformation.set_target_position(v, in.target(std::size_t(v)));
-
-  deformation.set_record_energy(!o.stats.empty());
-  Progress_display progress(o.verbosity, o.iterations);
-  deformation.set_progress(progress.callback());
-
-  start = std::chrono::steady_clock::now();
-  const bool deformed = deformation.deform(o.iterations, o.tolerance);
-  progress.finish();
-  if(!deformed)
-    throw failure("deformation");
-  result.deform_seconds = seconds_since(start);
-  result.run = deformation.last_run();
-  return result;
+  return preprocess_and_deform(o, deformation, in, controls, vertex_of, std::string(), [&](Deformation_result& result) {
+    result.degenerate_faces = deformation.number_of_degenerate_faces();
+    if(result.degenerate_faces > 0)
+      notice(o, "note: " + std::to_string(result.degenerate_faces) +
+                  " triangle(s) of the region have zero area and contribute no energy");
+  });
 }
 
 } // namespace

@@ -11,8 +11,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <sstream>
+#include <vector>
 
 #ifndef ARAP_VERSION
 #define ARAP_VERSION "unknown"
@@ -22,8 +24,8 @@ namespace arap_tool {
 
 namespace {
 
-Stats make_stats(const Options& o, const Surface_input& in, const Deformation_result& r, double max_displacement,
-                 double diagonal)
+Stats make_stats(const Options& o, const Selection_input& in, std::size_t faces, const Deformation_result& r,
+                 double max_displacement, double diagonal)
 {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const bool smooth = o.energy_info().smooth_rotations;
@@ -39,7 +41,7 @@ Stats make_stats(const Options& o, const Surface_input& in, const Deformation_re
   s["transform"] = o.transform;
   s["output"] = o.out;
   s["vertices"] = in.rest.size();
-  s["faces"] = std::size_t(num_faces(in.mesh));
+  s["faces"] = faces;
   s["roi_vertices"] = in.roi;
   s["control_vertices"] = in.control;
   s["free_vertices"] = in.roi - in.control;
@@ -77,8 +79,10 @@ Stats make_stats(const Options& o, const Surface_input& in, const Deformation_re
   s["most_negative_weight"] = r.weights.most_negative;
   s["tet_vertices"] = or_null(bool(tet), tet ? tet->vertices : 0);
   s["tets"] = or_null(bool(tet), tet ? tet->tets : 0);
-  s["tetgen_switches"] = or_null(bool(tet), tet ? tet->switches : std::string());
-  s["tetgen_seconds"] = or_null(bool(tet), tet ? tet->seconds : 0.0);
+  // A tetrahedral mesh file is deformed as it is: no meshing ran.
+  const bool meshed = tet && tet->path != "tet-mesh-file";
+  s["tetgen_switches"] = or_null(meshed, meshed ? tet->switches : std::string());
+  s["tetgen_seconds"] = or_null(meshed, meshed ? tet->seconds : 0.0);
   const bool wrapped = tet && tet->path == "wrap";
   s["volume_path"] = or_null(bool(tet), tet ? tet->path : std::string());
   s["wrap_alpha"] = or_null(wrapped, wrapped ? tet->wrap_alpha : 0.0);
@@ -88,7 +92,7 @@ Stats make_stats(const Options& o, const Surface_input& in, const Deformation_re
   s["wrap_seconds"] = or_null(wrapped, wrapped ? tet->wrap_seconds : 0.0);
   s["unconstrained_parts"] = or_null(wrapped, wrapped ? tet->unconstrained_parts : 0);
   s["wrap_embedded_vertices"] = or_null(wrapped, wrapped ? tet->embedded_vertices : 0);
-  s["meshing_peak_memory_mb"] = or_null(bool(tet), tet ? tet->peak_memory_mb : 0.0);
+  s["meshing_peak_memory_mb"] = or_null(meshed, meshed ? tet->peak_memory_mb : 0.0);
   s["read_seconds"] = in.read_seconds;
   s["preprocess_seconds"] = r.preprocess_seconds;
   s["deform_seconds"] = r.deform_seconds;
@@ -134,23 +138,24 @@ std::string stop_summary(const Options& o, const ARAP::Run_report& run)
 
 } // namespace
 
-void finish(const Options& o, const Surface_input& in, const Deformation_result& r)
+void finish_deformation(const Options& o, const Selection_input& in, const std::vector<Point>& current,
+                        std::size_t faces, const Deformation_result& r, const std::function<void(const Stats*)>& write)
 {
   double max_displacement = 0;
   CGAL::Bbox_3 box;
-  for(Vertex v : vertices(in.mesh))
+  for(std::size_t v = 0; v < current.size(); ++v)
   {
-    const Point& p = in.rest[std::size_t(v)];
+    const Point& p = in.rest[v];
     box += p.bbox();
-    max_displacement = (std::max)(max_displacement, std::sqrt(CGAL::squared_distance(p, in.mesh.point(v))));
+    max_displacement = (std::max)(max_displacement, std::sqrt(CGAL::squared_distance(p, current[v])));
   }
   const double diagonal = std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
                                     CGAL::square(box.zmax() - box.zmin()));
 
   std::optional<Stats> stats;
   if(!o.stats.empty())
-    stats = make_stats(o, in, r, max_displacement, diagonal);
-  write_outputs(o, in.mesh, stats ? &*stats : nullptr);
+    stats = make_stats(o, in, faces, r, max_displacement, diagonal);
+  write(stats ? &*stats : nullptr);
 
   const unsigned iterations = r.run.iterations;
   std::ostringstream summary;
@@ -163,6 +168,16 @@ void finish(const Options& o, const Surface_input& in, const Deformation_result&
   if(!o.stats.empty())
     summary << " and " << o.stats;
   notice(o, summary.str());
+}
+
+void finish(const Options& o, const Surface_input& in, const Deformation_result& r)
+{
+  std::vector<Point> current;
+  current.reserve(num_vertices(in.mesh));
+  for(Vertex v : vertices(in.mesh))
+    current.push_back(in.mesh.point(v));
+  finish_deformation(o, in, current, std::size_t(num_faces(in.mesh)), r,
+                     [&](const Stats* stats) { write_outputs(o, in.mesh, stats); });
 }
 
 } // namespace arap_tool

@@ -5,6 +5,7 @@
 // selection (.sel) and handle transform (.def) files of the Botsch & Sorkine 2008 benchmark.
 // The manual is doc/arap_deform.md; run `arap_deform --help` for a summary. The parts: options
 // (command line), input (reading and checking), run_surface and run_volume (the drivers), progress,
+// run_tet_mesh and tet_mesh_files (a tetrahedral mesh file, deformed as it is),
 // report and stats (notes, statistics, summary), output (all-or-nothing files).
 
 #include "main.h"
@@ -26,6 +27,8 @@ int arap_deform_main(int argc, char** argv)
     if(const std::optional<int> code = parse_command_line(argc, argv, options))
       return *code;
     complete_options(options);
+    if(options.tet_input)
+      return run_tet_mesh(options);
     return options.energy_info().family == ARAP::Energy_family::volume ? run_volume(options) : run_surface(options);
   }
   catch(const Tool_error& e)
