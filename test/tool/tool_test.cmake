@@ -1108,10 +1108,12 @@ elseif(CASE STREQUAL "tet_mesh_file")
   expect_non_increasing_trace("${WORK}/none.json")
 elseif(CASE STREQUAL "tet_mesh_formats")
   # Each format written and read back gives the mesh again, bitwise: the identity transform and no
-  # iteration leave the positions alone, so every conversion of d.mesh must reproduce it.
+  # iteration leave the positions alone, so every conversion of d.mesh must reproduce it. (The
+  # cactus's large handle move inverts some tetrahedra, and a folded mesh is refused as input:
+  # the conversions start from the rest.)
   file(WRITE "${WORK}/identity.def" "# identity\n1 0 0 0\n0 1 0 0\n0 0 1 0\n0 0 0 1\n")
-  expect_success(r "${TET_CACTUS}.mesh" --energy tet-sr-arap --iterations 10 --out d.mesh --quiet)
   set(keep --sel "${TET_CACTUS}.sel" --def identity.def --iterations 0 --quiet)
+  expect_success(r "${TET_CACTUS}.mesh" ${keep} --out d.mesh)
   foreach(ext node vtk vtu)
     expect_success(r d.mesh ${keep} --out d.${ext})
     expect_success(r d.${ext} ${keep} --out back_${ext}.mesh)
@@ -1148,7 +1150,7 @@ elseif(CASE STREQUAL "tet_mesh_options")
   expect_success(r ${common} --energy tet-spokes --rigidity ones_v.rig --out v.mesh)
   expect_failure(3 "${TET_CACTUS_VERTICES} weights for a mesh of ${TET_CACTUS_TETS} tetrahedra" ${common}
                  --energy tet-elements --rigidity ones_v.rig)
-  expect_failure(3 "${TET_CACTUS_TETS} weights for a mesh of ${TET_CACTUS_VERTICES} vertices" ${common}
+  expect_failure(3 "more weights than the mesh's ${TET_CACTUS_VERTICES} vertices" ${common}
                  --energy tet-spokes --rigidity ones_t.rig)
   # Soft handles pull, but do not reach their targets as hard ones do.
   expect_success(r ${common} --energy tet-elements --soft-handles 1 --out soft.mesh --stats soft.json)
