@@ -86,7 +86,9 @@ void expect_tool_equals_library()
     ASSERT_TRUE(std::isfinite(p.x()) && std::isfinite(p.y()) && std::isfinite(p.z())) << "vertex " << v;
     EXPECT_LE(std::sqrt(CGAL::squared_distance(p, library.point(v))), 1e-12 * diagonal) << energy << ", vertex " << v;
     if(status[v] == ARAP::IO::Selection_status::fixed)
+    {
       EXPECT_EQ(p, rest.point(v)) << "fixed vertex " << v;
+    }
     if(status[v] == ARAP::IO::Selection_status::control)
     {
       const Point& r = rest.point(v);

@@ -514,15 +514,15 @@ inline std::vector<std::string> vtu_array(const boost::property_tree::ptree& arr
 
 } // namespace internal
 
-/// \\brief Reads a VTK XML unstructured grid (`.vtu`) of tetrahedra (cell type 10) from `in`: one
+/// \brief Reads a VTK XML unstructured grid (`.vtu`) of tetrahedra (cell type 10) from `in`: one
 /// `Piece`, its `Points` and its `Cells` (`connectivity`, `offsets`, `types`), every `DataArray`
 /// ASCII. Point and cell data are ignored; binary, appended and compressed data, several pieces and
 /// other cell types are refused.
-/// \\tparam Point constructible from three `double`s.
-/// \\param in the stream.
-/// \\param name the file name messages give.
-/// \\return the mesh, checked by `check_tetrahedral_mesh()`.
-/// \\throws Format_error naming the problem.
+/// \tparam Point constructible from three `double`s.
+/// \param in the stream.
+/// \param name the file name messages give.
+/// \return the mesh, checked by `check_tetrahedral_mesh()`.
+/// \throws Format_error naming the problem.
 template <class Point>
 Tetrahedral_mesh_3<Point> read_VTU(std::istream& in, const std::string& name)
 {
@@ -652,11 +652,11 @@ Tetrahedral_mesh_3<Point> read_VTU(std::istream& in, const std::string& name)
   return mesh;
 }
 
-/// \\brief Writes `mesh` as a VTK XML unstructured grid (`.vtu`) of tetrahedra, ASCII data arrays.
-/// \\tparam Point the mesh's point type.
-/// \\param out the stream.
-/// \\param mesh the mesh.
-/// \\return `out`.
+/// \brief Writes `mesh` as a VTK XML unstructured grid (`.vtu`) of tetrahedra, ASCII data arrays.
+/// \tparam Point the mesh's point type.
+/// \param out the stream.
+/// \param mesh the mesh.
+/// \return `out`.
 template <class Point>
 std::ostream& write_VTU(std::ostream& out, const Tetrahedral_mesh_3<Point>& mesh)
 {
