@@ -17,6 +17,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -58,6 +59,28 @@ Tet_mesh deform_in_library(const std::vector<ARAP::IO::Selection_status>& status
   return mesh;
 }
 
+// The vertices of a MEDIT file as write_MEDIT lays it out, read without the checks of read_MEDIT:
+// the deformed cactus has a few inverted tetrahedra, which a read of a mesh to deform refuses.
+std::vector<Point> medit_vertices(const std::string& path)
+{
+  std::ifstream in(path);
+  std::string word;
+  while(in >> word && word != "Vertices")
+  {
+  }
+  std::size_t n = 0;
+  in >> n;
+  std::vector<Point> points;
+  for(std::size_t i = 0; i < n; ++i)
+  {
+    double x = 0, y = 0, z = 0, reference = 0;
+    in >> x >> y >> z >> reference;
+    points.emplace_back(x, y, z);
+  }
+  EXPECT_TRUE(bool(in)) << path;
+  return points;
+}
+
 template <class EnergyTag>
 void expect_tool_equals_library()
 {
@@ -66,7 +89,7 @@ void expect_tool_equals_library()
   const std::string command = std::string("\"") + ARAP_DEFORM_TOOL + "\" \"" + tet_data + ".mesh\" --energy " + energy +
                               " --out \"" + out + "\" --quiet";
   ASSERT_EQ(std::system(command.c_str()), 0) << command;
-  const Tet_mesh tool = ARAP::IO::read_tetrahedral_mesh<Point>(out);
+  const Tet_mesh tool(medit_vertices(out), ARAP::IO::read_tetrahedral_mesh<Point>(tet_data + ".mesh").cells());
   const Tet_mesh rest = ARAP::IO::read_tetrahedral_mesh<Point>(tet_data + ".mesh");
   const std::vector<ARAP::IO::Selection_status> status = ARAP::IO::read_selection(tet_data + ".sel", rest.number_of_vertices());
   const Eigen::Matrix4d transform = ARAP::IO::read_transform(tet_data + ".def");
