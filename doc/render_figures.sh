@@ -20,7 +20,10 @@
 #   bar_stiff-middle.png, cactus_soft-handles.png, plane_point-handle.png   the rigidity weights and
 #                              handle energies of doc/rigidity_and_handles.md (the last section)
 #
-# Environment: ARAP_FIGURE_SETS=handles makes only the last three; ARAP_FIGURE_MODELS,
+#   fandisk_weights.png        rest | cotangent | intrinsic Delaunay weights, spokes-and-rims, on CGAL's
+#                              demo mesh fandisk (doc/robustness.md; needs libcgal-demo)
+#
+# Environment: ARAP_FIGURE_SETS=handles makes only the three handle pictures, =weights only the last; ARAP_FIGURE_MODELS,
 # ARAP_FIGURE_ENERGIES restrict the first set; ARAP_FIGURE_SIZE
 # (default 900,560) is the picture size.
 set -euo pipefail
@@ -161,6 +164,7 @@ for model in cylinder cactus; do
 done
 fi
 
+if [ "${ARAP_FIGURE_SETS:-all}" = all ] || [ "${ARAP_FIGURE_SETS:-all}" = handles ]; then
 # Rigidity weights and handle energies (doc/rigidity_and_handles.md).
 data="$root/data/botsch08"
 handles() { # handles MODEL OUT.off extra arguments...
@@ -202,3 +206,26 @@ awk 'NR == FNR { if ($0 !~ /^#/ && NF) s[++n] = $1; next }
   "$data/plane.sel" "$data/plane.off" >"$work/plane.points"
 handles plane "$work/plane-point.off" --sel "$work/plane-free.sel" --point-handles "$work/plane.points"
 figure plane point-handle "$work/plane-point.off"
+fi
+
+# Weights on a CAD mesh (doc/robustness.md): fandisk of CGAL's demo data (not bundled: the Debian
+# package libcgal-demo has it), with the selection of the real-meshes sweep, spokes-and-rims with
+# cotangent and with intrinsic Delaunay weights.
+#   fandisk_weights.png        rest | cotangent | intrinsic Delaunay
+if [ "${ARAP_FIGURE_SETS:-all}" = all ] || [ "${ARAP_FIGURE_SETS:-all}" = weights ]; then
+  archive="$(dpkg -L libcgal-demo 2>/dev/null | grep 'data.tar.gz$' | head -n 1 || true)"
+  if [ -z "$archive" ] || [ ! -f "$archive" ]; then
+    echo "skipping doc/fig/fandisk_weights.png: CGAL's demo data not found (apt-get install libcgal-demo)" >&2
+  else
+    mkdir -p "$work/cad"
+    tar -xzf "$archive" -C "$work/cad" data/meshes/fandisk.off
+    for w in cotangent intrinsic-delaunay; do
+      ARAP_SWEEP_KEEP="$work/cad-$w" "$root/benchmark/real_meshes.sh" "$tool" spokes-and-rims "$work/cad/data/meshes" \
+        -- --weights "$w" --iterations 300 --tolerance 1e-6 >/dev/null
+    done
+    side_by_side 1 "$work/row.vtk" "$work/cad/data/meshes/fandisk.off" \
+      "$work/cad-cotangent/fandisk_spokes-and-rims.off" "$work/cad-intrinsic-delaunay/fandisk_spokes-and-rims.off"
+    render "$work/row.vtk" "$out/fandisk_weights.png" y 60
+    echo "doc/fig/fandisk_weights.png"
+  fi
+fi

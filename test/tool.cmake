@@ -32,7 +32,7 @@ set(ARAP_TOOL_TEST_CASES
     ply_property_before_element truncated_ply ply_huge_count truncated_obj infinite_coordinate selection_negative
     transform_non_finite bad_rigidity bad_point_handles
     # exit 4: the deformation fails
-    empty_roi unconstrained degenerate_triangle isolated_vertex component_without_constraint
+    empty_roi unconstrained degenerate_triangle intrinsic_weights isolated_vertex component_without_constraint
     # finite results from unusual but valid input
     duplicated_vertices huge_coordinates tiny_coordinates
     # exit 5: unwritable output

@@ -40,6 +40,7 @@ const Choices<ARAP::Acceleration>& accelerations = ARAP::acceleration_names();
 const Choices<ARAP::Smooth_rotation_update>& updates = ARAP::smooth_rotation_update_names();
 const Choices<ARAP::Negative_weights>& weight_modes = ARAP::negative_weights_names();
 const Choices<ARAP::Unconstrained_parts>& part_modes = ARAP::unconstrained_parts_names();
+const Choices<ARAP::Edge_weights>& edge_weights = ARAP::edge_weights_names();
 
 template <class Enum>
 std::string name_in(const Choices<Enum>& choices, Enum value)
@@ -147,6 +148,7 @@ std::string name_of(ARAP::Acceleration a) { return name_in(accelerations, a); }
 std::string name_of(ARAP::Smooth_rotation_update u) { return name_in(updates, u); }
 std::string name_of(ARAP::Negative_weights w) { return name_in(weight_modes, w); }
 std::string name_of(ARAP::Unconstrained_parts u) { return name_in(part_modes, u); }
+std::string name_of(ARAP::Edge_weights w) { return name_in(edge_weights, w); }
 
 void notice(const Options& o, const std::string& text)
 {
@@ -194,6 +196,10 @@ std::optional<int> parse_command_line(int argc, char** argv, Options& o)
              "MODE");
   add_choice(app, "--negative-weights", o.negative_weights, weight_modes,
              "keep (the cotangent weights as CGAL has them) or clamp (negative term weights become 0)", "MODE");
+  add_choice(app, "--weights", o.weights, edge_weights,
+             "the surface energies' weights: cotangent (CGAL's), intrinsic-delaunay (the cotangent weights of the "
+             "intrinsic Delaunay triangulation, non-negative edge weights on obtuse triangles) or uniform",
+             "WEIGHTS");
   add_choice(app, "--unconstrained-parts", o.unconstrained_parts, part_modes,
              "keep (hold in place, with a notice) or fail (exit 4, as CGAL) a part of the region that no fixed "
              "or handle vertex holds (surface energies)",
@@ -263,6 +269,7 @@ std::optional<int> parse_command_line(int argc, char** argv, Options& o)
   if(o.tolerance_given && !o.converge_to_given)
     o.converge_to = 0;
   o.sr_update_given = app.count("--sr-update") > 0;
+  o.weights_given = app.count("--weights") > 0;
   o.tetgen_given = app.count("--tetgen") > 0;
   return std::nullopt;
 }
@@ -298,7 +305,8 @@ void complete_options(Options& o)
   if(o.energy_info().family == ARAP::Energy_family::volume)
     for(const auto& [given, option] : {std::pair<bool, const char*>{!o.rigidity.empty(), "--rigidity"},
                                        {o.soft_handles > 0, "--soft-handles"},
-                                       {!o.point_handles.empty(), "--point-handles"}})
+                                       {!o.point_handles.empty(), "--point-handles"},
+                                       {o.weights_given, "--weights"}})
       if(given)
         throw usage(std::string(option) + " applies to the surface energies only: the tet-* energies deform the "
                     "vertices TetGen makes; choose a surface --energy");

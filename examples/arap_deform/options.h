@@ -36,6 +36,7 @@ struct Options
   ARAP::Negative_weights negative_weights = ARAP::Negative_weights::keep;
   // Unlike the library class, the tool keeps the parts nothing holds (with a notice).
   ARAP::Unconstrained_parts unconstrained_parts = ARAP::Unconstrained_parts::keep;
+  ARAP::Edge_weights weights = ARAP::Edge_weights::cotangent;
   std::string tetgen; // empty: ARAP::tetrahedralize()'s default switches
   bool wrap = false;       // --wrap: through the alpha wrap even if the surface could be meshed as it is
   double wrap_alpha = 0;   // --wrap-alpha; 0: ARAP::parameters::wrap_alpha's default
@@ -53,6 +54,7 @@ struct Options
   bool converge_to_given = false;
   bool sr_update_given = false;
   bool tetgen_given = false;
+  bool weights_given = false;
   bool mesh_given = false;
   bool selection_given = false;
   bool transform_given = false;
@@ -66,6 +68,7 @@ std::string name_of(ARAP::Acceleration a);
 std::string name_of(ARAP::Smooth_rotation_update u);
 std::string name_of(ARAP::Negative_weights w);
 std::string name_of(ARAP::Unconstrained_parts u);
+std::string name_of(ARAP::Edge_weights w);
 
 // Parses the command line into `o`; returns the exit code when the program must stop here (help,
 // usage error, which it has printed).

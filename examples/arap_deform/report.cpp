@@ -48,7 +48,8 @@ void report_weights(const Options& o, const Deformation_result& r)
   if(w.clamped)
     m << "--negative-weights clamp set them to 0";
   else
-    m << (volume ? "kept" : "kept, as CGAL does") << "; --negative-weights clamp sets them to 0 if the result folds";
+    m << (volume ? "kept" : "kept, as CGAL does") << "; --negative-weights clamp sets them to 0 if the result folds"
+      << (volume || o.weights != ARAP::Edge_weights::cotangent ? "" : ", or try --weights intrinsic-delaunay");
   if(r.factorization == "eigen-sparse-lu")
     m << "; the Laplacian is not positive definite, so sparse LU replaced Cholesky";
   notice(o, m.str());

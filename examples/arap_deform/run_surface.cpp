@@ -24,8 +24,9 @@ template <class EnergyTag>
 Deformation_result deform_with(const Options& o, Surface_input& in)
 {
   typedef ARAP::Surface_deformation_3<Mesh, EnergyTag> Deformation;
-  const auto np = ARAP::parameters::threads(
-    o.threads, ARAP::parameters::smooth_rotation_update(o.sr_update, ARAP::parameters::sr_alpha(o.alpha)));
+  const auto np = ARAP::parameters::weights(
+    o.weights, ARAP::parameters::threads(o.threads, ARAP::parameters::smooth_rotation_update(
+                                                      o.sr_update, ARAP::parameters::sr_alpha(o.alpha))));
   // Without --rigidity the deformation takes no weight map at all: nothing is scaled.
   std::optional<Deformation> made;
   if(in.rigidity.empty())
@@ -78,6 +79,10 @@ Deformation_result deform_with(const Options& o, Surface_input& in)
   result.weights = deformation.solver().weights();
   notice(o, "preprocess " + std::to_string(result.preprocess_seconds) + " s (" + result.factorization + ")");
   report_weights(o, result);
+  result.intrinsic_flips = deformation.number_of_intrinsic_flips();
+  if(o.weights == ARAP::Edge_weights::intrinsic_delaunay)
+    notice(o, "intrinsic Delaunay weights: " + std::to_string(deformation.number_of_non_delaunay_edges()) +
+                " edge(s) of the mesh were not Delaunay, " + std::to_string(result.intrinsic_flips) + " flip(s)");
   result.degenerate_faces = deformation.number_of_degenerate_faces();
   result.kept_parts = deformation.kept_parts();
   result.kept_part_vertices = deformation.kept_part_vertices();

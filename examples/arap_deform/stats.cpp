@@ -71,6 +71,8 @@ Stats make_stats(const Options& o, const Surface_input& in, const Deformation_re
   s["weight_terms"] = r.weights.terms;
   s["negative_weight_terms"] = r.weights.negative;
   s["clamped_weight_terms"] = r.weights.clamped;
+  s["weights"] = name_of(o.weights);
+  s["intrinsic_flips"] = r.intrinsic_flips;
   s["degenerate_faces"] = r.degenerate_faces;
   s["kept_parts"] = r.kept_parts;
   s["kept_part_vertices"] = r.kept_part_vertices;

@@ -10,6 +10,7 @@
 #include <ARAP/Closest_rotation_traits_3.h>
 #include <ARAP/Deformation_front.h>
 #include <ARAP/Deformation_status.h>
+#include <ARAP/Edge_weights.h>
 #include <ARAP/Surface_energy_builders.h>
 #include <ARAP/cgal_energy_tags.h>
 #include <ARAP/energy_tags.h>
@@ -138,10 +139,13 @@ public:
   /// | `ARAP::parameters::smooth_rotation_update` | `Smooth_rotation_update` | `jacobi` | SR-ARAP's update order, as `set_smooth_rotation_update()` |
   /// | `ARAP::parameters::acceleration` | `Acceleration` | `none` | plain, Anderson-accelerated, L-BFGS or Newton iteration, as `set_acceleration()` |
   /// | `ARAP::parameters::negative_weights` | `Negative_weights` | `keep` | keep or clamp negative term weights, as `set_negative_weights()` |
+  /// | `ARAP::parameters::weights` | `Edge_weights` | `cotangent` | the energy's weights: `cotangent` (the weight calculator's, CGAL-equal), `intrinsic_delaunay` (computed here, once, from the positions of `tm`) or `uniform`; anything but `cotangent` needs the default `Weight_calculator` (@ref robustness) |
   /// | `ARAP::parameters::cell_weight_map` | a property map on vertices, values convertible to `double` | 1 everywhere (nothing scaled) | the rigidity weight of each vertex cell (@ref rigidity_and_handles) |
   ///
   /// \pre `tm` outlives this object, and no vertex is added to or removed from it while this object
   /// lives (the vertex count and the index map are read here, once).
+  /// \throws std::invalid_argument if `ARAP::parameters::weights` is not `Edge_weights::cotangent` and
+  /// `Weight_calculator` is not the energy's default.
   template <class NamedParameters = CGAL::parameters::Default_named_parameters>
   explicit Surface_deformation_3(TriangleMesh& tm,
                                  const NamedParameters& np = CGAL::parameters::default_values())
@@ -168,6 +172,17 @@ public:
     }
     if constexpr(EnergyTag::smooth_rotations)
       m_area = surface_area(tm, this->m_vpm);
+    m_weights = CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, internal_np::weights),
+                                                   Edge_weights::cotangent);
+    if(m_weights != Edge_weights::cotangent)
+    {
+      if(!std::is_same<Weight_calculator, typename Default_weight_calculator<TriangleMesh, EnergyTag>::type>::value)
+        throw std::invalid_argument("ARAP::parameters::weights chooses among the package's weights, which replace "
+                                    "the weight calculator: with a Weight_calculator of your own, leave it at "
+                                    "Edge_weights::cotangent");
+      if(m_weights == Edge_weights::intrinsic_delaunay)
+        make_intrinsic_triangulation();
+    }
   }
 
   /// \name Soft control points on faces
@@ -253,6 +268,26 @@ public:
   /// triangles. A vertex whose every triangle has zero area makes `preprocess()` fail.
   /// \return the count, each triangle once; 0 before the first `preprocess()`.
   std::size_t number_of_degenerate_faces() const { return m_degenerate_faces; }
+
+  /// \brief The weights of the energy, as `ARAP::parameters::weights` chose them.
+  /// \return `Edge_weights::cotangent` unless chosen otherwise.
+  Edge_weights weights() const { return m_weights; }
+
+  /// \brief How many edges the intrinsic Delaunay triangulation flipped (`Edge_weights::intrinsic_delaunay`).
+  ///
+  /// The triangulation is made once, at construction, from the positions of the whole mesh: each
+  /// polygon face is first split into the fan of triangles from the target of `halfedge(f, tm)` (on a
+  /// planar convex face the intrinsic Delaunay triangulation, hence the energy, does not depend on
+  /// that choice but for cocircular vertices, whose weights are the same either way), then the edges
+  /// whose opposite angles sum to more than pi are flipped on their lengths. `overwrite_initial_geometry()`
+  /// changes the rest positions, not this triangulation.
+  /// \return the number of flips; 0 for the other weights, and on a mesh that is already Delaunay.
+  std::size_t number_of_intrinsic_flips() const { return m_intrinsic.flips; }
+
+  /// \brief How many interior edges of the mesh (and of the fans of its polygon faces) were not
+  /// Delaunay (`Edge_weights::intrinsic_delaunay`; 0 for the other weights).
+  /// \return the count of edges whose two opposite angles sum to more than pi.
+  std::size_t number_of_non_delaunay_edges() const { return m_intrinsic.non_delaunay_edges; }
   /// @}
 
 private:
@@ -271,6 +306,14 @@ private:
   template <class F>
   void for_each_neighbour(vertex_descriptor vd, const F& f) const
   {
+    if(m_weights == Edge_weights::intrinsic_delaunay)
+    {
+      // The cells are the intrinsic umbrellas (build_intrinsic_surface_energy()).
+      const std::size_t v = vertex_index(vd);
+      for(std::size_t k = m_umbrellas.neighbour_offsets[v]; k < m_umbrellas.neighbour_offsets[v + 1]; ++k)
+        f(std::size_t(m_umbrellas.neighbours[k]), m_vertex_of[m_umbrellas.neighbours[k]]);
+      return;
+    }
     for(halfedge_descriptor h : CGAL::halfedges_around_target(vd, m_tm))
     {
       const vertex_descriptor u = source(h, m_tm);
@@ -303,14 +346,59 @@ private:
     auto user_index = [this](vertex_descriptor v) { return vertex_index(v); };
     internal::Surface_region<TriangleMesh, decltype(local), decltype(user_index)> region{
       &this->m_points, this->m_ros.size(), &this->m_original, local, user_index};
+    if(m_weights == Edge_weights::intrinsic_delaunay)
+      return internal::build_intrinsic_surface_energy<EnergyTag>(
+        m_intrinsic, m_umbrellas, region, [this](vertex_descriptor v) { return vertex_index(v); },
+        [&ros_id](std::uint32_t k) {
+          const std::size_t i = ros_id[k];
+          return i == Base::no_id ? (std::numeric_limits<std::uint32_t>::max)() : static_cast<std::uint32_t>(i);
+        },
+        this->m_alpha, m_area, terms, &m_degenerate_faces);
+    if(m_weights == Edge_weights::uniform)
+      return build_surface_energy<EnergyTag>(m_tm, region, this->m_vpm, Uniform_weight(), this->m_alpha, m_area,
+                                             terms, &m_degenerate_faces);
     return build_surface_energy<EnergyTag>(m_tm, region, this->m_vpm, m_weight, this->m_alpha, m_area, terms,
                                            &m_degenerate_faces);
+  }
+
+  // The intrinsic Delaunay triangulation of the mesh at its current positions, its vertices by
+  // vertex_index(); each polygon face as the fan from the target of its halfedge.
+  void make_intrinsic_triangulation()
+  {
+    const std::size_t n = this->m_num_vertices;
+    m_vertex_of.assign(n, vertex_descriptor());
+    std::vector<std::array<double, 3>> points(n, std::array<double, 3>{0, 0, 0});
+    for(halfedge_descriptor h : halfedges(m_tm))
+    {
+      const vertex_descriptor v = target(h, m_tm);
+      const auto& p = get(this->m_vpm, v);
+      m_vertex_of[vertex_index(v)] = v;
+      points[vertex_index(v)] = {CGAL::to_double(p[0]), CGAL::to_double(p[1]), CGAL::to_double(p[2])};
+    }
+    std::vector<std::array<std::uint32_t, 3>> triangles;
+    std::vector<std::uint32_t> ids;
+    for(halfedge_descriptor h : halfedges(m_tm))
+    {
+      if(CGAL::is_border(h, m_tm) || halfedge(face(h, m_tm), m_tm) != h)
+        continue;
+      ids.clear();
+      for(vertex_descriptor v : CGAL::vertices_around_face(h, m_tm))
+        ids.push_back(std::uint32_t(vertex_index(v)));
+      for(std::size_t k = 1; k + 1 < ids.size(); ++k)
+        triangles.push_back({ids[0], ids[k], ids[k + 1]});
+    }
+    m_intrinsic = internal::intrinsic_delaunay(triangles, points);
+    m_umbrellas = internal::umbrellas_of(m_intrinsic, n);
   }
 
   TriangleMesh& m_tm;
   Weight_calculator m_weight;
   double m_area = 0;
   std::size_t m_degenerate_faces = 0;
+  Edge_weights m_weights = Edge_weights::cotangent;
+  internal::Intrinsic_triangulation m_intrinsic;  // Edge_weights::intrinsic_delaunay only
+  internal::Intrinsic_umbrellas m_umbrellas;      // its triangles and neighbours by vertex
+  std::vector<vertex_descriptor> m_vertex_of;     // the vertex of each vertex_index()
   std::function<std::size_t(vertex_descriptor)> m_vertex_index;
 };
 

@@ -11,6 +11,7 @@
 #include <ARAP/Deformation_status.h>
 #include <ARAP/Energy_terms.h>
 #include <ARAP/energy_tags.h>
+#include <ARAP/internal/Intrinsic_delaunay.h>
 #include <ARAP/internal/Polygon_faces.h>
 
 #include <CGAL/Simple_cartesian.h>
@@ -144,6 +145,17 @@ bool is_degenerate_triangle(typename boost::graph_traits<TriangleMesh>::halfedge
   return !(e1.cross(e2).norm() > 1e-12 * longest);
 }
 
+// The failure of a cell whose every triangle has zero area, naming its vertex by `user_index`.
+template <class UserIndex>
+Deformation_report all_flat_failure(const UserIndex& user_index)
+{
+  std::ostringstream msg;
+  msg << "every triangle around vertex " << user_index
+      << " has zero area, so nothing determines its cell's rotation; remove degenerate faces first "
+         "(CGAL::Polygon_mesh_processing::remove_degenerate_faces)";
+  return Deformation_report::failure(Deformation_status::degenerate_element, msg.str());
+}
+
 // The faces around the cells: triangles, or polygons if `polygons` (the weights can be computed on
 // them), and not all of a cell's triangles of zero area. Counts the zero-area triangles (each once),
 // which contribute no energy, and says whether there is a polygon.
@@ -186,13 +198,7 @@ Deformation_report check_cell_faces(const TriangleMesh& tm, const Region& region
       }
     }
     if(faces > 0 && flat_faces == faces)
-    {
-      std::ostringstream msg;
-      msg << "every triangle around vertex " << region.user_index((*region.points)[c])
-          << " has zero area, so nothing determines its cell's rotation; remove degenerate faces first "
-             "(CGAL::Polygon_mesh_processing::remove_degenerate_faces)";
-      return Deformation_report::failure(Deformation_status::degenerate_element, msg.str());
-    }
+      return all_flat_failure(region.user_index((*region.points)[c]));
   }
   std::sort(flat.begin(), flat.end());
   degenerate = std::size_t(std::unique(flat.begin(), flat.end()) - flat.begin());
@@ -424,6 +430,102 @@ std::size_t terms_of_halfedge(Spokes_and_rims_tag, typename boost::graph_traits<
                               const TriangleMesh& tm)
 {
   return CGAL::is_border(h, tm) ? 0 : 3;
+}
+
+// The terms of a surface energy on an intrinsic triangulation (`Edge_weights::intrinsic_delaunay`):
+// the cell of a vertex is its intrinsic umbrella, the triangles of `it` around it, and its edges are
+// vertex pairs that may share no mesh edge. The same formulas as the mesh's default weights, on the
+// intrinsic triangles' lengths: spokes and SR-ARAP weigh the edge (i, j) by each side's cotangent
+// clamped at 0, halved (CGAL's Cotangent_weight); spokes and rims take every halfedge (s -> e) of
+// every triangle around i with the cotangent at its third vertex (Single_cotangent_weight). A
+// triangle of zero area contributes no energy. `vertex_index(v)` is the index of a region's vertex
+// in `it`, `dense(k)` the dense index of vertex k of `it` (its maximum for a vertex outside the region).
+template <class EnergyTag, class Region, class VertexIndex, class Dense>
+Deformation_report build_intrinsic_surface_energy(const Intrinsic_triangulation& it, const Intrinsic_umbrellas& u,
+                                                  const Region& region, const VertexIndex& vertex_index,
+                                                  const Dense& dense, double alpha, double area, Energy_terms& terms,
+                                                  std::size_t* degenerate_faces)
+{
+  static_assert(EnergyTag::family == Energy_family::surface, "a surface energy tag");
+  auto flat = [&it](std::size_t t) {
+    const auto& l = it.lengths[t];
+    return is_flat_from_lengths(l[0], l[1], l[2]);
+  };
+  std::vector<std::size_t> flat_triangles;
+  for(std::size_t c = 0; c < region.num_cells; ++c)
+  {
+    const std::size_t v = vertex_index((*region.points)[c]);
+    std::size_t faces = 0, flat_faces = 0;
+    for(std::size_t k = u.triangle_offsets[v]; k < u.triangle_offsets[v + 1]; ++k)
+    {
+      ++faces;
+      if(flat(u.triangles_of[k]))
+      {
+        ++flat_faces;
+        flat_triangles.push_back(u.triangles_of[k]);
+      }
+    }
+    if(faces > 0 && flat_faces == faces)
+      return all_flat_failure(region.user_index((*region.points)[c]));
+  }
+  std::sort(flat_triangles.begin(), flat_triangles.end());
+  if(degenerate_faces)
+    *degenerate_faces = std::size_t(std::unique(flat_triangles.begin(), flat_triangles.end()) - flat_triangles.begin());
+
+  terms = Energy_terms();
+  terms.num_points = region.points->size();
+  if(EnergyTag::smooth_rotations)
+    terms.neighbor_offsets.push_back(0);
+  std::vector<std::pair<std::uint32_t, double>> spokes;
+  for(std::size_t c = 0; c < region.num_cells; ++c)
+  {
+    const std::size_t v = vertex_index((*region.points)[c]);
+    // Calls f(vertices, lengths) for each triangle of v's umbrella that has an area.
+    auto for_each_triangle = [&](const auto& f) {
+      for(std::size_t k = u.triangle_offsets[v]; k < u.triangle_offsets[v + 1]; ++k)
+        if(!flat(u.triangles_of[k]))
+          f(it.triangles[u.triangles_of[k]], it.lengths[u.triangles_of[k]]);
+    };
+    if constexpr(std::is_same<EnergyTag, Spokes_and_rims_tag>::value)
+    {
+      for_each_triangle([&](const auto& tri, const auto& l) {
+        for(int m = 0; m < 3; ++m) // halfedge tri[m] -> tri[m + 1], opposite tri[m + 2]
+          terms.edges.push_back(Weighted_edge{dense(tri[(m + 1) % 3]), dense(tri[m]),
+                                              cotangent_opposite(l[m], l[(m + 1) % 3], l[(m + 2) % 3])});
+      });
+      terms.close_cell();
+      continue;
+    }
+    spokes.clear();
+    for(std::size_t k = u.neighbour_offsets[v]; k < u.neighbour_offsets[v + 1]; ++k)
+      spokes.emplace_back(dense(u.neighbours[k]), 0.0);
+    auto add = [&spokes](std::uint32_t j, double w) {
+      for(auto& s : spokes)
+        if(s.first == j)
+        {
+          s.second += w;
+          return;
+        }
+    };
+    for_each_triangle([&](const auto& tri, const auto& l) {
+      const int m = tri[0] == v ? 0 : tri[1] == v ? 1 : 2;
+      // l[m] = |v x|, l[m + 1] = |x y|, l[m + 2] = |y v|.
+      const double l0 = l[m], l1 = l[(m + 1) % 3], l2 = l[(m + 2) % 3];
+      add(dense(tri[(m + 1) % 3]), (std::max)(0.0, cotangent_opposite(l0, l1, l2)) / 2);
+      add(dense(tri[(m + 2) % 3]), (std::max)(0.0, cotangent_opposite(l2, l0, l1)) / 2);
+    });
+    for(const auto& [j, w] : spokes)
+      terms.edges.push_back(Weighted_edge{std::uint32_t(c), j, w});
+    if(EnergyTag::smooth_rotations)
+    {
+      for(const auto& s : spokes)
+        if(s.first < region.num_cells)
+          terms.neighbors.push_back(Cell_neighbor{s.first, alpha * area / double(spokes.size())});
+      terms.neighbor_offsets.push_back(terms.neighbors.size());
+    }
+    terms.close_cell();
+  }
+  return Deformation_report::ok();
 }
 
 } // namespace internal
