@@ -11,6 +11,8 @@
 #include "progress.h"
 #include "report.h"
 
+#include <ARAP/Edge_weights.h>
+
 #include <CGAL/property_map.h>
 
 #include <chrono>
@@ -28,8 +30,10 @@ template <class Deformation, class TheMesh>
 Deformation& make_front(const Options& o, TheMesh& mesh, const std::vector<double>& rigidity,
                         std::optional<Deformation>& made)
 {
-  const auto np = ARAP::parameters::threads(
-    o.threads, ARAP::parameters::smooth_rotation_update(o.sr_update, ARAP::parameters::sr_alpha(o.alpha)));
+  // The volume front ignores `weights` (the tool refuses --weights with a tet-* energy).
+  const auto np = ARAP::parameters::weights(
+    o.weights, ARAP::parameters::threads(o.threads, ARAP::parameters::smooth_rotation_update(
+                                                      o.sr_update, ARAP::parameters::sr_alpha(o.alpha))));
   if(rigidity.empty())
     made.emplace(mesh, np);
   else

@@ -6,6 +6,7 @@
 #include "front_run.h"
 #include "run.h"
 
+#include <ARAP/Edge_weights.h>
 #include <ARAP/Surface_deformation_3.h>
 
 #include <optional>
@@ -35,6 +36,10 @@ Deformation_result deform_with(const Options& o, Surface_input& in)
     deformation.set_soft_point_target(k, Point(h.target[0], h.target[1], h.target[2]));
   }
   return preprocess_and_deform(o, deformation, in, controls, vertex_of, std::string(), [&](Deformation_result& result) {
+    result.intrinsic_flips = deformation.number_of_intrinsic_flips();
+    if(o.weights == ARAP::Edge_weights::intrinsic_delaunay)
+      notice(o, "intrinsic Delaunay weights: " + std::to_string(deformation.number_of_non_delaunay_edges()) +
+                  " edge(s) of the mesh were not Delaunay, " + std::to_string(result.intrinsic_flips) + " flip(s)");
     result.degenerate_faces = deformation.number_of_degenerate_faces();
     if(result.degenerate_faces > 0)
       notice(o, "note: " + std::to_string(result.degenerate_faces) +

@@ -73,6 +73,8 @@ Stats make_stats(const Options& o, const Selection_input& in, std::size_t faces,
   s["weight_terms"] = r.weights.terms;
   s["negative_weight_terms"] = r.weights.negative;
   s["clamped_weight_terms"] = r.weights.clamped;
+  s["weights"] = name_of(o.weights);
+  s["intrinsic_flips"] = r.intrinsic_flips;
   s["degenerate_faces"] = r.degenerate_faces;
   s["kept_parts"] = r.kept_parts;
   s["kept_part_vertices"] = r.kept_part_vertices;
