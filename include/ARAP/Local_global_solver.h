@@ -377,7 +377,7 @@ public:
       report.iterations = ite + 1;
       m_system.gather_free(work_q, run.scratch().x_next);
       const double move = internal::largest_point_move(run.scratch().x_next, run.scratch().x);
-      run.note_move(move, false, move);
+      run.note_move(move, false, move, true);
 
       double fitting = std::numeric_limits<double>::quiet_NaN();
       double full = fitting;

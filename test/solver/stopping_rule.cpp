@@ -229,3 +229,52 @@ TEST(Stopping_rule, each_stop_reason_is_reported)
 }
 
 } // namespace
+
+// A stalled extrapolation moves the points little whatever their distance: a rate read from two such
+// rounds is tiny, and the plain round's residual (half of it, less the move, is a lower bound of the
+// distance for a contraction) must keep the estimate from calling that converged.
+TEST(Stopping_rule, the_residual_keeps_a_stalled_round_from_a_small_estimate)
+{
+  const double diagonal = 4.0;
+  ARAP::internal::Distance_estimate stalled(diagonal), unknown(diagonal);
+  stalled.add_round(1.0, false, 1.0);
+  unknown.add_round(1.0, false);
+  // The second round moved 1e-6 of what the first did, though x - G(x) was 1e-2 of the diagonal long.
+  stalled.add_round(1e-6, false, 0.04);
+  unknown.add_round(1e-6, false);
+  // Four more such rounds fill the window: the rate is then 1e-6, and the estimate tiny without the
+  // residual.
+  for(int k = 0; k < 4; ++k)
+  {
+    stalled.add_round(1e-6 * std::pow(1e-6, k + 1), false, 0.04);
+    unknown.add_round(1e-6 * std::pow(1e-6, k + 1), false);
+  }
+  const double move = std::pow(1e-6, 5) / diagonal;
+  EXPECT_LT(unknown.estimate(), 1e-30);
+  EXPECT_DOUBLE_EQ(stalled.estimate(), 0.5 * 0.04 / diagonal - move);
+  // A residual below twice the rate's estimate changes nothing.
+  ARAP::internal::Distance_estimate small(diagonal);
+  for(int k = 0; k < 6; ++k)
+    small.add_round(std::pow(0.5, k), false, 1e-9);
+  EXPECT_DOUBLE_EQ(small.estimate(), std::pow(0.5, 5) / diagonal * 0.5 / (1 - 0.5));
+}
+
+// The first rounds' ratios say little about the rate that follows: a large first move and a tiny
+// second one must not stop the run before the window of ratios is full.
+TEST(Stopping_rule, the_rate_is_unknown_until_the_window_is_full)
+{
+  ARAP::internal::Distance_estimate e(1.0);
+  e.add_round(0.1, false);
+  e.add_round(1e-4, false);
+  const double max_rate = ARAP::internal::Distance_estimate::max_rate;
+  EXPECT_DOUBLE_EQ(e.estimate(), 1e-4 * max_rate / (1 - max_rate));
+  for(std::size_t k = 2; k < ARAP::internal::Distance_estimate::window; ++k)
+    e.add_round(1e-4, false);
+  EXPECT_DOUBLE_EQ(e.estimate(), 1e-4 * max_rate / (1 - max_rate));
+  e.add_round(1e-4 * 0.5, false);
+  // Window full: the largest of the last five ratios (1, 1, 1, 1, 0.5) is 1, counted as max_rate.
+  EXPECT_DOUBLE_EQ(e.estimate(), 0.5e-4 * max_rate / (1 - max_rate));
+  for(int k = 0; k < 5; ++k)
+    e.add_round(0.5e-4 * std::pow(0.5, k + 1), false);
+  EXPECT_DOUBLE_EQ(e.estimate(), 0.5e-4 * std::pow(0.5, 5) * 0.5 / (1 - 0.5));
+}

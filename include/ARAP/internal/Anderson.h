@@ -102,7 +102,7 @@ Run_report anderson_rounds(Run& run, unsigned iterations, double tolerance, unsi
       have_prev = false;
       ++report.fallbacks;
     }
-    run.note_move(largest_point_move(x_next, x), false, largest_point_length(f));
+    run.note_move(largest_point_move(x_next, x), false, largest_point_length(f), true);
     x.swap(x_next);
     run.accept_candidate(ite + 1, energy_next);
     const double energy_last = energy_accepted;

@@ -64,7 +64,16 @@ double bounding_box_diagonal(const Positions& points)
 /// whole Newton steps, whose convergence is quadratic, so that they bound the next ones; a Newton
 /// step after another kind of round may still be far from that regime), capped at `max_rate` so
 /// that a round whose step grew does not make the estimate infinite. Before two rounds there is no
-/// rate, and the estimate is infinite.
+/// rate, and the estimate is infinite; until the window is full (and between Newton steps, until two
+/// ratios are known) the rate counts as `max_rate`: the first rounds' ratios say little about the
+/// rate that follows (the first round takes the points from rest to near the handles, and its next
+/// round may move a thousandth of that on a surface that then converges slowly).
+///
+/// A rate read from a few accelerated rounds can be far too small: an extrapolated step that stalls
+/// moves little whatever the distance. The plain round's residual bounds that from below: a
+/// contraction G's fixed point x* is at least |G(x) - x| / (1 + rho) >= |G(x) - x| / 2 away from x,
+/// so the new positions, `move` from x, are at least half the residual minus the move away from it.
+/// The estimate is never below that bound when the round knows its residual.
 class Distance_estimate
 {
 public:
@@ -79,8 +88,9 @@ public:
   double diagonal() const { return m_diagonal; }
 
   /// A round moved the free points by at most `move` (a length); `quadratic` if it was a whole
-  /// Newton step.
-  void add_round(double move, bool quadratic)
+  /// Newton step; `start_residual` is the largest point length of x - G(x) at the round's start
+  /// (negative or NaN: not known).
+  void add_round(double move, bool quadratic, double start_residual = -1.0)
   {
     const bool newton_pair = quadratic && m_last_quadratic;
     m_last_quadratic = quadratic;
@@ -101,10 +111,14 @@ public:
     }
     // Between Newton steps, the larger of the last two ratios: steps that alternate long and short
     // are not yet quadratic convergence, though every other ratio is small.
-    const double rate = newton_pair ? (std::max)(m_ratios.back(), m_ratios[m_ratios.size() > 1 ? m_ratios.size() - 2 : 0])
-                                    : *std::max_element(m_ratios.begin(), m_ratios.end());
+    const bool rate_known = m_ratios.size() >= (newton_pair ? 2 : window);
+    const double rate = !rate_known ? max_rate
+                        : newton_pair ? (std::max)(m_ratios.back(), m_ratios[m_ratios.size() - 2])
+                                      : *std::max_element(m_ratios.begin(), m_ratios.end());
     const double rho = (std::min)(rate, max_rate);
     m_estimate = m * rho / (1.0 - rho);
+    if(start_residual > 0)
+      m_estimate = (std::max)(m_estimate, 0.5 * start_residual / m_diagonal - m);
   }
 
   /// The estimated distance to the minimum over the diagonal, after the last round.

@@ -153,7 +153,7 @@ Run_report quasi_newton_rounds(Run& run, unsigned iterations, double tolerance, 
     const bool last = ite + 1 == iterations;
     const double residual = run.records_trace() || last ? run.residual_of(g_next) : -1.0;
     // A whole Newton step is in the quadratic regime; a shortened one is not yet.
-    run.note_move(largest_point_move(x_next, x), newton_round && step == 1.0, residual);
+    run.note_move(largest_point_move(x_next, x), newton_round && step == 1.0, residual, false);
     x.swap(x_next);
     g.swap(g_next);
     run.accept_candidate(ite + 1, energy_next);

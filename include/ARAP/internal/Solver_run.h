@@ -65,15 +65,17 @@ public:
       return false;
     local_step(m_lease->q, m_lease->R, &fitting);
     const double move = internal::largest_point_move(system().gather_free(m_lease->q), before);
-    note_move(move, false, move);
+    note_move(move, false, move, true);
     return true;
   }
 
   // The round about to be recorded moved the free points by at most `move` (a Newton round if
   // `quadratic`); `residual`, if not negative, is the length of x - G(x) it saw (NaN: not known).
-  void note_move(double move, bool quadratic, double residual)
+  // `every_round`: the round computes that residual whether or not a trace is recorded, so that the
+  // estimate may use it without making the run depend on the recording.
+  void note_move(double move, bool quadratic, double residual, bool every_round)
   {
-    m_distance.add_round(move, quadratic);
+    m_distance.add_round(move, quadratic, every_round ? residual : -1.0);
     m_report.estimated_distance = m_distance.estimate();
     if(!(residual < 0))
       m_report.gradient_norm = residual / m_distance.diagonal();
