@@ -151,7 +151,7 @@ Intrinsic_triangulation intrinsic_delaunay(const std::vector<std::array<std::uin
     if(twin[h] != none && h < twin[h])
     {
       queue.push_back(h);
-      queued[h] = queued[twin[h]] = 1;
+      queued[h] = 1;
       if(!is_delaunay(h))
         ++it.non_delaunay_edges;
     }
@@ -160,10 +160,11 @@ Intrinsic_triangulation intrinsic_delaunay(const std::vector<std::array<std::uin
   std::size_t head = 0;
   while(head < queue.size())
   {
+    // A queued slot holds whatever edge the flips since left there, possibly a border one.
     const std::size_t h = queue[head++];
+    queued[h] = 0;
     const std::size_t g = twin[h];
-    queued[h] = queued[g] = 0;
-    if(is_delaunay(h))
+    if(g == none || is_delaunay(h))
       continue;
     // h = a -> b in triangle (a, b, c); g = b -> a in triangle (b, a, d).
     const std::uint32_t a = vertex(h), b = vertex(g), c = vertex(prev(h)), d = vertex(prev(g));
@@ -204,10 +205,10 @@ Intrinsic_triangulation intrinsic_delaunay(const std::vector<std::array<std::uin
     ++it.flips;
     // The four outer edges may have stopped being Delaunay.
     for(std::size_t x : {3 * t1 + 0, 3 * t1 + 2, 3 * t2 + 0, 3 * t2 + 1})
-      if(twin[x] != none && !queued[x])
+      if(twin[x] != none && !queued[x] && !queued[twin[x]])
       {
         queue.push_back(x);
-        queued[x] = queued[twin[x]] = 1;
+        queued[x] = 1;
       }
   }
   return it;
