@@ -73,7 +73,8 @@ arap_add_gtest(test_builders builders/surface_energy.cpp builders/volume_energy.
 
 set(ARAP_FRONT_TESTS fronts/genericity.cpp fronts/invariants.cpp fronts/acceleration.cpp
                      fronts/implementation_choices.cpp fronts/weights.cpp fronts/bad_input.cpp
-                     fronts/deform_surface.cpp fronts/rigidity_and_handles.cpp fronts/intrinsic_delaunay.cpp)
+                     fronts/deform_surface.cpp fronts/rigidity_and_handles.cpp fronts/intrinsic_delaunay.cpp
+                     fronts/vertex_copies.cpp)
 # The oracle (CGAL::Surface_mesh_deformation) in a translation unit of its own, beside the group,
 # with the drop-in (ARAP::Surface_mesh_deformation), whose default is the same class as the front's.
 arap_add_gtest(test_fronts ${ARAP_FRONT_TESTS} fronts/cgal_equality.cpp fronts/drop_in.cpp)

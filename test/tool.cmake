@@ -27,7 +27,7 @@ set(ARAP_TOOL_TEST_CASES
     # exit 3: invalid input
     missing_mesh mesh_is_directory unsupported_mesh garbled_off empty_off nan_coordinate overflowing_coordinate
     non_finite_homogeneous truncated_off extra_data_off fractional_index index_out_of_range quad_face repeated_vertex
-    non_manifold_edge non_manifold_vertex nan_obj obj_bad_index garbled_ply missing_selection selection_count
+    non_manifold_edge non_manifold_vertex inconsistent_orientation nan_obj obj_bad_index garbled_ply missing_selection selection_count
     selection_status missing_transform transform_count transform_values
     ply_property_before_element truncated_ply ply_huge_count truncated_obj infinite_coordinate selection_negative
     transform_non_finite bad_rigidity bad_point_handles

@@ -203,7 +203,8 @@ inline Off_check check_ascii_off(std::istream& in)
   if(next_line())
     return malformed(number, "unexpected data after the " + std::to_string(check.vertices) +
                                (check.vertices == 1 ? " vertex and " : " vertices and ") + std::to_string(check.faces) +
-                               (check.faces == 1 ? " face" : " faces") + " the header declares");
+                               (check.faces == 1 ? " face" : " faces") +
+                               " the header declares; correct the counts on the header's line or remove the extra data");
   if(in.bad())
     return check.malformed_at(0, "read error");
   check.result = Off_check::well_formed;

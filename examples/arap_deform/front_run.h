@@ -15,10 +15,13 @@
 
 #include <CGAL/property_map.h>
 
+#include <boost/property_map/function_property_map.hpp>
+
 #include <chrono>
 #include <cstddef>
 #include <optional>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace arap_tool {
@@ -26,18 +29,30 @@ namespace arap_tool {
 // The front on `mesh`, in `made`, with the options it takes at construction. Without --rigidity it
 // takes no weight map at all: nothing is scaled; with it, the weights are keyed by the index of the
 // front's rotation cells (vertex or tetrahedron descriptors, which are indices for both meshes).
+// `original` (surface meshes only; empty: none) maps each vertex to the file's vertex it copies
+// (Mesh_repair).
 template <class Deformation, class TheMesh>
 Deformation& make_front(const Options& o, TheMesh& mesh, const std::vector<double>& rigidity,
-                        std::optional<Deformation>& made)
+                        std::optional<Deformation>& made, const std::vector<std::size_t>& original = {})
 {
   // The volume front ignores `weights` (the tool refuses --weights with a tet-* energy).
   const auto np = ARAP::parameters::weights(
     o.weights, ARAP::parameters::threads(o.threads, ARAP::parameters::smooth_rotation_update(
                                                       o.sr_update, ARAP::parameters::sr_alpha(o.alpha))));
-  if(rigidity.empty())
-    made.emplace(mesh, np);
-  else
-    made.emplace(mesh, ARAP::parameters::cell_weight_map(CGAL::make_property_map(rigidity), np));
+  auto emplace = [&](const auto& parameters) {
+    if(rigidity.empty())
+      made.emplace(mesh, parameters);
+    else
+      made.emplace(mesh, ARAP::parameters::cell_weight_map(CGAL::make_property_map(rigidity), parameters));
+  };
+  if constexpr(std::is_same<TheMesh, Mesh>::value)
+    if(!original.empty())
+    {
+      auto copy_of = [&original](Vertex v) { return Vertex(static_cast<Mesh::size_type>(original[v.idx()])); };
+      emplace(ARAP::parameters::vertex_copy_map(boost::make_function_property_map<Vertex>(copy_of), np));
+      return *made;
+    }
+  emplace(np);
   return *made;
 }
 

@@ -56,8 +56,10 @@ void check_readable(const std::string& path, const std::string& what)
 
 // A soup CGAL read without complaint can still be unusable: its vertices must stay in the file's
 // order (the selection refers to them by position), every face a triangle (or, when `triangles_only`
-// is empty, a polygon), every edge manifold. `triangles_only` says why triangles are needed.
-void check_soup(const std::string& path, const std::vector<Point>& points,
+// is empty, a polygon) of distinct vertices. \return whether the faces need a repair to be a mesh
+// (a vertex where separate sheets of faces meet, an edge of more than two faces or between faces of
+// opposite orientations).
+bool check_soup(const std::string& path, const std::vector<Point>& points,
                 const std::vector<std::vector<std::size_t>>& polygons, const std::string& triangles_only)
 {
   if(points.empty())
@@ -71,8 +73,6 @@ void check_soup(const std::string& path, const std::vector<Point>& points,
       m << path << ": vertex " << i << " has a non-finite coordinate (" << points[i] << ")";
       throw input_error(m.str());
     }
-  std::vector<std::array<std::size_t, 3>> directed_edges; // source, target, face
-  directed_edges.reserve(3 * polygons.size());
   for(std::size_t f = 0; f < polygons.size(); ++f)
   {
     const std::vector<std::size_t>& face = polygons[f];
@@ -96,23 +96,52 @@ void check_soup(const std::string& path, const std::vector<Point>& points,
         listed += (listed.empty() ? "" : " ") + std::to_string(v);
       throw input_error(path + ": face " + std::to_string(f) + " uses a vertex twice (" + listed + ")");
     }
-    for(std::size_t k = 0; k < face.size(); ++k)
-      directed_edges.push_back({face[k], face[(k + 1) % face.size()], f});
   }
-  // A directed edge in two faces: three or more faces on an edge, or two with opposite orientations.
-  std::sort(directed_edges.begin(), directed_edges.end());
-  for(std::size_t k = 1; k < directed_edges.size(); ++k)
+  return !CGAL::Polygon_mesh_processing::is_polygon_soup_a_polygon_mesh(polygons);
+}
+
+// What orient_polygon_soup() did: the file's vertex each copy copies, and the faces it turned.
+struct Repair_visitor : CGAL::Polygon_mesh_processing::Default_orientation_visitor
+{
+  std::vector<std::size_t>* original;
+  std::vector<char>* turned;
+
+  void duplicated_vertex(std::size_t of, std::size_t copy)
   {
-    const std::array<std::size_t, 3>& a = directed_edges[k - 1];
-    const std::array<std::size_t, 3>& b = directed_edges[k];
-    if(a[0] == b[0] && a[1] == b[1])
-      throw input_error(path + ": faces " + std::to_string(a[2]) + " and " + std::to_string(b[2]) +
-                        " both contain the edge " + std::to_string(a[0]) + " -> " + std::to_string(a[1]) +
-                        ": the edge has more than two faces or its faces are inconsistently oriented");
+    if(original->size() <= copy)
+      original->resize(copy + 1, 0);
+    (*original)[copy] = of;
   }
-  if(!CGAL::Polygon_mesh_processing::is_polygon_soup_a_polygon_mesh(polygons))
-    throw input_error(path + ": the faces do not form a manifold surface (a vertex where separate sheets of "
-                             "faces meet); repair the mesh first");
+  void polygon_orientation_reversed(std::size_t f) { (*turned)[f] ^= 1; }
+};
+
+// Makes the faces a mesh as CGAL repairs a soup: faces turned to agree with their neighbours, and
+// every point where the faces still do not form a surface split into copies, one per sheet. The file's
+// faces are kept for the output; a copy of a copy is mapped to the file's vertex.
+void repair_soup(std::vector<Point>& points, std::vector<std::vector<std::size_t>>& polygons, Mesh_repair& repair)
+{
+  repair.file_vertices = points.size();
+  repair.faces = polygons;
+  std::vector<std::size_t> original;
+  std::vector<char> turned(polygons.size(), 0);
+  Repair_visitor visitor;
+  visitor.original = &original;
+  visitor.turned = &turned;
+  CGAL::Polygon_mesh_processing::orient_polygon_soup(points, polygons, CGAL::parameters::visitor(visitor));
+  repair.original.resize(points.size());
+  for(std::size_t v = 0; v < points.size(); ++v)
+  {
+    std::size_t o = v;
+    while(o >= repair.file_vertices)
+      o = original[o];
+    repair.original[v] = o;
+  }
+  // A turned face starts at the file's first vertex, as the face of a consistent file would: the
+  // mesh is then that file's, halfedge for halfedge.
+  for(std::size_t f = 0; f < polygons.size(); ++f)
+    if(turned[f])
+      std::rotate(polygons[f].begin(), polygons[f].end() - 1, polygons[f].end());
+  repair.reoriented_faces = std::size_t(std::count(turned.begin(), turned.end(), 1));
 }
 
 template <class Checker>
@@ -161,7 +190,8 @@ private:
 
 } // namespace
 
-Mesh read_mesh(const std::string& path, std::vector<Point>& points, const std::string& triangles_only)
+Mesh read_mesh(const std::string& path, std::vector<Point>& points, Mesh_repair& repair,
+               const std::string& triangles_only)
 {
   check_readable(path, "mesh");
   const std::string ext = lower_extension(path);
@@ -201,7 +231,9 @@ Mesh read_mesh(const std::string& path, std::vector<Point>& points, const std::s
     throw input_error(path + ": CGAL's reader found " + std::to_string(points.size()) + " vertices and " +
                       std::to_string(polygons.size()) + " faces where the file has " + std::to_string(check.vertices) +
                       " and " + std::to_string(check.faces));
-  check_soup(path, points, polygons, triangles_only);
+  repair = Mesh_repair();
+  if(check_soup(path, points, polygons, triangles_only))
+    repair_soup(points, polygons, repair);
 
   Mesh mesh;
   CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, polygons, mesh);
@@ -223,9 +255,30 @@ Surface_input read_surface_input(const Options& o)
   if(lower_extension(o.out) == ".stl")
     triangles_only = "--out " + o.out + " is STL, which stores triangles only (.off, .obj and .ply keep the polygon "
                      "faces)";
-  in.mesh = read_mesh(o.mesh, in.rest, triangles_only);
+  in.mesh = read_mesh(o.mesh, in.rest, in.repair, triangles_only);
 
-  read_selection_files(o, in, in.rest.size(), "vertices");
+  if(!in.repair.repaired())
+    read_selection_files(o, in, in.rest.size(), "vertices");
+  else
+  {
+    // The files give the file's vertices; a copy has its original's status, weight and position.
+    const Mesh_repair& r = in.repair;
+    in.rest.resize(r.file_vertices);
+    read_selection_files(o, in, r.file_vertices, "vertices");
+    for(std::size_t v = r.file_vertices; v < r.original.size(); ++v)
+    {
+      in.rest.push_back(in.rest[r.original[v]]);
+      in.status.push_back(in.status[r.original[v]]);
+      if(!in.rigidity.empty())
+        in.rigidity.push_back(in.rigidity[r.original[v]]);
+    }
+    notice(o, "note: " + o.mesh + ": the faces are not a mesh as they are; " +
+                (r.reoriented_faces ? std::to_string(r.reoriented_faces) + " face(s) turned to agree with their neighbours" : std::string()) +
+                (r.reoriented_faces && r.copies() ? ", " : "") +
+                (r.copies() ? std::to_string(r.copies()) + " copies of vertices where separate sheets of faces meet, " +
+                                "each copy sharing its vertex's position" : std::string()) +
+                " (the output keeps the file's faces)");
+  }
   try
   {
     if(!o.point_handles.empty())
@@ -297,8 +350,8 @@ Surface_input read_checked_input(const Options& o)
   if(!o.stats.empty())
     check_output_location(o.stats, "--stats");
   Surface_input in = read_surface_input(o);
-  say_what_is_read(o, in, std::to_string(in.rest.size()) + " vertices, " + std::to_string(num_faces(in.mesh)) +
-                            " faces");
+  say_what_is_read(o, in, std::to_string(in.repair.repaired() ? in.repair.file_vertices : in.rest.size()) +
+                            " vertices, " + std::to_string(num_faces(in.mesh)) + " faces");
   return in;
 }
 

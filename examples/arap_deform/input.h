@@ -43,9 +43,25 @@ struct Selection_input
   }
 };
 
+// How the faces of a file that CGAL's halfedge mesh cannot hold as they are (a vertex where separate
+// sheets of faces meet, an edge of more than two faces or between faces of opposite orientations)
+// were made a mesh: CGAL's orient_polygon_soup() turns faces and splits such points into copies,
+// appended after the file's vertices. Empty when the file's faces were a mesh as they are.
+struct Mesh_repair
+{
+  std::size_t file_vertices = 0;
+  std::vector<std::size_t> original;           // by mesh vertex: the file's vertex it copies (itself for the file's)
+  std::vector<std::vector<std::size_t>> faces; // the file's faces, written back as they were
+  std::size_t reoriented_faces = 0;
+
+  bool repaired() const { return !faces.empty(); }
+  std::size_t copies() const { return original.size() - file_vertices; }
+};
+
 struct Surface_input : Selection_input
 {
   Mesh mesh;
+  Mesh_repair repair; // rest, status and rigidity then have an entry per mesh vertex, copies included
   std::vector<ARAP::IO::Point_handle> point_handles; // --point-handles
 };
 
@@ -56,9 +72,11 @@ void read_selection_files(const Options& o, Selection_input& in, std::size_t cel
 // The note on a selection without handles and the line saying what is deformed.
 void say_what_is_read(const Options& o, const Selection_input& in, const std::string& mesh_summary);
 
-// The mesh at `path` (its vertices, in the file's order, also in `points`); its faces may be polygons
-// unless `triangles_only` says why they may not. \throws Tool_error (exit_input).
-Mesh read_mesh(const std::string& path, std::vector<Point>& points, const std::string& triangles_only = std::string());
+// The mesh at `path` (its vertices, in the file's order, then the copies of a repair, also in
+// `points`); its faces may be polygons unless `triangles_only` says why they may not. Faces that are
+// no mesh as they are are repaired (`repair`). \throws Tool_error (exit_input).
+Mesh read_mesh(const std::string& path, std::vector<Point>& points, Mesh_repair& repair,
+               const std::string& triangles_only = std::string());
 
 // Checks the output locations, reads the mesh, the selection and the transform, and says what it read.
 // \throws Tool_error.

@@ -29,25 +29,27 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string mesh_text(const Mesh& mesh, const std::string& path)
+// Formatted in memory, then written by Atomic_output: the temporary file has no mesh extension
+// for CGAL::IO::write_polygon_mesh to dispatch on, and write(2) reports a full disk reliably.
+// ASCII in every format, so that coordinates keep all 17 significant digits (binary STL has floats).
+// `data` is a mesh, or points and faces.
+template <class... Data>
+std::string formatted(const std::string& path, const char* what, const Data&... data)
 {
-  // Formatted in memory, then written by Atomic_output: the temporary file has no mesh extension
-  // for CGAL::IO::write_polygon_mesh to dispatch on, and write(2) reports a full disk reliably.
-  // ASCII in every format, so that coordinates keep all 17 significant digits (binary STL has floats).
   std::ostringstream os;
   const auto np = CGAL::parameters::stream_precision(std::numeric_limits<double>::max_digits10);
   const std::string ext = lower_extension(path);
   bool ok = false;
   if(ext == ".off")
-    ok = CGAL::IO::write_OFF(os, mesh, np);
+    ok = CGAL::IO::write_OFF(os, data..., np);
   else if(ext == ".obj")
-    ok = CGAL::IO::write_OBJ(os, mesh, np);
+    ok = CGAL::IO::write_OBJ(os, data..., np);
   else if(ext == ".ply")
-    ok = CGAL::IO::write_PLY(os, mesh, np);
+    ok = CGAL::IO::write_PLY(os, data..., np);
   else if(ext == ".stl")
-    ok = CGAL::IO::write_STL(os, mesh, np);
+    ok = CGAL::IO::write_STL(os, data..., np);
   if(!ok)
-    throw Tool_error{exit_output, "cannot format the deformed mesh for " + path};
+    throw Tool_error{exit_output, std::string("cannot format ") + what + " for " + path};
   return os.str();
 }
 
@@ -86,32 +88,29 @@ void write_files(const std::vector<Output_file>& files)
   }
 }
 
-void write_outputs(const Options& o, const Mesh& mesh, const Stats* stats)
+std::string mesh_text(const Mesh& mesh, const std::string& path)
 {
-  std::vector<Output_file> files{{o.out, mesh_text(mesh, o.out)}};
-  if(stats)
-    files.push_back({o.stats, json_text(*stats)});
-  write_files(files);
+  return formatted(path, "the deformed mesh", mesh);
+}
+
+std::string polygon_soup_text(const std::vector<Point>& points, const std::vector<std::vector<std::size_t>>& faces,
+                              const std::string& path)
+{
+  return formatted(path, "the deformed mesh", points, faces);
 }
 
 std::string polygon_soup_text(const std::vector<Point>& points, const std::vector<std::array<std::size_t, 3>>& triangles,
                               const std::string& path)
 {
-  std::ostringstream os;
-  const auto np = CGAL::parameters::stream_precision(std::numeric_limits<double>::max_digits10);
-  const std::string ext = lower_extension(path);
-  bool ok = false;
-  if(ext == ".off")
-    ok = CGAL::IO::write_OFF(os, points, triangles, np);
-  else if(ext == ".obj")
-    ok = CGAL::IO::write_OBJ(os, points, triangles, np);
-  else if(ext == ".ply")
-    ok = CGAL::IO::write_PLY(os, points, triangles, np);
-  else if(ext == ".stl")
-    ok = CGAL::IO::write_STL(os, points, triangles, np);
-  if(!ok)
-    throw Tool_error{exit_output, "cannot format the deformed boundary surface for " + path};
-  return os.str();
+  return formatted(path, "the deformed boundary surface", points, triangles);
+}
+
+void write_outputs(const Options& o, const std::string& mesh_text, const Stats* stats)
+{
+  std::vector<Output_file> files{{o.out, mesh_text}};
+  if(stats)
+    files.push_back({o.stats, json_text(*stats)});
+  write_files(files);
 }
 
 } // namespace arap_tool

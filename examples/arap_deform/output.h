@@ -32,13 +32,18 @@ struct Output_file
 // so that a failure leaves every old file in place. \throws Tool_error (exit_output).
 void write_files(const std::vector<Output_file>& files);
 
-// Writes --out (and --stats when `stats` is given); on failure neither file changes.
-// \throws Tool_error (exit_output).
-void write_outputs(const Options& o, const Mesh& mesh, const Stats* stats);
+// Writes --out, whose text is `mesh_text`, (and --stats when `stats` is given); on failure neither
+// file changes. \throws Tool_error (exit_output).
+void write_outputs(const Options& o, const std::string& mesh_text, const Stats* stats);
 
-// A surface given as points and triangles (vertex i is points[i]; unused points are written too) in
-// the format of `path`'s extension (.off, .obj, .ply, .stl), 17 significant digits.
+// A mesh in the format of `path`'s extension (.off, .obj, .ply, .stl), 17 significant digits.
 // \throws Tool_error (exit_output) if CGAL cannot format it.
+std::string mesh_text(const Mesh& mesh, const std::string& path);
+
+// A surface given as points and faces (vertex i is points[i]; unused points are written too), as
+// `mesh_text` writes a mesh. \throws Tool_error (exit_output) if CGAL cannot format it.
+std::string polygon_soup_text(const std::vector<Point>& points, const std::vector<std::vector<std::size_t>>& faces,
+                              const std::string& path);
 std::string polygon_soup_text(const std::vector<Point>& points, const std::vector<std::array<std::size_t, 3>>& triangles,
                               const std::string& path);
 

@@ -51,6 +51,7 @@ struct Deformation_result
   ARAP::Weight_summary weights;
   std::size_t intrinsic_flips = 0;                  // edges the intrinsic Delaunay triangulation flipped
   std::size_t degenerate_faces = 0;                 // zero-area triangles, which contribute no energy
+  std::size_t vertex_copies = 0, reoriented_faces = 0; // how a file's faces were made a mesh (Mesh_repair)
   std::size_t kept_parts = 0, kept_part_vertices = 0; // parts no fixed or handle vertex holds, kept in place
   std::optional<Tetrahedralization> tetrahedralization; // unset for the surface energies
 };

@@ -22,7 +22,7 @@ Deformation_result deform_with(const Options& o, Surface_input& in)
 {
   typedef ARAP::Surface_deformation_3<Mesh, EnergyTag> Deformation;
   std::optional<Deformation> made;
-  Deformation& deformation = make_front(o, in.mesh, in.rigidity, made);
+  Deformation& deformation = make_front(o, in.mesh, in.rigidity, made, in.repair.original);
   auto vertex_of = [](std::size_t i) { return Vertex(static_cast<Mesh::size_type>(i)); };
   const std::vector<std::size_t> controls = set_up_front(o, deformation, in, vertex_of);
   for(const ARAP::IO::Point_handle& h : in.point_handles)

@@ -375,9 +375,14 @@ int run_volume(const Options& o)
   Deformation_result result;
   // TetGen meshes the inside of triangles only; the wrap takes polygon faces (fan-split).
   const bool polygon_faces = !CGAL::is_triangle_mesh(in.mesh);
+  // Copies of a point (Mesh_repair) coincide: TetGen would take them for a self-intersection.
+  const bool copies = in.repair.copies() > 0;
   if(!with_energy(ARAP::Volume_energies(), o.energy, [&](auto tag) {
         if(polygon_faces && !o.wrap)
           notice(o, "the surface has polygon faces, which TetGen does not mesh: deforming through its alpha wrap");
+        else if(copies && !o.wrap)
+          notice(o, "the surface has vertices where separate sheets of faces meet, which TetGen does not mesh: "
+                    "deforming through its alpha wrap");
         else if(!o.wrap)
           try
           {

@@ -76,6 +76,8 @@ Stats make_stats(const Options& o, const Selection_input& in, std::size_t faces,
   s["weights"] = name_of(o.weights);
   s["intrinsic_flips"] = r.intrinsic_flips;
   s["degenerate_faces"] = r.degenerate_faces;
+  s["vertex_copies"] = r.vertex_copies;
+  s["reoriented_faces"] = r.reoriented_faces;
   s["kept_parts"] = r.kept_parts;
   s["kept_part_vertices"] = r.kept_part_vertices;
   s["most_negative_weight"] = r.weights.most_negative;
@@ -174,12 +176,24 @@ void finish_deformation(const Options& o, const Selection_input& in, const std::
 
 void finish(const Options& o, const Surface_input& in, const Deformation_result& r)
 {
+  // A repaired file is written back with its own vertices and faces; its vertices' copies are where
+  // their vertices are.
+  const Mesh_repair& repair = in.repair;
+  const std::size_t n = repair.repaired() ? repair.file_vertices : std::size_t(num_vertices(in.mesh));
   std::vector<Point> current;
-  current.reserve(num_vertices(in.mesh));
-  for(Vertex v : vertices(in.mesh))
-    current.push_back(in.mesh.point(v));
-  finish_deformation(o, in, current, std::size_t(num_faces(in.mesh)), r,
-                     [&](const Stats* stats) { write_outputs(o, in.mesh, stats); });
+  current.reserve(n);
+  for(std::size_t v = 0; v < n; ++v)
+    current.push_back(in.mesh.point(Vertex(static_cast<Mesh::size_type>(v))));
+  Selection_input file = in;
+  file.rest.resize(n);
+  file.status.resize(n);
+  Deformation_result result = r;
+  result.vertex_copies = repair.repaired() ? repair.copies() : 0;
+  result.reoriented_faces = repair.reoriented_faces;
+  finish_deformation(o, file, current, std::size_t(num_faces(in.mesh)), result, [&](const Stats* stats) {
+    write_outputs(o, repair.repaired() ? polygon_soup_text(current, repair.faces, o.out) : mesh_text(in.mesh, o.out),
+                  stats);
+  });
 }
 
 } // namespace arap_tool

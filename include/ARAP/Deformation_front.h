@@ -15,6 +15,7 @@
 #include <ARAP/internal/Pending_resets.h>
 #include <ARAP/internal/Region_growth.h>
 #include <ARAP/internal/Soft_handles.h>
+#include <ARAP/internal/Vertex_copies.h>
 #include <ARAP/Unconstrained_parts.h>
 #include <ARAP/parameters.h>
 
@@ -425,6 +426,7 @@ public:
     }
     m_report = Deformation_report::ok();
     apply_pending_resets();
+    m_copies.copy_positions(m_solution);
     for(std::size_t i = 0; i < m_ros.size(); ++i)
       if(m_is_roi[id(m_ros[i])])
         put(m_vpm, m_ros[i], to_point(m_solution[i]));
@@ -701,15 +703,28 @@ protected:
     if(Deformation_report r = m_soft.constraints(roi_ids, m_ros_id, terms.soft_constraints); !r)
       return r;
 
+    if(Deformation_report r = m_copies.merge(
+         m_points.size(), [this](std::size_t i) { return id(m_points[i]); },
+         [this](std::size_t v) { return m_ros_id[v]; }, [this](std::size_t v) { return bool(m_is_roi[v]); },
+         [this](std::size_t v) { return bool(m_is_ctrl[v]); });
+       !r)
+      return r;
+
     std::vector<char> is_free(m_points.size(), 0);
     for(std::size_t i = 0; i < m_ros.size(); ++i)
       is_free[i] = is_roi_vertex(m_ros[i]) && !is_control_vertex(m_ros[i]);
+    m_copies.apply(terms, is_free);
     m_kept_parts = m_kept_part_vertices = 0;
     if(m_unconstrained_parts == Unconstrained_parts::keep)
       std::tie(m_kept_parts, m_kept_part_vertices) = internal::hold_unconstrained_parts(
         terms.soft_constraints,
         [this](std::size_t i, const auto& f) {
-          front().for_each_neighbour(m_points[i], [&](std::size_t u, vertex_descriptor) { f(m_ros_id[u]); });
+          m_copies.for_each_neighbour(
+            i,
+            [this](std::size_t k, const auto& g) {
+              front().for_each_neighbour(m_points[k], [&](std::size_t u, vertex_descriptor) { g(m_ros_id[u]); });
+            },
+            f);
         },
         is_free);
     Deformation_report r = m_solver.factor(std::move(terms), m_original, is_free);
@@ -736,6 +751,8 @@ protected:
   std::vector<bool> m_is_roi, m_is_ctrl;
   // The soft control vertices and point handles, by vertex index.
   internal::Soft_handles m_soft;
+  // The vertices that are copies of one point (the surface front's vertex_copy_map).
+  internal::Vertex_copies m_copies;
   // The rigidity weight of cell c of the region (`m_cell_keys`); empty: 1 everywhere, and no scaling.
   std::function<double(std::size_t)> m_cell_weight;
   typename Solver::Positions m_original, m_solution;

@@ -24,7 +24,8 @@ enum class Deformation_status
   degenerate_element,   ///< a triangle (or tetrahedron) of the region has zero area (volume)
   unconstrained_region, ///< a connected free region has no fixed or control vertex: the system is singular
   factorization_failed, ///< the sparse factorization failed although the region is constrained
-  non_finite_result     ///< the iteration produced a non-finite position; nothing was written
+  non_finite_result,    ///< the iteration produced a non-finite position; nothing was written
+  inconsistent_copies   ///< a vertex and its copy (`ARAP::parameters::vertex_copy_map`) have different statuses
 };
 
 /// \brief A short stable name for a status, as the command-line tool prints it.
@@ -46,6 +47,7 @@ inline const char* to_string(Deformation_status s)
     case Deformation_status::unconstrained_region: return "unconstrained free region";
     case Deformation_status::factorization_failed: return "factorization failed";
     case Deformation_status::non_finite_result: return "non-finite result";
+    case Deformation_status::inconsistent_copies: return "inconsistent copies";
   }
   return "unknown";
 }

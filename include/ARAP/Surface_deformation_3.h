@@ -141,11 +141,13 @@ public:
   /// | `ARAP::parameters::negative_weights` | `Negative_weights` | `keep` | keep or clamp negative term weights, as `set_negative_weights()` |
   /// | `ARAP::parameters::weights` | `Edge_weights` | `cotangent` | the energy's weights: `cotangent` (the weight calculator's, CGAL-equal), `intrinsic_delaunay` (computed here, once, from the positions of `tm`) or `uniform`; anything but `cotangent` needs the default `Weight_calculator` (@ref robustness) |
   /// | `ARAP::parameters::cell_weight_map` | a property map on vertices, values convertible to `double` | 1 everywhere (nothing scaled) | the rigidity weight of each vertex cell (@ref rigidity_and_handles) |
+  /// | `ARAP::parameters::vertex_copy_map` | a property map vertex -> vertex | every vertex its own | the copies of one point that a repair split (a non-manifold vertex): each keeps its one-ring as its cell, all share the original's position (@ref robustness) |
   ///
   /// \pre `tm` outlives this object, and no vertex is added to or removed from it while this object
   /// lives (the vertex count and the index map are read here, once).
   /// \throws std::invalid_argument if `ARAP::parameters::weights` is not `Edge_weights::cotangent` and
-  /// `Weight_calculator` is not the energy's default.
+  /// `Weight_calculator` is not the energy's default, or if `ARAP::parameters::vertex_copy_map` maps a
+  /// vertex to a copy.
   template <class NamedParameters = CGAL::parameters::Default_named_parameters>
   explicit Surface_deformation_3(TriangleMesh& tm,
                                  const NamedParameters& np = CGAL::parameters::default_values())
@@ -169,6 +171,19 @@ public:
     {
       const auto gt = CGAL::parameters::get_parameter(np, CGAL::internal_np::geom_traits);
       this->m_make_point = [gt](double x, double y, double z) { return gt.construct_point_3_object()(x, y, z); };
+    }
+    if constexpr(!std::is_same<typename CGAL::internal_np::Lookup_named_param_def<internal_np::vertex_copy_map_t,
+                                                                                   NamedParameters,
+                                                                                   CGAL::internal_np::Param_not_found>::type,
+                               CGAL::internal_np::Param_not_found>::value)
+    {
+      const auto copy_of = CGAL::parameters::get_parameter(np, internal_np::vertex_copy_map);
+      std::vector<std::size_t> original(this->m_num_vertices);
+      for(vertex_descriptor v : vertices(tm))
+        original[m_vertex_index(v)] = m_vertex_index(get(copy_of, v));
+      std::string message;
+      if(!this->m_copies.assign(original.size(), [&](std::size_t v) { return original[v]; }, message))
+        throw std::invalid_argument(message);
     }
     if constexpr(EnergyTag::smooth_rotations)
       m_area = surface_area(tm, this->m_vpm);

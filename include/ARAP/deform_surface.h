@@ -50,6 +50,7 @@ namespace ARAP {
 /// | `ARAP::parameters::acceleration` | `Acceleration` | `none` | plain, Anderson-accelerated, L-BFGS or Newton iteration |
 /// | `ARAP::parameters::negative_weights` | `Negative_weights` | `keep` | keep or clamp negative cotangent term weights |
 /// | `ARAP::parameters::cell_weight_map` | a property map on vertices | 1 everywhere | the rigidity weight of each vertex cell |
+/// | `ARAP::parameters::vertex_copy_map` | a property map vertex -> vertex | every vertex its own | the copies of one point (a repaired non-manifold vertex), which share its position |
 /// | `ARAP::parameters::soft_controls` | `std::vector<double>` | empty: hard controls | one weight per control vertex, making it soft (`insert_soft_control_vertex()`) |
 ///
 /// \returns what the iteration did: rounds run, whether the stopping rule was met, Anderson fallbacks.

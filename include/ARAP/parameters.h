@@ -27,6 +27,7 @@ enum smooth_rotation_update_t { smooth_rotation_update };
 enum acceleration_t { acceleration };
 enum negative_weights_t { negative_weights };
 enum cell_weight_map_t { cell_weight_map };
+enum vertex_copy_map_t { vertex_copy_map };
 enum soft_controls_t { soft_controls };
 enum converge_to_t { converge_to };
 } // namespace internal_np
@@ -212,6 +213,41 @@ CGAL::Named_function_parameters<PropertyMap, internal_np::cell_weight_map_t, CGA
 cell_weight_map(const PropertyMap& m, const CGAL::Named_function_parameters<T, Tag, Base>& np)
 {
   return CGAL::Named_function_parameters<PropertyMap, internal_np::cell_weight_map_t,
+                                         CGAL::Named_function_parameters<T, Tag, Base>>(m, np);
+}
+
+/// \brief The vertices that are copies of one point (default: none), as a property map from each
+/// vertex to the vertex it is a copy of (itself for a vertex that is no copy).
+///
+/// A halfedge mesh cannot hold a non-manifold vertex (where separate sheets of faces meet) nor an
+/// edge between faces of opposite orientations: CGAL's repairs split such points into copies, one per
+/// sheet (`CGAL::Polygon_mesh_processing::duplicate_non_manifold_vertices()` lists them with its
+/// `output_iterator` parameter; `orient_polygon_soup()` appends them to the points). With this map
+/// the deformation keeps each copy's one-ring as its own rotation cell and gives all copies of a point
+/// one position, their original's: the energy is that of the unrepaired surface. A copy and its
+/// original must have the same status (both in the ROI or not, both control vertices or not), else
+/// `preprocess()` fails with `Deformation_status::inconsistent_copies`; the original's target counts.
+///
+/// Read by the constructor of `Surface_deformation_3` and by `deform_surface()`, which throw `std::invalid_argument` if an original is itself a copy.
+/// \tparam PropertyMap a readable property map, key and value `vertex_descriptor`.
+/// \param m the map.
+/// \return a named-parameter pack holding `m`.
+template <class PropertyMap>
+CGAL::Named_function_parameters<PropertyMap, internal_np::vertex_copy_map_t> vertex_copy_map(const PropertyMap& m)
+{
+  return CGAL::Named_function_parameters<PropertyMap, internal_np::vertex_copy_map_t>(m);
+}
+
+/// \brief `vertex_copy_map(m)` appended to the pack `np`.
+/// \tparam PropertyMap a readable property map, key and value `vertex_descriptor`.
+/// \param m the map.
+/// \param np the pack to extend.
+/// \return the extended pack.
+template <class PropertyMap, class T, class Tag, class Base>
+CGAL::Named_function_parameters<PropertyMap, internal_np::vertex_copy_map_t, CGAL::Named_function_parameters<T, Tag, Base>>
+vertex_copy_map(const PropertyMap& m, const CGAL::Named_function_parameters<T, Tag, Base>& np)
+{
+  return CGAL::Named_function_parameters<PropertyMap, internal_np::vertex_copy_map_t,
                                          CGAL::Named_function_parameters<T, Tag, Base>>(m, np);
 }
 

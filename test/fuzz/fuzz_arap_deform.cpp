@@ -177,8 +177,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if(!CGAL::IO::read_OFF(in, points, polygons))
     fail("the output is not a readable OFF file", c);
   std::vector<Point> input_points;
-  arap_tool::read_mesh(mesh, input_points); // the tool's own reader, which accepted this file a moment ago
-  const std::size_t input_vertices = input_points.size();
+  arap_tool::Mesh_repair repair;
+  arap_tool::read_mesh(mesh, input_points, repair); // the tool's own reader, which accepted this file a moment ago
+  const std::size_t input_vertices = repair.repaired() ? repair.file_vertices : input_points.size();
   if(points.size() != input_vertices)
     fail("the output has " + std::to_string(points.size()) + " vertices, the input " +
            std::to_string(input_vertices),

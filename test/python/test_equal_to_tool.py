@@ -13,16 +13,18 @@ import arap
 from conftest import CLOSED_MODELS, MODELS, problem, read_off, tool
 
 
-# Options given to both (the module and the tool share their defaults, but the comparison of the
-# default runs is not in yet: see issue 22).
-MODULE_DEFAULTS = ("--accelerate", "anderson", "--tolerance", "1e-6", "--iterations", "1000")
+# Options given to both for the comparison on every model: Anderson's rounds to a relative energy
+# change of 1e-6, which the plane reaches in seconds. The default runs (`automatic`, the distance rule
+# at 1e-4, at most 1000 rounds) are compared with nothing given to either, on the smaller models.
+EXPLICIT = ("--accelerate", "anderson", "--tolerance", "1e-6", "--iterations", "1000")
 MODULE_OPTIONS = dict(acceleration="anderson", tolerance=1e-6, iterations=1000)
+DEFAULT_RUN_MODELS = ["bar", "cactus"]
 
 
 def run_tool(p, energy, tmp_path, *options):
     out, stats = tmp_path / "out.off", tmp_path / "stats.json"
     subprocess.run([tool(), str(p.off), "--sel", str(p.sel), "--def", str(p.def_), "--energy", energy, "--out", str(out),
-                    "--stats", str(stats), "--quiet", *(options or MODULE_DEFAULTS)], check=True)
+                    "--stats", str(stats), "--quiet", *options], check=True)
     return read_off(out)[0], json.load(open(stats))
 
 
@@ -42,6 +44,8 @@ def check_same(P, report, expected, stats):
     assert np.array_equal(P, expected), f"largest difference {np.abs(P - expected).max()}"
     assert report.iterations == stats["iterations"]
     assert report.converged == stats["converged"]
+    assert report.stop_reason == stats["stop_reason"]
+    assert report.estimated_distance == stats["estimated_distance"]
     assert report.fallbacks == stats["fallbacks"]
     assert report.factorization == stats["factorization"]
     assert report.energy_trace == stats["energy_trace"]
@@ -52,9 +56,19 @@ def check_same(P, report, expected, stats):
 @pytest.mark.parametrize("model", MODELS)
 def test_surface_energy_equals_tool(model, energy, tmp_path):
     p = problem(model)
-    expected, stats = run_tool(p, energy, tmp_path)
+    expected, stats = run_tool(p, energy, tmp_path, *EXPLICIT)
     P, report = arap.deform(p.V, p.F, p.roi, p.controls, tool_targets(p, tmp_path), energy=energy,
                             return_report=True, **MODULE_OPTIONS)
+    check_same(P, report, expected, stats)
+
+
+@pytest.mark.parametrize("energy", arap.surface_energies)
+@pytest.mark.parametrize("model", DEFAULT_RUN_MODELS)
+def test_surface_default_run_equals_tool(model, energy, tmp_path):
+    p = problem(model)
+    expected, stats = run_tool(p, energy, tmp_path)
+    P, report = arap.deform(p.V, p.F, p.roi, p.controls, tool_targets(p, tmp_path), energy=energy, return_report=True)
+    assert stats["accelerate_requested"] == "automatic" and stats["converge_to"] == 1e-4
     check_same(P, report, expected, stats)
 
 
@@ -63,9 +77,19 @@ def test_surface_energy_equals_tool(model, energy, tmp_path):
 @pytest.mark.parametrize("model", CLOSED_MODELS)
 def test_volume_energy_equals_tool(model, energy, tmp_path):
     p = problem(model)
-    expected, stats = run_tool(p, energy, tmp_path)
+    expected, stats = run_tool(p, energy, tmp_path, *EXPLICIT)
     # The tool passes the free surface vertices as the region (the controls join it as controls).
     P, report = arap.deform_through_volume(p.V, p.F, p.free, p.controls, tool_targets(p, tmp_path), energy=energy,
                                            return_report=True, **MODULE_OPTIONS)
     check_same(P, report, expected, stats)
     assert report.tets == stats["tets"] and report.tet_vertices == stats["tet_vertices"]
+
+
+@pytest.mark.skipif(not arap.has_tetgen, reason="the module is built without TetGen")
+@pytest.mark.parametrize("energy", ["tet-elements", "tet-spokes-and-rims"])
+def test_volume_default_run_equals_tool(energy, tmp_path):
+    p = problem("cactus")
+    expected, stats = run_tool(p, energy, tmp_path)
+    P, report = arap.deform_through_volume(p.V, p.F, p.free, p.controls, tool_targets(p, tmp_path), energy=energy,
+                                           return_report=True)
+    check_same(P, report, expected, stats)
