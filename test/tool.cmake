@@ -44,7 +44,7 @@ set(ARAP_TOOL_TEST_CASES
 # (examples/tool.cmake), and are a usage error otherwise.
 if(TARGET ARAP::TetGen_support)
   list(APPEND ARAP_TOOL_TEST_CASES
-       tet_spokes tet_spokes_and_rims tet_elements tet_sr_arap tet_switches tet_notes
+       tet_spokes tet_spokes_and_rims tet_elements tet_sr_arap tet_switches tet_notes tet_mesher_cgal
        # exit 2, 3, 4
        tet_bad_switches tet_open_mesh tet_quad_faces tet_self_intersecting tet_empty_roi tet_unconstrained
        tet_meshing_crash tet_isolated_outside_wrap)

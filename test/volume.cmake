@@ -1,4 +1,4 @@
-# The volume front, its TetrahedralMesh models and the TetGen bridge. Most of these tests mesh with
+# The volume front, its TetrahedralMesh models, the TetGen and Mesh_3 bridges. Most of these tests mesh with
 # TetGen, so the executable is built only with ARAP::TetGen_support (the volume energy builders are
 # tested without it, in test_builders). One translation unit: every file instantiates
 # Volume_deformation_3 and the solver, so splitting them costs that work twice and, on two cores,
@@ -6,7 +6,7 @@
 if(TARGET ARAP::TetGen_support)
   set(ARAP_VOLUME_TESTS volume/energies.cpp volume/through_volume.cpp volume/tetrahedral_mesh_models.cpp
                         volume/bad_input.cpp volume/tetrahedralize.cpp volume/through_wrap.cpp
-                        volume/tetrahedral_mesh_files.cpp volume/tool_tet_mesh_file.cpp)
+                        volume/tetrahedral_mesh_files.cpp volume/tool_tet_mesh_file.cpp volume/through_mesh_3.cpp)
   arap_add_gtest(test_volume ${ARAP_VOLUME_TESTS})
   target_link_libraries(test_volume PRIVATE ARAP::TetGen_support)
   # volume/tool_tet_mesh_file.cpp runs the tool on a tetrahedral mesh file.

@@ -98,7 +98,7 @@ std::string usage_footer()
   std::string energies_help = "\nEnergies (--energy):\n";
   for(const Energy_info& e : energies())
     energies_help += "  " + e.name + std::string(width + 2 - e.name.size(), ' ') + e.summary +
-                     (e.family == ARAP::Energy_family::volume ? " (through the volume, TetGen)" : "") + "\n";
+                     (e.family == ARAP::Energy_family::volume ? " (through the volume)" : "") + "\n";
   return energies_help + R"(
 Defaults: MESH is the bundled cactus; --sel and --def are MESH with the extension
 replaced by .sel and .def; --out is <MESH's name without extension>_deformed.off in
@@ -106,7 +106,8 @@ the current directory. The handle (status 2) vertices go to the .def transform o
 their rest positions, the other ROI (status 1) vertices are free, the rest is fixed.
 
 The tet-* energies deform the closed surface as the boundary of its inside, which
-TetGen tetrahedralizes (--tetgen replaces its switches); interior vertices are free.
+TetGen (AGPL; --tetgen replaces its switches) or, with --mesher cgal, CGAL's Mesh_3
+(GPL) tetrahedralizes; interior vertices are free.
 A tetrahedral MESH (.mesh, .node/.ele, .vtk, .vtu) is deformed as it is by the
 tet-* energies (default tet-spokes-and-rims), its .sel over all its vertices; --out
 writes it as .mesh, .node, .vtk, .vtu, or its boundary as .off, .obj, .ply, .stl.
@@ -234,6 +235,12 @@ std::optional<int> parse_command_line(int argc, char** argv, Options& o)
   app.add_option("--tetgen", o.tetgen, std::string("TetGen switches for the tet-* energies (default ") +
                                          default_tetgen_switches + ")")
     ->type_name("SWITCHES");
+  app.add_option("--mesher", o.mesher,
+                 "tet-* energies: the mesher of the surface's inside, tetgen (AGPL) or cgal (CGAL's Mesh_3, GPL; closed "
+                 "surfaces only, no alpha wrap)")
+    ->check(CLI::IsMember({"tetgen", "cgal"}))
+    ->type_name("MESHER")
+    ->capture_default_str();
   app.add_flag("--wrap", o.wrap,
                "tet-* energies: deform through the solid of the surface's alpha wrap, as is done anyway when "
                "TetGen cannot mesh the surface as it is (open, self-intersecting, several parts)");
@@ -297,6 +304,7 @@ std::optional<int> parse_command_line(int argc, char** argv, Options& o)
   o.sr_update_given = app.count("--sr-update") > 0;
   o.weights_given = app.count("--weights") > 0;
   o.tetgen_given = app.count("--tetgen") > 0;
+  o.mesher_given = app.count("--mesher") > 0;
   return std::nullopt;
 }
 
@@ -395,6 +403,19 @@ void complete_options(Options& o)
     else if(o.tet_input)
       notice(o, "note: --tetgen: a tetrahedral MESH is deformed as it is, TetGen does not run; ignored");
   }
+  if(o.mesher == "cgal" && o.energy_info().family == ARAP::Energy_family::volume && !o.tet_input)
+  {
+    // The wrap and --tetgen are TetGen's: with them TetGen would run after all.
+    if(o.wrap || o.wrap_alpha > 0 || o.wrap_offset > 0)
+      throw usage("--mesher cgal meshes a closed surface's inside with Mesh_3; --wrap, --wrap-alpha and --wrap-offset "
+                  "mesh the alpha wrap with TetGen: use --mesher tetgen for them");
+    if(o.tetgen_given)
+      throw usage("--tetgen gives TetGen's switches, and --mesher cgal does not run TetGen; drop one of them");
+  }
+  if(o.mesher_given && o.energy_info().family != ARAP::Energy_family::volume)
+    notice(o, "note: --mesher only affects the tet-* energies; ignored");
+  else if(o.mesher_given && o.tet_input)
+    notice(o, "note: --mesher: a tetrahedral MESH is deformed as it is, nothing is meshed; ignored");
   if((o.wrap || o.wrap_alpha > 0 || o.wrap_offset > 0) && o.energy_info().family != ARAP::Energy_family::volume)
     notice(o, "note: --wrap, --wrap-alpha and --wrap-offset only affect the tet-* energies; ignored");
   else if((o.wrap || o.wrap_alpha > 0 || o.wrap_offset > 0) && o.tet_input)

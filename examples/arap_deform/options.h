@@ -38,6 +38,7 @@ struct Options
   ARAP::Unconstrained_parts unconstrained_parts = ARAP::Unconstrained_parts::keep;
   ARAP::Edge_weights weights = ARAP::Edge_weights::cotangent;
   std::string tetgen; // empty: ARAP::tetrahedralize()'s default switches
+  std::string mesher = "tetgen"; // --mesher: "tetgen" (ARAP::tetrahedralize) or "cgal" (ARAP::mesh_3_tetrahedralize)
   bool wrap = false;       // --wrap: through the alpha wrap even if the surface could be meshed as it is
   double wrap_alpha = 0;   // --wrap-alpha; 0: ARAP::parameters::wrap_alpha's default
   double wrap_offset = 0;  // --wrap-offset; 0: ARAP::parameters::wrap_offset's default
@@ -58,6 +59,7 @@ struct Options
   bool converge_to_given = false;
   bool sr_update_given = false;
   bool tetgen_given = false;
+  bool mesher_given = false;
   bool weights_given = false;
   bool mesh_given = false;
   bool selection_given = false;

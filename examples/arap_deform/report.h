@@ -29,6 +29,9 @@ struct Tetrahedralization
   std::size_t tets = 0;
   std::string switches;
   double seconds = 0;
+  // The mesher of the inside: "tetgen" (switches: TetGen's) or "cgal" (Mesh_3; switches: its
+  // criteria); the wrap is always meshed by TetGen.
+  std::string mesher = "tetgen";
   // The solid: "surface" (the input's inside), "wrap" (the inside of its alpha wrap, below) or
   // "tet-mesh-file" (the input itself, a tetrahedral mesh: no meshing, switches and seconds unused).
   std::string path = "surface";

@@ -2,17 +2,20 @@
 // SPDX-License-Identifier: LGPL-3.0-or-later
 
 // The volume driver: the closed surface deformed as the boundary of its inside, which TetGen
-// tetrahedralizes, with the tag of --energy (ARAP::deform_surface_through_volume), or through its
-// alpha wrap. TetGen and the alpha wrap run first in a child process (meshed_in_child()), so that a
-// crash in them ends the child, not the tool.
+// (ARAP::deform_surface_through_volume) or CGAL's Mesh_3 (--mesher cgal,
+// ARAP::deform_surface_through_mesh_3) tetrahedralizes, with the tag of --energy, or through its
+// alpha wrap. The meshing runs first in a child process (meshed_in_child()), so that a crash in it
+// ends the child, not the tool.
 
 #include "progress.h"
 #include "report.h"
 #include "run.h"
 
 #if defined(ARAP_TETGEN_ENABLED)
+#include <ARAP/deform_surface_through_mesh_3.h>
 #include <ARAP/deform_surface_through_volume.h>
 #include <ARAP/deform_surface_through_wrap.h>
+#include <ARAP/mesh_3_tetrahedralize.h>
 #include <ARAP/Tetrahedral_mesh_3.h>
 #include <ARAP/tetrahedralize.h>
 #include <ARAP/volume_energy_tags.h>
@@ -74,11 +77,12 @@ private:
   int m_saved = -1;
 };
 
-// Runs `meshing` (TetGen, or the alpha wrap and TetGen, on the input the deformation will give them)
-// in a forked child and waits for it. TetGen can crash on inputs no check up front catches, and a
+// Runs `meshing` (TetGen, Mesh_3, or the alpha wrap and TetGen, on the input the deformation will give
+// them) in a forked child and waits for it. TetGen can crash on inputs no check up front catches, and a
 // signal cannot be caught in process: in the child it ends only the child, and the tool stops with
-// exit 4 before writing anything. The child's result is not sent back: TetGen and the wrap are
-// deterministic, so the tool meshes again in process once the child has survived, and an exception
+// exit 4 before writing anything. Mesh_3 reports its failures as exceptions, but it runs there too: an
+// input no test has seen must not take the tool down either. The child's result is not sent back: the
+// meshers and the wrap are deterministic, so the tool meshes again in process once the child has survived, and an exception
 // there (a refused surface, a TetGen failure) is met again in process, where the callers turn it
 // into its message. The price is the meshing time twice.
 template <class Meshing>
@@ -178,9 +182,9 @@ void split_selection(const Surface_input& in, std::vector<VertexIndex>& roi, std
   }
 }
 
-// The surface deformed as the boundary of its inside: TetGen tetrahedralizes it (surface vertex i is
-// tetrahedral vertex i), the surface statuses apply to the surface vertices, every interior vertex
-// is free.
+// The surface deformed as the boundary of its inside: TetGen or Mesh_3 (--mesher) tetrahedralizes it
+// (surface vertex i is tetrahedral vertex i), the surface statuses apply to the surface vertices,
+// every interior vertex is free. Only TetGen's failures fall back on the wrap, which TetGen meshes.
 template <class EnergyTag>
 Deformation_result deform_through_volume(const Options& o, Surface_input& in)
 {
@@ -209,33 +213,47 @@ Deformation_result deform_through_volume(const Options& o, Surface_input& in)
   Progress_display progress(o.verbosity, o.iterations);
   const auto np = volume_parameters(o, progress);
 
-  notice(o, "tetrahedralizing the inside with TetGen (switches " +
-              (o.tetgen.empty() ? std::string(default_tetgen_switches) : o.tetgen) + ")");
+  const bool mesh_3 = o.mesher == "cgal";
+  const std::string mesher = mesh_3 ? "Mesh_3" : "TetGen";
+  notice(o, mesh_3 ? std::string("tetrahedralizing the inside with CGAL's Mesh_3")
+                   : "tetrahedralizing the inside with TetGen (switches " +
+                       (o.tetgen.empty() ? std::string(default_tetgen_switches) : o.tetgen) + ")");
   const std::string context = o.mesh + ": --energy " + o.energy + ": ";
-  meshed_in_child(context, "TetGen", "try --wrap, other --tetgen switches, or a surface energy", [&] {
-    ARAP::Tetrahedral_mesh_3<CGAL::Simple_cartesian<double>::Point_3> volume;
-    ARAP::tetrahedralize(surface, volume, np);
-  });
+  meshed_in_child(context, mesher,
+                  mesh_3 ? "try --mesher tetgen, or a surface energy" : "try --wrap, other --tetgen switches, or a surface energy",
+                  [&] {
+                    ARAP::Tetrahedral_mesh_3<CGAL::Simple_cartesian<double>::Point_3> volume;
+                    if(mesh_3)
+                      ARAP::mesh_3_tetrahedralize(surface, volume, np);
+                    else
+                      ARAP::tetrahedralize(surface, volume, np);
+                  });
   ARAP::Through_volume_report report;
   try
   {
     Stdout_to_stderr redirect(o.quiet());
-    report = ARAP::deform_surface_through_volume<EnergyTag>(surface, roi, controls, targets, np);
+    report = mesh_3 ? ARAP::deform_surface_through_mesh_3<EnergyTag>(surface, roi, controls, targets, np)
+                    : ARAP::deform_surface_through_volume<EnergyTag>(surface, roi, controls, targets, np);
     progress.finish();
   }
   catch(const ARAP::Tetrahedralization_error& e)
   {
     typedef ARAP::Tetrahedralization_error Error;
     std::string message = e.what();
-    if(message.compare(0, 16, "tetrahedralize: ") == 0)
-      message.erase(0, 16);
-    // What the wrap repairs: anything about the surface's shape, and TetGen's failures on it.
-    if(e.reason() != Error::non_finite && e.reason() != Error::invalid_switches &&
-       !(e.reason() == Error::too_small && num_faces(in.mesh) == 0))
+    for(const std::string prefix : {"tetrahedralize: ", "mesh_3_tetrahedralize: "})
+      if(message.compare(0, prefix.size(), prefix) == 0)
+        message.erase(0, prefix.size());
+    // What the wrap repairs: anything about the surface's shape, and TetGen's failures on it. The
+    // wrap is meshed by TetGen: with --mesher cgal the surface must be meshable as it is.
+    const bool shape = e.reason() != Error::non_finite && e.reason() != Error::invalid_switches &&
+                       !(e.reason() == Error::too_small && num_faces(in.mesh) == 0);
+    if(shape && !mesh_3)
       throw Needs_wrap{message.substr(0, message.find(';'))};
-    // A surface that bounds no volume is an invalid input; one TetGen cannot mesh (or not with
+    if(shape && mesh_3 && e.reason() != Error::mesh_3_failed)
+      message += "; --mesher tetgen deforms such a surface through its alpha wrap";
+    // A surface that bounds no volume is an invalid input; one the mesher cannot mesh (or not with
     // these switches) is a deformation that cannot be computed.
-    const bool bad_surface = e.reason() != Error::tetgen_failed;
+    const bool bad_surface = e.reason() != Error::tetgen_failed && e.reason() != Error::mesh_3_failed;
     if(e.reason() == Error::not_closed)
     {
       const std::string library_hint = " or deform it with ARAP::Surface_deformation_3";
@@ -253,7 +271,7 @@ Deformation_result deform_through_volume(const Options& o, Surface_input& in)
     std::string message = std::string("deformation through the volume failed (") + ARAP::to_string(e.status()) +
                           "): " + e.what();
     // The wrap leaves a part without a constraint in place, or says there is none at all.
-    if(e.status() == ARAP::Deformation_status::unconstrained_region)
+    if(e.status() == ARAP::Deformation_status::unconstrained_region && !mesh_3)
       throw Needs_wrap{"a part of the solid has no fixed or control vertex"};
     throw Tool_error{exit_deform, context + message};
   }
@@ -273,8 +291,9 @@ Deformation_result deform_through_volume(const Options& o, Surface_input& in)
   report_weights(o, result);
   const ARAP::Tetrahedralization_report& meshing = report.meshing;
   result.tetrahedralization = Tetrahedralization{meshing.vertices, meshing.cells, meshing.switches, meshing.seconds};
+  result.tetrahedralization->mesher = meshing.mesher;
   result.tetrahedralization->peak_memory_mb = peak_memory_mb();
-  notice(o, "TetGen: " + std::to_string(meshing.vertices) + " vertices (" +
+  notice(o, mesher + ": " + std::to_string(meshing.vertices) + " vertices (" +
               std::to_string(meshing.vertices - in.rest.size()) + " inside), " + std::to_string(meshing.cells) +
               " tetrahedra in " + std::to_string(meshing.seconds) + " s; preprocess " +
               std::to_string(result.preprocess_seconds) + " s (" + result.factorization + ")");

@@ -83,8 +83,12 @@ Stats make_stats(const Options& o, const Selection_input& in, std::size_t faces,
   s["tets"] = or_null(bool(tet), tet ? tet->tets : 0);
   // A tetrahedral mesh file is deformed as it is: no meshing ran.
   const bool meshed = tet && tet->path != "tet-mesh-file";
-  s["tetgen_switches"] = or_null(meshed, meshed ? tet->switches : std::string());
-  s["tetgen_seconds"] = or_null(meshed, meshed ? tet->seconds : 0.0);
+  const bool tetgen = meshed && tet->mesher == "tetgen", mesh_3 = meshed && tet->mesher == "cgal";
+  s["mesher"] = or_null(meshed, meshed ? tet->mesher : std::string());
+  s["tetgen_switches"] = or_null(tetgen, tetgen ? tet->switches : std::string());
+  s["tetgen_seconds"] = or_null(tetgen, tetgen ? tet->seconds : 0.0);
+  s["mesh_3_criteria"] = or_null(mesh_3, mesh_3 ? tet->switches : std::string());
+  s["mesh_3_seconds"] = or_null(mesh_3, mesh_3 ? tet->seconds : 0.0);
   const bool wrapped = tet && tet->path == "wrap";
   s["volume_path"] = or_null(bool(tet), tet ? tet->path : std::string());
   s["wrap_alpha"] = or_null(wrapped, wrapped ? tet->wrap_alpha : 0.0);

@@ -8,123 +8,12 @@
 /// \brief One call: a closed surface deformed as the boundary of an as-rigid-as-possible volume. Needs
 /// TetGen (link `ARAP::TetGen_support`).
 
-#include <ARAP/parameters.h>
-#include <ARAP/Deformation_status.h>
-#include <ARAP/Tetrahedral_mesh_3.h>
-#include <ARAP/Volume_deformation_3.h>
+#include <ARAP/deform_surface_through_mesher.h>
 #include <ARAP/tetrahedralize.h>
 
-#include <CGAL/Simple_cartesian.h>
-#include <CGAL/boost/graph/named_params_helper.h>
-
-#include <chrono>
-#include <cstddef>
-#include <functional>
-#include <iterator>
-#include <stdexcept>
-#include <string>
-#include <vector>
+#include <CGAL/Named_function_parameters.h>
 
 namespace ARAP {
-
-namespace internal_np {
-enum progress_t { progress };
-enum record_energy_t { record_energy };
-} // namespace internal_np
-
-/// \brief Called after every local-global round with its number (from 1) and the energy after it, as
-/// the function given to `Volume_deformation_3::set_progress()`; the type of `ARAP::parameters::progress`.
-typedef std::function<void(unsigned iteration, double energy)> Progress_callback;
-
-namespace parameters {
-
-
-/// \brief The progress callback of `deform_surface_through_volume()` (none by default).
-///
-/// It is called after every round with its number and the energy after it, e.g. to show progress on a
-/// long deformation. A callback makes every round evaluate the energy (about the cost of a local step).
-/// \param v the callback.
-/// \return a named-parameter pack holding `v`.
-ARAP_NAMED_PARAMETER(progress, Progress_callback)
-/// \brief Whether `deform_surface_through_volume()` records the energy after every round (default true).
-///
-/// The energies go to `Through_volume_report::energy_trace`; evaluating them costs about a local step
-/// per round.
-/// \param v false to skip the trace and its cost.
-/// \return a named-parameter pack holding `v`.
-ARAP_NAMED_PARAMETER(record_energy, bool)
-
-/// \fn template <class T, class Tag, class Base> CGAL::Named_function_parameters<Progress_callback, internal_np::progress_t, CGAL::Named_function_parameters<T, Tag, Base> > progress(Progress_callback v, const CGAL::Named_function_parameters<T, Tag, Base>& np)
-/// \brief Appends `progress` to the named-parameter pack `np`: `progress(v, np)` is `np` plus `progress(v)`.
-/// \tparam T,Tag,Base the type of the pack `np` (deduced).
-/// \param v the callback; see the single-argument overload.
-/// \param np the parameters `progress` is added to.
-/// \return the pack of `np`'s parameters and `progress`.
-
-/// \fn template <class T, class Tag, class Base> CGAL::Named_function_parameters<bool, internal_np::record_energy_t, CGAL::Named_function_parameters<T, Tag, Base> > record_energy(bool v, const CGAL::Named_function_parameters<T, Tag, Base>& np)
-/// \brief Appends `record_energy` to the named-parameter pack `np`: `record_energy(v, np)` is `np` plus
-/// `record_energy(v)`.
-/// \tparam T,Tag,Base the type of the pack `np` (deduced).
-/// \param v whether to record the energy; see the single-argument overload.
-/// \param np the parameters `record_energy` is added to.
-/// \return the pack of `np`'s parameters and `record_energy`.
-
-
-} // namespace parameters
-
-/// \brief What `deform_surface_through_volume()` did: the tetrahedral mesh it made, the time it took,
-/// and the iteration's outcome.
-struct Through_volume_report
-{
-  Tetrahedralization_report meshing; ///< the tetrahedral mesh TetGen made: its sizes, switches and time
-  double preprocess_seconds = 0;     ///< wall time building and factoring the volume's system
-  double deform_seconds = 0;         ///< wall time in preprocessing and iterations
-  std::string factorization;         ///< the sparse factorization the solver chose
-  Weight_summary weights;            ///< the negative term weights of the volume energy, and how many were clamped
-  /// the iteration: rounds, convergence, fallbacks, Newton rounds and the volume energy after each
-  /// round (empty if `record_energy(false)`)
-  Run_report run;
-};
-
-namespace internal {
-// The volume part of deform_surface_through_volume() and deform_surface_through_wrap(): `volume`
-// deformed with `free_vertices` free, `control_vertices` going to `targets` (same order), any other
-// vertex fixed; fills `report` but for `meshing`. \throws Deformation_error, `volume` then unchanged
-// in the caller's eyes (it is the caller's own copy).
-template <class EnergyTag, class Tet_mesh, class PointRange, class NamedParameters>
-void deform_tet_mesh(Tet_mesh& volume, const std::vector<std::size_t>& free_vertices,
-                     const std::vector<std::size_t>& control_vertices, const PointRange& targets,
-                     const NamedParameters& np, Through_volume_report& report)
-{
-  using CGAL::parameters::choose_parameter;
-  using CGAL::parameters::get_parameter;
-  typedef typename Tet_mesh::Point_3 Tet_point;
-  const auto start = std::chrono::steady_clock::now();
-  // The named parameters go to the volume as they are, but for the point map, which is the
-  // tetrahedral mesh's own (the first match in a pack wins).
-  Volume_deformation_3<Tet_mesh, EnergyTag> deformation(volume, np.vertex_point_map(get(tet_vertex_point, volume)));
-  for(std::size_t v : free_vertices)
-    deformation.insert_roi_vertex(v);
-  for(std::size_t v : control_vertices)
-    deformation.insert_control_vertex(v);
-  if(!deformation.preprocess())
-    throw Deformation_error(deformation.last_report());
-  report.preprocess_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  report.factorization = deformation.solver().factorization();
-  report.weights = deformation.solver().weights();
-  auto t = std::begin(targets);
-  for(auto c = control_vertices.begin(); c != control_vertices.end(); ++c, ++t)
-    deformation.set_target_position(*c, Tet_point(CGAL::to_double((*t)[0]), CGAL::to_double((*t)[1]), CGAL::to_double((*t)[2])));
-  const unsigned iterations = choose_parameter(get_parameter(np, CGAL::internal_np::number_of_iterations), 5u);
-  const double tolerance = choose_parameter(get_parameter(np, internal_np::tolerance), 1e-4);
-  deformation.set_record_energy(choose_parameter(get_parameter(np, internal_np::record_energy), true));
-  deformation.set_progress(choose_parameter(get_parameter(np, internal_np::progress), Progress_callback()));
-  if(!deformation.deform(iterations, tolerance))
-    throw Deformation_error(deformation.last_report());
-  report.deform_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  report.run = deformation.last_run();
-}
-} // namespace internal
 
 /// \ingroup PkgARAPRef
 /// \brief Deforms the closed triangle surface `surface` in place as the boundary of its inside.
@@ -183,42 +72,7 @@ Through_volume_report deform_surface_through_volume(TriangleMesh& surface, const
                                                     const ControlRange& controls, const PointRange& targets,
                                                     const NamedParameters& np = CGAL::parameters::default_values())
 {
-  using CGAL::parameters::choose_parameter;
-  using CGAL::parameters::get_parameter;
-  typedef CGAL::Simple_cartesian<double>::Point_3 Tet_point;
-  typedef Tetrahedral_mesh_3<Tet_point> Tet_mesh;
-
-  if(std::distance(std::begin(controls), std::end(controls)) != std::distance(std::begin(targets), std::end(targets)))
-    throw std::invalid_argument("deform_surface_through_volume: controls and targets differ in length");
-  auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point), get_property_map(CGAL::vertex_point, surface));
-  const auto vim = CGAL::get_initialized_vertex_index_map(surface, np);
-  typedef typename boost::property_traits<decltype(vpm)>::value_type Surface_point;
-
-  Tet_mesh volume;
-  const Tetrahedralization_report meshing = tetrahedralize(surface, volume, np);
-
-  Through_volume_report report;
-  report.meshing = meshing;
-
-  std::vector<std::size_t> free_vertices, control_vertices;
-  for(auto v : roi)
-    free_vertices.push_back(static_cast<std::size_t>(get(vim, v)));
-  for(std::size_t i = meshing.surface_vertices; i < volume.number_of_vertices(); ++i)
-    free_vertices.push_back(i);
-  for(auto v : controls)
-    control_vertices.push_back(static_cast<std::size_t>(get(vim, v)));
-  internal::deform_tet_mesh<EnergyTag>(volume, free_vertices, control_vertices, targets, np, report);
-
-  // Nothing can fail from here on: the surface changes only once the deformation has succeeded.
-  auto write_back = [&](auto v) {
-    const Tet_point& p = volume.point(static_cast<std::size_t>(get(vim, v)));
-    put(vpm, v, Surface_point(p.x(), p.y(), p.z()));
-  };
-  for(auto v : roi)
-    write_back(v);
-  for(auto v : controls)
-    write_back(v);
-  return report;
+  return deform_surface_through_mesher<EnergyTag>(surface, roi, controls, targets, Tetgen_mesher(), np);
 }
 
 } // namespace ARAP

@@ -20,12 +20,11 @@
 
 #include <ARAP/parameters.h>
 #include <ARAP/Tetrahedral_mesh_3.h>
+#include <ARAP/Tetrahedralization_error.h>
 
 #include <CGAL/Named_function_parameters.h>
 #include <ARAP/tetgen_switches.h>
 
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Polygon_mesh_processing/self_intersections.h>
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/named_params_helper.h>
 
@@ -47,64 +46,6 @@
 #include <vector>
 
 namespace ARAP {
-
-/// \brief Why `tetrahedralize()` could not mesh a surface; `what()` says what was wrong and what to do.
-///
-/// `tetrahedralize()` and `deform_surface_through_volume()` throw it; catch it to tell a user which
-/// repair the surface needs (`reason()`), or to report TetGen's own code (`tetgen_code()`).
-class Tetrahedralization_error : public std::runtime_error
-{
-public:
-  /// \brief What was wrong. `tetrahedralize()` checks `too_small`, `not_triangle_mesh`, `non_finite`,
-  /// `not_closed`, `self_intersecting`, `invalid_switches` and `below_tolerance` in this order before
-  /// TetGen runs, and throws the first that applies.
-  enum Reason
-  {
-    not_triangle_mesh, ///< a face is not a triangle
-    not_closed,        ///< the surface has border edges
-    self_intersecting, ///< two faces intersect, or a face is degenerate
-    non_finite,        ///< a coordinate is NaN or infinite
-    too_small,         ///< fewer than 4 vertices or no face
-    invalid_switches,  ///< `tetgen_switches_problem()` refused the switches; TetGen did not run
-    below_tolerance,   ///< an edge is shorter than TetGen's tolerance (`-T`, 1e-8 by default) times the
-                       ///< size of the bounding box: TetGen 1.5 cannot tell its ends apart, and can crash
-    tetgen_failed,     ///< TetGen rejected the switches, gave up or returned an unusable mesh; `tetgen_code()`
-                       ///< is its code
-    surface_changed,   ///< TetGen's output does not keep surface vertex i as vertex i
-    out_of_range       ///< a coordinate is too large for the alpha wrap's constructions
-                       ///< (`wrap_and_tetrahedralize()`, bound `max_wrap_coordinate`)
-  };
-
-  /// \brief An error of the given reason, as `tetrahedralize()` makes them.
-  /// \param r what was wrong.
-  /// \param message the sentence for the user, returned by `what()`.
-  /// \param tetgen_code TetGen's error code, 0 (default) if there is none.
-  Tetrahedralization_error(Reason r, const std::string& message, int tetgen_code = 0)
-    : std::runtime_error(message), m_reason(r), m_code(tetgen_code)
-  {}
-  /// \brief What was wrong, to choose a repair without parsing `what()`.
-  /// \return the reason given at construction.
-  Reason reason() const { return m_reason; }
-  /// \brief TetGen's error code, for a `tetgen_failed` error.
-  /// \return the integer TetGen threw (see `tetgen_error_message()`), or 10 (TetGen's input-error
-  /// code) when TetGen's parser rejected the switches; 0 if TetGen reported no code (every other
-  /// failure).
-  int tetgen_code() const { return m_code; }
-
-private:
-  Reason m_reason;
-  int m_code;
-};
-
-/// \brief What `tetrahedralize()` did.
-struct Tetrahedralization_report
-{
-  std::string switches;             ///< the TetGen switches used
-  std::size_t surface_vertices = 0; ///< vertices 0..surface_vertices-1 are the surface's
-  std::size_t vertices = 0;         ///< vertices of the mesh: the surface's, then TetGen's Steiner points
-  std::size_t cells = 0;            ///< tetrahedra of the tetrahedral mesh
-  double seconds = 0; ///< wall time inside TetGen
-};
 
 namespace internal_np {
 enum radius_edge_ratio_t { radius_edge_ratio };
@@ -248,24 +189,6 @@ inline std::string tetgen_error_message(int code)
   }
 }
 
-namespace internal {
-// The surface's points, read from a copy of its coordinates, as exact-predicates points.
-template <class VertexDescriptor, class VertexIndexMap>
-struct Epick_point_map
-{
-  typedef VertexDescriptor key_type;
-  typedef CGAL::Exact_predicates_inexact_constructions_kernel::Point_3 value_type;
-  typedef value_type reference;
-  typedef boost::readable_property_map_tag category;
-  const std::vector<double>* coordinates;
-  VertexIndexMap vim;
-  friend value_type get(const Epick_point_map& m, key_type v)
-  {
-    const std::size_t i = static_cast<std::size_t>(get(m.vim, v));
-    return value_type((*m.coordinates)[3 * i], (*m.coordinates)[3 * i + 1], (*m.coordinates)[3 * i + 2]);
-  }
-};
-} // namespace internal
 
 /// \ingroup PkgARAPRef
 /// \brief Tetrahedralizes the inside of the closed triangle surface `surface` with TetGen into `out`.
@@ -324,54 +247,13 @@ Tetrahedralization_report tetrahedralize_with_points(const TriangleMesh& surface
   using CGAL::parameters::choose_parameter;
   using CGAL::parameters::get_parameter;
   typedef Tetrahedralization_error Error;
-  typedef typename boost::graph_traits<TriangleMesh>::vertex_descriptor vertex_descriptor;
   typedef typename boost::graph_traits<TriangleMesh>::halfedge_descriptor halfedge_descriptor;
 
   const auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point), get_const_property_map(CGAL::vertex_point, surface));
   const auto vim = CGAL::get_initialized_vertex_index_map(surface, np);
   const std::size_t n = static_cast<std::size_t>(num_vertices(surface));
 
-  if(n < 4 || faces(surface).empty())
-    throw Error(Error::too_small, "tetrahedralize: the surface has " + std::to_string(n) +
-                                    " vertices and " + std::to_string(faces(surface).size()) +
-                                    " faces; a closed surface needs at least 4 vertices");
-  if(!CGAL::is_triangle_mesh(surface))
-    throw Error(Error::not_triangle_mesh, "tetrahedralize: the surface has non-triangle faces; triangulate it first "
-                                          "(CGAL::Polygon_mesh_processing::triangulate_faces)");
-  std::vector<double> coordinates(3 * n);
-  for(vertex_descriptor v : vertices(surface))
-  {
-    const std::size_t i = static_cast<std::size_t>(get(vim, v));
-    const auto& p = get(vpm, v);
-    for(int k = 0; k < 3; ++k)
-    {
-      coordinates[3 * i + std::size_t(k)] = CGAL::to_double(p[k]);
-      if(!std::isfinite(coordinates[3 * i + std::size_t(k)]))
-        throw Error(Error::non_finite, "tetrahedralize: vertex " + std::to_string(i) +
-                                         " has a non-finite coordinate; fix the surface");
-    }
-  }
-  if(!CGAL::is_closed(surface))
-  {
-    std::size_t border = 0;
-    for(halfedge_descriptor h : halfedges(surface))
-      border += is_border(h, surface) ? 1 : 0;
-    throw Error(Error::not_closed, "tetrahedralize: the surface is not closed (" + std::to_string(border) +
-                                     " border edges), so it bounds no volume; close its holes first "
-                                     "(CGAL::Polygon_mesh_processing::triangulate_hole) or deform it with "
-                                     "ARAP::Surface_deformation_3");
-  }
-  // TetGen's own self-intersection detection is where its program exits and its library may loop
-  // or crash in some 1.5 paths: checking here means it only sees surfaces it can mesh.
-  // With exact predicates: an inexact kernel reports false intersections between adjacent faces of
-  // finely tessellated surfaces (the Botsch08 cylinder is one).
-  typedef CGAL::Exact_predicates_inexact_constructions_kernel Epick;
-  internal::Epick_point_map<vertex_descriptor, decltype(vim)> exact_points{&coordinates, vim};
-  if(CGAL::Polygon_mesh_processing::does_self_intersect(
-       surface, CGAL::parameters::vertex_point_map(exact_points).geom_traits(Epick())))
-    throw Error(Error::self_intersecting,
-                "tetrahedralize: the surface self-intersects or has a degenerate (zero-area) face; repair it "
-                "first (CGAL::Polygon_mesh_processing::remove_degenerate_faces, autorefine)");
+  const std::vector<double> coordinates = internal::checked_closed_surface(surface, vpm, vim, "tetrahedralize");
 
   std::string switches = choose_parameter(get_parameter(np, internal_np::tetgen_switches), std::string());
   if(switches.empty())
@@ -561,6 +443,24 @@ Tetrahedralization_report tetrahedralize(const TriangleMesh& surface, Tetrahedra
   std::vector<std::ptrdiff_t> none;
   return internal::tetrahedralize_with_points(surface, out, np, std::vector<double>(), none);
 }
+
+/// \brief `tetrahedralize()` as the mesher of `deform_surface_through_mesher()`: what
+/// `deform_surface_through_volume()` passes.
+struct Tetgen_mesher
+{
+  /// \brief Runs `tetrahedralize(surface, out, np)`.
+  /// \tparam TriangleMesh,Point,NamedParameters as `tetrahedralize()`'s.
+  /// \param surface the closed triangle surface.
+  /// \param out receives the tetrahedral mesh, surface vertex `get(vertex_index_map, v)` first.
+  /// \param np the named parameters of `tetrahedralize()`.
+  /// \return `tetrahedralize()`'s report.
+  template <class TriangleMesh, class Point, class NamedParameters>
+  Tetrahedralization_report operator()(const TriangleMesh& surface, Tetrahedral_mesh_3<Point>& out,
+                                       const NamedParameters& np) const
+  {
+    return tetrahedralize(surface, out, np);
+  }
+};
 
 } // namespace ARAP
 

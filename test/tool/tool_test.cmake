@@ -665,6 +665,46 @@ elseif(CASE STREQUAL "tet_notes")
   expect_contains("${r_err}" "--tetgen only affects the tet-* energies" "stderr")
   expect_success(r "${CACTUS}.off" --iterations 2 --out plain.off --quiet)
   expect_same_file("${WORK}/s.off" "${WORK}/plain.off")
+elseif(CASE STREQUAL "tet_mesher_cgal")
+  # CGAL's Mesh_3 in place of TetGen (--mesher cgal): the cactus deformed through its volume, the plain
+  # iteration's energy never rising; the statistics name the mesher and its criteria, not TetGen's.
+  expect_success(r "${CACTUS}.off" --energy tet-elements --mesher cgal --iterations 20 --tolerance 0 --accelerate none
+                 --out c.off --stats c.json)
+  expect_contains("${r_err}" "tetrahedralizing the inside with CGAL's Mesh_3" "stderr")
+  expect_contains("${r_err}" "Mesh_3: " "stderr")
+  expect_cactus_off("${WORK}/c.off")
+  expect_finite_off("${WORK}/c.off")
+  expect_json("${WORK}/c.json" mesher cgal)
+  expect_json("${WORK}/c.json" volume_path surface)
+  expect_json_null("${WORK}/c.json" tetgen_switches)
+  expect_json_null("${WORK}/c.json" tetgen_seconds)
+  json_get(criteria "${WORK}/c.json" mesh_3_criteria)
+  expect_contains("${criteria}" "cell_size " "mesh_3_criteria")
+  json_get(tet_vertices "${WORK}/c.json" tet_vertices)
+  json_get(moved "${WORK}/c.json" max_displacement)
+  if(NOT tet_vertices GREATER CACTUS_VERTICES OR NOT moved GREATER 0)
+    fail("c.json: ${tet_vertices} tet vertices, max_displacement ${moved}")
+  endif()
+  expect_non_increasing_trace("${WORK}/c.json")
+  # TetGen stays the default, and the two meshers give different tetrahedral meshes of one solid.
+  expect_success(r "${CACTUS}.off" --energy tet-elements --iterations 20 --tolerance 0 --accelerate none --out t.off
+                 --stats t.json --quiet)
+  expect_json("${WORK}/t.json" mesher tetgen)
+  expect_json_null("${WORK}/t.json" mesh_3_criteria)
+  expect_different_files("${WORK}/c.off" "${WORK}/t.off")
+  # Surface energies and tetrahedral mesh files mesh nothing: the option is noted and ignored.
+  expect_success(r "${CACTUS}.off" --iterations 2 --mesher cgal --out s.off --stats s.json)
+  expect_contains("${r_err}" "--mesher only affects the tet-* energies" "stderr")
+  expect_json_null("${WORK}/s.json" mesher)
+  # exit 2: an unknown mesher, and the TetGen-only options with Mesh_3.
+  expect_failure(2 "--mesher: gmsh not in {tetgen,cgal}" --energy tet-elements --mesher gmsh)
+  expect_failure(2 "use --mesher tetgen for them" --energy tet-elements --mesher cgal --wrap)
+  expect_failure(2 "--mesher cgal does not run TetGen" --energy tet-elements --mesher cgal --tetgen pq2)
+  # exit 3: an open surface; Mesh_3 does not fall back on the (TetGen) wrap.
+  expect_failure(3 "cannot tetrahedralize the inside: the surface is not closed" "${DATA}/botsch08/bar.off"
+                 --energy tet-elements --mesher cgal)
+  expect_failure(3 "--mesher tetgen deforms such a surface through its alpha wrap" "${DATA}/botsch08/bar.off"
+                 --energy tet-elements --mesher cgal)
 elseif(CASE STREQUAL "tet_bad_switches")
   expect_failure(2 "the maximum volume after 'a' must be greater than 0" --energy tet-spokes --tetgen pa0)
   expect_failure(2 "the radius-edge ratio after 'q' must be at least 1" --energy tet-spokes --tetgen pq0.5)

@@ -26,36 +26,6 @@ TYPED_TEST_SUITE(Through_volume, Through_volume_energies);
 
 namespace {
 
-struct Botsch_problem
-{
-  Surface surface;
-  std::vector<Surface::Vertex_index> roi, controls, fixed;
-  std::vector<Point> targets;
-};
-
-Botsch_problem botsch(const std::string& name)
-{
-  Botsch_problem b;
-  b.surface = read_surface(name);
-  const auto status = ARAP::IO::read_selection(data(name + ".sel"), num_vertices(b.surface));
-  const Eigen::Matrix4d M = ARAP::IO::read_transform(data(name + ".def"));
-  for(auto v : vertices(b.surface))
-  {
-    const auto s = status[std::size_t(v)];
-    if(s == ARAP::IO::Selection_status::fixed)
-      b.fixed.push_back(v);
-    else
-      b.roi.push_back(v);
-    if(s == ARAP::IO::Selection_status::control)
-    {
-      b.controls.push_back(v);
-      const Eigen::Vector4d p = M * vec(b.surface.point(v)).homogeneous();
-      b.targets.push_back(pt(p.head<3>()));
-    }
-  }
-  return b;
-}
-
 template <class Tag>
 void deform_botsch(const std::string& name)
 {

@@ -8,6 +8,7 @@
 
 #include "support/tet_meshes.h"
 
+#include <ARAP/IO/Botsch08.h>
 #include <ARAP/Tetrahedral_mesh_3.h>
 #include <ARAP/Volume_energy_builders.h>
 #include <ARAP/tetrahedralize.h>
@@ -19,6 +20,7 @@
 #include <fstream>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace arap_tet_test {
 
@@ -42,6 +44,37 @@ inline Surface unit_cube()
                         Point(1, 0, 1), Point(1, 1, 1), cube);
   CGAL::Polygon_mesh_processing::triangulate_faces(cube);
   return cube;
+}
+
+struct Botsch_problem
+{
+  Surface surface;
+  std::vector<Surface::Vertex_index> roi, controls, fixed;
+  std::vector<Point> targets;
+};
+
+// The Botsch08 problem `name`: its surface, and its selection and handle transform as roles.
+inline Botsch_problem botsch(const std::string& name)
+{
+  Botsch_problem b;
+  b.surface = read_surface(name);
+  const auto status = ARAP::IO::read_selection(data(name + ".sel"), num_vertices(b.surface));
+  const Eigen::Matrix4d M = ARAP::IO::read_transform(data(name + ".def"));
+  for(auto v : vertices(b.surface))
+  {
+    const auto s = status[std::size_t(v)];
+    if(s == ARAP::IO::Selection_status::fixed)
+      b.fixed.push_back(v);
+    else
+      b.roi.push_back(v);
+    if(s == ARAP::IO::Selection_status::control)
+    {
+      b.controls.push_back(v);
+      const Eigen::Vector4d p = M * vec(b.surface.point(v)).homogeneous();
+      b.targets.push_back(pt(p.head<3>()));
+    }
+  }
+  return b;
 }
 
 inline double tet_mesh_volume(const Tet_mesh& mesh)
