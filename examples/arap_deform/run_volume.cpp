@@ -11,14 +11,16 @@
 #include "report.h"
 #include "run.h"
 
-#if defined(ARAP_TETGEN_ENABLED)
+// The Mesh_3 path needs no TetGen: a build without it deforms through the volume with --mesher cgal.
 #include <ARAP/deform_surface_through_mesh_3.h>
-#include <ARAP/deform_surface_through_volume.h>
-#include <ARAP/deform_surface_through_wrap.h>
 #include <ARAP/mesh_3_tetrahedralize.h>
 #include <ARAP/Tetrahedral_mesh_3.h>
-#include <ARAP/tetrahedralize.h>
 #include <ARAP/volume_energy_tags.h>
+#if defined(ARAP_TETGEN_ENABLED)
+#include <ARAP/deform_surface_through_volume.h>
+#include <ARAP/deform_surface_through_wrap.h>
+#include <ARAP/tetrahedralize.h>
+#endif
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Simple_cartesian.h>
@@ -34,7 +36,6 @@
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
-#endif
 
 #include <string>
 #include <utility>
@@ -42,7 +43,6 @@
 
 namespace arap_tool {
 
-#if defined(ARAP_TETGEN_ENABLED)
 namespace {
 
 // TetGen's library prints with printf on standard output, which the tool keeps for --help: while it
@@ -124,12 +124,10 @@ void meshed_in_child(const std::string& context, const std::string& what, const 
                                   "); nothing was written; " + hint};
 }
 
-// The named parameters of both volume paths, from the options.
-auto volume_parameters(const Options& o, Progress_display& progress)
+// The named parameters of every volume path but the mesher's, from the options.
+auto deformation_parameters(const Options& o, Progress_display& progress)
 {
-  return ARAP::parameters::tetgen_switches(
-  o.tetgen,
-  ARAP::parameters::record_energy(
+  return ARAP::parameters::record_energy(
     !o.stats.empty(),
     ARAP::parameters::progress(
       ARAP::Progress_callback(progress.callback()),
@@ -146,7 +144,17 @@ auto volume_parameters(const Options& o, Progress_display& progress)
                 ARAP::parameters::converge_to(
                   o.converge_to,
                   ARAP::parameters::tolerance(o.tolerance,
-                                              CGAL::parameters::number_of_iterations(o.iterations)))))))))));
+                                              CGAL::parameters::number_of_iterations(o.iterations))))))))));
+}
+
+// The named parameters of the volume paths: TetGen's switches too when TetGen is there.
+auto volume_parameters(const Options& o, Progress_display& progress)
+{
+#if defined(ARAP_TETGEN_ENABLED)
+  return ARAP::parameters::tetgen_switches(o.tetgen, deformation_parameters(o, progress));
+#else
+  return deformation_parameters(o, progress);
+#endif
 }
 
 // Thrown by deform_through_volume() when TetGen cannot mesh the surface as it is but its alpha wrap can
@@ -223,17 +231,25 @@ Deformation_result deform_through_volume(const Options& o, Surface_input& in)
                   mesh_3 ? "try --mesher tetgen, or a surface energy" : "try --wrap, other --tetgen switches, or a surface energy",
                   [&] {
                     ARAP::Tetrahedral_mesh_3<CGAL::Simple_cartesian<double>::Point_3> volume;
-                    if(mesh_3)
-                      ARAP::mesh_3_tetrahedralize(surface, volume, np);
-                    else
+#if defined(ARAP_TETGEN_ENABLED)
+                    if(!mesh_3)
+                    {
                       ARAP::tetrahedralize(surface, volume, np);
+                      return;
+                    }
+#endif
+                    ARAP::mesh_3_tetrahedralize(surface, volume, np);
                   });
   ARAP::Through_volume_report report;
   try
   {
     Stdout_to_stderr redirect(o.quiet());
+#if defined(ARAP_TETGEN_ENABLED)
     report = mesh_3 ? ARAP::deform_surface_through_mesh_3<EnergyTag>(surface, roi, controls, targets, np)
                     : ARAP::deform_surface_through_volume<EnergyTag>(surface, roi, controls, targets, np);
+#else
+    report = ARAP::deform_surface_through_mesh_3<EnergyTag>(surface, roi, controls, targets, np);
+#endif
     progress.finish();
   }
   catch(const ARAP::Tetrahedralization_error& e)
@@ -249,8 +265,10 @@ Deformation_result deform_through_volume(const Options& o, Surface_input& in)
                        !(e.reason() == Error::too_small && num_faces(in.mesh) == 0);
     if(shape && !mesh_3)
       throw Needs_wrap{message.substr(0, message.find(';'))};
+#if defined(ARAP_TETGEN_ENABLED)
     if(shape && mesh_3 && e.reason() != Error::mesh_3_failed)
       message += "; --mesher tetgen deforms such a surface through its alpha wrap";
+#endif
     // A surface that bounds no volume is an invalid input; one the mesher cannot mesh (or not with
     // these switches) is a deformation that cannot be computed.
     const bool bad_surface = e.reason() != Error::tetgen_failed && e.reason() != Error::mesh_3_failed;
@@ -300,6 +318,7 @@ Deformation_result deform_through_volume(const Options& o, Surface_input& in)
   return result;
 }
 
+#if defined(ARAP_TETGEN_ENABLED)
 // The surface deformed through the solid of its alpha wrap (ARAP::deform_surface_through_wrap): every
 // mesh vertex is a tetrahedral vertex, the selection applies to them, the wrap's and interior
 // vertices are free.
@@ -380,21 +399,35 @@ Deformation_result deform_through_wrap(const Options& o, Surface_input& in)
                 " part(s) of the wrapped solid have no fixed or control vertex and stay in place");
   return result;
 }
-} // namespace
 #endif
+} // namespace
 
 int run_volume(const Options& o)
 {
-#if defined(ARAP_TETGEN_ENABLED)
+#if !defined(ARAP_TETGEN_ENABLED)
+  if(o.mesher != "cgal")
+    throw Tool_error{exit_usage, "energy '" + o.energy +
+                                   "' deforms through the volume, but this build has no TetGen support "
+                                   "(configure with TetGen installed, e.g. Debian's libtet1.5-dev); "
+                                   "pass --mesher cgal to mesh with CGAL's Mesh_3, or use " +
+                                   energy_names_of(ARAP::Energy_family::surface, " or ")};
+#endif
   Surface_input in = read_checked_input(o);
   // The interior vertices are free whatever the selection, so check what the surface path would.
   if(in.roi == 0 && CGAL::is_closed(in.mesh))
     throw Tool_error{exit_deform, "preprocessing failed (empty ROI): the region of interest is empty; insert ROI or "
                                   "control vertices first (" + o.selection + " gives no vertex the status 1 or 2)"};
   Deformation_result result;
-  // TetGen meshes the inside of triangles only; the wrap takes polygon faces (fan-split).
-  const bool polygon_faces = !CGAL::is_triangle_mesh(in.mesh);
   if(!with_energy(ARAP::Volume_energies(), o.energy, [&](auto tag) {
+        // Mesh_3 meshes the surface as it is, or says why not: the wrap is TetGen's.
+        if(o.mesher == "cgal")
+        {
+          result = deform_through_volume<decltype(tag)>(o, in);
+          return;
+        }
+#if defined(ARAP_TETGEN_ENABLED)
+        // TetGen meshes the inside of triangles only; the wrap takes polygon faces (fan-split).
+        const bool polygon_faces = !CGAL::is_triangle_mesh(in.mesh);
         if(polygon_faces && !o.wrap)
           notice(o, "the surface has polygon faces, which TetGen does not mesh: deforming through its alpha wrap");
         else if(!o.wrap)
@@ -410,16 +443,11 @@ int run_volume(const Options& o)
         else
           notice(o, "--wrap: deforming through the surface's alpha wrap");
         result = deform_through_wrap<decltype(tag)>(o, in);
+#endif
       }))
     throw Tool_error{exit_internal, "energy '" + o.energy + "' is not a volume energy"};
   finish(o, in, result);
   return exit_success;
-#else
-  throw Tool_error{exit_usage, "energy '" + o.energy +
-                                 "' deforms through the volume, but this build has no TetGen support "
-                                 "(configure with TetGen installed, e.g. Debian's libtet1.5-dev); "
-                                 "use " + energy_names_of(ARAP::Energy_family::surface, " or ")};
-#endif
 }
 
 } // namespace arap_tool
