@@ -26,8 +26,8 @@ function(arap_add_tool_sources target)
   # The default run (no argument) deforms the bundled cactus, found through the source tree.
   target_compile_definitions(${target} PRIVATE ARAP_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
                                                 ARAP_VERSION="${PROJECT_VERSION}")
-  # The tet-* energies tetrahedralize with TetGen (AGPL): only when ARAP::TetGen_support exists; without
-  # it they exit with a "no TetGen support" usage error.
+  # The tet-* energies tetrahedralize with TetGen (AGPL) only when ARAP::TetGen_support exists; without
+  # it only --mesher cgal (CGAL's Mesh_3) meshes, and the default is a "no TetGen support" usage error.
   if(TARGET ARAP::TetGen_support)
     target_link_libraries(${target} PUBLIC ARAP::TetGen_support)
   endif()

@@ -40,8 +40,8 @@ set(ARAP_TOOL_TEST_CASES
     # tetrahedral mesh files, deformed as they are (no TetGen): success, then exit 2, 3, 4
     tet_mesh_file tet_mesh_formats tet_mesh_options tet_mesh_inverted tet_mesh_degenerate tet_mesh_index_out_of_range
     tet_mesh_truncated tet_mesh_bad_formats)
-# The tet-* energies deform through the volume when the tool links ARAP::TetGen_support
-# (examples/tool.cmake), and are a usage error otherwise.
+# The tet-* energies deform through the volume with TetGen when the tool links ARAP::TetGen_support
+# (examples/tool.cmake); otherwise only with --mesher cgal (Mesh_3), and the default is a usage error.
 if(TARGET ARAP::TetGen_support)
   list(APPEND ARAP_TOOL_TEST_CASES
        tet_spokes tet_spokes_and_rims tet_elements tet_sr_arap tet_switches tet_notes tet_mesher_cgal
@@ -49,7 +49,7 @@ if(TARGET ARAP::TetGen_support)
        tet_bad_switches tet_open_mesh tet_quad_faces tet_self_intersecting tet_empty_roi tet_unconstrained
        tet_meshing_crash tet_isolated_outside_wrap)
 else()
-  list(APPEND ARAP_TOOL_TEST_CASES volume_energy_unsupported)
+  list(APPEND ARAP_TOOL_TEST_CASES volume_energy_unsupported tet_mesher_cgal_only)
 endif()
 foreach(case IN LISTS ARAP_TOOL_TEST_CASES)
   add_test(NAME tool_${case}

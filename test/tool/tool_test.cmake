@@ -804,6 +804,14 @@ elseif(CASE STREQUAL "tet_unconstrained")
 elseif(CASE STREQUAL "unknown_energy")
   # CLI11's IsMember message: the option, the value, the choices (the energy tags' names).
   expect_failure(2 "--energy: arap not in {spokes,spokes-and-rims,sr-arap,tet-spokes" --energy arap)
+elseif(CASE STREQUAL "tet_mesher_cgal_only")
+  # A build without TetGen: Mesh_3 is the tet-* energies' only mesher, and it deforms the cactus.
+  expect_success(r "${CACTUS}.off" --energy tet-elements --mesher cgal --iterations 20 --tolerance 0 --accelerate none
+                 --out c.off --stats c.json --quiet)
+  expect_cactus_off("${WORK}/c.off")
+  expect_json("${WORK}/c.json" mesher cgal)
+  expect_non_increasing_trace("${WORK}/c.json")
+  expect_failure(2 "pass --mesher cgal to mesh with CGAL's Mesh_3" --energy tet-elements)
 elseif(CASE STREQUAL "volume_energy_unsupported")
   foreach(energy tet-spokes tet-spokes-and-rims tet-elements tet-sr-arap)
     expect_failure(2 "energy '${energy}' deforms through the volume, but this build has no TetGen support"
