@@ -18,6 +18,7 @@
 #include <iostream>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 using namespace arap_tet_test;
@@ -164,9 +165,14 @@ TYPED_TEST(Through_mesh_3, botsch_cactus)
   for(std::size_t k = 1; k < e.size(); ++k)
     EXPECT_LE(e[k], e[k - 1] * (1 + 1e-9)) << "round " << k;
 
-  // Converged through both meshers: the same problem on two discretizations of one solid.
+  // Converged through both meshers: the same problem on two discretizations of one solid. Tet
+  // spokes with negative summed weights is not bounded below and goes where each mesh's obtuse angles
+  // let it (the volume page): compared with its weights clamped, where it has a minimum.
   Botsch_problem m = botsch("cactus"), t = botsch("cactus");
-  const auto np = ARAP::parameters::tolerance(1e-4, CGAL::parameters::number_of_iterations(2000u));
+  const bool spokes = std::is_same<TypeParam, ARAP::Tet_spokes_tag>::value;
+  const auto np = ARAP::parameters::negative_weights(
+    spokes ? ARAP::Negative_weights::clamp : ARAP::Negative_weights::keep,
+    ARAP::parameters::tolerance(1e-4, CGAL::parameters::number_of_iterations(2000u)));
   const ARAP::Through_volume_report rm = ARAP::deform_surface_through_mesh_3<TypeParam>(m.surface, m.roi, m.controls, m.targets, np);
   const ARAP::Through_volume_report rt = ARAP::deform_surface_through_volume<TypeParam>(t.surface, t.roi, t.controls, t.targets, np);
   EXPECT_TRUE(rm.run.converged);
@@ -181,5 +187,5 @@ TYPED_TEST(Through_mesh_3, botsch_cactus)
             << " rounds; TetGen " << rt.meshing.cells << " tets, " << rt.run.iterations
             << " rounds; largest vertex gap " << gap / diagonal << " of the diagonal, largest move "
             << moved / diagonal << "\n";
-  EXPECT_LT(gap, 0.1 * moved);
+  EXPECT_LT(gap, 0.05 * moved);
 }
