@@ -21,6 +21,9 @@ namespace ARAP {
 /// TetGen tetrahedralizes the inside (surface vertices are tetrahedral vertices, nothing is added on
 /// the surface by default), `Volume_deformation_3` deforms the volume, the surface vertices take the
 /// positions of their tetrahedral vertices.
+/// It is `deform_surface_through_mesher()` with `Tetgen_mesher`; `deform_surface_through_mesh_3()`
+/// does the same with CGAL's Mesh_3, without TetGen (see @ref volume "the volume page", section The
+/// mesher, for what each means for a program's licence).
 ///
 /// Roles, with the conventions of `deform_surface()`: a surface vertex of `roi` is free, of
 /// `controls` goes to its target of `targets` (same order and length), any other surface vertex keeps
