@@ -47,7 +47,9 @@ public:
                        ///< surface vertices are at one position (Mesh_3)
     out_of_range,      ///< a coordinate is too large for the alpha wrap's constructions
                        ///< (`wrap_and_tetrahedralize()`, bound `max_wrap_coordinate`)
-    mesh_3_failed      ///< `mesh_3_tetrahedralize()` left a surface vertex in no tetrahedron, or none at all
+    mesh_3_failed,     ///< `mesh_3_tetrahedralize()` left a surface vertex in no tetrahedron, or none at all
+    not_manifold       ///< `mesh_3_tetrahedralize()`: an edge in more than two faces, or two fans of faces at
+                       ///< a vertex, which its copy of the surface for Mesh_3 cannot hold
   };
 
   /// \brief An error of the given reason, as `tetrahedralize()` makes them.

@@ -149,7 +149,7 @@ struct Mesh_3_report : Tetrahedralization_report
 /// Mesh_3's own figures.
 /// \pre the vertex index map gives the vertices distinct indices in `[0, num_vertices(surface))`.
 /// \throws Tetrahedralization_error on an unmeshable surface (the reasons of `tetrahedralize()`
-/// before meshing), `surface_changed` if two surface vertices are at one position, `mesh_3_failed`
+/// before meshing, and `not_manifold`), `surface_changed` if two surface vertices are at one position, `mesh_3_failed`
 /// if no tetrahedron is left inside the surface or a surface vertex is in none (a smaller
 /// `mesh_3_cell_size` may help); std::invalid_argument for a negative or non-finite size or distance.
 /// `out` is then unchanged.
@@ -201,7 +201,7 @@ Mesh_3_report mesh_3_tetrahedralize(const TriangleMesh& surface, Tetrahedral_mes
       ++edge_count;
     }
     if(copy.add_face(corners) == Surface::null_face())
-      throw Error(Error::not_closed, who + ": the surface is not a 2-manifold at face " +
+      throw Error(Error::not_manifold, who + ": the surface is not a 2-manifold at face " +
                                        std::to_string(corners[0]) + "-" + std::to_string(corners[1]) + "-" +
                                        std::to_string(corners[2]) + " (an edge in more than two faces, or a "
                                        "vertex where two fans of faces meet); repair it first, or mesh it with TetGen");
