@@ -419,7 +419,7 @@ int run_volume(const Options& o)
                                   "control vertices first (" + o.selection + " gives no vertex the status 1 or 2)"};
   Deformation_result result;
   // Copies of a point (Mesh_repair) coincide: TetGen would take them for a self-intersection.
-  const bool copies = in.repair.copies() > 0;
+  [[maybe_unused]] const bool copies = in.repair.copies() > 0;
   if(!with_energy(ARAP::Volume_energies(), o.energy, [&](auto tag) {
         // Mesh_3 meshes the surface as it is, or says why not: the wrap is TetGen's.
         if(o.mesher == "cgal")
