@@ -13,6 +13,15 @@ target_compile_features(test_arap_deform_io PRIVATE cxx_std_17)
 gtest_discover_tests(test_arap_deform_io TEST_PREFIX "tool_io." DISCOVERY_TIMEOUT 60
                      PROPERTIES LABELS tool TIMEOUT 300)
 
+# The child-process meshing of the tet-* energies (examples/arap_deform/child_meshing.h), on the tool's objects.
+if(TARGET ARAP::TetGen_support)
+  add_executable(test_child_meshing ${CMAKE_CURRENT_LIST_DIR}/tool/child_meshing.cpp)
+  arap_use_tool_dependencies(test_child_meshing)
+  target_link_libraries(test_child_meshing PRIVATE ARAP_warnings GTest::gtest GTest::gtest_main)
+  gtest_discover_tests(test_child_meshing TEST_PREFIX "tool_child_meshing." DISCOVERY_TIMEOUT 60
+                       PROPERTIES LABELS tool TIMEOUT 300)
+endif()
+
 # The tool itself, one process per case; tool/tool_test.cmake writes each case's fixtures.
 if(CMAKE_VERSION VERSION_LESS 3.19)
   message(STATUS "arap_deform command-line tests skipped: they need CMake 3.19 (string(JSON))")
@@ -38,7 +47,7 @@ set(ARAP_TOOL_TEST_CASES
     # exit 5: unwritable output
     out_directory_missing out_is_directory stats_unwritable
     # tetrahedral mesh files, deformed as they are (no TetGen): success, then exit 2, 3, 4
-    tet_mesh_file tet_mesh_formats tet_mesh_options tet_mesh_inverted tet_mesh_degenerate tet_mesh_index_out_of_range
+    tet_mesh_file tet_mesh_formats tet_mesh_options tet_mesh_inverted tet_mesh_inverted_output tet_mesh_degenerate tet_mesh_index_out_of_range
     tet_mesh_truncated tet_mesh_bad_formats)
 # The tet-* energies deform through the volume when the tool links ARAP::TetGen_support
 # (examples/tool.cmake), and are a usage error otherwise.

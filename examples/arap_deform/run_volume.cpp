@@ -3,9 +3,10 @@
 
 // The volume driver: the closed surface deformed as the boundary of its inside, which TetGen
 // tetrahedralizes, with the tag of --energy (ARAP::deform_surface_through_volume), or through its
-// alpha wrap. TetGen and the alpha wrap run first in a child process (meshed_in_child()), so that a
-// crash in them ends the child, not the tool.
+// alpha wrap. TetGen and the alpha wrap run once, in a child process (mesh_in_child(), child_meshing.h),
+// so that a crash in them ends the child, not the tool.
 
+#include "child_meshing.h"
 #include "progress.h"
 #include "report.h"
 #include "run.h"
@@ -21,15 +22,11 @@
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/boost/graph/helpers.h>
 
-#include <cerrno>
+#include <algorithm>
 #include <cstdio>
-#include <cstring>
 #include <iostream>
 
 #include <fcntl.h>
-#include <string.h> // strsignal (POSIX)
-#include <sys/resource.h>
-#include <sys/wait.h>
 #include <unistd.h>
 #endif
 
@@ -74,52 +71,6 @@ private:
   int m_saved = -1;
 };
 
-// Runs `meshing` (TetGen, or the alpha wrap and TetGen, on the input the deformation will give them)
-// in a forked child and waits for it. TetGen can crash on inputs no check up front catches, and a
-// signal cannot be caught in process: in the child it ends only the child, and the tool stops with
-// exit 4 before writing anything. The child's result is not sent back: TetGen and the wrap are
-// deterministic, so the tool meshes again in process once the child has survived, and an exception
-// there (a refused surface, a TetGen failure) is met again in process, where the callers turn it
-// into its message. The price is the meshing time twice.
-template <class Meshing>
-void meshed_in_child(const std::string& context, const std::string& what, const std::string& hint, Meshing&& meshing)
-{
-  std::cout.flush();
-  std::cerr.flush();
-  std::fflush(nullptr);
-  const pid_t child = ::fork();
-  if(child < 0)
-    throw Tool_error{exit_internal, context + "cannot start a process for " + what + ": " + std::strerror(errno)};
-  if(child == 0)
-  {
-    // Only the crash matters here: standard output is discarded (TetGen prints with printf) and any
-    // exception is the in-process run's to report. _exit: no exit handler or destructor of the
-    // parent's state runs twice.
-    const int null = ::open("/dev/null", O_WRONLY);
-    if(null >= 0)
-      ::dup2(null, STDOUT_FILENO);
-    try
-    {
-      meshing();
-    }
-    catch(...)
-    {
-    }
-    ::_exit(0);
-  }
-  int status = 0;
-  while(::waitpid(child, &status, 0) < 0)
-    if(errno != EINTR)
-      throw Tool_error{exit_internal, context + "lost the process running " + what + ": " + std::strerror(errno)};
-  if(WIFEXITED(status) && WEXITSTATUS(status) == 0)
-    return;
-  const std::string how = WIFSIGNALED(status)
-                            ? "signal " + std::to_string(WTERMSIG(status)) + ", " + ::strsignal(WTERMSIG(status))
-                            : "exit status " + std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1);
-  throw Tool_error{exit_deform, context + what + " crashed on this surface (" + how +
-                                  "); nothing was written; " + hint};
-}
-
 // The named parameters of both volume paths, from the options.
 auto volume_parameters(const Options& o, Progress_display& progress)
 {
@@ -151,12 +102,6 @@ struct Needs_wrap
 {
   std::string why;
 };
-
-double peak_memory_mb()
-{
-  struct rusage usage;
-  return ::getrusage(RUSAGE_SELF, &usage) == 0 ? double(usage.ru_maxrss) / 1024 : 0.0;
-}
 
 // The selection as the through-volume functions take it: the ROI vertices, the controls and their
 // targets, by vertex index, in the vertex and point types of the mesh they are given.
@@ -212,15 +157,18 @@ Deformation_result deform_through_volume(const Options& o, Surface_input& in)
   notice(o, "tetrahedralizing the inside with TetGen (switches " +
               (o.tetgen.empty() ? std::string(default_tetgen_switches) : o.tetgen) + ")");
   const std::string context = o.mesh + ": --energy " + o.energy + ": ";
-  meshed_in_child(context, "TetGen", "try --wrap, other --tetgen switches, or a surface energy", [&] {
-    ARAP::Tetrahedral_mesh_3<CGAL::Simple_cartesian<double>::Point_3> volume;
-    ARAP::tetrahedralize(surface, volume, np);
-  });
   ARAP::Through_volume_report report;
+  double meshing_peak_mb = 0;
   try
   {
     Stdout_to_stderr redirect(o.quiet());
-    report = ARAP::deform_surface_through_volume<EnergyTag>(surface, roi, controls, targets, np);
+    Meshing_result meshed = mesh_in_child(context, "TetGen", "try --wrap, other --tetgen switches, or a surface energy",
+                                          o.quiet(), false, [&](Meshing_result& m) {
+                                            m.meshing = ARAP::tetrahedralize(surface, m.volume, np);
+                                          });
+    meshing_peak_mb = meshed.peak_memory_mb;
+    report = ARAP::deform_surface_in_volume<EnergyTag>(surface, std::move(meshed.volume), meshed.meshing, roi, controls,
+                                                       targets, np);
     progress.finish();
   }
   catch(const ARAP::Tetrahedralization_error& e)
@@ -273,7 +221,7 @@ Deformation_result deform_through_volume(const Options& o, Surface_input& in)
   report_weights(o, result);
   const ARAP::Tetrahedralization_report& meshing = report.meshing;
   result.tetrahedralization = Tetrahedralization{meshing.vertices, meshing.cells, meshing.switches, meshing.seconds};
-  result.tetrahedralization->peak_memory_mb = peak_memory_mb();
+  result.tetrahedralization->peak_memory_mb = (std::max)(meshing_peak_mb, peak_memory_mb());
   notice(o, "TetGen: " + std::to_string(meshing.vertices) + " vertices (" +
               std::to_string(meshing.vertices - in.rest.size()) + " inside), " + std::to_string(meshing.cells) +
               " tetrahedra in " + std::to_string(meshing.seconds) + " s; preprocess " +
@@ -295,17 +243,18 @@ Deformation_result deform_through_wrap(const Options& o, Surface_input& in)
   const std::string context = o.mesh + ": --energy " + o.energy + " through the alpha wrap: ";
   // The mesh is deformed in place only on success; a copy keeps `in` whole if anything throws.
   Mesh deformed = in.mesh;
-  meshed_in_child(context, "the alpha wrap or TetGen",
-                  "try other --wrap-alpha, --wrap-offset or --tetgen switches, or a surface energy", [&] {
-    ARAP::Tetrahedral_mesh_3<CGAL::Simple_cartesian<double>::Point_3> volume;
-    std::vector<std::size_t> vertex_of;
-    ARAP::wrap_and_tetrahedralize(deformed, volume, vertex_of, np);
-  });
   ARAP::Through_wrap_report report;
+  double meshing_peak_mb = 0;
   try
   {
     Stdout_to_stderr redirect(o.quiet());
-    report = ARAP::deform_surface_through_wrap<EnergyTag>(deformed, roi, controls, targets, np);
+    Meshing_result meshed =
+      mesh_in_child(context, "the alpha wrap or TetGen",
+                    "try other --wrap-alpha, --wrap-offset or --tetgen switches, or a surface energy", o.quiet(), true,
+                    [&](Meshing_result& m) { m.wrap = ARAP::wrap_and_tetrahedralize(deformed, m.volume, m.vertex_of, np); });
+    meshing_peak_mb = meshed.peak_memory_mb;
+    report = ARAP::deform_surface_in_wrap<EnergyTag>(deformed, std::move(meshed.volume), meshed.vertex_of, meshed.wrap,
+                                                     roi, controls, targets, np);
     progress.finish();
   }
   catch(const ARAP::Tetrahedralization_error& e)
@@ -343,7 +292,7 @@ Deformation_result deform_through_wrap(const Options& o, Surface_input& in)
   tet.wrap_seconds = w.wrap_seconds;
   tet.unconstrained_parts = report.unconstrained_parts;
   tet.embedded_vertices = w.embedded.size();
-  tet.peak_memory_mb = peak_memory_mb();
+  tet.peak_memory_mb = (std::max)(meshing_peak_mb, peak_memory_mb());
   result.tetrahedralization = tet;
   notice(o, "alpha wrap (alpha " + std::to_string(w.alpha) + ", offset " + std::to_string(w.offset) + "): " +
               std::to_string(w.wrap_vertices) + " vertices, " + std::to_string(w.wrap_faces) + " faces in " +

@@ -127,11 +127,82 @@ void deform_tet_mesh(Tet_mesh& volume, const std::vector<std::size_t>& free_vert
 } // namespace internal
 
 /// \ingroup PkgARAPRef
+/// \brief The second half of `deform_surface_through_volume()`: deforms `surface` in place through
+/// `volume`, the tetrahedral mesh that `tetrahedralize()` made of its inside, for instance in another
+/// process (the `arap_deform` tool meshes in a child process, which a crash of TetGen cannot take down).
+///
+/// Given the mesh and the report of `tetrahedralize(surface, volume, np)`, the result is the same as
+/// `deform_surface_through_volume(surface, roi, controls, targets, np)`, bit for bit.
+///
+/// \tparam EnergyTag,TriangleMesh,VertexRange,ControlRange,PointRange,NamedParameters as for
+/// `deform_surface_through_volume()`.
+/// \param surface the closed surface, deformed in place through its vertex point map.
+/// \param volume the tetrahedral mesh of its inside: surface vertex `v` is tetrahedral vertex
+/// `get(vertex_index_map, v)`, the others are interior vertices.
+/// \param meshing the report of the `tetrahedralize()` run that made `volume`.
+/// \param roi the free surface vertices.
+/// \param controls the control surface vertices.
+/// \param targets the target of each control vertex, in the order of `controls`.
+/// \param np the named parameters of `deform_surface_through_volume()`; TetGen's are not read.
+/// \returns as `deform_surface_through_volume()`, with `meshing` as given.
+/// \throws Deformation_error if the volume cannot be deformed, std::invalid_argument if `controls` and
+/// `targets` differ in length or `volume` does not have the surface's vertices first
+/// (`meshing.surface_vertices` is not `num_vertices(surface)`, or `volume` has fewer vertices).
+/// `surface` is unchanged on any failure.
+template <class EnergyTag = Tet_spokes_and_rims_tag, class TriangleMesh, class VertexRange, class ControlRange,
+          class PointRange, class NamedParameters = CGAL::parameters::Default_named_parameters>
+Through_volume_report deform_surface_in_volume(TriangleMesh& surface,
+                                               Tetrahedral_mesh_3<CGAL::Simple_cartesian<double>::Point_3> volume,
+                                               const Tetrahedralization_report& meshing, const VertexRange& roi,
+                                               const ControlRange& controls, const PointRange& targets,
+                                               const NamedParameters& np = CGAL::parameters::default_values())
+{
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  typedef CGAL::Simple_cartesian<double>::Point_3 Tet_point;
+
+  if(std::distance(std::begin(controls), std::end(controls)) != std::distance(std::begin(targets), std::end(targets)))
+    throw std::invalid_argument("deform_surface_in_volume: controls and targets differ in length");
+  const std::size_t n = static_cast<std::size_t>(num_vertices(surface));
+  if(meshing.surface_vertices != n || volume.number_of_vertices() < n)
+    throw std::invalid_argument("deform_surface_in_volume: the tetrahedral mesh (" +
+                                std::to_string(volume.number_of_vertices()) + " vertices, " +
+                                std::to_string(meshing.surface_vertices) + " of a surface) is not of this surface (" +
+                                std::to_string(n) + " vertices); pass what tetrahedralize() made of it");
+  auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point), get_property_map(CGAL::vertex_point, surface));
+  const auto vim = CGAL::get_initialized_vertex_index_map(surface, np);
+  typedef typename boost::property_traits<decltype(vpm)>::value_type Surface_point;
+
+  Through_volume_report report;
+  report.meshing = meshing;
+
+  std::vector<std::size_t> free_vertices, control_vertices;
+  for(auto v : roi)
+    free_vertices.push_back(static_cast<std::size_t>(get(vim, v)));
+  for(std::size_t i = meshing.surface_vertices; i < volume.number_of_vertices(); ++i)
+    free_vertices.push_back(i);
+  for(auto v : controls)
+    control_vertices.push_back(static_cast<std::size_t>(get(vim, v)));
+  internal::deform_tet_mesh<EnergyTag>(volume, free_vertices, control_vertices, targets, np, report);
+
+  // Nothing can fail from here on: the surface changes only once the deformation has succeeded.
+  auto write_back = [&](auto v) {
+    const Tet_point& p = volume.point(static_cast<std::size_t>(get(vim, v)));
+    put(vpm, v, Surface_point(p.x(), p.y(), p.z()));
+  };
+  for(auto v : roi)
+    write_back(v);
+  for(auto v : controls)
+    write_back(v);
+  return report;
+}
+
+/// \ingroup PkgARAPRef
 /// \brief Deforms the closed triangle surface `surface` in place as the boundary of its inside.
 ///
 /// TetGen tetrahedralizes the inside (surface vertices are tetrahedral vertices, nothing is added on
 /// the surface by default), `Volume_deformation_3` deforms the volume, the surface vertices take the
-/// positions of their tetrahedral vertices.
+/// positions of their tetrahedral vertices: `tetrahedralize()`, then `deform_surface_in_volume()`.
 ///
 /// Roles, with the conventions of `deform_surface()`: a surface vertex of `roi` is free, of
 /// `controls` goes to its target of `targets` (same order and length), any other surface vertex keeps
@@ -183,42 +254,11 @@ Through_volume_report deform_surface_through_volume(TriangleMesh& surface, const
                                                     const ControlRange& controls, const PointRange& targets,
                                                     const NamedParameters& np = CGAL::parameters::default_values())
 {
-  using CGAL::parameters::choose_parameter;
-  using CGAL::parameters::get_parameter;
-  typedef CGAL::Simple_cartesian<double>::Point_3 Tet_point;
-  typedef Tetrahedral_mesh_3<Tet_point> Tet_mesh;
-
   if(std::distance(std::begin(controls), std::end(controls)) != std::distance(std::begin(targets), std::end(targets)))
     throw std::invalid_argument("deform_surface_through_volume: controls and targets differ in length");
-  auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point), get_property_map(CGAL::vertex_point, surface));
-  const auto vim = CGAL::get_initialized_vertex_index_map(surface, np);
-  typedef typename boost::property_traits<decltype(vpm)>::value_type Surface_point;
-
-  Tet_mesh volume;
+  Tetrahedral_mesh_3<CGAL::Simple_cartesian<double>::Point_3> volume;
   const Tetrahedralization_report meshing = tetrahedralize(surface, volume, np);
-
-  Through_volume_report report;
-  report.meshing = meshing;
-
-  std::vector<std::size_t> free_vertices, control_vertices;
-  for(auto v : roi)
-    free_vertices.push_back(static_cast<std::size_t>(get(vim, v)));
-  for(std::size_t i = meshing.surface_vertices; i < volume.number_of_vertices(); ++i)
-    free_vertices.push_back(i);
-  for(auto v : controls)
-    control_vertices.push_back(static_cast<std::size_t>(get(vim, v)));
-  internal::deform_tet_mesh<EnergyTag>(volume, free_vertices, control_vertices, targets, np, report);
-
-  // Nothing can fail from here on: the surface changes only once the deformation has succeeded.
-  auto write_back = [&](auto v) {
-    const Tet_point& p = volume.point(static_cast<std::size_t>(get(vim, v)));
-    put(vpm, v, Surface_point(p.x(), p.y(), p.z()));
-  };
-  for(auto v : roi)
-    write_back(v);
-  for(auto v : controls)
-    write_back(v);
-  return report;
+  return deform_surface_in_volume<EnergyTag>(surface, std::move(volume), meshing, roi, controls, targets, np);
 }
 
 } // namespace ARAP

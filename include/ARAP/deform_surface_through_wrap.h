@@ -13,6 +13,7 @@
 #include <ARAP/deform_surface_through_volume.h>
 #include <ARAP/parameters.h>
 #include <ARAP/Tetrahedral_mesh_3.h>
+#include <ARAP/Volume_energy_builders.h>
 #include <ARAP/tetrahedralize.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -107,7 +108,8 @@ struct Wrap_report
   /// the input vertices TetGen did not keep (closer to another vertex than it resolves), embedded
   /// instead; their `vertex_of` is `std::size_t(-1)`
   std::vector<Wrap_embedding> embedded;
-  /// tetrahedra of TetGen's output with four coplanar corners (zero volume), left out of the mesh
+  /// tetrahedra of TetGen's output too flat for the energies (coplanar corners, or a volume
+  /// `tet_cotangent_weights()` calls degenerate), left out of the mesh
   std::size_t flat_cells = 0;
   /// the input vertices in no face and outside the wrap (which encloses faces only): neither
   /// tetrahedral vertices nor embedded (`vertex_of` `std::size_t(-1)`)
@@ -248,17 +250,27 @@ Wrap_report wrap_and_tetrahedralize(const PolygonMesh& surface, Tetrahedral_mesh
   Tetrahedral_mesh_3<Point> mesh;
   std::vector<std::ptrdiff_t> added_index;
   report.meshing = internal::tetrahedralize_with_points(wrap, mesh, tetgen_np, added, added_index);
-  // A tetrahedron with four coplanar corners (exactly, by CGAL's predicate) has no volume and so no
-  // energy, but no inverse rest shape either, which the energies refuse: it is dropped instead.
+  // A tetrahedron too flat for the energies' cotangent weights (tet_cotangent_weights(), the test
+  // the energies apply, on the same doubles in the same order) has next to no volume and so next to
+  // no energy, but no usable rest shape either, which the energies refuse: TetGen leaves such
+  // slivers between the inserted input points of a flat surface. It is dropped instead; exactly
+  // coplanar corners (CGAL's predicate) are dropped whatever the rounding.
   auto epick = [&](std::size_t v) {
     const Point& q = mesh.point(v);
     return Epick_point(CGAL::to_double(q[0]), CGAL::to_double(q[1]), CGAL::to_double(q[2]));
   };
+  auto eigen = [&](std::size_t v) {
+    const Point& q = mesh.point(v);
+    return Eigen::Vector3d(CGAL::to_double(q[0]), CGAL::to_double(q[1]), CGAL::to_double(q[2]));
+  };
   const std::size_t before_flat = mesh.cells().size();
   mesh.cells().erase(std::remove_if(mesh.cells().begin(), mesh.cells().end(),
                                     [&](const auto& cell) {
+                                      std::array<double, 6> weights;
                                       return CGAL::orientation(epick(cell[0]), epick(cell[1]), epick(cell[2]),
-                                                               epick(cell[3])) == CGAL::COPLANAR;
+                                                               epick(cell[3])) == CGAL::COPLANAR ||
+                                             !tet_cotangent_weights(eigen(cell[0]), eigen(cell[1]), eigen(cell[2]),
+                                                                    eigen(cell[3]), weights);
                                     }),
                      mesh.cells().end());
   report.flat_cells = before_flat - mesh.cells().size();
@@ -323,75 +335,75 @@ struct Through_wrap_report : Through_volume_report
 };
 
 /// \ingroup PkgARAPRef
-/// \brief Deforms `surface` in place through the solid of its alpha wrap: any surface, open,
-/// self-intersecting, in several parts, with polygon faces.
+/// \brief The second half of `deform_surface_through_wrap()`: deforms `surface` in place through
+/// `volume`, the tetrahedral mesh that `wrap_and_tetrahedralize()` made of its alpha wrap, for instance
+/// in another process (the `arap_deform` tool meshes in a child process, which a crash of TetGen or of
+/// the wrap cannot take down).
 ///
-/// `wrap_and_tetrahedralize()` makes a tetrahedral mesh of which every vertex of `surface` is a
-/// vertex; the volume energy `EnergyTag` deforms it; the surface's vertices take their tetrahedral
-/// vertices' positions, its faces and vertex order unchanged. Controls therefore land exactly on
-/// their targets and fixed vertices stay exactly in place. The few vertices TetGen declines to insert
-/// (`Wrap_report::embedded`) keep that guarantee too (a control is put on its target, a fixed vertex
-/// left in place, but neither then holds the solid); a free one follows its tetrahedron linearly.
-/// A vertex in no face outside the wrap (`Wrap_report::isolated`): a control goes to its target, any
-/// other stays in place.
+/// Given the mesh, the vertex mapping and the report of `wrap_and_tetrahedralize(surface, volume,
+/// vertex_of, np)`, the result is the same as `deform_surface_through_wrap(surface, roi, controls,
+/// targets, np)`, bit for bit.
 ///
-/// Roles as in `deform_surface_through_volume()`: a vertex of `roi` is free, of `controls` goes to its
-/// target, any other vertex of `surface` is fixed; the wrap's vertices and TetGen's Steiner points
-/// are free. A connected part of the tetrahedral mesh with no fixed or control vertex stays in place
-/// (counted in `Through_wrap_report::unconstrained_parts`). Vertices at one position share a
-/// tetrahedral vertex: control wins over fixed, fixed over free.
-///
-/// The solid is not the surface: parts closer than about alpha are glued by the wrap and deform as
-/// one, and the solid is thicker than a thin sheet by twice the offset, which makes a sheet bend
-/// like a plate rather than like a membrane.
-///
-/// \tparam EnergyTag `Tet_spokes_tag`, `Tet_spokes_and_rims_tag` (default), `Tet_elements_tag` or `Tet_SR_ARAP_tag`.
-/// \tparam PolygonMesh a model of CGAL's `FaceListGraph`, e.g. `CGAL::Surface_mesh`.
-/// \tparam VertexRange a range of vertex descriptors of `PolygonMesh`.
-/// \tparam ControlRange a range of vertex descriptors of `PolygonMesh`.
-/// \tparam PointRange a range of points with `p[0]`, `p[1]`, `p[2]` convertible by `CGAL::to_double`.
-/// \tparam NamedParameters a sequence of named parameters (deduced).
+/// \tparam EnergyTag,PolygonMesh,VertexRange,ControlRange,PointRange,NamedParameters as for
+/// `deform_surface_through_wrap()`.
 /// \param surface the surface, deformed in place through its vertex point map.
+/// \param volume the tetrahedral mesh of the wrap's inside.
+/// \param vertex_of per vertex index of `surface`, its tetrahedral vertex, or `std::size_t(-1)`.
+/// \param wrap the report of the `wrap_and_tetrahedralize()` run that made `volume` and `vertex_of`.
 /// \param roi the free vertices.
 /// \param controls the control vertices.
 /// \param targets the target of each control vertex, in the order of `controls`.
-/// \param np the named parameters of `deform_surface_through_volume()` and `wrap_alpha`, `wrap_offset`.
-/// \return the wrap's and TetGen's reports, the iteration's, the number of unconstrained parts.
-/// \throws Tetrahedralization_error as `wrap_and_tetrahedralize()`, Deformation_error if the volume
-/// cannot be deformed, std::invalid_argument if `controls` and `targets` differ in length or two
-/// controls at one position have different targets. `surface` is unchanged on any failure.
+/// \param np the named parameters of `deform_surface_through_wrap()`; the wrap's and TetGen's are not read.
+/// \return as `deform_surface_through_wrap()`, with `wrap` as given.
+/// \throws Deformation_error if the volume cannot be deformed, std::invalid_argument if `controls` and
+/// `targets` differ in length, two controls at one position have different targets, or `vertex_of`
+/// and `wrap.embedded` do not fit `surface` and `volume` (a size or an index out of range).
+/// `surface` is unchanged on any failure.
 template <class EnergyTag = Tet_spokes_and_rims_tag, class PolygonMesh, class VertexRange, class ControlRange,
           class PointRange, class NamedParameters = CGAL::parameters::Default_named_parameters>
-Through_wrap_report deform_surface_through_wrap(PolygonMesh& surface, const VertexRange& roi, const ControlRange& controls,
-                                                const PointRange& targets,
-                                                const NamedParameters& np = CGAL::parameters::default_values())
+Through_wrap_report deform_surface_in_wrap(PolygonMesh& surface,
+                                           Tetrahedral_mesh_3<CGAL::Simple_cartesian<double>::Point_3> volume,
+                                           const std::vector<std::size_t>& vertex_of, const Wrap_report& wrap,
+                                           const VertexRange& roi, const ControlRange& controls,
+                                           const PointRange& targets,
+                                           const NamedParameters& np = CGAL::parameters::default_values())
 {
   using CGAL::parameters::choose_parameter;
   using CGAL::parameters::get_parameter;
   typedef CGAL::Simple_cartesian<double>::Point_3 Tet_point;
-  typedef Tetrahedral_mesh_3<Tet_point> Tet_mesh;
 
   if(std::distance(std::begin(controls), std::end(controls)) != std::distance(std::begin(targets), std::end(targets)))
-    throw std::invalid_argument("deform_surface_through_wrap: controls and targets differ in length");
+    throw std::invalid_argument("deform_surface_in_wrap: controls and targets differ in length");
   auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point), get_property_map(CGAL::vertex_point, surface));
   const auto vim = CGAL::get_initialized_vertex_index_map(surface, np);
   typedef typename boost::property_traits<decltype(vpm)>::value_type Surface_point;
 
-  Tet_mesh volume;
-  std::vector<std::size_t> vertex_of;
+  // The mapping must fit both meshes: every later step indexes with it.
+  const std::size_t none = std::size_t(-1);
+  const std::size_t m = volume.number_of_vertices();
+  const std::size_t n = static_cast<std::size_t>(num_vertices(surface));
+  bool fits = vertex_of.size() == n;
+  for(std::size_t i = 0; fits && i < n; ++i)
+    fits = vertex_of[i] == none || vertex_of[i] < m;
+  for(const Wrap_embedding& e : wrap.embedded)
+    fits = fits && e.input_vertex < n && vertex_of[e.input_vertex] == none &&
+           std::all_of(e.tet.begin(), e.tet.end(), [&](std::size_t v) { return v < m; });
+  if(!fits)
+    throw std::invalid_argument("deform_surface_in_wrap: the vertex mapping or the embedded vertices do not fit the "
+                                "surface (" + std::to_string(n) + " vertices) and the tetrahedral mesh (" +
+                                std::to_string(m) + " vertices); pass what wrap_and_tetrahedralize() made of it");
+
   Through_wrap_report report;
-  report.wrap = wrap_and_tetrahedralize(surface, volume, vertex_of, np);
+  report.wrap = wrap;
   report.meshing = report.wrap.meshing;
 
   // Roles per tetrahedral vertex: 0 free (the ROI's, the wrap's and Steiner points), 1 fixed, 2 control.
-  const std::size_t m = volume.number_of_vertices();
   std::vector<char> role(m, 0);
   std::vector<char> listed(static_cast<std::size_t>(num_vertices(surface)), 0);
   for(auto v : roi)
     listed[static_cast<std::size_t>(get(vim, v))] = 1;
   for(auto v : controls)
     listed[static_cast<std::size_t>(get(vim, v))] = 1;
-  const std::size_t none = std::size_t(-1);
   for(auto v : vertices(surface))
     if(!listed[static_cast<std::size_t>(get(vim, v))] && vertex_of[static_cast<std::size_t>(get(vim, v))] != none)
       role[vertex_of[static_cast<std::size_t>(get(vim, v))]] = 1;
@@ -487,6 +499,59 @@ Through_wrap_report deform_surface_through_wrap(PolygonMesh& surface, const Vert
     }
   }
   return report;
+}
+
+
+/// \ingroup PkgARAPRef
+/// \brief Deforms `surface` in place through the solid of its alpha wrap: any surface, open,
+/// self-intersecting, in several parts, with polygon faces.
+///
+/// `wrap_and_tetrahedralize()` makes a tetrahedral mesh of which every vertex of `surface` is a
+/// vertex (then `deform_surface_in_wrap()`); the volume energy `EnergyTag` deforms it; the surface's vertices take their tetrahedral
+/// vertices' positions, its faces and vertex order unchanged. Controls therefore land exactly on
+/// their targets and fixed vertices stay exactly in place. The few vertices TetGen declines to insert
+/// (`Wrap_report::embedded`) keep that guarantee too (a control is put on its target, a fixed vertex
+/// left in place, but neither then holds the solid); a free one follows its tetrahedron linearly.
+/// A vertex in no face outside the wrap (`Wrap_report::isolated`): a control goes to its target, any
+/// other stays in place.
+///
+/// Roles as in `deform_surface_through_volume()`: a vertex of `roi` is free, of `controls` goes to its
+/// target, any other vertex of `surface` is fixed; the wrap's vertices and TetGen's Steiner points
+/// are free. A connected part of the tetrahedral mesh with no fixed or control vertex stays in place
+/// (counted in `Through_wrap_report::unconstrained_parts`). Vertices at one position share a
+/// tetrahedral vertex: control wins over fixed, fixed over free.
+///
+/// The solid is not the surface: parts closer than about alpha are glued by the wrap and deform as
+/// one, and the solid is thicker than a thin sheet by twice the offset, which makes a sheet bend
+/// like a plate rather than like a membrane.
+///
+/// \tparam EnergyTag `Tet_spokes_tag`, `Tet_spokes_and_rims_tag` (default), `Tet_elements_tag` or `Tet_SR_ARAP_tag`.
+/// \tparam PolygonMesh a model of CGAL's `FaceListGraph`, e.g. `CGAL::Surface_mesh`.
+/// \tparam VertexRange a range of vertex descriptors of `PolygonMesh`.
+/// \tparam ControlRange a range of vertex descriptors of `PolygonMesh`.
+/// \tparam PointRange a range of points with `p[0]`, `p[1]`, `p[2]` convertible by `CGAL::to_double`.
+/// \tparam NamedParameters a sequence of named parameters (deduced).
+/// \param surface the surface, deformed in place through its vertex point map.
+/// \param roi the free vertices.
+/// \param controls the control vertices.
+/// \param targets the target of each control vertex, in the order of `controls`.
+/// \param np the named parameters of `deform_surface_through_volume()` and `wrap_alpha`, `wrap_offset`.
+/// \return the wrap's and TetGen's reports, the iteration's, the number of unconstrained parts.
+/// \throws Tetrahedralization_error as `wrap_and_tetrahedralize()`, Deformation_error if the volume
+/// cannot be deformed, std::invalid_argument if `controls` and `targets` differ in length or two
+/// controls at one position have different targets. `surface` is unchanged on any failure.
+template <class EnergyTag = Tet_spokes_and_rims_tag, class PolygonMesh, class VertexRange, class ControlRange,
+          class PointRange, class NamedParameters = CGAL::parameters::Default_named_parameters>
+Through_wrap_report deform_surface_through_wrap(PolygonMesh& surface, const VertexRange& roi, const ControlRange& controls,
+                                                const PointRange& targets,
+                                                const NamedParameters& np = CGAL::parameters::default_values())
+{
+  if(std::distance(std::begin(controls), std::end(controls)) != std::distance(std::begin(targets), std::end(targets)))
+    throw std::invalid_argument("deform_surface_through_wrap: controls and targets differ in length");
+  Tetrahedral_mesh_3<CGAL::Simple_cartesian<double>::Point_3> volume;
+  std::vector<std::size_t> vertex_of;
+  const Wrap_report wrap = wrap_and_tetrahedralize(surface, volume, vertex_of, np);
+  return deform_surface_in_wrap<EnergyTag>(surface, std::move(volume), vertex_of, wrap, roi, controls, targets, np);
 }
 
 } // namespace ARAP

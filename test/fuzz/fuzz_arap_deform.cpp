@@ -10,11 +10,15 @@
 // energies through the alpha wrap whatever the surface), then the mesh file, then a line "%%sel" and
 // the selection file, then a line "%%def" and the transform file.
 //
+// TetGen and the alpha wrap run in process (arap_tool::set_meshing_in_process()), not in the tool's
+// child process, so that their crashes are findings.
+//
 // What must hold, else the target aborts: the exit status is 0 (done), 3 (invalid input) or 4
 // (cannot deform); never 1 (internal error), 2 (usage: the command line here is valid) or 5. On
 // failure the output files that existed before are byte for byte as they were; on success the
 // deformed mesh has the input's vertex count and only finite coordinates.
 
+#include "child_meshing.h"
 #include "energies.h"
 #include "input.h"
 #include "main.h"
@@ -125,6 +129,12 @@ const std::string& work_directory()
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
 {
+#if defined(ARAP_TETGEN_ENABLED)
+  // TetGen and the alpha wrap in process, not in the tool's child: libFuzzer sees neither the
+  // coverage nor the crashes of a child, and a crash there is a crash of a library user's process.
+  static const bool in_process = (arap_tool::set_meshing_in_process(true), true);
+  (void)in_process;
+#endif
   const Fuzz_case c = parse_case(data, size);
   const std::string dir = work_directory();
   const std::string mesh = dir + "/input." + c.format, sel = dir + "/input.sel", def = dir + "/input.def";

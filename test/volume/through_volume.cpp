@@ -96,3 +96,31 @@ void deform_botsch(const std::string& name)
 
 TYPED_TEST(Through_volume, botsch_cactus) { deform_botsch<TypeParam>("cactus"); }
 TYPED_TEST(Through_volume, botsch_cylinder) { deform_botsch<TypeParam>("cylinder"); }
+
+// The two halves (tetrahedralize(), then deform_surface_in_volume()) give what the whole gives, bit
+// for bit: the tool meshes in a child process and deforms with the second half.
+TEST(Through_volume_halves, give_the_whole_bitwise)
+{
+  Botsch_problem whole = botsch("cylinder");
+  Botsch_problem halves = whole;
+  const auto np = ARAP::parameters::tolerance(0.0, CGAL::parameters::number_of_iterations(3u));
+  const ARAP::Through_volume_report a = ARAP::deform_surface_through_volume<ARAP::Tet_elements_tag>(
+    whole.surface, whole.roi, whole.controls, whole.targets, np);
+  Tet_mesh volume;
+  const ARAP::Tetrahedralization_report meshing = ARAP::tetrahedralize(halves.surface, volume, np);
+  const ARAP::Through_volume_report b = ARAP::deform_surface_in_volume<ARAP::Tet_elements_tag>(
+    halves.surface, volume, meshing, halves.roi, halves.controls, halves.targets, np);
+  for(auto v : vertices(whole.surface))
+    EXPECT_EQ(halves.surface.point(v), whole.surface.point(v)) << "vertex " << std::size_t(v);
+  EXPECT_EQ(b.run.energy_trace, a.run.energy_trace);
+  EXPECT_EQ(b.meshing.cells, a.meshing.cells);
+
+  // A mesh of another surface (its surface vertices are not this one's) is refused, nothing moved.
+  const Surface rest = halves.surface;
+  ARAP::Tetrahedralization_report other = meshing;
+  other.surface_vertices = meshing.surface_vertices - 1;
+  EXPECT_THROW(ARAP::deform_surface_in_volume(halves.surface, volume, other, halves.roi, halves.controls, halves.targets),
+               std::invalid_argument);
+  for(auto v : vertices(rest))
+    EXPECT_EQ(halves.surface.point(v), rest.point(v));
+}

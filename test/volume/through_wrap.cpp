@@ -292,3 +292,63 @@ TEST(Through_wrap, a_coordinate_too_large_for_the_wrap_is_refused)
   for(V v : vertices(rest))
     EXPECT_EQ(s.point(v), rest.point(v));
 }
+
+// The two halves (wrap_and_tetrahedralize(), then deform_surface_in_wrap()) give what the whole gives,
+// bit for bit: the tool meshes in a child process and deforms with the second half.
+TEST(Through_wrap, the_two_halves_give_the_whole_bitwise)
+{
+  Wrap_problem whole = roles(open_disk(), -0.7, 0.7, 0.3);
+  Wrap_problem halves = whole;
+  const auto np = ARAP::parameters::tolerance(0.0, CGAL::parameters::number_of_iterations(7u));
+  const ARAP::Through_wrap_report a =
+    ARAP::deform_surface_through_wrap<ARAP::Tet_elements_tag>(whole.surface, whole.roi, whole.controls, whole.targets, np);
+  Tet_mesh volume;
+  std::vector<std::size_t> vertex_of;
+  const ARAP::Wrap_report wrap = ARAP::wrap_and_tetrahedralize(halves.surface, volume, vertex_of, np);
+  const ARAP::Through_wrap_report b = ARAP::deform_surface_in_wrap<ARAP::Tet_elements_tag>(
+    halves.surface, volume, vertex_of, wrap, halves.roi, halves.controls, halves.targets, np);
+  for(V v : vertices(whole.surface))
+    EXPECT_EQ(halves.surface.point(v), whole.surface.point(v)) << "vertex " << std::size_t(v);
+  EXPECT_EQ(b.run.energy_trace, a.run.energy_trace);
+  EXPECT_EQ(b.meshing.cells, a.meshing.cells);
+  EXPECT_EQ(b.wrap.wrap_faces, a.wrap.wrap_faces);
+
+  // A mapping that does not fit the meshes is refused, the surface left as it was.
+  const Surface rest = halves.surface;
+  std::vector<std::size_t> short_mapping(vertex_of.begin(), vertex_of.end() - 1);
+  EXPECT_THROW(ARAP::deform_surface_in_wrap(halves.surface, volume, short_mapping, wrap, halves.roi, halves.controls,
+                                            halves.targets),
+               std::invalid_argument);
+  std::vector<std::size_t> out_of_range = vertex_of;
+  out_of_range.front() = volume.number_of_vertices();
+  EXPECT_THROW(ARAP::deform_surface_in_wrap(halves.surface, volume, out_of_range, wrap, halves.roi, halves.controls,
+                                            halves.targets),
+               std::invalid_argument);
+  for(V v : vertices(rest))
+    EXPECT_EQ(halves.surface.point(v), rest.point(v));
+}
+
+// A flat square of two triangles (CGAL's demo mesh `in`): TetGen leaves slivers between its inserted
+// vertices, which the energies cannot weight; the wrap drops them (flat_cells) and the square deforms.
+TEST(Through_wrap, flat_square)
+{
+  Surface s;
+  const V a = s.add_vertex(Point(0, 0, 0)), b = s.add_vertex(Point(1, 0, 0)), c = s.add_vertex(Point(1, 1, 0)),
+          d = s.add_vertex(Point(0, 1, 0));
+  s.add_face(a, b, c);
+  s.add_face(a, c, d);
+  Wrap_problem p;
+  p.surface = s;
+  // The sweep's selection: the top edge (the handle) turned by 45 degrees about z around its middle
+  // and moved by a tenth of the diagonal along x, the bottom edge fixed.
+  const double h = std::sqrt(0.5), tx = 0.5 - h * 0.5 + h * 1 + std::sqrt(2.0) / 10, ty = 1 - h * 0.5 - h * 1;
+  p.controls = {c, d};
+  p.roi = p.controls;
+  for(V v : p.controls)
+  {
+    const Point& q = s.point(v);
+    p.targets.push_back(Point(h * q.x() - h * q.y() + tx, h * q.x() + h * q.y() + ty, 0));
+  }
+  const ARAP::Through_wrap_report r = deform_and_check(p);
+  EXPECT_GT(r.wrap.flat_cells, 0u) << "TetGen left no sliver: the test no longer covers the drop";
+}
