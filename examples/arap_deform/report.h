@@ -40,6 +40,9 @@ struct Tetrahedralization
   std::size_t unconstrained_parts = 0; // parts of the wrapped solid left in place
   std::size_t embedded_vertices = 0;   // mesh vertices TetGen did not insert, embedded in a tetrahedron
   double peak_memory_mb = 0;           // the process's peak resident memory after meshing
+  // tetrahedra of a tetrahedral mesh file whose orientation the deformation changed (not counted on
+  // the other paths, whose tetrahedral mesh is not written)
+  std::size_t inverted_tetrahedra = 0;
 };
 
 struct Deformation_result

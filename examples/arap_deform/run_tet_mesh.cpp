@@ -11,6 +11,8 @@
 #include <ARAP/Volume_deformation_3.h>
 #include <ARAP/volume_energy_tags.h>
 
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+
 #include <optional>
 #include <string>
 #include <vector>
@@ -18,6 +20,27 @@
 namespace arap_tool {
 
 namespace {
+
+// The tetrahedra whose orientation the deformation changed (inverted, or flattened to zero volume),
+// by exact predicates on their rest and deformed corners: the energies do not forbid it, and the
+// written mesh is then no longer a valid one.
+std::size_t inverted_tetrahedra(const Tet_mesh& mesh, const std::vector<Point>& rest)
+{
+  typedef CGAL::Exact_predicates_inexact_constructions_kernel::Point_3 Exact_point;
+  auto orientation = [&](const Tet_mesh::Cell& c, auto&& point) {
+    auto p = [&](std::size_t k) {
+      const Point& q = point(c[k]);
+      return Exact_point(q.x(), q.y(), q.z());
+    };
+    return CGAL::orientation(p(0), p(1), p(2), p(3));
+  };
+  std::size_t inverted = 0;
+  for(const Tet_mesh::Cell& c : mesh.cells())
+    if(orientation(c, [&](std::size_t v) -> const Point& { return mesh.point(v); }) !=
+       orientation(c, [&](std::size_t v) -> const Point& { return rest[v]; }))
+      ++inverted;
+  return inverted;
+}
 
 template <class EnergyTag>
 Deformation_result deform_tet_mesh(const Options& o, Tet_input& in)
@@ -33,6 +56,11 @@ Deformation_result deform_tet_mesh(const Options& o, Tet_input& in)
   tet.vertices = in.mesh.number_of_vertices();
   tet.tets = in.mesh.number_of_cells();
   tet.path = "tet-mesh-file";
+  tet.inverted_tetrahedra = inverted_tetrahedra(in.mesh, in.rest);
+  if(tet.inverted_tetrahedra > 0)
+    notice(o, "note: the deformation inverted " + std::to_string(tet.inverted_tetrahedra) + " of " +
+                std::to_string(tet.tets) + " tetrahedra (their orientation flipped or their volume vanished); "
+                "the mesh written has them so: move the handles less far, or give the region more room");
   result.tetrahedralization = tet;
   return result;
 }

@@ -95,6 +95,7 @@ Stats make_stats(const Options& o, const Selection_input& in, std::size_t faces,
   s["unconstrained_parts"] = or_null(wrapped, wrapped ? tet->unconstrained_parts : 0);
   s["wrap_embedded_vertices"] = or_null(wrapped, wrapped ? tet->embedded_vertices : 0);
   s["meshing_peak_memory_mb"] = or_null(meshed, meshed ? tet->peak_memory_mb : 0.0);
+  s["inverted_tetrahedra"] = or_null(tet && !meshed, tet && !meshed ? tet->inverted_tetrahedra : 0);
   s["read_seconds"] = in.read_seconds;
   s["preprocess_seconds"] = r.preprocess_seconds;
   s["deform_seconds"] = r.deform_seconds;

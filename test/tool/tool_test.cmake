@@ -1237,6 +1237,27 @@ elseif(CASE STREQUAL "tet_mesh_inverted")
   write_two_tets(t "2 3 5 4 0")
   expect_failure(3 "t.mesh: tetrahedron 1 is inverted" t.mesh --out guard.mesh)
   expect_guard_mesh()
+elseif(CASE STREQUAL "tet_mesh_inverted_output")
+  # The cactus's large handle move inverts some tetrahedra: the tool writes the mesh, says how many,
+  # and the count is what the reader then refuses; without a move nothing is inverted or said.
+  expect_success(r "${TET_CACTUS}.mesh" --energy tet-elements --iterations 20 --tolerance 0 --out d.mesh
+                 --stats d.json)
+  json_get(inverted "${WORK}/d.json" inverted_tetrahedra)
+  if(NOT inverted GREATER 0)
+    fail("inverted_tetrahedra is ${inverted}; the cactus's bend inverts some tetrahedra")
+  endif()
+  expect_contains("${r_err}" "note: the deformation inverted ${inverted} of ${TET_CACTUS_TETS} tetrahedra" "stderr")
+  expect_failure(3 "is inverted" d.mesh --sel "${TET_CACTUS}.sel" --def "${TET_CACTUS}.def" --out again.mesh)
+  file(WRITE "${WORK}/identity.def" "# identity\n1 0 0 0\n0 1 0 0\n0 0 1 0\n0 0 0 1\n")
+  expect_success(r "${TET_CACTUS}.mesh" --sel "${TET_CACTUS}.sel" --def identity.def --iterations 3 --out rest.mesh
+                 --stats rest.json)
+  expect_json("${WORK}/rest.json" inverted_tetrahedra 0)
+  if(r_err MATCHES "inverted")
+    fail("a deformation that inverts nothing said: ${r_err}")
+  endif()
+  # The surface paths do not write their tetrahedral mesh: no count.
+  expect_success(r "${CACTUS}.off" --energy tet-elements --iterations 2 --out s.off --stats s.json --quiet)
+  expect_json_null("${WORK}/s.json" inverted_tetrahedra)
 elseif(CASE STREQUAL "tet_mesh_degenerate")
   write_two_tets(t "2 3 4 5 0")
   file(READ "${WORK}/t.mesh" text)
