@@ -9,8 +9,11 @@
 #                tet-elements, tet-sr-arap, ... work the same way)
 #   MESH_DIR     the meshes (default: data/meshes of CGAL's data.tar.gz, which the Debian package
 #                libcgal-demo installs, extracted into a temporary folder)
-# Environment: ARAP_SWEEP_TIMEOUT (seconds per run, default 300), ARAP_SWEEP_KEEP (a folder that keeps
-# the generated .sel, .def and outputs).
+# Environment: ARAP_SWEEP_TIMEOUT (wall seconds per run, default 300), ARAP_SWEEP_CPU_LIMIT (CPU seconds
+# per process of a run, `ulimit -S -t`: the tool and the child process it meshes in count apart; unset: no
+# limit), ARAP_SWEEP_KEEP (a folder that keeps the generated .sel, .def and outputs). On a loaded
+# machine the wall time measures the load more than the tool: cap the CPU time instead (and raise
+# ARAP_SWEEP_TIMEOUT), a run over it ends "cpu limit".
 #
 # The selection, per mesh: the handle (status 2) is every vertex within the top 15% of the y extent,
 # fixed (0) every vertex within the bottom 15%, the rest is the region of interest (1). The handle
@@ -37,6 +40,7 @@ if [ $# -gt 3 ]; then
   extra=("$@")
 fi
 timeout_s="${ARAP_SWEEP_TIMEOUT:-300}"
+cpu_limit="${ARAP_SWEEP_CPU_LIMIT:-unlimited}"
 
 if [ ! -x "$tool" ]; then
   echo "real_meshes.sh: $tool is not an executable; build the arap_deform target first" >&2
@@ -163,7 +167,7 @@ for mesh in "$dir"/*.off; do
     rm -f "$stats"
     start=$(date +%s.%N)
     set +e
-    err="$(timeout "$timeout_s" "$tool" "$mesh" --sel "$sel" --def "$def" --energy "$energy" --out "$out" --stats "$stats" --quiet \
+    err="$(ulimit -S -t "$cpu_limit" && timeout "$timeout_s" "$tool" "$mesh" --sel "$sel" --def "$def" --energy "$energy" --out "$out" --stats "$stats" --quiet \
            "${extra[@]}" 2>&1 >/dev/null)"
     rc=$?
     set -e
@@ -172,6 +176,9 @@ for mesh in "$dir"/*.off; do
       outcome="$(python3 -c "$check_py" "$mesh" "$out" "$sel" "$def")"
     elif [ $rc -eq 124 ]; then
       outcome="timeout (${timeout_s} s)"
+    elif [ $rc -eq 152 ] || [[ "$err" == *"(signal 24,"* ]]; then
+      # SIGXCPU in the tool, or in its meshing child (then exit 4).
+      outcome="cpu limit (${cpu_limit} s)"
     else
       outcome="exit $rc: $(printf '%s' "$err" | head -n 1 | sed 's/^arap_deform: error: //' | cut -c1-160)"
     fi
