@@ -106,7 +106,8 @@ TEST(Through_volume_halves, give_the_whole_bitwise)
   const auto np = ARAP::parameters::tolerance(0.0, CGAL::parameters::number_of_iterations(3u));
   const ARAP::Through_volume_report a = ARAP::deform_surface_through_volume<ARAP::Tet_elements_tag>(
     whole.surface, whole.roi, whole.controls, whole.targets, np);
-  Tet_mesh volume;
+  // The mesh type the second half takes (the library's own, of doubles).
+  ARAP::Tetrahedral_mesh_3<CGAL::Simple_cartesian<double>::Point_3> volume;
   const ARAP::Tetrahedralization_report meshing = ARAP::tetrahedralize(halves.surface, volume, np);
   const ARAP::Through_volume_report b = ARAP::deform_surface_in_volume<ARAP::Tet_elements_tag>(
     halves.surface, volume, meshing, halves.roi, halves.controls, halves.targets, np);

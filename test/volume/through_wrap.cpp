@@ -302,7 +302,8 @@ TEST(Through_wrap, the_two_halves_give_the_whole_bitwise)
   const auto np = ARAP::parameters::tolerance(0.0, CGAL::parameters::number_of_iterations(7u));
   const ARAP::Through_wrap_report a =
     ARAP::deform_surface_through_wrap<ARAP::Tet_elements_tag>(whole.surface, whole.roi, whole.controls, whole.targets, np);
-  Tet_mesh volume;
+  // The mesh type the second half takes (the library's own, of doubles).
+  ARAP::Tetrahedral_mesh_3<CGAL::Simple_cartesian<double>::Point_3> volume;
   std::vector<std::size_t> vertex_of;
   const ARAP::Wrap_report wrap = ARAP::wrap_and_tetrahedralize(halves.surface, volume, vertex_of, np);
   const ARAP::Through_wrap_report b = ARAP::deform_surface_in_wrap<ARAP::Tet_elements_tag>(
