@@ -15,6 +15,9 @@
 # Accelerated.the_default_run_stops_within_its_bound_of_the_minimum is left out for the same reason as
 # the Botsch08 tests (Newton to 1e-13 on the four models, a minute in the release build); the stopping
 # rule's own tests (Stopping_rule.*, test/solver/stopping_rule.cpp) run here.
+# Through_mesh_3.botsch_cactus<ARAP::Tet_SR_ARAP_tag> is left out too (the longest test instrumented): the
+# Mesh_3 path's code runs here with the three other volume energies, and tet SR-ARAP's with TetGen's
+# meshes (Through_volume.*).
 # Nor are the manual's example programs (ARAP_BUILD_EXAMPLE_PROGRAMS=OFF): one CGAL-heavy translation
 # unit each, for library paths the tests run here too. The tool is built: its tests run here.
 set -euo pipefail
@@ -35,5 +38,5 @@ export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1${UBSAN_OPTIONS:+:$UBSAN
 export LSAN_OPTIONS="suppressions=$root/test/sanitizers/lsan.supp${LSAN_OPTIONS:+:$LSAN_OPTIONS}"
 exclude="^(install_and_consume|manual)$|^cgal_program\."
 [ "${ARAP_SANITIZE_ALL:-0}" = 1 ] ||
-  exclude="^(install_and_consume|manual)$|^cgal_program\.|^Botsch08/|^Accelerated\.the_default_run_stops"
+  exclude="^(install_and_consume|manual)$|^cgal_program\.|^Botsch08/|^Accelerated\.the_default_run_stops|^Through_mesh_3\.botsch_cactus<ARAP::Tet_SR_ARAP_tag>$"
 ctest --test-dir "$build" -j "$jobs" --output-on-failure -E "$exclude" -LE memcheck "$@"
