@@ -9,12 +9,15 @@
 //
 // Usage: convergence [--models bar,cactus,cylinder,plane] [--energy spokes|spokes-and-rims]
 //                    [--budget SECONDS] [--max-rounds N] [--plain-budget SECONDS] [--plain-rounds N]
-//        convergence --defaults [--models bar,cactus,cylinder,plane,cactus+loop] [--energy ...]
+//        convergence --defaults [--models bar,cactus,cylinder,plane,cactus+loop]
+//                    [--energy spokes|spokes-and-rims|sr-arap]
 //
 // --defaults prints one table instead: our default run (Acceleration::automatic with the distance
 // rule at ARAP::recommended_converge_to, at most 1000 rounds) and CGAL's deform(1000, 1e-5), each
 // with its rounds, seconds and largest distance to the converged shape over the diagonal. A model
-// name ending in +loop is that model Loop-subdivided once.
+// name ending in +loop is that model Loop-subdivided once. With sr-arap, which has no Newton rounds,
+// the converged shape is the local-global map's fixed point (Anderson's rounds to an estimate of 1e-9),
+// and CGAL's run is SRE_ARAP's.
 //
 // --plain-budget and --plain-rounds (default: --budget and --max-rounds) let ours plain run further
 // than CGAL: its rounds equal CGAL's, so the rounds it needs are CGAL's too, and CGAL's time is
@@ -173,6 +176,17 @@ void run_defaults(const Problem& p)
 {
   typedef typename ARAP::Energy_tag_of<tag>::type Tag;
   Mesh reference = p.mesh;
+  if constexpr(Tag::smooth_rotations)
+  {
+    // SR-ARAP has no Newton rounds: the reference is the map's fixed point, Anderson's rounds run to
+    // an estimate of 1e-9 (the test of the default run checks that their plain residual is then
+    // below 1e-10 of the diagonal).
+    ARAP::Surface_deformation_3<Mesh, Tag> d(reference, ARAP::parameters::acceleration(
+                                                          ARAP::Acceleration::anderson, ARAP::parameters::converge_to(1e-9)));
+    setup(d, p, reference);
+    d.deform(50000, 0);
+  }
+  else
   {
     ARAP::Surface_deformation_3<Mesh, Tag> d(reference, ARAP::parameters::acceleration(ARAP::Acceleration::newton));
     setup(d, p, reference);
@@ -194,7 +208,10 @@ void run_defaults(const Problem& p)
   double cgal_cpu = 0;
   const double cgal_seconds = seconds_of([&] { cgal_cpu = cpu_seconds_of([&] { c.deform(1000, 1e-5); }); });
   Mesh plain_mesh = p.mesh;
-  ARAP::Surface_deformation_3<Mesh, Tag> plain(plain_mesh);
+  // SR-ARAP's plain rounds are CGAL's in CGAL's order.
+  ARAP::Surface_deformation_3<Mesh, Tag> plain(
+    plain_mesh, ARAP::parameters::smooth_rotation_update(Tag::smooth_rotations ? ARAP::Smooth_rotation_update::gauss_seidel
+                                                                               : ARAP::Smooth_rotation_update::jacobi));
   setup(plain, p, plain_mesh);
   plain.deform(1000, 1e-5);
   const double ours_distance = max_distance(ours, reference) / p.diagonal();
@@ -310,6 +327,8 @@ int main(int argc, char** argv)
         subdivide(p);
       if(energy == "spokes")
         run_defaults<CGAL::ORIGINAL_ARAP>(p);
+      else if(energy == "sr-arap")
+        run_defaults<CGAL::SRE_ARAP>(p);
       else
         run_defaults<CGAL::SPOKES_AND_RIMS>(p);
     }

@@ -38,5 +38,5 @@ export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1${UBSAN_OPTIONS:+:$UBSAN
 export LSAN_OPTIONS="suppressions=$root/test/sanitizers/lsan.supp${LSAN_OPTIONS:+:$LSAN_OPTIONS}"
 exclude="^(install_and_consume|manual)$|^cgal_program\."
 [ "${ARAP_SANITIZE_ALL:-0}" = 1 ] ||
-  exclude="^(install_and_consume|manual)$|^cgal_program\.|^Botsch08/|^Accelerated\.the_default_run_stops|^Through_mesh_3\.botsch_cactus<ARAP::Tet_SR_ARAP_tag>$"
+  exclude="^(install_and_consume|manual)$|^cgal_program\.|^Botsch08/|^Accelerated\.the_default_run_stops|^Accelerated\.sr_arap_default_run|^Through_mesh_3\.botsch_cactus<ARAP::Tet_SR_ARAP_tag>$"
 ctest --test-dir "$build" -j "$jobs" --output-on-failure -E "$exclude" -LE memcheck "$@"

@@ -412,14 +412,25 @@ public:
   /// \brief Anderson-accelerated rounds (Peng et al. 2018, "Anderson Acceleration for Geometry Optimization
   /// and Physics Simulation"): what `run()` does with `Acceleration::anderson`.
   ///
-  /// The fixed-point map is G(x) = global step with the rotations of x; each
+  /// Without a smoothness term the fixed-point map is G(x) = global step with the rotations of x; each
   /// round extrapolates from the last `anderson_depth` rounds, and the extrapolated positions are kept
   /// only if their energy (after their local step) does not exceed the last accepted energy; otherwise
   /// the round falls back to the plain step, which is kept whatever its energy, and the history
   /// restarts. The accepted energies therefore never rise when the plain steps' do not: when the
-  /// Laplacian is positive definite (no `fell_back_to_lu()`) and the energy has no smoothness term,
-  /// the global and the local step are exact minimisations. The first round is a plain one. The
-  /// stopping rule is CGAL's, on the full energy, which every round computes.
+  /// Laplacian is positive definite (no `fell_back_to_lu()`), the global and the local step are exact
+  /// minimisations.
+  ///
+  /// With a smoothness term (SR-ARAP) the local step reads the rotations it starts from, so the state
+  /// extrapolated is the positions and the rotations' entries, a rotation change of 1 weighing as a
+  /// move of the bounding-box diagonal; the local step at the extrapolated positions makes rotations
+  /// of the extrapolated matrices. Each cell's rotation is fitted to its neighbours' with its own
+  /// weights (as CGAL's SRE_ARAP), so the map's fixed point is not a minimum of the energy and the
+  /// rounds pass below its energy on their way there: an extrapolation is refused (the plain round
+  /// taken, the history restarted) only if its energy exceeds the plain round's by more than 1e-3 of
+  /// it, and the history restarts when the fixed-point residual grew more than twice over a round.
+  ///
+  /// The first round is a plain one. The stopping rule is CGAL's, on the full energy, which every
+  /// round computes, or the distance rule with `Solver_options::converge_to`.
   ///
   /// `run()` calls it only for more than one round and at least one free point; called directly it
   /// always runs the first round, even for `iterations` 0.
@@ -528,10 +539,11 @@ private:
       q, [&](std::size_t f) { return layout.rotated_rest(f, R); }, m_options.threads, work);
   }
 
-  // local_step(q, R, fitting) with its arrays in `work`.
-  void local_step(const Positions& q, Rotations& R, double* fitting, internal::Local_step_work& work) const
+  // local_step(q, R, fitting) with its arrays in `work`, the rotations computed from `start` if not null.
+  void local_step(const Positions& q, Rotations& R, double* fitting, internal::Local_step_work& work,
+                  const Rotations* start = nullptr) const
   {
-    m_local.run(m_terms, m_options, q, R, fitting, work);
+    m_local.run(m_terms, m_options, q, R, fitting, work, start);
   }
 
   template <class F>

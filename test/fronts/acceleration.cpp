@@ -6,6 +6,7 @@
 #include <ARAP/Surface_deformation_3.h>
 
 #include <cstddef>
+#include <string>
 #include <vector>
 
 using namespace arap_test;
@@ -114,6 +115,45 @@ TEST(Accelerated, the_default_run_stops_within_its_bound_of_the_minimum)
     EXPECT_LE(max_deviation(result, positions(g)) / bbox_diagonal(m.mesh), ARAP::recommended_converge_to)
       << name << ": " << run.iterations << " rounds, estimated " << run.estimated_distance;
   }
+}
+
+// SR-ARAP's default run (Acceleration::automatic is Anderson's rounds on the positions and the
+// rotations, the distance rule at 1e-4) stops within 1e-4 of the diagonal of the map's fixed point,
+// in CGAL's order and in the parallel one. The fixed point is the same rounds continued from the
+// result with the rule at 1e-9, where the plain round's residual is below 1e-10 of the diagonal: a
+// residual that small, at the plain rounds' slowest contraction (measured: 1e-7 of residual for 2e-4
+// of distance on the cactus), leaves the reference within 1e-6 of the fixed point.
+TEST(Accelerated, sr_arap_default_run_stops_within_its_bound_of_the_fixed_point)
+{
+  for(const char* name : {"cactus", "cylinder", "bar"})
+    for(ARAP::Smooth_rotation_update order :
+        {ARAP::Smooth_rotation_update::jacobi, ARAP::Smooth_rotation_update::gauss_seidel})
+    {
+      const Model& m = model(name);
+      Mesh g = m.mesh;
+      ARAP::Surface_deformation_3<Mesh, ARAP::SR_ARAP_tag> d(
+        g, ARAP::parameters::acceleration(
+             ARAP::Acceleration::automatic,
+             ARAP::parameters::converge_to(ARAP::recommended_converge_to, ARAP::parameters::smooth_rotation_update(order))));
+      select(d, m, g);
+      set_targets(d, m, g);
+      ASSERT_TRUE(d.deform(1000, 0));
+      const ARAP::Run_report run = d.last_run();
+      const std::string what = std::string(name) + (order == ARAP::Smooth_rotation_update::jacobi ? " jacobi" : " gauss-seidel");
+      const std::vector<Point> result = positions(g);
+      d.set_converge_to(1e-9);
+      ASSERT_TRUE(d.deform(20000, 0));
+      ASSERT_EQ(d.last_run().stop, ARAP::Stop_reason::distance_rule) << what;
+      ASSERT_LT(d.last_run().gradient_norm, 1e-10) << what;
+      const double distance = max_deviation(result, positions(g)) / bbox_diagonal(m.mesh);
+      EXPECT_LE(distance, ARAP::recommended_converge_to)
+        << what << ": " << run.iterations << " rounds, estimated " << run.estimated_distance;
+      // Stopped by the rule, its estimate is not below the distance; out of rounds, it says so.
+      if(run.stop == ARAP::Stop_reason::distance_rule)
+        EXPECT_GE(run.estimated_distance, distance) << what;
+      else
+        EXPECT_EQ(run.stop, ARAP::Stop_reason::budget) << what;
+    }
 }
 
 } // namespace

@@ -23,7 +23,7 @@ namespace internal {
 /// The largest point displacement between two vectors of free positions (`gather_free()`'s layout:
 /// three coordinates per point): a max-norm over points, so that neither the vertex count nor the
 /// mesh's scale (once divided by the diagonal) changes it.
-inline double largest_point_move(const Eigen::VectorXd& a, const Eigen::VectorXd& b)
+inline double largest_point_move(const Eigen::Ref<const Eigen::VectorXd>& a, const Eigen::Ref<const Eigen::VectorXd>& b)
 {
   double m = 0;
   for(Eigen::Index i = 0; i + 2 < a.size(); i += 3)
@@ -32,7 +32,7 @@ inline double largest_point_move(const Eigen::VectorXd& a, const Eigen::VectorXd
 }
 
 /// The largest point length of a vector of free displacements (`gather_free()`'s layout).
-inline double largest_point_length(const Eigen::VectorXd& d)
+inline double largest_point_length(const Eigen::Ref<const Eigen::VectorXd>& d)
 {
   double m = 0;
   for(Eigen::Index i = 0; i + 2 < d.size(); i += 3)

@@ -126,8 +126,12 @@ public:
 
   /// Every cell's rotation becomes the closest rotation to its covariance
   /// (`Local_global_solver::local_step()`); `fitting`, if not null, receives the fitting energy.
+  /// `start`, if not null, holds the rotations the closest-rotation iterations start from; else they
+  /// start from `R`, which the smoothness term reads as the neighbours' rotations in any case. An
+  /// extrapolated `R` (Anderson's, internal/Anderson.h) is not made of rotations, and an iteration
+  /// started from it may settle on a matrix that is not one.
   void run(const Energy_terms& t, const Solver_options& options, const Positions& q, Rotations& R, double* fitting,
-           Work& work) const
+           Work& work, const Rotations* start = nullptr) const
   {
     const std::size_t nc = t.num_cells();
     // Every cell's entry is written below.
@@ -160,17 +164,20 @@ public:
           else
             sweep_fits(t, begin, end, q, fits, moving);
         });
+      const Matrix3* const from = start ? start->data() : nullptr;
       m_sweep.run(options.threads, [&](std::size_t first, std::size_t end, const auto& wait) {
         if(avx2)
-          sweep_chunk_avx2(t, first, end, wait, q, fits, moving, R, energies);
+          sweep_chunk_avx2(t, first, end, wait, q, fits, moving, from, R, energies);
         else
-          sweep_chunk(t, first, end, wait, q, fits, moving, R, energies);
+          sweep_chunk(t, first, end, wait, q, fits, moving, from, R, energies);
       });
     }
     else
     {
       const Rotations previous = t.has_smoothness() ? R : Rotations();
       const Rotations& neighbours = t.has_smoothness() ? previous : R;
+      if(start)
+        R = *start;
       parallel_chunks(nc, options.threads, [&](std::size_t begin, std::size_t end) {
         if(avx2)
           independent_cells_avx2(t, begin, end, q, neighbours, R, energies);
@@ -230,8 +237,8 @@ private:
   // `energies`, if not null, receives their fitting energies.
   template <class Wait>
   ARAP_FORCE_INLINE void sweep_chunk(const Energy_terms& t, std::size_t first, std::size_t end, const Wait& wait,
-                                     const Positions& q, const Matrix3* fits, const double* moving, Rotations& R,
-                                     double* energies) const
+                                     const Positions& q, const Matrix3* fits, const double* moving,
+                                     const Matrix3* start, Rotations& R, double* energies) const
   {
     ClosestRotationTraits traits;
     Matrix3 own_fit[block], total[block], rotation[block];
@@ -251,7 +258,7 @@ private:
     {
       const std::size_t c = cells[first + k];
       total[k] = fit[k] + smoothness_covariance(t, c, R);
-      rotation[k] = R[c];
+      rotation[k] = start ? start[c] : R[c];
     }
     update_rotations(traits, count, total, rotation);
     for(std::size_t k = 0; k < count; ++k)
@@ -308,9 +315,9 @@ private:
 
   template <class Wait>
   ARAP_TARGET_AVX2 void sweep_chunk_avx2(const Energy_terms& t, std::size_t first, std::size_t end, const Wait& wait,
-                                         const Positions& q, const Matrix3* fits, const double* moving, Rotations& R,
-                                         double* energies) const
-  { sweep_chunk(t, first, end, wait, q, fits, moving, R, energies); }
+                                         const Positions& q, const Matrix3* fits, const double* moving,
+                                         const Matrix3* start, Rotations& R, double* energies) const
+  { sweep_chunk(t, first, end, wait, q, fits, moving, start, R, energies); }
 
   ARAP_TARGET_AVX2 void independent_cells_avx2(const Energy_terms& t, std::size_t begin, std::size_t end,
                                                const Positions& q, const Rotations& neighbours, Rotations& R,

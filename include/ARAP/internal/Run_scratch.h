@@ -32,10 +32,11 @@ struct Run_scratch
 
   Positions q, candidate_q;
   Rotations R, candidate_R;
+  Rotations plain_R; // Anderson's plain round when the rotations are part of its state
   std::vector<Padded_row3> solve;
   Local_step_work local;
   Eigen::MatrixXd history_a, history_b; // Anderson's differences, L-BFGS's pairs
-  Eigen::VectorXd x, g, f, f_prev, g_prev, x_next;
+  Eigen::VectorXd x, g, f, f_prev, g_prev, x_next, free_q;
 
   /// Sizes the arrays and writes them once, so that their pages are faulted in while factoring
   /// (beside its sequential part) rather than in the first run; the candidates only for accelerated

@@ -42,6 +42,8 @@ public:
   {}
 
   internal::Run_scratch& scratch() const { return *m_lease; }
+  // The length the distance rule's fractions are of.
+  double diagonal() const { return m_distance.diagonal(); }
   Run_report& report() { return m_report; }
   const internal::Laplacian_system& system() const { return m_solver.m_system; }
 
@@ -49,13 +51,17 @@ public:
   bool global_step(Positions& q, const Rotations& R) const { return m_solver.solve_positions(q, R, m_lease->solve); }
   // The local step in the scratch's arrays; `fitting`, if not null, receives the fitting and the
   // handle energy, what the accelerations minimise with the smoothness.
-  void local_step(const Positions& q, Rotations& R, double* fitting) const
+  // `start`, if not null, the rotations the closest-rotation iterations start from (else R).
+  void local_step(const Positions& q, Rotations& R, double* fitting, const Rotations* start = nullptr) const
   {
-    m_solver.local_step(q, R, fitting, m_lease->local);
+    m_solver.local_step(q, R, fitting, m_lease->local, start);
     if(fitting && !m_solver.m_terms.soft_constraints.empty())
       *fitting += m_solver.handle_energy(q);
   }
   double smoothness_energy(const Rotations& R) const { return m_solver.smoothness_energy(R); }
+  // Whether the local step reads the rotations it starts from (the smoothness term), so that the
+  // rotations are part of the fixed-point map's state.
+  bool rotations_are_state() const { return m_solver.m_terms.has_smoothness(); }
   // The plain first round of an accelerated run, in the scratch's state: false if its solve failed,
   // else `fitting` receives the fitting energy after it.
   bool first_round(double& fitting)
