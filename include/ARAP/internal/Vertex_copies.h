@@ -68,13 +68,6 @@ public:
   }
 
   bool empty() const { return m_original.empty(); }
-  std::size_t number_of_copies() const
-  {
-    std::size_t k = 0;
-    for(std::size_t v = 0; v < m_original.size(); ++v)
-      k += m_original[v] != v;
-    return k;
-  }
 
   /// The points of a region that merge: `point_of[i]` is the point that carries point i (i itself
   /// but for a copy in the region of interest). `vertex_of(i)` is the vertex index of point i,
