@@ -78,12 +78,15 @@ std::string acceleration_notice(const Options& o);
 void report_weights(const Options& o, const Deformation_result& r);
 
 // Measures the result (`current`, vertex i moved from in.rest[i]), has `write` write the outputs (with
-// the statistics for --stats, null without) and prints the summary; `faces` is the stats' face count.
+// the statistics for --stats, null without) and prints the summary. `current` holds the file's
+// vertices, which the stats count: in.rest may hold more (a repaired surface's copies, after them).
+// `faces` is the stats' face count.
 void finish_deformation(const Options& o, const Selection_input& in, const std::vector<Point>& current,
                         std::size_t faces, const Deformation_result& r, const std::function<void(const Stats*)>& write);
 
 // finish_deformation() for a surface: --out is the deformed surface.
-void finish(const Options& o, const Surface_input& in, const Deformation_result& r);
+// `r` is taken by value: the repair's counts are added to it.
+void finish(const Options& o, const Surface_input& in, Deformation_result r);
 
 } // namespace arap_tool
 

@@ -11,6 +11,7 @@
 
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace arap_tool {
@@ -56,7 +57,7 @@ int run_surface(const Options& o)
   if(!with_energy(ARAP::Surface_energies(), o.energy,
                   [&](auto tag) { result = deform_with<decltype(tag)>(o, in); }))
     throw Tool_error{exit_internal, "energy '" + o.energy + "' is not a surface energy"};
-  finish(o, in, result);
+  finish(o, in, std::move(result));
   return exit_success;
 }
 

@@ -391,7 +391,7 @@ int run_volume(const Options& o)
 #endif
       }))
     throw Tool_error{exit_internal, "energy '" + o.energy + "' is not a volume energy"};
-  finish(o, in, result);
+  finish(o, in, std::move(result));
   return exit_success;
 }
 

@@ -24,8 +24,8 @@ namespace arap_tool {
 
 namespace {
 
-Stats make_stats(const Options& o, const Selection_input& in, std::size_t faces, const Deformation_result& r,
-                 double max_displacement, double diagonal)
+Stats make_stats(const Options& o, const Selection_input& in, std::size_t vertices, std::size_t faces,
+                 const Deformation_result& r, double max_displacement, double diagonal)
 {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const bool smooth = o.energy_info().smooth_rotations;
@@ -40,7 +40,7 @@ Stats make_stats(const Options& o, const Selection_input& in, std::size_t faces,
   s["selection"] = o.selection;
   s["transform"] = o.transform;
   s["output"] = o.out;
-  s["vertices"] = in.rest.size();
+  s["vertices"] = vertices;
   s["faces"] = faces;
   s["roi_vertices"] = in.roi;
   s["control_vertices"] = in.control;
@@ -163,7 +163,7 @@ void finish_deformation(const Options& o, const Selection_input& in, const std::
 
   std::optional<Stats> stats;
   if(!o.stats.empty())
-    stats = make_stats(o, in, faces, r, max_displacement, diagonal);
+    stats = make_stats(o, in, current.size(), faces, r, max_displacement, diagonal);
   write(stats ? &*stats : nullptr);
 
   const unsigned iterations = r.run.iterations;
@@ -179,7 +179,7 @@ void finish_deformation(const Options& o, const Selection_input& in, const std::
   notice(o, summary.str());
 }
 
-void finish(const Options& o, const Surface_input& in, const Deformation_result& r)
+void finish(const Options& o, const Surface_input& in, Deformation_result r)
 {
   // A repaired file is written back with its own vertices and faces; its vertices' copies are where
   // their vertices are.
@@ -189,13 +189,9 @@ void finish(const Options& o, const Surface_input& in, const Deformation_result&
   current.reserve(n);
   for(std::size_t v = 0; v < n; ++v)
     current.push_back(in.mesh.point(Vertex(static_cast<Mesh::size_type>(v))));
-  Selection_input file = in;
-  file.rest.resize(n);
-  file.status.resize(n);
-  Deformation_result result = r;
-  result.vertex_copies = repair.repaired() ? repair.copies() : 0;
-  result.reoriented_faces = repair.reoriented_faces;
-  finish_deformation(o, file, current, std::size_t(num_faces(in.mesh)), result, [&](const Stats* stats) {
+  r.vertex_copies = repair.repaired() ? repair.copies() : 0;
+  r.reoriented_faces = repair.reoriented_faces;
+  finish_deformation(o, in, current, std::size_t(num_faces(in.mesh)), r, [&](const Stats* stats) {
     write_outputs(o, repair.repaired() ? polygon_soup_text(current, repair.faces, o.out) : mesh_text(in.mesh, o.out),
                   stats);
   });
