@@ -102,6 +102,15 @@ struct Epick_point_map
   }
 };
 
+// The check of two optional lengths a mesher reads from its named parameters, 0 asking for its
+// default (Mesh_3's cell size and facet distance, the wrap's alpha and offset): `who` starts the
+// message, `what` names the two. \throws std::invalid_argument unless both are finite and not negative.
+inline void check_optional_lengths(double a, double b, const std::string& who, const std::string& what)
+{
+  if(!(a >= 0) || !std::isfinite(a) || !(b >= 0) || !std::isfinite(b))
+    throw std::invalid_argument(who + ": " + what + " must be finite and positive (or 0 for the defaults)");
+}
+
 // The checks both meshers run first, in the order `Tetrahedralization_error::Reason` documents; `who`
 // starts the messages. \return the coordinates, x y z per vertex index.
 template <class TriangleMesh, class VertexPointMap, class VertexIndexMap>

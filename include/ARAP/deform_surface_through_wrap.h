@@ -13,6 +13,7 @@
 #include <ARAP/deform_surface_through_volume.h>
 #include <ARAP/parameters.h>
 #include <ARAP/Tetrahedral_mesh_3.h>
+#include <ARAP/Tetrahedralization_error.h>
 #include <ARAP/Volume_energy_builders.h>
 #include <ARAP/tetrahedralize.h>
 
@@ -154,8 +155,7 @@ Wrap_report wrap_and_tetrahedralize(const PolygonMesh& surface, Tetrahedral_mesh
   using CGAL::parameters::choose_parameter;
   using CGAL::parameters::get_parameter;
   typedef Tetrahedralization_error Error;
-  typedef CGAL::Exact_predicates_inexact_constructions_kernel Epick;
-  typedef Epick::Point_3 Epick_point;
+  typedef CGAL::Exact_predicates_inexact_constructions_kernel::Point_3 Epick_point;
 
   const auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
                                     get_const_property_map(CGAL::vertex_point, surface));
@@ -198,8 +198,7 @@ Wrap_report wrap_and_tetrahedralize(const PolygonMesh& surface, Tetrahedral_mesh
     throw Error(Error::too_small, "wrap_and_tetrahedralize: every vertex is at the same position; there is no solid to wrap");
   const double given_alpha = choose_parameter(get_parameter(np, internal_np::wrap_alpha), 0.0);
   const double given_offset = choose_parameter(get_parameter(np, internal_np::wrap_offset), 0.0);
-  if(!(given_alpha >= 0) || !std::isfinite(given_alpha) || !(given_offset >= 0) || !std::isfinite(given_offset))
-    throw std::invalid_argument("wrap_and_tetrahedralize: the wrap's alpha and offset must be finite and positive (or 0 for the defaults)");
+  internal::check_optional_lengths(given_alpha, given_offset, "wrap_and_tetrahedralize", "the wrap's alpha and offset");
   Wrap_report report;
   report.alpha = given_alpha > 0 ? given_alpha : diagonal / 20;
   report.offset = given_offset > 0 ? given_offset : report.alpha / 30;

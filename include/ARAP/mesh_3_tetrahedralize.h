@@ -180,8 +180,7 @@ Mesh_3_report mesh_3_tetrahedralize(const TriangleMesh& surface, Tetrahedral_mes
   const std::size_t n = coordinates.size() / 3;
   const double given_size = choose_parameter(get_parameter(np, internal_np::mesh_3_cell_size), 0.0);
   const double given_distance = choose_parameter(get_parameter(np, internal_np::mesh_3_facet_distance), 0.0);
-  if(!(given_size >= 0) || !std::isfinite(given_size) || !(given_distance >= 0) || !std::isfinite(given_distance))
-    throw std::invalid_argument(who + ": the cell size and facet distance must be finite and positive (or 0 for the defaults)");
+  internal::check_optional_lengths(given_size, given_distance, who, "the cell size and facet distance");
 
   // The surface with exact-predicate points, vertex i at index i, faces as the input's.
   const auto start = std::chrono::steady_clock::now();
