@@ -33,7 +33,9 @@ struct Block
   std::vector<std::uint32_t> label;
 };
 
-Block make_block(const std::vector<std::uint32_t>& label, double scale)
+// With `smoothness` > 0, each cell also lists its lattice neighbours' cells as smoothness
+// neighbours, with the weight smoothness * scale^2 / (their number), one-sided as SR-ARAP's.
+Block make_block(const std::vector<std::uint32_t>& label, double scale, double smoothness = 0)
 {
   const std::uint32_t nx = 4, ny = 4, nz = 6, n = nx * ny * nz;
   Block b;
@@ -49,9 +51,13 @@ Block make_block(const std::vector<std::uint32_t>& label, double scale)
     const std::uint32_t k = lattice_of[c], x = k % nx, y = (k / nx) % ny, z = k / (nx * ny);
     b.rest[c] = scale * Eigen::Vector3d(x + 0.1 * std::sin(1.0 * k), y + 0.1 * std::cos(2.0 * k), 1.2 * z);
     b.is_free[c] = (z == 0 || z == nz - 1) ? 0 : 1;
+    std::vector<std::uint32_t> neighbours;
     auto link = [&](bool inside, std::uint32_t neighbour) {
       if(inside)
+      {
         b.terms.edges.push_back(ARAP::Weighted_edge{c, label[neighbour], 1.0 + 0.05 * ((k + neighbour) % 3)});
+        neighbours.push_back(label[neighbour]);
+      }
     };
     link(x > 0, k - 1);
     link(x + 1 < nx, k + 1);
@@ -60,6 +66,14 @@ Block make_block(const std::vector<std::uint32_t>& label, double scale)
     link(z > 0, k - nx * ny);
     link(z + 1 < nz, k + nx * ny);
     b.terms.close_cell();
+    if(smoothness > 0)
+    {
+      if(b.terms.neighbor_offsets.empty())
+        b.terms.neighbor_offsets.push_back(0);
+      for(std::uint32_t d : neighbours)
+        b.terms.neighbors.push_back(ARAP::Cell_neighbor{d, smoothness * scale * scale / double(neighbours.size())});
+      b.terms.neighbor_offsets.push_back(b.terms.neighbors.size());
+    }
   }
   return b;
 }
@@ -172,6 +186,41 @@ TEST(Stopping_rule, scaled_and_relabelled_blocks_stop_at_the_same_round)
     // here, where the summation order of a relabelling shows), three orders below the bound.
     EXPECT_NEAR(distances[1], distances[0], 1e-6 * distances[0] + 1e-8);
     EXPECT_NEAR(distances[2], distances[0], 1e-6 * distances[0] + 1e-8);
+  }
+}
+
+// Anderson's rounds on the positions and the rotations (a smoothness term) weigh the rotations by
+// the diagonal: a scaled block runs the same rounds, and a relabelled one too (the Jacobi order reads
+// the previous rotations, whatever the numbering), both to the same stop.
+TEST(Stopping_rule, scaled_and_relabelled_smooth_blocks_stop_at_the_same_round)
+{
+  std::vector<std::uint32_t> shuffled = identity_labels();
+  for(std::uint32_t k = 0; k < shuffled.size(); ++k)
+    shuffled[k] = (k * 37u) % 96u;
+  unsigned rounds[3];
+  Solver::Positions results[3];
+  int v = 0;
+  for(const auto& [labels, scale] : {std::pair<std::vector<std::uint32_t>, double>{identity_labels(), 1.0},
+                                     {identity_labels(), 250.0},
+                                     {shuffled, 1.0}})
+  {
+    const Block b = make_block(labels, scale, 2.0);
+    ASSERT_TRUE(b.terms.has_smoothness());
+    const ARAP::Run_report r = run_block(b, bent_targets(b, scale), ARAP::Acceleration::automatic, 1e-6, 5000, 0, &results[v]);
+    ASSERT_TRUE(r.status);
+    EXPECT_EQ(r.stop, ARAP::Stop_reason::distance_rule);
+    rounds[v] = r.iterations;
+    ++v;
+  }
+  EXPECT_GT(rounds[0], 3u);
+  EXPECT_EQ(rounds[1], rounds[0]) << "scaled";
+  EXPECT_EQ(rounds[2], rounds[0]) << "relabelled";
+  const Block b = make_block(identity_labels(), 1.0);
+  const double diagonal = ARAP::internal::bounding_box_diagonal(b.rest);
+  for(std::size_t k = 0; k < b.rest.size(); ++k)
+  {
+    EXPECT_LE((results[1][k] / 250.0 - results[0][k]).norm(), 1e-9 * diagonal) << k;
+    EXPECT_LE((results[2][shuffled[k]] - results[0][k]).norm(), 1e-9 * diagonal) << k;
   }
 }
 
