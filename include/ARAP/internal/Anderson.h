@@ -25,7 +25,8 @@ namespace internal {
 /// their entries join the positions in the extrapolated state, scaled by `rotation_length` times the
 /// diagonal; an extrapolation is refused when its energy exceeds the plain round's by more than
 /// `energy_slack` of it, and the history restarts when the fixed-point residual grew more than
-/// `residual_growth` times over the round.
+/// `residual_growth` times over the round. The distance rule's move counts the rotations' change at
+/// the same scale.
 struct Rotation_state_rules
 {
   /// A rotation change of 1 weighs as a move of this many diagonals.
