@@ -72,6 +72,11 @@ Run_report anderson_rounds(Run& run, unsigned iterations, double tolerance, unsi
   auto& free_q = scratch.free_q;
   // The state vector: the free positions, then (with rotations) each cell's nine entries.
   auto gather = [&](const auto& q, const auto& R, Eigen::VectorXd& v) {
+    if(nc == 0)
+    {
+      run.system().gather_free(q, v);
+      return;
+    }
     run.system().gather_free(q, free_q);
     v.resize(dim);
     v.head(positions) = free_q;
@@ -184,7 +189,7 @@ Run_report anderson_rounds(Run& run, unsigned iterations, double tolerance, unsi
     if(with_rotations && !extrapolated)
     {
       x_next = g;
-      scatter(g, candidate_q, candidate_R);
+      run.system().scatter_free(g, candidate_q); // the rotations are plain_R's
       candidate_R = plain_R;
       energy_next = plain_energy;
     }
