@@ -12,6 +12,7 @@
 #include "benchmark_support.h"
 
 #include <ARAP/Surface_deformation_3.h>
+#include <ARAP/Energies/CGAL_energy_tags.h>
 
 #include <CGAL/Surface_mesh_deformation.h>
 

@@ -28,10 +28,10 @@
 // if TetGen fails (bar and plane are open surfaces: TetGen refuses them), 2 on a bad argument.
 #include "benchmark_support.h"
 
-#include <ARAP/Tetrahedral_mesh_3.h>
+#include <ARAP/Tetrahedral_mesh/Tetrahedral_mesh_3.h>
 #include <ARAP/Volume_deformation_3.h>
-#include <ARAP/tetrahedralize.h>
-#include <ARAP/volume_energy_tags.h>
+#include <ARAP/Meshing/tetrahedralize.h>
+#include <ARAP/Energies/Volume_energy_tags.h>
 
 #include <CGAL/Polygon_mesh_processing/measure.h>
 

@@ -7,7 +7,7 @@
 // Returns 0 if: the top cap is at its targets, the bottom cap did not move, no tetrahedron of the
 // complex is inverted, and the total volume of the tetrahedra changed by less than 10%.
 
-#include <ARAP/C3T3_as_tetrahedral_mesh.h>
+#include <ARAP/Tetrahedral_mesh/C3T3_as_tetrahedral_mesh.h>
 #include <ARAP/Volume_deformation_3.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -65,7 +65,7 @@ int main()
   const std::pair<double, double> before = volumes(c3t3);
   //! [c3t3 deformation]
 
-  // The C3T3 is a TetrahedralMesh (ARAP/C3T3_as_tetrahedral_mesh.h): its cells are the cells in
+  // The C3T3 is a TetrahedralMesh (ARAP/Tetrahedral_mesh/C3T3_as_tetrahedral_mesh.h): its cells are the cells in
   // the complex, its vertices the triangulation's, and the deformation writes the triangulation's
   // points.
   typedef ARAP::Volume_deformation_3<C3t3, ARAP::Tet_elements_tag> Deformation;

@@ -5,9 +5,9 @@
 
 #include "bindings.h"
 
-#include <ARAP/Energy_list.h>
-#include <ARAP/energy_tags.h>
-#include <ARAP/volume_energy_tags.h>
+#include <ARAP/Energies/Energy_list.h>
+#include <ARAP/Energies/Surface_energy_tags.h>
+#include <ARAP/Energies/Volume_energy_tags.h>
 
 #include <pybind11/stl.h>
 

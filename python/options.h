@@ -5,11 +5,11 @@
 #define ARAP_PYTHON_OPTIONS_H
 
 // The keyword arguments shared by the module's functions and classes, parsed from the names the
-// command-line tool uses: the energies' from their tags, the others from ARAP/option_names.h.
+// command-line tool uses: the energies' from their tags, the others from ARAP/Solver/Option_names.h.
 
-#include <ARAP/Energy_list.h>
-#include <ARAP/Solver_options.h>
-#include <ARAP/option_names.h>
+#include <ARAP/Energies/Energy_list.h>
+#include <ARAP/Solver/Solver_options.h>
+#include <ARAP/Solver/Option_names.h>
 
 #include <pybind11/pybind11.h>
 
@@ -21,7 +21,7 @@ namespace arap_python {
 struct Options
 {
   std::string energy;
-  double alpha = 0.02;
+  double alpha = ARAP::default_sr_alpha;
   unsigned threads = 0;
   ARAP::Smooth_rotation_update sr_update = ARAP::Smooth_rotation_update::jacobi;
   ARAP::Negative_weights negative_weights = ARAP::Negative_weights::keep;
@@ -31,24 +31,9 @@ struct Options
 template <class Enum>
 Enum parse_choice(const ARAP::Option_names<Enum>& names, const std::string& name, const char* argument)
 {
-  std::string list;
-  for(const auto& [n, v] : names)
-  {
-    if(n == name)
-      return v;
-    list += (list.empty() ? "" : ", ") + n;
-  }
-  throw pybind11::value_error(std::string(argument) + " '" + name + "' is not one of " + list);
-}
-
-// The name of `value` in `names`.
-template <class Enum>
-std::string choice_name(const ARAP::Option_names<Enum>& names, Enum value)
-{
-  for(const auto& [n, v] : names)
-    if(v == value)
-      return n;
-  return "unknown";
+  if(const Enum* value = ARAP::find_option(names, name))
+    return *value;
+  throw pybind11::value_error(std::string(argument) + " '" + name + "' is not one of " + ARAP::option_list(names));
 }
 
 // The names of the energies of `List`, for messages and docstrings.
@@ -69,14 +54,8 @@ void dispatch_energy(List list, const std::string& name, F&& f)
 }
 
 // The stopping rule of one deformation, from the keywords tolerance and converge_to as arap_deform
-// reads --tolerance and --converge-to: neither given (None), the distance rule at
-// ARAP::recommended_converge_to; tolerance alone, CGAL's relative-energy rule (converge_to 0);
-// converge_to given, the distance rule at it (0: tolerance's rule).
-struct Stop_rule
-{
-  double tolerance = 1e-6;
-  double converge_to = ARAP::recommended_converge_to;
-};
+// reads --tolerance and --converge-to: ARAP::stopping_rule() of ARAP::to_the_answer_policy.
+typedef ARAP::Run_policy Stop_rule;
 
 // The stopping rule from the keywords (None: not given), checked: ValueError unless finite and
 // non-negative.

@@ -8,7 +8,7 @@
 
 #include "options.h"
 
-#include <ARAP/Solver_options.h>
+#include <ARAP/Solver/Solver_options.h>
 
 #include <cstddef>
 #include <optional>

@@ -134,7 +134,7 @@ public:
     if(!ok)
       raise_failure(m_front.last_report(), "deformation");
     Report r = base_report();
-    r.accelerate = choice_name(ARAP::acceleration_names(), acceleration);
+    r.accelerate = ARAP::option_name(ARAP::acceleration_names(), acceleration);
     r.max_iterations = iterations;
     r.set_rule(rule);
     r.deform_seconds = seconds;

@@ -3,7 +3,7 @@
 
 #include "session_binding.h"
 
-#include <ARAP/option_names.h>
+#include <ARAP/Solver/Option_names.h>
 
 #include <Eigen/LU>
 
@@ -83,15 +83,12 @@ Stop_rule make_stop_rule(const py::object& tolerance, const py::object& converge
       throw py::value_error(std::string(name) + " must be finite and non-negative");
     return d;
   };
-  Stop_rule rule;
+  double t = 0, c = 0;
   if(!tolerance.is_none())
-  {
-    rule.tolerance = value(tolerance, "tolerance");
-    rule.converge_to = 0;
-  }
+    t = value(tolerance, "tolerance");
   if(!converge_to.is_none())
-    rule.converge_to = value(converge_to, "converge_to");
-  return rule;
+    c = value(converge_to, "converge_to");
+  return ARAP::stopping_rule(tolerance.is_none() ? nullptr : &t, converge_to.is_none() ? nullptr : &c);
 }
 
 Options make_options(const std::string& energy, double alpha, unsigned threads, const std::string& sr_update,

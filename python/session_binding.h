@@ -129,8 +129,8 @@ void add_session_methods(py::class_<Handle>& c)
         typename Handle::Use s(h);
         return s->deform(iterations, rule, a, record_energy);
       },
-      py::arg("iterations") = 1000, py::arg("tolerance") = py::none(), py::kw_only(),
-      py::arg("converge_to") = py::none(), py::arg("acceleration") = "automatic", py::arg("record_energy") = false,
+      py::arg("iterations") = ARAP::to_the_answer_policy.iterations, py::arg("tolerance") = py::none(), py::kw_only(),
+      py::arg("converge_to") = py::none(), py::arg("acceleration") = ARAP::option_name(ARAP::acceleration_names(), ARAP::to_the_answer_policy.acceleration), py::arg("record_energy") = false,
       "Deforms towards the targets from the last solution, releasing the GIL; returns a Report. The stopping "
       "rule is arap_deform's: without tolerance and converge_to, the distance rule at 1e-4 of the diagonal; "
       "tolerance alone, CGAL's relative-energy rule. Raises RuntimeError (state unchanged) if the iteration "

@@ -9,7 +9,7 @@
 #include "surface_mesh.h"
 
 #include <ARAP/Surface_deformation_3.h>
-#include <ARAP/energy_tags.h>
+#include <ARAP/Energies/Surface_energy_tags.h>
 
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 
@@ -99,7 +99,7 @@ void bind_surface(py::module_& m)
           h.session = make_session(make_options(energy, alpha, threads, sr_update, negative_weights), V, F);
           return h;
         }),
-        py::arg("V"), py::arg("F"), py::kw_only(), py::arg("energy") = "spokes-and-rims", py::arg("alpha") = 0.02,
+        py::arg("V"), py::arg("F"), py::kw_only(), py::arg("energy") = std::string(ARAP::Default_surface_energy::name()), py::arg("alpha") = ARAP::default_sr_alpha,
         py::arg("threads") = 0u, py::arg("sr_update") = "jacobi", py::arg("negative_weights") = "keep",
         "V: (n, 3) vertex positions; F: (m, 3) (or (m, k)) vertex indices of the faces. Both are copied in.");
   add_session_methods(c);
@@ -131,8 +131,8 @@ void bind_surface(py::module_& m)
       return std::move(out);
     },
     py::arg("V"), py::arg("F"), py::arg("roi"), py::arg("controls"), py::arg("targets"), py::kw_only(),
-    py::arg("energy") = "spokes-and-rims", py::arg("iterations") = 1000, py::arg("tolerance") = py::none(),
-    py::arg("converge_to") = py::none(), py::arg("acceleration") = "automatic", py::arg("alpha") = 0.02, py::arg("threads") = 0u,
+    py::arg("energy") = std::string(ARAP::Default_surface_energy::name()), py::arg("iterations") = ARAP::to_the_answer_policy.iterations, py::arg("tolerance") = py::none(),
+    py::arg("converge_to") = py::none(), py::arg("acceleration") = ARAP::option_name(ARAP::acceleration_names(), ARAP::to_the_answer_policy.acceleration), py::arg("alpha") = ARAP::default_sr_alpha, py::arg("threads") = 0u,
     py::arg("sr_update") = "jacobi", py::arg("negative_weights") = "keep", py::arg("record_energy") = true,
     py::arg("return_report") = false,
     ("One deformation of the surface (V, F), as ARAP::deform_surface and arap_deform: roi free, controls moved "

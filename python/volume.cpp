@@ -9,13 +9,13 @@
 #include "session_binding.h"
 #include "surface_mesh.h"
 
-#include <ARAP/Tetrahedral_mesh_3.h>
+#include <ARAP/Tetrahedral_mesh/Tetrahedral_mesh_3.h>
 #include <ARAP/Volume_deformation_3.h>
-#include <ARAP/volume_energy_tags.h>
+#include <ARAP/Energies/Volume_energy_tags.h>
 
 #if defined(ARAP_TETGEN_ENABLED)
 #include <ARAP/deform_surface_through_volume.h>
-#include <ARAP/tetrahedralize.h>
+#include <ARAP/Meshing/tetrahedralize.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #endif
@@ -127,7 +127,7 @@ void bind_volume(py::module_& m)
           h.session = make_session(make_options(energy, alpha, threads, sr_update, negative_weights), TV, T);
           return h;
         }),
-        py::arg("TV"), py::arg("T"), py::kw_only(), py::arg("energy") = "tet-elements", py::arg("alpha") = 0.02,
+        py::arg("TV"), py::arg("T"), py::kw_only(), py::arg("energy") = std::string(ARAP::Default_volume_energy::name()), py::arg("alpha") = ARAP::default_sr_alpha,
         py::arg("threads") = 0u, py::arg("sr_update") = "jacobi", py::arg("negative_weights") = "keep",
         "TV: (n, 3) vertex positions; T: (m, 4) vertex indices of the tetrahedra. Both are copied in.");
   add_session_methods(c);
@@ -234,7 +234,7 @@ void bind_volume(py::module_& m)
         return std::move(out);
       Report report;
       report.energy = o.energy;
-      report.accelerate = choice_name(ARAP::acceleration_names(), a);
+      report.accelerate = ARAP::option_name(ARAP::acceleration_names(), a);
       report.max_iterations = iterations;
       report.set_rule(rule);
       report.set_run(through.run);
@@ -249,8 +249,8 @@ void bind_volume(py::module_& m)
       return py::make_tuple(out, report);
     },
     py::arg("V"), py::arg("F"), py::arg("roi"), py::arg("controls"), py::arg("targets"), py::kw_only(),
-    py::arg("energy") = "tet-spokes-and-rims", py::arg("iterations") = 1000, py::arg("tolerance") = py::none(),
-    py::arg("converge_to") = py::none(), py::arg("acceleration") = "automatic", py::arg("alpha") = 0.02, py::arg("threads") = 0u,
+    py::arg("energy") = std::string(ARAP::Default_volume_energy::name()), py::arg("iterations") = ARAP::to_the_answer_policy.iterations, py::arg("tolerance") = py::none(),
+    py::arg("converge_to") = py::none(), py::arg("acceleration") = ARAP::option_name(ARAP::acceleration_names(), ARAP::to_the_answer_policy.acceleration), py::arg("alpha") = ARAP::default_sr_alpha, py::arg("threads") = 0u,
     py::arg("sr_update") = "jacobi", py::arg("negative_weights") = "keep", py::arg("switches") = py::none(),
     py::arg("record_energy") = true, py::arg("return_report") = false,
     ("The closed surface (V, F) deformed as the boundary of its inside, as "

@@ -5,7 +5,7 @@
 # run instrumented binaries: those are left out. So are, unless ARAP_SANITIZE_ALL=1, the
 # CGAL-equality tests on the four Botsch08 models (Botsch08/...): they spend their time in CGAL's own
 # deformation, which runs 10-20x slower instrumented (over an hour in all on 2 cores), and the code of
-# ours they run is run here by the Session, Sre_arap, Invariants and tool tests on the same models.
+# ours they run is run here by the Session, Sr_arap, Invariants and tool tests on the same models.
 # The Python module is left out too: an instrumented extension module only loads into an interpreter
 # started with the ASan runtime preloaded (LD_PRELOAD=libasan.so), and then every leak report is
 # the interpreter's own; the library code it runs is the one the C++ tests check here.

@@ -74,17 +74,28 @@ arap_add_gtest(test_builders builders/surface_energy.cpp builders/volume_energy.
 set(ARAP_FRONT_TESTS fronts/genericity.cpp fronts/invariants.cpp fronts/acceleration.cpp
                      fronts/implementation_choices.cpp fronts/weights.cpp fronts/bad_input.cpp
                      fronts/deform_surface.cpp fronts/rigidity_and_handles.cpp fronts/intrinsic_delaunay.cpp
-                     fronts/vertex_copies.cpp)
+                     fronts/vertex_copies.cpp fronts/energy_of_its_own.cpp)
 # The oracle (CGAL::Surface_mesh_deformation) in a translation unit of its own, beside the group,
 # with the drop-in (ARAP::Surface_mesh_deformation), whose default is the same class as the front's.
 arap_add_gtest(test_fronts ${ARAP_FRONT_TESTS} fronts/cgal_equality.cpp fronts/drop_in.cpp)
 arap_unity_group(test_fronts fronts ${ARAP_FRONT_TESTS})
 arap_unity_group(test_fronts oracle fronts/cgal_equality.cpp fronts/drop_in.cpp)
+# An energy tag of the wrong family is refused at compile time, with the front's message: the test
+# builds a program that must not compile.
+add_executable(energy_of_the_wrong_family EXCLUDE_FROM_ALL fronts/wrong_family.cpp)
+target_link_libraries(energy_of_the_wrong_family PRIVATE ARAP::ARAP)
+add_test(NAME energy_of_the_wrong_family
+         COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target energy_of_the_wrong_family)
+set_tests_properties(energy_of_the_wrong_family PROPERTIES PASS_REGULAR_EXPRESSION "Volume_deformation_3 takes a volume energy tag")
 find_package(OpenMesh CONFIG QUIET)
 if(OpenMesh_FOUND)
   target_compile_definitions(test_fronts PRIVATE ARAP_TEST_OPENMESH)
   target_link_libraries(test_fronts PRIVATE OpenMeshCore)
 endif()
+
+# The headers' includes follow the layers of doc/design.md.
+add_test(NAME include_graph COMMAND ${CMAKE_COMMAND} -DINCLUDE_DIR=${PROJECT_SOURCE_DIR}/include/ARAP
+                                    -P ${CMAKE_CURRENT_SOURCE_DIR}/include_graph.cmake)
 
 # A consumer project built against an installed copy of the package.
 add_test(NAME install_and_consume
@@ -92,7 +103,7 @@ add_test(NAME install_and_consume
                  -DGENERATOR=${CMAKE_GENERATOR} -P ${CMAKE_CURRENT_SOURCE_DIR}/install_and_consume.cmake)
 set_tests_properties(install_and_consume PROPERTIES TIMEOUT 600)
 
-foreach(fragment tool.cmake sr_arap.cmake volume.cmake manual.cmake fuzz.cmake python.cmake cgal_examples.cmake)
+foreach(fragment tool.cmake volume.cmake manual.cmake fuzz.cmake python.cmake cgal_examples.cmake)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${fragment})
     include(${CMAKE_CURRENT_SOURCE_DIR}/${fragment})
   endif()

@@ -27,45 +27,28 @@ if(CMAKE_VERSION VERSION_LESS 3.19)
   message(STATUS "arap_deform command-line tests skipped: they need CMake 3.19 (string(JSON))")
   return()
 endif()
-set(ARAP_TOOL_TEST_CASES
-    help default_run verbose progress_terminal quiet stats zero_iterations tolerance energies threads formats precision replace_existing
-    anderson anderson_energy tiny rigidity_and_handles
-    # exit 2: usage
-    unknown_energy bad_iterations bad_tolerance bad_alpha bad_threads bad_sr_update bad_accelerate
-    unknown_option two_meshes bad_out_extension out_is_input
-    # exit 3: invalid input
-    missing_mesh mesh_is_directory unsupported_mesh garbled_off empty_off nan_coordinate overflowing_coordinate
-    non_finite_homogeneous truncated_off extra_data_off fractional_index index_out_of_range quad_face repeated_vertex
-    non_manifold_edge non_manifold_vertex inconsistent_orientation nan_obj obj_bad_index garbled_ply missing_selection selection_count
-    selection_status missing_transform transform_count transform_values
-    ply_property_before_element truncated_ply ply_huge_count truncated_obj infinite_coordinate selection_negative
-    transform_non_finite bad_rigidity bad_point_handles
-    # exit 4: the deformation fails
-    empty_roi unconstrained degenerate_triangle intrinsic_weights isolated_vertex component_without_constraint
-    # finite results from unusual but valid input
-    duplicated_vertices huge_coordinates tiny_coordinates
-    # exit 5: unwritable output
-    out_directory_missing out_is_directory stats_unwritable
-    # tetrahedral mesh files, deformed as they are (no TetGen): success, then exit 2, 3, 4
-    tet_mesh_file tet_mesh_formats tet_mesh_options tet_mesh_inverted tet_mesh_inverted_output tet_mesh_degenerate tet_mesh_index_out_of_range
-    tet_mesh_truncated tet_mesh_bad_formats)
-# The tet-* energies deform through the volume with TetGen when the tool links ARAP::TetGen_support
-# (examples/tool.cmake); otherwise only with --mesher cgal (Mesh_3), and the default is a usage error.
+# One test per case function of tool/cases/<section>.cmake (tool_case_<name>()), found there: a
+# case is declared once, where it is written. The tet-* energies deform through the volume with
+# TetGen when the tool links ARAP::TetGen_support (examples/tool.cmake); otherwise only with
+# --mesher cgal (Mesh_3), and the default is a usage error.
+set(ARAP_TOOL_TEST_SECTIONS runs usage_errors input_errors deformation_failures output_errors tet_mesh_files)
 if(TARGET ARAP::TetGen_support)
-  list(APPEND ARAP_TOOL_TEST_CASES
-       tet_spokes tet_spokes_and_rims tet_elements tet_sr_arap tet_switches tet_notes tet_mesher_cgal
-       # exit 2, 3, 4
-       tet_bad_switches tet_open_mesh tet_quad_faces tet_self_intersecting tet_empty_roi tet_unconstrained
-       tet_meshing_crash tet_isolated_outside_wrap)
+  list(APPEND ARAP_TOOL_TEST_SECTIONS through_volume)
 else()
-  list(APPEND ARAP_TOOL_TEST_CASES volume_energy_unsupported tet_mesher_cgal_only)
+  list(APPEND ARAP_TOOL_TEST_SECTIONS without_tetgen)
 endif()
-foreach(case IN LISTS ARAP_TOOL_TEST_CASES)
-  add_test(NAME tool_${case}
-           COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:arap_deform> -DDATA=${PROJECT_SOURCE_DIR}/data
-                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/tool/${case} -DCASE=${case}
-                   -P ${CMAKE_CURRENT_LIST_DIR}/tool/tool_test.cmake)
-  set_tests_properties(tool_${case} PROPERTIES LABELS tool TIMEOUT 600) # sanitizer builds run 10-20x slower
+foreach(section IN LISTS ARAP_TOOL_TEST_SECTIONS)
+  set(file ${CMAKE_CURRENT_LIST_DIR}/tool/cases/${section}.cmake)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${file})
+  file(STRINGS ${file} declarations REGEX "^function\\(tool_case_[a-z0-9_]+\\)")
+  foreach(declaration IN LISTS declarations)
+    string(REGEX REPLACE "^function\\(tool_case_([a-z0-9_]+)\\).*$" "\\1" case "${declaration}")
+    add_test(NAME tool_${case}
+             COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:arap_deform> -DDATA=${PROJECT_SOURCE_DIR}/data
+                     -DWORK=${CMAKE_CURRENT_BINARY_DIR}/tool/${case} -DSECTION=${section} -DCASE=${case}
+                     -P ${CMAKE_CURRENT_LIST_DIR}/tool/tool_test.cmake)
+    set_tests_properties(tool_${case} PROPERTIES LABELS tool TIMEOUT 600) # sanitizer builds run 10-20x slower
+  endforeach()
 endforeach()
 
 # The tool under valgrind's memcheck (test/tool/memcheck.cmake): a surface run, a run through the

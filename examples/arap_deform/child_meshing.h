@@ -20,7 +20,7 @@ double peak_memory_mb();
 #include "tet_mesh_files.h"
 
 #include <ARAP/deform_surface_through_wrap.h>
-#include <ARAP/tetrahedralize.h>
+#include <ARAP/Meshing/tetrahedralize.h>
 
 #include <cstddef>
 #include <functional>

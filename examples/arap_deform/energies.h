@@ -4,14 +4,14 @@
 #ifndef ARAP_DEFORM_ENERGIES_H
 #define ARAP_DEFORM_ENERGIES_H
 
-// The energies of arap_deform, as their tags declare them (include/ARAP/energy_tags.h and
-// volume_energy_tags.h): the --energy choices, their help, the notes and the dispatch to a tag all
+// The energies of arap_deform, as their tags declare them (include/ARAP/Energies/Surface_energy_tags.h
+// and Volume_energy_tags.h): the --energy choices, their help, the notes and the dispatch to a tag all
 // come from ARAP::Surface_energies and ARAP::Volume_energies, so that a new energy needs its tag and
 // its builder and nothing here.
 
-#include <ARAP/Energy_list.h>
-#include <ARAP/energy_tags.h>
-#include <ARAP/volume_energy_tags.h>
+#include <ARAP/Energies/Energy_list.h>
+#include <ARAP/Energies/Surface_energy_tags.h>
+#include <ARAP/Energies/Volume_energy_tags.h>
 
 #include <functional>
 #include <string>

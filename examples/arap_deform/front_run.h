@@ -11,7 +11,7 @@
 #include "progress.h"
 #include "report.h"
 
-#include <ARAP/Edge_weights.h>
+#include <ARAP/Energies/Edge_weights.h>
 
 #include <CGAL/property_map.h>
 

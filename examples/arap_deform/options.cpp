@@ -7,8 +7,8 @@
 
 #include "options.h"
 
-#include <ARAP/option_names.h>
-#include <ARAP/tetgen_switches.h>
+#include <ARAP/Solver/Option_names.h>
+#include <ARAP/Meshing/tetgen_switches.h>
 
 #include <CLI/CLI.hpp>
 
@@ -42,15 +42,6 @@ const Choices<ARAP::Negative_weights>& weight_modes = ARAP::negative_weights_nam
 const Choices<ARAP::Unconstrained_parts>& part_modes = ARAP::unconstrained_parts_names();
 const Choices<ARAP::Edge_weights>& edge_weights = ARAP::edge_weights_names();
 
-template <class Enum>
-std::string name_in(const Choices<Enum>& choices, Enum value)
-{
-  for(const auto& [name, v] : choices)
-    if(v == value)
-      return name;
-  return "unknown";
-}
-
 // An enum option: CLI::IsMember checks the name (its message lists the valid ones), then the value
 // is the table's.
 template <class Enum>
@@ -61,13 +52,12 @@ CLI::Option* add_choice(CLI::App& app, const std::string& name, Enum& value, con
     .add_option_function<std::string>(
       name,
       [&value, &choices](const std::string& text) {
-        for(const auto& [n, v] : choices)
-          if(n == text)
-            value = v;
+        if(const Enum* v = ARAP::find_option(choices, text))
+          value = *v;
       },
       help)
     ->check(CLI::IsMember(choices))
-    ->default_str(name_in(choices, value))
+    ->default_str(ARAP::option_name(choices, value))
     ->type_name(type);
 }
 
@@ -109,7 +99,7 @@ The tet-* energies deform the closed surface as the boundary of its inside, whic
 TetGen (AGPL; --tetgen replaces its switches) or, with --mesher cgal, CGAL's Mesh_3
 (GPL) tetrahedralizes; interior vertices are free.
 A tetrahedral MESH (.mesh, .node/.ele, .vtk, .vtu) is deformed as it is by the
-tet-* energies (default tet-spokes-and-rims), its .sel over all its vertices; --out
+tet-* energies (default )" + std::string(ARAP::Default_volume_energy::name()) + R"(), its .sel over all its vertices; --out
 writes it as .mesh, .node, .vtk, .vtu, or its boundary as .off, .obj, .ply, .stl.
 
 Progress: on a terminal, one line updated in place; otherwise a line at the first
@@ -162,11 +152,11 @@ std::string tetgen_companion_of(const std::string& path)
   return fs::path(path).replace_extension(ext == ".node" ? ".ele" : ".node").string();
 }
 
-std::string name_of(ARAP::Acceleration a) { return name_in(accelerations, a); }
-std::string name_of(ARAP::Smooth_rotation_update u) { return name_in(updates, u); }
-std::string name_of(ARAP::Negative_weights w) { return name_in(weight_modes, w); }
-std::string name_of(ARAP::Unconstrained_parts u) { return name_in(part_modes, u); }
-std::string name_of(ARAP::Edge_weights w) { return name_in(edge_weights, w); }
+std::string name_of(ARAP::Acceleration a) { return ARAP::option_name(accelerations, a); }
+std::string name_of(ARAP::Smooth_rotation_update u) { return ARAP::option_name(updates, u); }
+std::string name_of(ARAP::Negative_weights w) { return ARAP::option_name(weight_modes, w); }
+std::string name_of(ARAP::Unconstrained_parts u) { return ARAP::option_name(part_modes, u); }
+std::string name_of(ARAP::Edge_weights w) { return ARAP::option_name(edge_weights, w); }
 
 void notice(const Options& o, const std::string& text)
 {
@@ -299,8 +289,10 @@ std::optional<int> parse_command_line(int argc, char** argv, Options& o)
   o.alpha_given = app.count("--alpha") > 0;
   o.tolerance_given = app.count("--tolerance") > 0;
   o.converge_to_given = app.count("--converge-to") > 0;
-  if(o.tolerance_given && !o.converge_to_given)
-    o.converge_to = 0;
+  const ARAP::Run_policy rule = ARAP::stopping_rule(o.tolerance_given ? &o.tolerance : nullptr,
+                                                    o.converge_to_given ? &o.converge_to : nullptr);
+  o.tolerance = rule.tolerance;
+  o.converge_to = rule.converge_to;
   o.sr_update_given = app.count("--sr-update") > 0;
   o.weights_given = app.count("--weights") > 0;
   o.tetgen_given = app.count("--tetgen") > 0;
@@ -319,7 +311,7 @@ void complete_options(Options& o)
   if(o.tet_input)
   {
     if(!o.energy_given)
-      o.energy = "tet-spokes-and-rims";
+      o.energy = ARAP::Default_volume_energy::name();
     else if(o.energy_info().family != ARAP::Energy_family::volume)
       throw usage("MESH " + o.mesh + " is a tetrahedral mesh, and --energy " + o.energy +
                   " deforms surfaces; choose a volume energy (" + energy_names_of(ARAP::Energy_family::volume) +

@@ -24,15 +24,14 @@ struct Options
   std::string mesh;
   std::string selection;
   std::string transform;
-  std::string energy = "spokes-and-rims";
-  unsigned iterations = 1000;
-  double tolerance = 1e-6;
-  double alpha = 0.02;
+  std::string energy = ARAP::Default_surface_energy::name();
+  unsigned iterations = ARAP::to_the_answer_policy.iterations;
+  double tolerance = ARAP::to_the_answer_policy.tolerance;
+  double alpha = ARAP::default_sr_alpha;
   ARAP::Smooth_rotation_update sr_update = ARAP::Smooth_rotation_update::jacobi;
-  ARAP::Acceleration accelerate = ARAP::Acceleration::automatic;
-  // The distance rule: without --tolerance and --converge-to, 1e-4 of the diagonal; an explicit
-  // --tolerance alone makes it 0, CGAL's relative-energy rule.
-  double converge_to = ARAP::recommended_converge_to;
+  ARAP::Acceleration accelerate = ARAP::to_the_answer_policy.acceleration;
+  // The distance rule: ARAP::stopping_rule() of the options given (--tolerance alone turns it off).
+  double converge_to = ARAP::to_the_answer_policy.converge_to;
   ARAP::Negative_weights negative_weights = ARAP::Negative_weights::keep;
   // Unlike the library class, the tool keeps the parts nothing holds (with a notice).
   ARAP::Unconstrained_parts unconstrained_parts = ARAP::Unconstrained_parts::keep;

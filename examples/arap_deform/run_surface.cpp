@@ -6,7 +6,7 @@
 #include "front_run.h"
 #include "run.h"
 
-#include <ARAP/Edge_weights.h>
+#include <ARAP/Energies/Edge_weights.h>
 #include <ARAP/Surface_deformation_3.h>
 
 #include <optional>

@@ -9,7 +9,7 @@
 #include "tet_mesh_files.h"
 
 #include <ARAP/Volume_deformation_3.h>
-#include <ARAP/volume_energy_tags.h>
+#include <ARAP/Energies/Volume_energy_tags.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 

@@ -13,14 +13,13 @@
 #include "run.h"
 
 // The Mesh_3 path needs no TetGen: a build without it deforms through the volume with --mesher cgal.
-#include <ARAP/deform_surface_through_mesh_3.h>
-#include <ARAP/mesh_3_tetrahedralize.h>
-#include <ARAP/Tetrahedral_mesh_3.h>
-#include <ARAP/volume_energy_tags.h>
-#if defined(ARAP_TETGEN_ENABLED)
+#include <ARAP/Meshing/mesh_3_tetrahedralize.h>
+#include <ARAP/Tetrahedral_mesh/Tetrahedral_mesh_3.h>
+#include <ARAP/Energies/Volume_energy_tags.h>
 #include <ARAP/deform_surface_through_volume.h>
+#if defined(ARAP_TETGEN_ENABLED)
 #include <ARAP/deform_surface_through_wrap.h>
-#include <ARAP/tetrahedralize.h>
+#include <ARAP/Meshing/tetrahedralize.h>
 #endif
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>

@@ -12,7 +12,7 @@
 #include "options.h"
 #include "output.h"
 
-#include <ARAP/Tetrahedral_mesh_3.h>
+#include <ARAP/Tetrahedral_mesh/Tetrahedral_mesh_3.h>
 
 #include <array>
 #include <cstddef>

@@ -7,13 +7,13 @@
 /// \file Surface_deformation_3.h
 /// \brief The stateful surface front: the API of `CGAL::Surface_mesh_deformation`, on the package's solver.
 
-#include <ARAP/Closest_rotation_traits_3.h>
-#include <ARAP/Deformation_front.h>
+#include <ARAP/Solver/Closest_rotation_traits_3.h>
+#include <ARAP/Fronts/Deformation_front.h>
 #include <ARAP/Deformation_status.h>
-#include <ARAP/Edge_weights.h>
-#include <ARAP/Surface_energy_builders.h>
-#include <ARAP/cgal_energy_tags.h>
-#include <ARAP/energy_tags.h>
+#include <ARAP/Energies/Edge_weights.h>
+#include <ARAP/Energies/Surface_energy_builders.h>
+#include <ARAP/Energies/Weight_calculators.h>
+#include <ARAP/Energies/Surface_energy_tags.h>
 #include <ARAP/parameters.h>
 
 #include <CGAL/Default.h>
@@ -88,7 +88,7 @@ struct Surface_deformation_types
 /// `overwrite_initial_geometry()` updates all of them (CGAL refreshes only those of ROI edges);
 /// vertices that leave the ROI go back to their rest positions once the next `preprocess()` succeeds
 /// (CGAL moves them even when it then fails), so that no failing call changes the mesh.
-template <class TriangleMesh, class EnergyTag = Spokes_and_rims_tag, class VertexPointMap = CGAL::Default,
+template <class TriangleMesh, class EnergyTag = Default_surface_energy, class VertexPointMap = CGAL::Default,
           class Traits = CGAL::Default>
 class Surface_deformation_3
   : public Deformation_front<Surface_deformation_3<TriangleMesh, EnergyTag, VertexPointMap, Traits>,
@@ -98,6 +98,7 @@ class Surface_deformation_3
   typedef internal::Surface_deformation_types<TriangleMesh, EnergyTag, VertexPointMap, Traits> Types;
   typedef Deformation_front<Surface_deformation_3, Types> Base;
   friend Base;
+  friend typename Base::Region;
 
 public:
   /// \name Types

@@ -8,11 +8,11 @@
 /// \brief The drop-in for `CGAL::Surface_mesh_deformation`: CGAL's template parameters, constructors
 /// and members, over `Surface_deformation_3`.
 
-#include <ARAP/Closest_rotation_traits_3.h>
-#include <ARAP/Solver_options.h>
+#include <ARAP/Solver/Closest_rotation_traits_3.h>
+#include <ARAP/Solver/Solver_options.h>
 #include <ARAP/Surface_deformation_3.h>
-#include <ARAP/cgal_energy_tags.h>
-#include <ARAP/energy_tags.h>
+#include <ARAP/Energies/CGAL_energy_tags.h>
+#include <ARAP/Energies/Surface_energy_tags.h>
 
 #include <CGAL/Default.h>
 #include <CGAL/Eigen_solver_traits.h>

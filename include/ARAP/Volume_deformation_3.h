@@ -8,13 +8,13 @@
 /// \brief The stateful volume front: the API and meaning of `Surface_deformation_3` (hence of
 /// `CGAL::Surface_mesh_deformation`), on any `TetrahedralMesh`, on the package's solver.
 
-#include <ARAP/Closest_rotation_traits_3.h>
-#include <ARAP/Deformation_front.h>
+#include <ARAP/Solver/Closest_rotation_traits_3.h>
+#include <ARAP/Fronts/Deformation_front.h>
 #include <ARAP/Deformation_status.h>
-#include <ARAP/Tetrahedral_mesh_traits.h>
-#include <ARAP/Volume_energy_builders.h>
+#include <ARAP/Tetrahedral_mesh/Tetrahedral_mesh_traits.h>
+#include <ARAP/Energies/Volume_energy_builders.h>
 #include <ARAP/parameters.h>
-#include <ARAP/volume_energy_tags.h>
+#include <ARAP/Energies/Volume_energy_tags.h>
 
 #include <CGAL/Default.h>
 #include <CGAL/Named_function_parameters.h>
@@ -80,7 +80,7 @@ struct Volume_deformation_types
 /// \tparam VertexPointMap a read-write property map from vertices to points; default
 /// `get(ARAP::tet_vertex_point, tm)`.
 /// \tparam Traits bundles the closest-rotation traits (`Volume_deformation_traits`).
-template <class TetrahedralMesh, class EnergyTag = Tet_spokes_and_rims_tag, class VertexPointMap = CGAL::Default,
+template <class TetrahedralMesh, class EnergyTag = Default_volume_energy, class VertexPointMap = CGAL::Default,
           class Traits = CGAL::Default>
 class Volume_deformation_3
   : public Deformation_front<Volume_deformation_3<TetrahedralMesh, EnergyTag, VertexPointMap, Traits>,
@@ -91,6 +91,7 @@ class Volume_deformation_3
   typedef typename Types::Mesh_traits Mesh_traits;
   typedef Deformation_front<Volume_deformation_3, Types> Base;
   friend Base;
+  friend typename Base::Region;
 
 public:
   /// \name Types

@@ -59,7 +59,7 @@ namespace ARAP {
 /// \throws Deformation_error if the input cannot be deformed (empty ROI, non-finite coordinates,
 /// non-triangle or degenerate faces, a free region with no constraint, a non-finite result, ...);
 /// `tm` is then unchanged.
-template <class EnergyTag = Spokes_and_rims_tag, class TriangleMesh, class VertexRange, class ControlRange,
+template <class EnergyTag = Default_surface_energy, class TriangleMesh, class VertexRange, class ControlRange,
           class PointRange, class NamedParameters = CGAL::parameters::Default_named_parameters>
 Run_report deform_surface(TriangleMesh& tm, const VertexRange& roi, const ControlRange& controls,
                           const PointRange& targets, const NamedParameters& np = CGAL::parameters::default_values())
@@ -88,9 +88,9 @@ Run_report deform_surface(TriangleMesh& tm, const VertexRange& roi, const Contro
   for(auto c = std::begin(controls); c != std::end(controls); ++c, ++t)
     deformation.set_target_position(*c, *t);
   const unsigned iterations =
-    CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, CGAL::internal_np::number_of_iterations), 5u);
+    CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, CGAL::internal_np::number_of_iterations), cgal_deform_policy.iterations);
   const double tolerance =
-    CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, internal_np::tolerance), 1e-4);
+    CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, internal_np::tolerance), cgal_deform_policy.tolerance);
   if(!deformation.deform(iterations, tolerance))
     throw Deformation_error(deformation.last_report());
   return deformation.last_run();

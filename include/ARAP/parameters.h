@@ -5,17 +5,21 @@
 #define ARAP_PARAMETERS_H
 
 /// \file parameters.h
-/// \brief The package's own named parameters.
+/// \brief The package's own named parameters, all of them: the fronts' and the solver's, the
+/// weights, the meshers' (TetGen, Mesh_3, the alpha wrap) and the one-off functions'.
 ///
 /// They combine with CGAL's (`CGAL::parameters::...`): every function below has a second overload
 /// that appends to an existing parameter pack, e.g.
 /// `ARAP::parameters::tolerance(1e-6, CGAL::parameters::vertex_point_map(vpm))`, and a pack started
 /// here takes CGAL's member functions, e.g. `ARAP::parameters::tolerance(1e-6).number_of_iterations(50)`.
 
-#include <ARAP/Solver_options.h>
+#include <ARAP/Energies/Edge_weights.h>
+#include <ARAP/Solver/Solver_options.h>
 
 #include <CGAL/Named_function_parameters.h>
 
+#include <functional>
+#include <string>
 #include <vector>
 
 namespace ARAP {
@@ -30,12 +34,30 @@ enum cell_weight_map_t { cell_weight_map };
 enum vertex_copy_map_t { vertex_copy_map };
 enum soft_controls_t { soft_controls };
 enum converge_to_t { converge_to };
+enum weights_t { weights };
+enum unconstrained_parts_t { unconstrained_parts };
+enum radius_edge_ratio_t { radius_edge_ratio };
+enum maximum_volume_t { maximum_volume };
+enum preserve_surface_t { preserve_surface };
+enum tetgen_quiet_t { tetgen_quiet };
+enum tetgen_switches_t { tetgen_switches };
+enum mesh_3_cell_size_t { mesh_3_cell_size };
+enum mesh_3_facet_distance_t { mesh_3_facet_distance };
+enum wrap_alpha_t { wrap_alpha };
+enum wrap_offset_t { wrap_offset };
+enum progress_t { progress };
+enum record_energy_t { record_energy };
 } // namespace internal_np
+
+/// \brief Called after every local-global round with its number (from 1) and the energy after it, as
+/// the function given to `Volume_deformation_3::set_progress()`; the type of `ARAP::parameters::progress`.
+typedef std::function<void(unsigned iteration, double energy)> Progress_callback;
+
 
 namespace parameters {
 
-// Defines ARAP::parameters::NAME(value) and NAME(value, pack); the other headers that add named
-// parameters (tetrahedralize.h, deform_surface_through_volume.h) use it too.
+// Defines ARAP::parameters::NAME(value) and NAME(value, pack): every named parameter of the package
+// is declared below with it, in one list, as CGAL keeps its own.
 #define ARAP_NAMED_PARAMETER(NAME, TYPE)                                                                           \
   inline CGAL::Named_function_parameters<TYPE, internal_np::NAME##_t> NAME(TYPE v)                                 \
   {                                                                                                                \
@@ -48,6 +70,8 @@ namespace parameters {
     return CGAL::Named_function_parameters<TYPE, internal_np::NAME##_t, CGAL::Named_function_parameters<T, Tag, Base>>( \
       v, np);                                                                                                      \
   }
+
+// ---- The fronts and the solver ----
 
 /// \brief The stopping tolerance of the one-off functions (default 1e-4, as CGAL).
 ///
@@ -284,6 +308,260 @@ ARAP_NAMED_PARAMETER(converge_to, double)
 /// \param v the weights, one per control vertex; see the single-argument overload.
 /// \param np the parameters `soft_controls` is added to.
 /// \return the pack of `np`'s parameters and `soft_controls`.
+
+// ---- The weights of the surface energies ----
+
+/// \brief The weights of a surface energy: cotangent (the default), intrinsic Delaunay or uniform.
+///
+/// Read by the constructor of `Surface_deformation_3`; anything but `Edge_weights::cotangent` needs
+/// the energy's default weight calculator.
+/// \param v the weights.
+/// \return a named-parameter pack holding `v`, to pass as is or to extend with CGAL's member
+/// functions or another named parameter.
+ARAP_NAMED_PARAMETER(weights, Edge_weights)
+
+/// \fn template <class T, class Tag, class Base> CGAL::Named_function_parameters<Edge_weights, internal_np::weights_t, CGAL::Named_function_parameters<T, Tag, Base> > weights(Edge_weights v, const CGAL::Named_function_parameters<T, Tag, Base>& np)
+/// \brief Appends `weights` to the named-parameter pack `np`.
+/// \tparam T,Tag,Base the type of the pack `np` (deduced).
+/// \param v the weights; see the single-argument overload.
+/// \param np the parameters `weights` is added to.
+/// \return the pack of `np`'s parameters and `weights`.
+
+// ---- Parts of the region that nothing holds ----
+
+/// \brief What preprocessing does with a part of the region of interest that nothing holds: fail, as
+/// CGAL does (the default), or keep it in place.
+///
+/// Read by the constructors of `Surface_deformation_3` and `Volume_deformation_3`, as
+/// `set_unconstrained_parts()`.
+/// \param v fail or keep.
+/// \return a named-parameter pack holding `v`, to pass as is or to extend with CGAL's member
+/// functions or another named parameter.
+ARAP_NAMED_PARAMETER(unconstrained_parts, Unconstrained_parts)
+
+/// \fn template <class T, class Tag, class Base> CGAL::Named_function_parameters<Unconstrained_parts, internal_np::unconstrained_parts_t, CGAL::Named_function_parameters<T, Tag, Base> > unconstrained_parts(Unconstrained_parts v, const CGAL::Named_function_parameters<T, Tag, Base>& np)
+/// \brief Appends `unconstrained_parts` to the named-parameter pack `np`.
+/// \tparam T,Tag,Base the type of the pack `np` (deduced).
+/// \param v fail or keep; see the single-argument overload.
+/// \param np the parameters `unconstrained_parts` is added to.
+/// \return the pack of `np`'s parameters and `unconstrained_parts`.
+
+// ---- TetGen (`tetrahedralize()`) ----
+
+/// \brief Upper bound on the radius-edge ratio of the tetrahedra (TetGen `-q`). Default 2, TetGen's own
+/// `-q` default.
+///
+/// A lower bound asks TetGen for better-shaped tetrahedra, which it gets by adding Steiner points.
+/// 0 (or less) adds no `q` switch: no
+/// quality refinement, slivers allowed. A value between 0 and 1 is refused (`Tetrahedralization_error`
+/// with reason `invalid_switches`), as TetGen may not terminate on it.
+///
+/// Read by `tetrahedralize()` and by `deform_surface_through_volume()`, which passes its named
+/// parameters on to it; ignored when `tetgen_switches` is given.
+/// \param v the bound, dimensionless; at least 1, or 0 for none.
+/// \return a named-parameter pack holding `v`, to pass as is or to extend with CGAL's member
+/// functions (`.vertex_point_map(vpm)`, ...) or another named parameter.
+ARAP_NAMED_PARAMETER(radius_edge_ratio, double)
+
+/// \brief Upper bound on the volume of a tetrahedron (TetGen `-a`). Default 0: none.
+///
+/// Use it for a finer mesh of the inside: TetGen adds Steiner points until no tetrahedron is larger.
+/// 0 (or less) adds no `a` switch.
+///
+/// Read by `tetrahedralize()` and by `deform_surface_through_volume()`, which passes its named
+/// parameters on to it; ignored when `tetgen_switches` is given.
+/// \param v the bound, in the surface's units cubed; 0 for none.
+/// \return a named-parameter pack holding `v`, to pass as is or to extend with CGAL's member
+/// functions (`.vertex_point_map(vpm)`, ...) or another named parameter.
+ARAP_NAMED_PARAMETER(maximum_volume, double)
+
+/// \brief No Steiner point on the surface (TetGen `-Y`). Default true.
+///
+/// With it the surface's triangles are faces of the mesh and it has no vertex but the surface's on
+/// it; false lets TetGen split surface triangles, the surface vertices still come first.
+///
+/// Read by `tetrahedralize()` and by `deform_surface_through_volume()`, which passes its named
+/// parameters on to it; ignored when `tetgen_switches` is given.
+/// \param v true to preserve the surface (add `Y`), false not to.
+/// \return a named-parameter pack holding `v`, to pass as is or to extend with CGAL's member
+/// functions (`.vertex_point_map(vpm)`, ...) or another named parameter.
+ARAP_NAMED_PARAMETER(preserve_surface, bool)
+
+/// \brief No TetGen output on stdout (TetGen `-Q`). Default true.
+///
+/// Read by `tetrahedralize()` and by `deform_surface_through_volume()`, which passes its named
+/// parameters on to it; ignored when `tetgen_switches` is given.
+/// \param v true to silence TetGen (add `Q`), false to let it print its progress.
+/// \return a named-parameter pack holding `v`, to pass as is or to extend with CGAL's member
+/// functions (`.vertex_point_map(vpm)`, ...) or another named parameter.
+ARAP_NAMED_PARAMETER(tetgen_quiet, bool)
+
+/// \brief TetGen's switches as one string, used as is instead of those the four parameters above build
+/// (the tool's `--tetgen SWITCHES`), e.g. "pq1.2a0.001YQ".
+///
+/// For TetGen switches the other parameters do not offer. Nothing is added to them (not even the
+/// `pzJ` of the built switches), and an empty string counts as not given. `tetgen_switches_problem()`
+/// checks them before TetGen runs: switches it refuses (without `p`, with `r`, `d`, `c`, `g`, `k`,
+/// `h`, ..., a volume bound of 0 or a radius-edge bound below 1) throw a `Tetrahedralization_error`
+/// with reason `invalid_switches`.
+///
+/// Read by `tetrahedralize()` and by `deform_surface_through_volume()`, which passes its named
+/// parameters on to it.
+/// \param v the switches, without a leading `-`.
+/// \return a named-parameter pack holding `v`, to pass as is or to extend with CGAL's member
+/// functions (`.vertex_point_map(vpm)`, ...) or another named parameter.
+ARAP_NAMED_PARAMETER(tetgen_switches, std::string)
+
+// The overloads that append to a pack, defined by the same ARAP_NAMED_PARAMETER lines above.
+
+/// \fn template <class T, class Tag, class Base> CGAL::Named_function_parameters<double, internal_np::radius_edge_ratio_t, CGAL::Named_function_parameters<T, Tag, Base> > radius_edge_ratio(double v, const CGAL::Named_function_parameters<T, Tag, Base>& np)
+/// \brief Appends `radius_edge_ratio` to the named-parameter pack `np`: `radius_edge_ratio(v, np)` is
+/// `np` plus `radius_edge_ratio(v)`.
+/// \tparam T,Tag,Base the type of the pack `np` (deduced).
+/// \param v the bound, dimensionless; see the single-argument overload.
+/// \param np the parameters `radius_edge_ratio` is added to.
+/// \return the pack of `np`'s parameters and `radius_edge_ratio`.
+
+/// \fn template <class T, class Tag, class Base> CGAL::Named_function_parameters<double, internal_np::maximum_volume_t, CGAL::Named_function_parameters<T, Tag, Base> > maximum_volume(double v, const CGAL::Named_function_parameters<T, Tag, Base>& np)
+/// \brief Appends `maximum_volume` to the named-parameter pack `np`: `maximum_volume(v, np)` is `np`
+/// plus `maximum_volume(v)`.
+/// \tparam T,Tag,Base the type of the pack `np` (deduced).
+/// \param v the bound, in the surface's units cubed; see the single-argument overload.
+/// \param np the parameters `maximum_volume` is added to.
+/// \return the pack of `np`'s parameters and `maximum_volume`.
+
+/// \fn template <class T, class Tag, class Base> CGAL::Named_function_parameters<bool, internal_np::preserve_surface_t, CGAL::Named_function_parameters<T, Tag, Base> > preserve_surface(bool v, const CGAL::Named_function_parameters<T, Tag, Base>& np)
+/// \brief Appends `preserve_surface` to the named-parameter pack `np`: `preserve_surface(v, np)` is
+/// `np` plus `preserve_surface(v)`.
+/// \tparam T,Tag,Base the type of the pack `np` (deduced).
+/// \param v whether to preserve the surface; see the single-argument overload.
+/// \param np the parameters `preserve_surface` is added to.
+/// \return the pack of `np`'s parameters and `preserve_surface`.
+
+/// \fn template <class T, class Tag, class Base> CGAL::Named_function_parameters<bool, internal_np::tetgen_quiet_t, CGAL::Named_function_parameters<T, Tag, Base> > tetgen_quiet(bool v, const CGAL::Named_function_parameters<T, Tag, Base>& np)
+/// \brief Appends `tetgen_quiet` to the named-parameter pack `np`: `tetgen_quiet(v, np)` is `np` plus
+/// `tetgen_quiet(v)`.
+/// \tparam T,Tag,Base the type of the pack `np` (deduced).
+/// \param v whether to silence TetGen; see the single-argument overload.
+/// \param np the parameters `tetgen_quiet` is added to.
+/// \return the pack of `np`'s parameters and `tetgen_quiet`.
+
+/// \fn template <class T, class Tag, class Base> CGAL::Named_function_parameters<std::string, internal_np::tetgen_switches_t, CGAL::Named_function_parameters<T, Tag, Base> > tetgen_switches(std::string v, const CGAL::Named_function_parameters<T, Tag, Base>& np)
+/// \brief Appends `tetgen_switches` to the named-parameter pack `np`: `tetgen_switches(v, np)` is
+/// `np` plus `tetgen_switches(v)`.
+/// \tparam T,Tag,Base the type of the pack `np` (deduced).
+/// \param v the switches; see the single-argument overload.
+/// \param np the parameters `tetgen_switches` is added to.
+/// \return the pack of `np`'s parameters and `tetgen_switches`.
+
+// ---- CGAL's Mesh_3 (`mesh_3_tetrahedralize()`) ----
+
+/// \brief The size of Mesh_3's tetrahedra and boundary triangles (`CGAL::Mesh_criteria_3`'s
+/// `cell_size` and `facet_size`), in the surface's units. Default 0: twice the mean edge length of the
+/// surface, which gives about as many tetrahedra as TetGen's default switches on the Botsch08 models.
+///
+/// A smaller size gives more interior vertices (more tetrahedra, longer runs, a stiffer solid
+/// closer to the continuum); a larger one fewer. Read by `mesh_3_tetrahedralize()` and
+/// `deform_surface_through_mesh_3()`.
+/// \param v the size, greater than 0, or 0 for the default.
+/// \return a named-parameter pack holding `v`.
+ARAP_NAMED_PARAMETER(mesh_3_cell_size, double)
+
+/// \brief The largest distance between Mesh_3's boundary triangles and the surface
+/// (`CGAL::Mesh_criteria_3`'s `facet_distance`), in the surface's units. Default 0: a tenth of the
+/// cell size.
+///
+/// It shapes where Mesh_3 puts its interior vertices near curved parts of the surface; Mesh_3's
+/// boundary vertices themselves are replaced by the surface's. Read by `mesh_3_tetrahedralize()` and
+/// `deform_surface_through_mesh_3()`.
+/// \param v the distance, greater than 0, or 0 for the default.
+/// \return a named-parameter pack holding `v`.
+ARAP_NAMED_PARAMETER(mesh_3_facet_distance, double)
+
+/// \fn template <class T, class Tag, class Base> CGAL::Named_function_parameters<double, internal_np::mesh_3_cell_size_t, CGAL::Named_function_parameters<T, Tag, Base> > mesh_3_cell_size(double v, const CGAL::Named_function_parameters<T, Tag, Base>& np)
+/// \brief Appends `mesh_3_cell_size` to the named-parameter pack `np`: `mesh_3_cell_size(v, np)` is `np`
+/// plus `mesh_3_cell_size(v)`.
+/// \tparam T,Tag,Base the type of the pack `np` (deduced).
+/// \param v the size; see the single-argument overload.
+/// \param np the parameters `mesh_3_cell_size` is added to.
+/// \return the pack of `np`'s parameters and `mesh_3_cell_size`.
+
+/// \fn template <class T, class Tag, class Base> CGAL::Named_function_parameters<double, internal_np::mesh_3_facet_distance_t, CGAL::Named_function_parameters<T, Tag, Base> > mesh_3_facet_distance(double v, const CGAL::Named_function_parameters<T, Tag, Base>& np)
+/// \brief Appends `mesh_3_facet_distance` to the named-parameter pack `np`: `mesh_3_facet_distance(v, np)`
+/// is `np` plus `mesh_3_facet_distance(v)`.
+/// \tparam T,Tag,Base the type of the pack `np` (deduced).
+/// \param v the distance; see the single-argument overload.
+/// \param np the parameters `mesh_3_facet_distance` is added to.
+/// \return the pack of `np`'s parameters and `mesh_3_facet_distance`.
+
+// ---- The alpha wrap (`wrap_and_tetrahedralize()`) ----
+
+/// \brief The alpha of the alpha wrap (`CGAL::alpha_wrap_3()`), in the surface's units. Default 0:
+/// the diagonal of the surface's bounding box divided by 20.
+///
+/// The wrap does not enter cavities narrower than about alpha: a smaller alpha follows the surface
+/// more closely (more wrap faces, more tetrahedra, longer runs), a larger one glues nearby parts
+/// into one solid, which then deform together.
+/// Read by `wrap_and_tetrahedralize()` and `deform_surface_through_wrap()`.
+/// \param v the alpha, greater than 0, or 0 for the default.
+/// \return a named-parameter pack holding `v`.
+ARAP_NAMED_PARAMETER(wrap_alpha, double)
+
+/// \brief The offset of the alpha wrap: its distance from the surface, in the surface's units. Default
+/// 0: alpha divided by 30 (CGAL's default ratio; the bounding box diagonal over 600 with the default alpha).
+///
+/// Every input vertex lies inside the wrap by about the offset; a very small offset makes thin
+/// tetrahedra between the input vertices and the wrap.
+/// Read by `wrap_and_tetrahedralize()` and `deform_surface_through_wrap()`.
+/// \param v the offset, greater than 0, or 0 for the default.
+/// \return a named-parameter pack holding `v`.
+ARAP_NAMED_PARAMETER(wrap_offset, double)
+
+/// \fn template <class T, class Tag, class Base> CGAL::Named_function_parameters<double, internal_np::wrap_alpha_t, CGAL::Named_function_parameters<T, Tag, Base> > wrap_alpha(double v, const CGAL::Named_function_parameters<T, Tag, Base>& np)
+/// \brief Appends `wrap_alpha` to the named-parameter pack `np`: `wrap_alpha(v, np)` is `np` plus `wrap_alpha(v)`.
+/// \tparam T,Tag,Base the type of the pack `np` (deduced).
+/// \param v the alpha; see the single-argument overload.
+/// \param np the parameters `wrap_alpha` is added to.
+/// \return the pack of `np`'s parameters and `wrap_alpha`.
+
+/// \fn template <class T, class Tag, class Base> CGAL::Named_function_parameters<double, internal_np::wrap_offset_t, CGAL::Named_function_parameters<T, Tag, Base> > wrap_offset(double v, const CGAL::Named_function_parameters<T, Tag, Base>& np)
+/// \brief Appends `wrap_offset` to the named-parameter pack `np`: `wrap_offset(v, np)` is `np` plus `wrap_offset(v)`.
+/// \tparam T,Tag,Base the type of the pack `np` (deduced).
+/// \param v the offset; see the single-argument overload.
+/// \param np the parameters `wrap_offset` is added to.
+/// \return the pack of `np`'s parameters and `wrap_offset`.
+
+// ---- The one-off functions through a volume ----
+
+/// \brief The progress callback of `deform_surface_through_volume()` and its siblings (none by default).
+///
+/// It is called after every round with its number and the energy after it, e.g. to show progress on a
+/// long deformation. A callback makes every round evaluate the energy (about the cost of a local step).
+/// \param v the callback.
+/// \return a named-parameter pack holding `v`.
+ARAP_NAMED_PARAMETER(progress, Progress_callback)
+/// \brief Whether `deform_surface_through_volume()` and its siblings record the energy after every round (default true).
+///
+/// The energies go to `Through_volume_report::energy_trace`; evaluating them costs about a local step
+/// per round.
+/// \param v false to skip the trace and its cost.
+/// \return a named-parameter pack holding `v`.
+ARAP_NAMED_PARAMETER(record_energy, bool)
+
+/// \fn template <class T, class Tag, class Base> CGAL::Named_function_parameters<Progress_callback, internal_np::progress_t, CGAL::Named_function_parameters<T, Tag, Base> > progress(Progress_callback v, const CGAL::Named_function_parameters<T, Tag, Base>& np)
+/// \brief Appends `progress` to the named-parameter pack `np`: `progress(v, np)` is `np` plus `progress(v)`.
+/// \tparam T,Tag,Base the type of the pack `np` (deduced).
+/// \param v the callback; see the single-argument overload.
+/// \param np the parameters `progress` is added to.
+/// \return the pack of `np`'s parameters and `progress`.
+
+/// \fn template <class T, class Tag, class Base> CGAL::Named_function_parameters<bool, internal_np::record_energy_t, CGAL::Named_function_parameters<T, Tag, Base> > record_energy(bool v, const CGAL::Named_function_parameters<T, Tag, Base>& np)
+/// \brief Appends `record_energy` to the named-parameter pack `np`: `record_energy(v, np)` is `np` plus
+/// `record_energy(v)`.
+/// \tparam T,Tag,Base the type of the pack `np` (deduced).
+/// \param v whether to record the energy; see the single-argument overload.
+/// \param np the parameters `record_energy` is added to.
+/// \return the pack of `np`'s parameters and `record_energy`.
 
 } // namespace parameters
 } // namespace ARAP

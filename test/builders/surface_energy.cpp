@@ -1,6 +1,6 @@
 // The surface energy builders (Surface_energy_builders.h), without a deformation object: the
 // spokes-and-rims cotangent Laplacian on a flat irregular triangulation.
-#include <ARAP/Surface_energy_builders.h>
+#include <ARAP/Energies/Surface_energy_builders.h>
 
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/Surface_mesh.h>

@@ -4,7 +4,7 @@
 // The volume energy builders (Volume_energy_builders.h): the cotangent weights of a tetrahedron
 // against closed forms and the dihedral angle formula, and the Laplacian they make, which vanishes on
 // linear functions at interior vertices.
-#include <ARAP/Volume_energy_builders.h>
+#include <ARAP/Energies/Volume_energy_builders.h>
 
 #include <gtest/gtest.h>
 

@@ -3,6 +3,7 @@
 #include "support/surface_models.h"
 
 #include <ARAP/Surface_deformation_3.h>
+#include <ARAP/Energies/CGAL_energy_tags.h>
 
 #include <CGAL/Surface_mesh_deformation.h>
 
@@ -133,10 +134,10 @@ INSTANTIATE_TEST_SUITE_P(Botsch08, Equal_to_cgal, testing::ValuesIn(all_cases())
 
 // SR-ARAP in Gauss-Seidel order is CGAL's SRE_ARAP for every alpha, and alpha scales a real term:
 // the results for alpha 0 and 2 differ.
-class Sre_arap_alpha : public testing::TestWithParam<std::string>
+class Sr_arap_alpha : public testing::TestWithParam<std::string>
 {};
 
-TEST_P(Sre_arap_alpha, gauss_seidel_equals_cgal_for_every_alpha)
+TEST_P(Sr_arap_alpha, gauss_seidel_equals_cgal_for_every_alpha)
 {
   const Model& m = model(GetParam());
   std::vector<Point> alpha0;
@@ -164,7 +165,7 @@ TEST_P(Sre_arap_alpha, gauss_seidel_equals_cgal_for_every_alpha)
 }
 
 // With alpha = 0 the smoothness term vanishes and SR-ARAP is CGAL's SRE_ARAP skeleton: spokes.
-TEST(Sre_arap, alpha_zero_is_spokes)
+TEST(Sr_arap, alpha_zero_is_spokes)
 {
   const Model& m = model("cylinder");
   Mesh a = m.mesh, b = m.mesh;
@@ -180,7 +181,7 @@ TEST(Sre_arap, alpha_zero_is_spokes)
   EXPECT_LE(max_deviation(positions(a), positions(b)) / bbox_diagonal(m.mesh), 1e-12);
 }
 
-INSTANTIATE_TEST_SUITE_P(Botsch08, Sre_arap_alpha, testing::Values("bar", "cactus", "cylinder", "plane"),
+INSTANTIATE_TEST_SUITE_P(Botsch08, Sr_arap_alpha, testing::Values("bar", "cactus", "cylinder", "plane"),
                          [](const testing::TestParamInfo<std::string>& info) { return info.param; });
 
 // A session: target updates, translate and rotate, several deform calls, reset, a control inserted

@@ -5,7 +5,7 @@
 #include "support/surface_models.h"
 
 #include <ARAP/Surface_deformation_3.h>
-#include <ARAP/internal/Intrinsic_delaunay.h>
+#include <ARAP/Energies/internal/Intrinsic_delaunay.h>
 
 #include <CGAL/boost/graph/generators.h>
 

@@ -1,6 +1,7 @@
 // Copies of one point (ARAP::parameters::vertex_copy_map): a non-manifold "bow-tie" vertex, split by
 // CGAL's soup repair into one copy per fan, deforms as one point with two one-rings.
 #include "support/surface_models.h"
+#include "support/energy_types.h"
 
 #include <ARAP/Surface_deformation_3.h>
 
@@ -77,7 +78,7 @@ struct Bow_tie
 template <class Tag>
 struct Vertex_copies_by_energy : ::testing::Test
 {};
-typedef ::testing::Types<ARAP::Spokes_tag, ARAP::Spokes_and_rims_tag, ARAP::SR_ARAP_tag> Copy_energies;
+typedef arap_test::Energy_types<ARAP::Surface_energies> Copy_energies;
 TYPED_TEST_SUITE(Vertex_copies_by_energy, Copy_energies);
 
 // Every rim vertex a control: fan A's where it is, fan B's moved by t in the plane. The problem is

@@ -1,7 +1,7 @@
 // Closest_rotation_traits_3, the local step's rotations: one at a time, warm-started and batched, the
 // closest rotation for every kind of covariance, bitwise independent of how cells are grouped, and the
 // AVX2 copy of the batched kernel equal to the baseline copy to rounding.
-#include <ARAP/Closest_rotation_traits_3.h>
+#include <ARAP/Solver/Closest_rotation_traits_3.h>
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 // internal::Large_array, the storage of the solver's big arrays: contents kept across growth, copy
 // and shrinking, and large blocks on huge page boundaries.
-#include <ARAP/internal/Large_array.h>
+#include <ARAP/Solver/internal/Large_array.h>
 
 #include <gtest/gtest.h>
 

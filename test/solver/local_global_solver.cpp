@@ -1,6 +1,6 @@
 // The local-global solver alone, on hand-made energy terms: rigid motions, repeated and concurrent
 // runs, unconstrained components, negative weights and the LU fallback.
-#include <ARAP/Local_global_solver.h>
+#include <ARAP/Solver/Local_global_solver.h>
 
 #include <gtest/gtest.h>
 

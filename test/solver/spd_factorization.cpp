@@ -1,7 +1,7 @@
 // internal::Spd_factorization, the Cholesky factorization of the reduced Laplacian: every sparse
 // method and ordering solves the system, on any number of threads with the same bits, runs the
 // caller's work beside it exactly once, and refuses what is not positive definite.
-#include <ARAP/internal/Spd_factorization.h>
+#include <ARAP/Solver/internal/Spd_factorization.h>
 
 #include <gtest/gtest.h>
 

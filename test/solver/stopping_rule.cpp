@@ -1,7 +1,7 @@
 // The distance stopping rule (Solver_options::converge_to) on hand-made terms: a rigid motion of
 // the constraints converges in one round and the next confirms it; the stopping round does not
 // depend on the scale or the numbering of the points; each stop reason is reported.
-#include <ARAP/Local_global_solver.h>
+#include <ARAP/Solver/Local_global_solver.h>
 
 #include <gtest/gtest.h>
 
@@ -68,11 +68,11 @@ Block make_block(const std::vector<std::uint32_t>& label, double scale, double s
     b.terms.close_cell();
     if(smoothness > 0)
     {
-      if(b.terms.neighbor_offsets.empty())
-        b.terms.neighbor_offsets.push_back(0);
+      if(b.terms.neighbour_offsets.empty())
+        b.terms.neighbour_offsets.push_back(0);
       for(std::uint32_t d : neighbours)
-        b.terms.neighbors.push_back(ARAP::Cell_neighbor{d, smoothness * scale * scale / double(neighbours.size())});
-      b.terms.neighbor_offsets.push_back(b.terms.neighbors.size());
+        b.terms.neighbours.push_back(ARAP::Cell_neighbour{d, smoothness * scale * scale / double(neighbours.size())});
+      b.terms.neighbour_offsets.push_back(b.terms.neighbours.size());
     }
   }
   return b;

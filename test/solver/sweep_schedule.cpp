@@ -1,6 +1,6 @@
 // internal::Sweep_schedule, which lets threads share the Gauss-Seidel sweep of the smooth rotations:
 // the order it gives keeps the sweep's dependencies, and its windows fall where the levels allow.
-#include <ARAP/internal/Sweep_schedule.h>
+#include <ARAP/Solver/internal/Sweep_schedule.h>
 
 #include <gtest/gtest.h>
 

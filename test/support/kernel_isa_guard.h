@@ -3,7 +3,7 @@
 #ifndef ARAP_TEST_KERNEL_ISA_GUARD_H
 #define ARAP_TEST_KERNEL_ISA_GUARD_H
 
-#include <ARAP/internal/Instruction_set.h>
+#include <ARAP/Solver/internal/Instruction_set.h>
 
 namespace arap_test {
 

@@ -7,8 +7,8 @@
 #ifndef ARAP_TEST_TET_MESHES_H
 #define ARAP_TEST_TET_MESHES_H
 
-#include <ARAP/Tetrahedral_mesh_3.h>
-#include <ARAP/Triangulation_3_as_tetrahedral_mesh.h>
+#include <ARAP/Tetrahedral_mesh/Tetrahedral_mesh_3.h>
+#include <ARAP/Tetrahedral_mesh/Triangulation_3_as_tetrahedral_mesh.h>
 
 #include <CGAL/Delaunay_triangulation_3.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>

@@ -56,9 +56,9 @@ protected:
   fs::path dir;
 };
 
-typedef Scratch AtomicOutput;
+typedef Scratch Atomic_output_file;
 
-TEST_F(AtomicOutput, CommitCreatesTheFile)
+TEST_F(Atomic_output_file, commit_creates_the_file)
 {
   {
     Atomic_output out(file("a.off"));
@@ -71,7 +71,7 @@ TEST_F(AtomicOutput, CommitCreatesTheFile)
   EXPECT_EQ(entries(), 1u);
 }
 
-TEST_F(AtomicOutput, CommitReplacesAndKeepsThePermissions)
+TEST_F(Atomic_output_file, commit_replaces_and_keeps_the_permissions)
 {
   write(file("a.off"), "old\n");
   ASSERT_EQ(::chmod(file("a.off").c_str(), 0640), 0);
@@ -87,7 +87,7 @@ TEST_F(AtomicOutput, CommitReplacesAndKeepsThePermissions)
   EXPECT_EQ(entries(), 1u);
 }
 
-TEST_F(AtomicOutput, WithoutCommitNothingChanges)
+TEST_F(Atomic_output_file, without_commit_nothing_changes)
 {
   write(file("a.off"), "old\n");
   {
@@ -101,7 +101,7 @@ TEST_F(AtomicOutput, WithoutCommitNothingChanges)
   EXPECT_EQ(entries(), 1u);
 }
 
-TEST_F(AtomicOutput, ExceptionBeforeCommitRemovesTheTemporary)
+TEST_F(Atomic_output_file, exception_before_commit_removes_the_temporary)
 {
   try
   {
@@ -115,7 +115,7 @@ TEST_F(AtomicOutput, ExceptionBeforeCommitRemovesTheTemporary)
   EXPECT_EQ(entries(), 0u);
 }
 
-TEST_F(AtomicOutput, MissingDirectoryIsAWriteError)
+TEST_F(Atomic_output_file, missing_directory_is_a_write_error)
 {
   try
   {
@@ -128,7 +128,7 @@ TEST_F(AtomicOutput, MissingDirectoryIsAWriteError)
   }
 }
 
-TEST_F(AtomicOutput, RenameOntoADirectoryFailsAndCleansUp)
+TEST_F(Atomic_output_file, rename_onto_a_directory_fails_and_cleans_up)
 {
   fs::create_directory(file("taken.off"));
   fs::path inside = fs::path(file("taken.off")) / "x";
@@ -144,7 +144,7 @@ TEST_F(AtomicOutput, RenameOntoADirectoryFailsAndCleansUp)
 
 // What the record guarantees beyond nlohmann's defaults: valid JSON whatever bytes a path holds,
 // null for what is not a finite number, the keys in the order they were set.
-TEST(StatsJson, ValidJsonInTheRecordsOrder)
+TEST(Stats_json, valid_json_in_the_records_order)
 {
   arap_tool::Stats s = arap_tool::Stats::object();
   s["text"] = "quote \" backslash \\ newline \n";
@@ -171,7 +171,7 @@ Off_check off(const std::string& text)
 
 const std::string triangle_vertices = "0 0 0\n1 0 0\n0 1 0\n";
 
-TEST(CheckOff, WellFormedVariants)
+TEST(Check_off, well_formed_variants)
 {
   EXPECT_EQ(off("OFF\n3 1 0\n" + triangle_vertices + "3 0 1 2\n").result, Off_check::well_formed);
   EXPECT_EQ(off("OFF 3 1 0\n" + triangle_vertices + "3 0 1 2\n").result, Off_check::well_formed);
@@ -185,7 +185,7 @@ TEST(CheckOff, WellFormedVariants)
   EXPECT_EQ(c.faces, 1u);
 }
 
-TEST(CheckOff, LeavesUnknownVariantsToCgal)
+TEST(Check_off, leaves_unknown_variants_to_cgal)
 {
   EXPECT_EQ(off("OFF BINARY\n\x01\x02").result, Off_check::unchecked);
   EXPECT_EQ(off("nOFF 4\n3 1 0\n").result, Off_check::unchecked);
@@ -199,7 +199,7 @@ void expect_malformed(const std::string& text, std::size_t line, const std::stri
   EXPECT_NE(c.problem.find(problem), std::string::npos) << c.problem;
 }
 
-TEST(CheckOff, NamesTheProblemAndItsLine)
+TEST(Check_off, names_the_problem_and_its_line)
 {
   expect_malformed("", 0, "the file is empty");
   expect_malformed("PLY\n", 1, "'PLY' is not an OFF header");
@@ -230,7 +230,7 @@ Off_check obj(const std::string& text)
   return arap_tool::check_obj(in);
 }
 
-TEST(CheckObj, AcceptsWhatCgalReadsRight)
+TEST(Check_obj, accepts_what_cgal_reads_right)
 {
   EXPECT_EQ(obj("# c\nv 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nf 1//1 2//1 3//1 # comment\n").result,
             Off_check::well_formed);
@@ -238,7 +238,7 @@ TEST(CheckObj, AcceptsWhatCgalReadsRight)
   EXPECT_EQ(obj("v 0 0 0\nv 1 0 0\nv 0 1 0\ng group\nusemtl m\nf 1/1 2/2 3/3\n").result, Off_check::well_formed);
 }
 
-TEST(CheckObj, NamesWhatCgalMisreads)
+TEST(Check_obj, names_what_cgal_misreads)
 {
   auto expect = [](const std::string& text, std::size_t line, const std::string& problem) {
     const Off_check c = obj(text);

@@ -5,6 +5,7 @@
 // negative weights reported and clamped, uniformly scaled input giving the scaled result, handles on
 // target and the outside untouched, and the energy of the plain energies never rising.
 #include "volume/volume_support.h"
+#include "support/energy_types.h"
 
 #include <ARAP/Volume_deformation_3.h>
 
@@ -24,8 +25,7 @@ using namespace arap_tet_test;
 template <class Tag>
 class Volume_energy : public ::testing::Test
 {};
-typedef ::testing::Types<ARAP::Tet_spokes_tag, ARAP::Tet_spokes_and_rims_tag, ARAP::Tet_elements_tag, ARAP::Tet_SR_ARAP_tag>
-  All_energies;
+typedef arap_test::Energy_types<ARAP::Volume_energies> All_energies;
 TYPED_TEST_SUITE(Volume_energy, All_energies);
 
 namespace {
@@ -202,7 +202,7 @@ TYPED_TEST(Volume_energy, handles_on_target_and_outside_untouched)
 template <class Tag>
 class Monotone_energy : public ::testing::Test
 {};
-typedef ::testing::Types<ARAP::Tet_spokes_tag, ARAP::Tet_spokes_and_rims_tag, ARAP::Tet_elements_tag> Plain_energies;
+typedef arap_test::Energy_types_without_smoothness<ARAP::Volume_energies> Plain_energies;
 TYPED_TEST_SUITE(Monotone_energy, Plain_energies);
 
 // Each global step minimizes the energy over the free positions and each local step over every

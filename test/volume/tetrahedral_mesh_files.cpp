@@ -8,7 +8,7 @@
 
 #include <ARAP/IO/Tetrahedral_mesh_file.h>
 #include <ARAP/Volume_deformation_3.h>
-#include <ARAP/volume_energy_tags.h>
+#include <ARAP/Energies/Volume_energy_tags.h>
 
 #include <gtest/gtest.h>
 

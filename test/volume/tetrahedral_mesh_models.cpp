@@ -6,8 +6,8 @@
 // cells in the complex), and an archetype with nothing but what the concept asks.
 #include "volume/volume_support.h"
 
-#include <ARAP/C3T3_as_tetrahedral_mesh.h>
-#include <ARAP/Triangulation_3_as_tetrahedral_mesh.h>
+#include <ARAP/Tetrahedral_mesh/C3T3_as_tetrahedral_mesh.h>
+#include <ARAP/Tetrahedral_mesh/Triangulation_3_as_tetrahedral_mesh.h>
 #include <ARAP/Volume_deformation_3.h>
 
 #include <CGAL/Labeled_mesh_domain_3.h>

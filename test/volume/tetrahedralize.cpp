@@ -1,14 +1,14 @@
 // Copyright (c) 2026 The ARAP project.
 // SPDX-License-Identifier: LGPL-3.0-or-later
 
-// The TetGen bridge (ARAP/tetrahedralize.h): the surface kept and the inside filled, exact
+// The TetGen bridge (ARAP/Meshing/tetrahedralize.h): the surface kept and the inside filled, exact
 // self-intersection checks on inexact kernels, switches and parameters, and clear errors, without a
 // crash, on every input TetGen cannot take.
 #include "volume/volume_support.h"
 
-#include <ARAP/Volume_energy_builders.h>
+#include <ARAP/Energies/Volume_energy_builders.h>
 #include <ARAP/deform_surface_through_volume.h>
-#include <ARAP/tetgen_switches.h>
+#include <ARAP/Meshing/tetgen_switches.h>
 
 #include <CGAL/Polygon_mesh_processing/measure.h>
 #include <CGAL/Simple_cartesian.h>

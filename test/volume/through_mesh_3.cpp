@@ -4,8 +4,8 @@
 // The Mesh_3 mesher (ARAP::mesh_3_tetrahedralize) and the deformation through its volume
 // (ARAP::deform_surface_through_mesh_3), with each volume energy, against the TetGen path.
 #include "volume/volume_support.h"
+#include "support/energy_types.h"
 
-#include <ARAP/deform_surface_through_mesh_3.h>
 #include <ARAP/deform_surface_through_volume.h>
 
 #include <CGAL/Polygon_mesh_processing/bbox.h>
@@ -129,8 +129,7 @@ TEST(Mesh_3_tetrahedralize, bad_input)
 template <class Tag>
 class Through_mesh_3 : public ::testing::Test
 {};
-typedef ::testing::Types<ARAP::Tet_spokes_tag, ARAP::Tet_spokes_and_rims_tag, ARAP::Tet_elements_tag, ARAP::Tet_SR_ARAP_tag>
-  Through_mesh_3_energies;
+typedef arap_test::Energy_types<ARAP::Volume_energies> Through_mesh_3_energies;
 TYPED_TEST_SUITE(Through_mesh_3, Through_mesh_3_energies);
 
 // The cactus through Mesh_3's volume: handles on target, fixed vertices in place, the solid moved

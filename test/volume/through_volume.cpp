@@ -4,6 +4,7 @@
 // ARAP::deform_surface_through_volume on the closed Botsch08 models, with each volume energy: the
 // surface tetrahedralized (TetGen), deformed through the volume, and written back.
 #include "volume/volume_support.h"
+#include "support/energy_types.h"
 
 #include <ARAP/IO/Botsch08.h>
 #include <ARAP/deform_surface_through_volume.h>
@@ -20,8 +21,7 @@ using namespace arap_tet_test;
 template <class Tag>
 class Through_volume : public ::testing::Test
 {};
-typedef ::testing::Types<ARAP::Tet_spokes_tag, ARAP::Tet_spokes_and_rims_tag, ARAP::Tet_elements_tag, ARAP::Tet_SR_ARAP_tag>
-  Through_volume_energies;
+typedef arap_test::Energy_types<ARAP::Volume_energies> Through_volume_energies;
 TYPED_TEST_SUITE(Through_volume, Through_volume_energies);
 
 namespace {

@@ -9,9 +9,9 @@
 #include "support/tet_meshes.h"
 
 #include <ARAP/IO/Botsch08.h>
-#include <ARAP/Tetrahedral_mesh_3.h>
-#include <ARAP/Volume_energy_builders.h>
-#include <ARAP/tetrahedralize.h>
+#include <ARAP/Tetrahedral_mesh/Tetrahedral_mesh_3.h>
+#include <ARAP/Energies/Volume_energy_builders.h>
+#include <ARAP/Meshing/tetrahedralize.h>
 
 #include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
 #include <CGAL/Surface_mesh.h>

@@ -4,10 +4,10 @@
 #ifndef ARAP_IO_POINT_HANDLE_FILE_H
 #define ARAP_IO_POINT_HANDLE_FILE_H
 
-/// \file Point_handle_file.h
+/// \file IO/Point_handle_file.h
 /// \brief Reading soft control points on faces (the command-line tool's `--point-handles` file).
 
-#include <ARAP/Energy_terms.h>
+#include <ARAP/Solver/Energy_terms.h>
 #include <ARAP/IO/Text_file.h>
 
 #include <array>

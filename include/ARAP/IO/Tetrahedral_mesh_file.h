@@ -4,7 +4,7 @@
 #ifndef ARAP_IO_TETRAHEDRAL_MESH_FILE_H
 #define ARAP_IO_TETRAHEDRAL_MESH_FILE_H
 
-/// \file Tetrahedral_mesh_file.h
+/// \file IO/Tetrahedral_mesh_file.h
 /// \brief Reading and writing a `Tetrahedral_mesh_3` as ASCII MEDIT `.mesh`, TetGen `.node` + `.ele`,
 /// legacy VTK `.vtk` or VTK XML `.vtu` (unstructured grids), with the checks a mesh to deform needs.
 ///
@@ -22,7 +22,7 @@
 #include <ARAP/IO/Tetrahedral_mesh_reading.h>
 #include <ARAP/IO/VTK_file.h>
 #include <ARAP/IO/VTU_file.h>
-#include <ARAP/Tetrahedral_mesh_3.h>
+#include <ARAP/Tetrahedral_mesh/Tetrahedral_mesh_3.h>
 
 #include <fstream>
 #include <string>

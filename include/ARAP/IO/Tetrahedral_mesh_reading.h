@@ -10,7 +10,7 @@
 /// integer and the check of a tetrahedron's vertex index.
 
 #include <ARAP/IO/Text_file.h>
-#include <ARAP/Tetrahedral_mesh_3.h>
+#include <ARAP/Tetrahedral_mesh/Tetrahedral_mesh_3.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 

@@ -4,7 +4,7 @@
 #ifndef ARAP_IO_WEIGHT_FILE_H
 #define ARAP_IO_WEIGHT_FILE_H
 
-/// \file Weight_file.h
+/// \file IO/Weight_file.h
 /// \brief Reading a weight per vertex (the command-line tool's `--rigidity` file), with the comment
 /// and layout rules of the selection files (`Botsch08.h`).
 

@@ -1,0 +1,205 @@
+// Copyright (c) 2026 The ARAP project.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+
+#ifndef ARAP_SOLVER_OPTIONS_H
+#define ARAP_SOLVER_OPTIONS_H
+
+/// \file Solver/Solver_options.h
+/// \brief The options and the report of `Local_global_solver`, without the solver: what the named
+/// parameters (`parameters.h`) and the fronts' signatures need.
+
+#include <ARAP/Deformation_status.h>
+
+#include <vector>
+
+namespace ARAP {
+
+/// \brief How the smoothness term of smooth-rotation energies reads the neighbours' rotations in a
+/// local step.
+enum class Smooth_rotation_update
+{
+  jacobi,      ///< neighbours' rotations of the previous iteration: order-independent, parallel
+  gauss_seidel ///< in place, in cell order: CGAL's SRE_ARAP (cells that do not read each other go together)
+};
+
+/// \brief How `Local_global_solver::run()` iterates.
+enum class Acceleration
+{
+  none,     ///< plain local-global rounds: CGAL's iteration, equal to it
+  anderson, ///< Anderson acceleration of the local-global map with an energy safeguard (Peng et al. 2018)
+  /// L-BFGS on the energy with the rotations minimised out, the Laplacian as its initial Hessian and a
+  /// backtracking line search (Liu, Bouaziz and Kavan 2017, "Quasi-Newton Methods for Real-time
+  /// Simulation of Hyperelastic Materials"). Energies with a smoothness term run `anderson` instead:
+  /// their rotations have no closed-form minimiser, so the energy's gradient is not at hand.
+  lbfgs,
+  /// `lbfgs` rounds that turn into Newton rounds on that energy once its exact Hessian (the Laplacian
+  /// minus the rotations' curvature, from each cell's singular values) is positive definite, with a
+  /// backtracking line search. A Newton round factors a matrix of 3x3 blocks over the free points
+  /// (nine times the entries of the Laplacian and more fill, so many times a plain round's
+  /// factorization in time and memory), so it pays where the other rounds crawl, as on flat surfaces
+  /// bent out of their plane.
+  /// Energies with a smoothness term run `anderson` instead.
+  newton,
+  /// The method that reaches the minimum soonest for the energy: `newton` (L-BFGS rounds, Newton
+  /// rounds once the energy stalls) for energies without a smoothness term, `anderson` for those
+  /// with one. Meant with the distance rule (`Solver_options::converge_to`).
+  automatic
+};
+
+/// \brief Why `Local_global_solver::run()` stopped (`Run_report::stop`).
+enum class Stop_reason
+{
+  budget,      ///< it ran every round it was given (no rule held, or none was asked)
+  energy_rule, ///< CGAL's rule: the relative energy change fell below the tolerance
+  distance_rule, ///< the estimated distance to the minimum fell below `Solver_options::converge_to`
+  failed       ///< a round failed (`Run_report::status` says why)
+};
+
+/// \brief A short stable name for a stop reason, as the command-line tool prints it in its stats:
+/// `"budget"`, `"energy_rule"`, `"distance_rule"`, `"failed"`.
+/// \param r the reason.
+/// \return a static string.
+inline const char* to_string(Stop_reason r)
+{
+  switch(r)
+  {
+    case Stop_reason::budget: return "budget";
+    case Stop_reason::energy_rule: return "energy_rule";
+    case Stop_reason::distance_rule: return "distance_rule";
+    case Stop_reason::failed: return "failed";
+  }
+  return "unknown";
+}
+
+/// \brief What `preprocess()` does with a connected part of free vertices that reaches no fixed
+/// vertex, no control vertex and no soft constraint (a separate component of a multi-part model,
+/// say), whose position the energy leaves undetermined.
+enum class Unconstrained_parts
+{
+  fail, ///< preprocessing fails with `Deformation_status::unconstrained_region` (CGAL's behaviour, the default)
+  keep  ///< the part's vertices are held where they are, as if fixed; `kept_parts()` counts them
+};
+
+/// \brief What `Local_global_solver::factor()` does with energy terms of negative weight.
+///
+/// Cotangent weights are negative at obtuse angles (spokes-and-rims on obtuse triangles; every volume
+/// energy at obtuse dihedral angles); the Laplacian usually stays positive definite, but a cell whose
+/// terms are not all non-negative has an energy that is not bounded below, so the iteration can fold
+/// it.
+enum class Negative_weights
+{
+  keep, ///< use the weights as the builder made them (CGAL's behaviour, and the default)
+  clamp ///< replace each negative term weight by 0 before factoring (robust, no longer CGAL-equal)
+};
+
+/// \brief The term weights `Local_global_solver::factor()` saw; `Local_global_solver::weights()`.
+struct Weight_summary
+{
+  std::size_t terms = 0;    ///< weighted-edge terms (an edge counts once per cell that has it)
+  std::size_t negative = 0; ///< terms whose weight the builder made negative
+  std::size_t clamped = 0;  ///< of those, set to 0 (`Negative_weights::clamp`)
+  double most_negative = 0; ///< the smallest weight, 0 if none is negative
+};
+
+/// \brief Options of `Local_global_solver`, with their defaults.
+struct Solver_options
+{
+  /// Plain rounds (CGAL's iteration) or accelerated ones.
+  Acceleration acceleration = Acceleration::none;
+  /// Number of previous rounds Anderson acceleration combines.
+  unsigned anderson_depth = 5;
+  /// Number of previous steps L-BFGS keeps (`Acceleration::lbfgs`).
+  unsigned lbfgs_depth = 5;
+  /// Threads of the local step, the right-hand side and the triangular solves: 0 uses every core, 1
+  /// the calling thread.
+  /// The result does not depend on it.
+  unsigned threads = 0;
+  /// Update order of the smooth-rotation term (ignored by energies without one).
+  Smooth_rotation_update smooth_update = Smooth_rotation_update::jacobi;
+  /// What `factor()` does with negative term weights; read by `factor()` only.
+  Negative_weights negative_weights = Negative_weights::keep;
+  /// \brief The distance rule (@ref acceleration "the acceleration page"): 0 (default) stops on CGAL's
+  /// relative-energy rule with `run()`'s tolerance; D > 0 stops, whatever the acceleration, only
+  /// when the estimated distance of the positions to the minimum is at most D times the bounding-box
+  /// diagonal of the rest positions (`run()`'s tolerance is then not read).
+  ///
+  /// `recommended_converge_to` (1e-4) is the documented default for accelerated runs, and the
+  /// command-line tool's.
+  double converge_to = 0;
+};
+
+/// \brief The distance rule's recommended bound, for accelerated runs (`Solver_options::converge_to`):
+/// 1e-4 of the bounding-box diagonal, well below what the eye sees and what a drag needs.
+constexpr double recommended_converge_to = 1e-4;
+
+/// \brief A run policy: how many rounds at most, which stopping rule, which acceleration.
+struct Run_policy
+{
+  unsigned iterations;       ///< the most rounds a run may take
+  double tolerance;          ///< CGAL's relative-energy rule, read when `converge_to` is 0
+  double converge_to;        ///< the distance rule's bound (`Solver_options::converge_to`); 0: off
+  Acceleration acceleration; ///< the rounds' acceleration
+};
+
+/// \brief "CGAL's `deform()`": 5 plain rounds at most, stopped by the relative-energy rule at 1e-4, as
+/// `CGAL::Surface_mesh_deformation`. The defaults of the fronts' `deform()`, of `deform_surface()` and
+/// of `deform_surface_through_volume()` and its siblings, so that ported code runs as it did.
+constexpr Run_policy cgal_deform_policy{5, 1e-4, 0, Acceleration::none};
+
+/// \brief "To the answer": the distance rule at `recommended_converge_to` with the automatic
+/// acceleration, at most 1000 rounds; the tolerance 1e-6 is the relative-energy rule's when a run
+/// asks for it instead. The defaults of the `arap_deform` tool and of the Python module.
+constexpr Run_policy to_the_answer_policy{1000, 1e-6, recommended_converge_to, Acceleration::automatic};
+
+/// \brief The stopping rule of a run of `policy` from what a user gave (the tool's `--tolerance` and
+/// `--converge-to`, Python's `tolerance` and `converge_to`): neither, the policy's; a tolerance alone,
+/// CGAL's relative-energy rule at it (the distance rule off); a `converge_to`, the distance rule at it
+/// (0: the relative-energy rule at the tolerance).
+/// \param tolerance the relative-energy tolerance given, or null.
+/// \param converge_to the distance rule's bound given, or null.
+/// \param policy the run policy whose defaults fill in what was not given.
+/// \return `policy` with `tolerance` and `converge_to` set.
+inline Run_policy stopping_rule(const double* tolerance, const double* converge_to,
+                                Run_policy policy = to_the_answer_policy)
+{
+  if(tolerance)
+  {
+    policy.tolerance = *tolerance;
+    policy.converge_to = 0;
+  }
+  if(converge_to)
+    policy.converge_to = *converge_to;
+  return policy;
+}
+
+/// \brief What `Local_global_solver::run()` did.
+struct Run_report
+{
+  unsigned iterations = 0;          ///< local-global rounds run
+  /// the stopping rule asked for held: CGAL's relative-energy rule, or the distance rule with
+  /// `Solver_options::converge_to` (`stop` says which)
+  bool converged = false;
+  Stop_reason stop = Stop_reason::budget; ///< why the run stopped
+  /// \brief The estimated distance of the result to the minimum over the bounding-box diagonal of
+  /// the rest positions (@ref acceleration): the last round's largest point move m times
+  /// rho / (1 - rho), rho the rounds' observed contraction rate; infinite after a single round.
+  double estimated_distance = 0;
+  /// \brief The fixed-point residual over the diagonal: the largest point length of x - G(x), G the
+  /// plain local-global round (x - G(x) = L^-1 times the gradient of the energy with the rotations at
+  /// their closest). Plain and Anderson rounds give it at the positions the last round started from,
+  /// L-BFGS and Newton rounds at the result.
+  double gradient_norm = 0;
+  unsigned fallbacks = 0;           ///< accelerated rounds whose step was rejected for the plain one
+  unsigned newton_rounds = 0;       ///< rounds that took a Newton step (`Acceleration::newton`)
+  std::vector<double> energy_trace; ///< full energy after each round (when requested)
+  /// \brief The handle part of `energy_trace` (soft constraints), round by round; the rigidity part
+  /// (cell terms and smoothness) is the difference. All zero without soft constraints.
+  std::vector<double> handle_trace;
+  std::vector<double> distance_trace; ///< `estimated_distance` after each round (when requested)
+  std::vector<double> gradient_trace; ///< `gradient_norm` after each round (when requested)
+  Deformation_report status;        ///< failure reason; on failure the state passed in is unchanged
+};
+
+} // namespace ARAP
+
+#endif // ARAP_SOLVER_OPTIONS_H
