@@ -1,25 +1,18 @@
 #!/usr/bin/env bash
-# The whole test suite built with AddressSanitizer and UndefinedBehaviorSanitizer (g++), in
-# build-sanitize/ (or $ARAP_SANITIZE_BUILD_DIR). Any sanitizer report fails the test that caused it.
-# Arguments go to CTest. The manual and the install test build no project code, and valgrind cannot
-# run instrumented binaries: those are left out. So are, unless ARAP_SANITIZE_ALL=1, the
-# CGAL-equality tests on the four Botsch08 models (Botsch08/...): they spend their time in CGAL's own
-# deformation, which runs 10-20x slower instrumented (over an hour in all on 2 cores), and the code of
-# ours they run is run here by the Session, Sr_arap, Invariants and tool tests on the same models.
-# The Python module is left out too: an instrumented extension module only loads into an interpreter
-# started with the ASan runtime preloaded (LD_PRELOAD=libasan.so), and then every leak report is
-# the interpreter's own; the library code it runs is the one the C++ tests check here.
-# CGAL's own deformation programs ported to the drop-in (test/cgal_examples.cmake, tests
-# cgal_program.*) are not built here (ARAP_BUILD_CGAL_PROGRAMS=OFF) either: they mostly
-# run CGAL's code (as the Botsch08 tests do), and the drop-in's own code is run here by the Drop_in tests.
-# Accelerated.the_default_run_stops_within_its_bound_of_the_minimum is left out for the same reason as
-# the Botsch08 tests (Newton to 1e-13 on the four models, a minute in the release build); the stopping
-# rule's own tests (Stopping_rule.*, test/solver/stopping_rule.cpp) run here.
-# Through_mesh_3.botsch_cactus<ARAP::Tet_SR_ARAP_tag> is left out too (the longest test instrumented): the
-# Mesh_3 path's code runs here with the three other volume energies, and tet SR-ARAP's with TetGen's
-# meshes (Through_volume.*).
-# Nor are the manual's example programs (ARAP_BUILD_EXAMPLE_PROGRAMS=OFF): one CGAL-heavy translation
-# unit each, for library paths the tests run here too. The tool is built: its tests run here.
+# The code where memory errors can live, built with AddressSanitizer and UndefinedBehaviorSanitizer
+# (g++) in build-sanitize/ (or $ARAP_SANITIZE_BUILD_DIR), and its tests run; any sanitizer report
+# fails the test that caused it. Arguments go to CTest.
+#
+# That code is the mesh-free solver and its arrays and the readers (test_solver and test_io, CTest
+# label memory), the tool with its input, its output and its meshing child process (the tool's tests,
+# label tool, which run the fronts, the builders and the volume paths on every kind of input), the
+# fuzz targets' replays (label fuzz) and whatever else is labelled memory (the studio's message
+# handling). The tests that spend their time in CGAL's own code or in the release build's numerics
+# (test_fronts, test_builders, test_volume: their CGAL-heavy translation units take 3-5 minutes each
+# instrumented, and the code of ours they run is run here through the tool) are not built here, nor
+# are the Python module (an instrumented extension only loads into an interpreter started with the
+# ASan runtime preloaded, whose own leaks then fill the reports), CGAL's ported programs, the manual's
+# examples and the benchmarks. ARAP_SANITIZE_ALL=1 builds and runs everything (hours on 2 cores).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${ARAP_SANITIZE_BUILD_DIR:-$root/build-sanitize}"
@@ -32,11 +25,22 @@ cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS
       -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
       -DARAP_BUILD_BENCHMARKS=OFF -DARAP_BUILD_DOC=OFF -DARAP_BUILD_PYTHON=OFF -DARAP_BUILD_CGAL_PROGRAMS=OFF \
       -DARAP_BUILD_EXAMPLE_PROGRAMS=OFF >/dev/null
-cmake --build "$build" -j "$jobs"
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1${ASAN_OPTIONS:+:$ASAN_OPTIONS}"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1${UBSAN_OPTIONS:+:$UBSAN_OPTIONS}"
 export LSAN_OPTIONS="suppressions=$root/test/sanitizers/lsan.supp${LSAN_OPTIONS:+:$LSAN_OPTIONS}"
-exclude="^(install_and_consume|manual)$|^cgal_program\."
-[ "${ARAP_SANITIZE_ALL:-0}" = 1 ] ||
-  exclude="^(install_and_consume|manual)$|^cgal_program\.|^Botsch08/|^Accelerated\.the_default_run_stops|^Accelerated\.sr_arap_default_run|^Through_mesh_3\.botsch_cactus<ARAP::Tet_SR_ARAP_tag>$"
-ctest --test-dir "$build" -j "$jobs" --output-on-failure -E "$exclude" -LE memcheck "$@"
+if [ "${ARAP_SANITIZE_ALL:-0}" = 1 ]; then
+  cmake --build "$build" -j "$jobs"
+  ctest --test-dir "$build" -j "$jobs" --output-on-failure -E "^(install_and_consume|manual)$" -LE memcheck "$@"
+  exit 0
+fi
+# The targets of those tests that this configuration has (TetGen, the studio and the fuzz targets
+# are optional).
+available="$(cmake --build "$build" --target help | sed -n 's/^\.\.\. \([A-Za-z0-9_]*\).*/\1/p')"
+targets=()
+for t in test_solver test_io arap_deform test_arap_deform_io test_child_meshing fuzz_selection_replay \
+         fuzz_transform_replay fuzz_tet_mesh_file_replay fuzz_arap_deform_replay test_studio_protocol \
+         fuzz_studio_messages_replay; do
+  grep -qx "$t" <<<"$available" && targets+=("$t")
+done
+cmake --build "$build" -j "$jobs" --target "${targets[@]}"
+ctest --test-dir "$build" -j "$jobs" --output-on-failure -L "^(memory|tool|fuzz)$" -LE memcheck "$@"

@@ -22,8 +22,15 @@ set(ARAP_DATA_DIR ${PROJECT_SOURCE_DIR}/data)
 
 # NO_PRETTY_VALUES: CTest names parameterised tests by their name generators (readable and stable),
 # not by the printed parameter.
+# LABELS: extra CTest labels of the executable's tests (scripts/test_sanitizers.sh runs the label
+# memory, with tool and fuzz).
 function(arap_discover_tests name)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES PROPERTIES TIMEOUT 1200)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "" "LABELS")
+  set(properties TIMEOUT 1200)
+  if(arg_LABELS)
+    list(APPEND properties LABELS ${arg_LABELS})
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES PROPERTIES ${properties})
 endfunction()
 
 function(arap_add_gtest name)
@@ -49,7 +56,8 @@ function(arap_add_cgal_free_gtest name)
     target_link_libraries(${name} PRIVATE ARAP_cholmod_imported)
     target_compile_definitions(${name} PRIVATE ARAP_HAS_CHOLMOD)
   endif()
-  arap_discover_tests(${name})
+  # Mesh-free code (the solver's arrays, the readers): where memory errors live, run instrumented.
+  arap_discover_tests(${name} LABELS memory)
 endfunction()
 
 # Compiles the given sources of `target` as one translation unit. Their file-local names share one
@@ -84,6 +92,8 @@ arap_unity_group(test_fronts oracle fronts/cgal_equality.cpp fronts/drop_in.cpp)
 # builds a program that must not compile.
 add_executable(energy_of_the_wrong_family EXCLUDE_FROM_ALL fronts/wrong_family.cpp)
 target_link_libraries(energy_of_the_wrong_family PRIVATE ARAP::ARAP)
+# The front's static_assert is the first error: stop there, unoptimised (the rest would be cost only).
+target_compile_options(energy_of_the_wrong_family PRIVATE -fmax-errors=1 -O0)
 add_test(NAME energy_of_the_wrong_family
          COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target energy_of_the_wrong_family)
 set_tests_properties(energy_of_the_wrong_family PROPERTIES PASS_REGULAR_EXPRESSION "Volume_deformation_3 takes a volume energy tag")

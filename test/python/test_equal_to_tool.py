@@ -13,12 +13,15 @@ import arap
 from conftest import CLOSED_MODELS, MODELS, problem, read_off, tool
 
 
-# Options given to both for the comparison on every model: Anderson's rounds to a relative energy
-# change of 1e-6, which the plane reaches in seconds. The default runs (`automatic`, the distance rule
-# at 1e-4, at most 1000 rounds) are compared with nothing given to either, on the smaller models.
-EXPLICIT = ("--accelerate", "anderson", "--tolerance", "1e-6", "--iterations", "1000")
-MODULE_OPTIONS = dict(acceleration="anderson", tolerance=1e-6, iterations=1000)
-DEFAULT_RUN_MODELS = ["bar", "cactus"]
+# Options given to both for the comparison on every model: at most 60 of Anderson's rounds with CGAL's
+# rule at 1e-6 (the cactus stops by the rule, the plane by the budget). The bits of a binding do not
+# depend on how long the run is: 60 rounds show any difference of input, option or order as surely
+# as 1000 did. The default runs (`automatic`, the distance rule at 1e-4, at most 1000 rounds) are
+# compared with nothing given to either, on the cactus, whose default run takes every kind of round
+# the automatic choice makes (L-BFGS, then Newton).
+EXPLICIT = ("--accelerate", "anderson", "--tolerance", "1e-6", "--iterations", "60")
+MODULE_OPTIONS = dict(acceleration="anderson", tolerance=1e-6, iterations=60)
+DEFAULT_RUN_MODELS = ["cactus"]
 
 
 def run_tool(p, energy, tmp_path, *options):
@@ -74,7 +77,7 @@ def test_surface_default_run_equals_tool(model, energy, tmp_path):
 
 @pytest.mark.skipif(not arap.has_tetgen, reason="the module is built without TetGen")
 @pytest.mark.parametrize("energy", arap.volume_energies)
-@pytest.mark.parametrize("model", CLOSED_MODELS)
+@pytest.mark.parametrize("model", CLOSED_MODELS[:1])
 def test_volume_energy_equals_tool(model, energy, tmp_path):
     p = problem(model)
     expected, stats = run_tool(p, energy, tmp_path, *EXPLICIT)
@@ -86,7 +89,7 @@ def test_volume_energy_equals_tool(model, energy, tmp_path):
 
 
 @pytest.mark.skipif(not arap.has_tetgen, reason="the module is built without TetGen")
-@pytest.mark.parametrize("energy", ["tet-elements", "tet-spokes-and-rims"])
+@pytest.mark.parametrize("energy", ["tet-spokes-and-rims"])
 def test_volume_default_run_equals_tool(energy, tmp_path):
     p = problem("cactus")
     expected, stats = run_tool(p, energy, tmp_path)

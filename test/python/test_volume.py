@@ -28,9 +28,12 @@ def test_volume_class_equals_deform_through_volume(cactus, energy):
     d.insert_controls(p.controls)
     d.preprocess()
     d.set_targets(p.controls, p.targets)
-    report = d.deform(record_energy=True)  # the defaults: the one-off function's
+    # The default energy runs both defaults to the answer (the class's are the one-off function's);
+    # the others 20 rounds, which show a difference of terms as surely.
+    options = {} if energy == "tet-spokes-and-rims" else dict(iterations=20, tolerance=0.0)
+    report = d.deform(record_energy=True, **options)
     expected, through = arap.deform_through_volume(p.V, p.F, p.free, p.controls, p.targets, energy=energy,
-                                                   return_report=True)
+                                                   return_report=True, **options)
     assert np.array_equal(d.positions[: len(p.V)], expected)
     assert report.iterations == through.iterations and report.energy_trace == through.energy_trace
 

@@ -22,6 +22,9 @@ template <class Enum>
 using Option_names = std::vector<std::pair<std::string, Enum>>;
 
 /// \brief The value named `name` in `names`.
+/// \tparam Enum the option's enumeration.
+/// \param names the table of the option's names.
+/// \param name the name looked up.
 /// \return a pointer to it, or null when no value has that name.
 template <class Enum>
 const Enum* find_option(const Option_names<Enum>& names, const std::string& name)
@@ -33,6 +36,10 @@ const Enum* find_option(const Option_names<Enum>& names, const std::string& name
 }
 
 /// \brief The name of `value` in `names`, "unknown" if it has none.
+/// \tparam Enum the option's enumeration.
+/// \param names the table of the option's names.
+/// \param value the value named.
+/// \return its name.
 template <class Enum>
 std::string option_name(const Option_names<Enum>& names, Enum value)
 {
@@ -43,6 +50,9 @@ std::string option_name(const Option_names<Enum>& names, Enum value)
 }
 
 /// \brief The names of `names`, separated by ", ", for messages.
+/// \tparam Enum the option's enumeration.
+/// \param names the table of the option's names.
+/// \return the names in the table's order.
 template <class Enum>
 std::string option_list(const Option_names<Enum>& names)
 {
