@@ -37,12 +37,12 @@ echo "| build | $(secs "$t1" "$t2") |"
 echo "| tests | $(secs "$t2" "$t3") |"
 echo "| in all | $(secs "$t0" "$t3") |"
 echo
-echo "$(grep -c . "$ARAP_TU_TIMES") translation units, $(awk '{ s += $1 } END { printf "%.0f", s }' "$ARAP_TU_TIMES") s of compiler time in all."
+echo "$(grep -c . "$ARAP_TU_TIMES") translation units, $(awk '{ s += $2 } END { printf "%.0f", s }' "$ARAP_TU_TIMES") s of compiler CPU time in all."
 echo
-echo "| the ten slowest translation units | seconds |"
-echo "|---|---|"
-sort -rn "$ARAP_TU_TIMES" | head -10 | while read -r s o; do
-  echo "| \`${o#CMakeFiles/}\` | $s |"
+echo "| the ten slowest translation units | CPU seconds | wall seconds |"
+echo "|---|---|---|"
+sort -k2,2 -rn "$ARAP_TU_TIMES" | head -10 | while read -r wall cpu o; do
+  echo "| \`${o#CMakeFiles/}\` | $cpu | $wall |"
 done
 echo
 grep -E "tests passed|tests failed" "$build/ctest.txt" || true

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# A compiler launcher (CMAKE_CXX_COMPILER_LAUNCHER) that appends "<seconds> <object>" to
-# $ARAP_TU_TIMES for each compilation, for scripts/suite_times.sh.
+# A compiler launcher (CMAKE_CXX_COMPILER_LAUNCHER) that appends "<wall seconds> <cpu seconds>
+# <object>" to $ARAP_TU_TIMES for each compilation, for scripts/suite_times.sh. The CPU time (user
+# and system, of the compiler) does not depend much on what else the machine runs; the wall time does.
 set -uo pipefail
 start=$EPOCHREALTIME
 "$@"
@@ -13,6 +14,8 @@ for a in "$@"; do
   prev="$a"
 done
 if [ -n "${ARAP_TU_TIMES:-}" ]; then
-  awk -v s="$start" -v e="$end" -v o="$object" 'BEGIN { printf "%.1f %s\n", e - s, o }' >> "$ARAP_TU_TIMES"
+  # `times` prints the shell's own times, then its children's: "XmY.YYYs XmY.YYYs".
+  cpu="$(times | tail -1 | awk '{ n = 0; for(i = 1; i <= 2; ++i) { split($i, p, "m"); n += p[1] * 60 + p[2] } print n }')"
+  awk -v s="$start" -v e="$end" -v c="$cpu" -v o="$object" 'BEGIN { printf "%.1f %.1f %s\n", e - s, c, o }' >> "$ARAP_TU_TIMES"
 fi
 exit $status
