@@ -14,8 +14,12 @@ for a in "$@"; do
   prev="$a"
 done
 if [ -n "${ARAP_TU_TIMES:-}" ]; then
-  # `times` prints the shell's own times, then its children's: "XmY.YYYs XmY.YYYs".
-  cpu="$(times | tail -1 | awk '{ n = 0; for(i = 1; i <= 2; ++i) { split($i, p, "m"); n += p[1] * 60 + p[2] } print n }')"
+  # `times` prints the shell's own times, then its children's: "XmY.YYYs XmY.YYYs". Run in this
+  # shell (a pipe or $(...) would run it in a subshell, which has no children).
+  times_file="$(mktemp)"
+  times > "$times_file"
+  cpu="$(tail -1 "$times_file" | awk '{ n = 0; for(i = 1; i <= 2; ++i) { split($i, p, "m"); n += p[1] * 60 + p[2] } print n }')"
+  rm -f "$times_file"
   awk -v s="$start" -v e="$end" -v c="$cpu" -v o="$object" 'BEGIN { printf "%.1f %.1f %s\n", e - s, c, o }' >> "$ARAP_TU_TIMES"
 fi
 exit $status
