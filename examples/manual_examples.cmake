@@ -19,6 +19,9 @@ foreach(example ${ARAP_MANUAL_EXAMPLES})
     target_link_libraries(${example} PRIVATE ARAP::ARAP ARAP_warnings)
   endif()
   target_compile_definitions(${example} PRIVATE ARAP_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+  # -O1: each runs in two seconds at most (under load), and -O3's optimisation is nearly half of each
+  # build (-ftime-report).
+  target_compile_options(${example} PRIVATE $<$<AND:$<CONFIG:Release>,$<CXX_COMPILER_ID:GNU,Clang>>:-O1>)
   if(BUILD_TESTING OR ARAP_BUILD_TESTS)
     add_test(NAME example_${example} COMMAND ${example})
     set_tests_properties(example_${example} PROPERTIES TIMEOUT 900 LABELS example) # generous: sanitizer builds run 10-20x slower

@@ -39,6 +39,13 @@ function(arap_use_tool_dependencies target)
     add_library(arap_deform_objects OBJECT)
     target_link_libraries(arap_deform_objects PRIVATE ARAP_warnings)
     arap_add_tool_sources(arap_deform_objects)
+    # The sources that deform nothing (options, reports, statistics, progress) in one translation
+    # unit: each alone spends most of its compile reading the same CGAL and CLI11 headers. The
+    # others instantiate a front or a mesher each, and build in parallel.
+    set(light tool.cpp options.cpp progress.cpp report.cpp stats.cpp)
+    list(TRANSFORM light PREPEND ${ARAP_DEFORM_SOURCE_DIR}/)
+    set_target_properties(arap_deform_objects PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
+    set_source_files_properties(${light} PROPERTIES UNITY_GROUP tool_light)
   endif()
   target_link_libraries(${target} PRIVATE arap_deform_objects)
 endfunction()

@@ -78,6 +78,8 @@ arap_add_cgal_free_gtest(test_io io/botsch08_readers.cpp)
 
 # Two translation units, not a unity group: their file-local names would clash in one.
 arap_add_gtest(test_builders builders/surface_energy.cpp builders/volume_energy.cpp)
+# Small closed-form problems: -O1 builds sooner and runs them as fast.
+target_compile_options(test_builders PRIVATE $<$<AND:$<CONFIG:Release>,$<CXX_COMPILER_ID:GNU,Clang>>:-O1>)
 
 set(ARAP_FRONT_TESTS fronts/genericity.cpp fronts/invariants.cpp fronts/acceleration.cpp
                      fronts/implementation_choices.cpp fronts/weights.cpp fronts/bad_input.cpp

@@ -69,12 +69,13 @@ foreach(side cgal arap)
   add_executable(cgal_programs_${side} ${cgal_work}/${side}_programs.cpp)
   target_link_libraries(cgal_programs_${side} PRIVATE ARAP::ARAP)
   target_include_directories(cgal_programs_${side} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  # Asserts live, as in CGAL's own builds of these programs. Optimized as the rest: unoptimized, CGAL's
-  # programs take longer to run than the build would save.
+  # Asserts live, as in CGAL's own builds of these programs. -O1: unoptimized, CGAL's programs take
+  # longer to run than the build would save; -O3's optimisation is half of the build of each side,
+  # and the programs run in a tenth of a second.
   if(MSVC)
     target_compile_options(cgal_programs_${side} PRIVATE /UNDEBUG)
   else()
-    target_compile_options(cgal_programs_${side} PRIVATE -UNDEBUG)
+    target_compile_options(cgal_programs_${side} PRIVATE -UNDEBUG $<$<CONFIG:Release>:-O1>)
   endif()
   if(OpenMesh_FOUND)
     target_link_libraries(cgal_programs_${side} PRIVATE OpenMeshCore)

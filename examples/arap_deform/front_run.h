@@ -12,6 +12,7 @@
 #include "report.h"
 
 #include <ARAP/Energies/Edge_weights.h>
+#include <ARAP/parameters.h>
 
 #include <CGAL/property_map.h>
 

@@ -9,7 +9,8 @@
 #include "energies.h"
 #include "tool.h"
 
-#include <ARAP/Surface_deformation_3.h>
+#include <ARAP/Energies/Edge_weights.h>
+#include <ARAP/Solver/Solver_options.h>
 
 #include <optional>
 #include <string>

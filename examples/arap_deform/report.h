@@ -11,7 +11,7 @@
 #include "json_text.h"
 #include "options.h"
 
-#include <ARAP/Surface_deformation_3.h>
+#include <ARAP/Solver/Solver_options.h>
 
 #include <chrono>
 #include <cstddef>

@@ -7,6 +7,8 @@
 #include "output.h"
 #include "report.h"
 
+#include <ARAP/Solver/internal/parallel.h>
+
 #include <CGAL/Bbox_3.h>
 
 #include <algorithm>
