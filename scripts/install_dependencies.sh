@@ -4,8 +4,12 @@ set -euo pipefail
 # libcgal-demo: CGAL's example sources, which test/cgal_examples.cmake ports to the drop-in.
 packages=(build-essential cmake libcgal-dev libcgal-demo libeigen3-dev libboost-dev libgmp-dev libmpfr-dev libtbb-dev
           libtet1.5-dev libsuitesparse-dev libopenblas0-pthread libopenmesh-dev libcli11-dev nlohmann-json3-dev libgtest-dev doxygen valgrind
-          pybind11-dev python3-dev python3-numpy python3-pytest)
+          pybind11-dev python3-dev python3-numpy python3-pytest
+          chromium) # chromium: ARAP Studio's browser tests only (examples/arap_studio/web/test), nothing else uses it
 missing=()
+# Node and npm build ARAP Studio's page (npm ci of three.js). A Node that came from elsewhere (e.g.
+# NodeSource's package, which bundles npm) is kept: Debian's npm would conflict with it.
+command -v node >/dev/null 2>&1 && command -v npm >/dev/null 2>&1 || packages+=(nodejs npm)
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done

@@ -104,6 +104,16 @@ const app = {
   },
 };
 window.studio = app; // the browser tests and the benchmark read the page's state from here
+// Client coordinates of a world point, and of a vertex or a group's pivot (the tests aim the mouse).
+app.toClient = (p) => {
+  const r = canvas.getBoundingClientRect();
+  const q = p.clone().project(camera);
+  return { x: r.left + (q.x + 1) / 2 * r.width, y: r.top + (1 - q.y) / 2 * r.height, visible: q.z > -1 && q.z < 1 };
+};
+app.vertexClient = (v) => app.toClient(new THREE.Vector3().fromArray(app.geometry.attributes.position.array, 3 * v));
+app.pivotClient = (g) => app.toClient(app.pivots[g].getWorldPosition(new THREE.Vector3()));
+app.pickAt = (x, y) => pick(x, y);
+app.send = (msg, what) => send(msg, what);
 
 // ---------------------------------------------------------------------------------------------
 // Connection.
@@ -430,8 +440,8 @@ function recolour() {
 const pickScene = new THREE.Scene();
 let pickMesh = null;
 const pickTarget = new THREE.WebGLRenderTarget(1, 1);
+// (three.js compiles ShaderMaterial as GLSL ES 3.0, so `flat` varyings are available.)
 const pickMaterial = new THREE.ShaderMaterial({
-  glslVersion: THREE.GLSL3,
   side: THREE.DoubleSide,
   vertexShader: `
     attribute float vid;
