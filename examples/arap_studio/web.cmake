@@ -20,14 +20,14 @@ if(NOT ARAP_CHROMIUM_EXECUTABLE)
   find_program(ARAP_CHROMIUM_EXECUTABLE NAMES chromium chromium-browser)
 endif()
 
-set(ARAP_STUDIO_WEB_FOUND FALSE)
+set(ARAP_STUDIO_WEB_FOUND FALSE CACHE INTERNAL "")
 if(ARAP_NODE_EXECUTABLE AND ARAP_NPM_EXECUTABLE)
   execute_process(COMMAND "${ARAP_NODE_EXECUTABLE}" --version OUTPUT_VARIABLE _arap_node_version
                   OUTPUT_STRIP_TRAILING_WHITESPACE RESULT_VARIABLE _arap_node_result)
   string(REGEX REPLACE "^v([0-9]+).*" "\\1" _arap_node_major "${_arap_node_version}")
   # Node 18 is Debian 12's; the lock file's packages all accept it (their `engines`).
   if(_arap_node_result EQUAL 0 AND _arap_node_major GREATER_EQUAL 18)
-    set(ARAP_STUDIO_WEB_FOUND TRUE)
+    set(ARAP_STUDIO_WEB_FOUND TRUE CACHE INTERNAL "node 18 or newer and npm")
   else()
     message(STATUS "ARAP Studio: node ${_arap_node_version} is older than 18: no page")
   endif()

@@ -41,10 +41,20 @@ headLight.position.set(0.6, 0.8, 1);
 camera.add(headLight); // a light that follows the view, as mesh viewers have
 camera.add(headLight.target);
 
-const orbit = new OrbitControls(camera, canvas);
-orbit.enableDamping = false; // a damped camera would keep re-rendering after the hand stops
-orbit.screenSpacePanning = true;
-orbit.mouseButtons = { LEFT: THREE.MOUSE.ROTATE, MIDDLE: THREE.MOUSE.DOLLY, RIGHT: THREE.MOUSE.PAN };
+// OrbitControls takes the camera's up vector when it is made: a new mesh with another up axis
+// gets new controls.
+let orbit = null;
+function makeOrbit() {
+  const target = orbit ? orbit.target.clone() : new THREE.Vector3();
+  if (orbit) orbit.dispose();
+  orbit = new OrbitControls(camera, canvas);
+  orbit.target.copy(target);
+  orbit.enableDamping = false; // a damped camera would keep re-rendering after the hand stops
+  orbit.screenSpacePanning = true;
+  orbit.mouseButtons = { LEFT: THREE.MOUSE.ROTATE, MIDDLE: THREE.MOUSE.DOLLY, RIGHT: THREE.MOUSE.PAN };
+  orbit.addEventListener('change', () => { app.needsRender = true; });
+}
+makeOrbit();
 
 const gizmo = new TransformControls(camera, canvas);
 gizmo.setSize(0.9);
@@ -98,7 +108,8 @@ const app = {
     frames: 0,
     pageMs: 0,            // decode + upload + draw of the last positions update
     decodeMs: 0,
-    latencies: [],        // input event -> the first rendered frame that includes it (ms)
+    latencies: [],        // input event -> the end of the draw of the first frame that shows it (ms)
+    pageMsAll: [],
     longestTask: 0,
     updatesShown: 0,
   },
@@ -114,6 +125,12 @@ app.vertexClient = (v) => app.toClient(new THREE.Vector3().fromArray(app.geometr
 app.pivotClient = (g) => app.toClient(app.pivots[g].getWorldPosition(new THREE.Vector3()));
 app.pickAt = (x, y) => pick(x, y);
 app.send = (msg, what) => send(msg, what);
+
+// The measurements' lists keep the last 10,000 values: a long session does not grow them forever.
+function keep(list, value) {
+  if (list.length >= 10000) list.splice(0, list.length - 9999);
+  list.push(value);
+}
 
 // ---------------------------------------------------------------------------------------------
 // Connection.
@@ -289,6 +306,17 @@ function frameMesh() {
   const s = app.geometry.boundingSphere;
   const r = Math.max(s.radius, 1e-9);
   const dir = camera.position.clone().sub(orbit.target);
+  if (!app.framed && Array.isArray(app.mesh.bbox)) {
+    // The first view: along the box's thinnest side, slightly from above, its longest side up
+    // (the cactus faces the viewer with its arms spread, the plane is seen at an angle).
+    const b = app.mesh.bbox;
+    const ext = [b[3] - b[0], b[4] - b[1], b[5] - b[2]];
+    const order = [0, 1, 2].sort((i, j) => ext[i] - ext[j]);
+    const axis = (i) => new THREE.Vector3(i === 0, i === 1, i === 2);
+    dir.copy(axis(order[0])).addScaledVector(axis(order[1]), 0.45).addScaledVector(axis(order[2]), 0.3);
+    camera.up.copy(axis(order[2]));
+    makeOrbit();
+  }
   if (dir.lengthSq() < 1e-30) dir.set(0, 0, 1);
   dir.normalize();
   orbit.target.copy(s.center);
@@ -684,7 +712,7 @@ const tracker = {
     let k = -1;
     for (let i = this.queue.length - 1; i >= 0; --i) if (this.queue[i].expected.distanceTo(p) <= tol) { k = i; break; }
     if (k < 0) return;
-    for (let i = 0; i <= k; ++i) app.stats.latencies.push(now - this.queue[i].eventTime);
+    for (let i = 0; i <= k; ++i) keep(app.stats.latencies, now - this.queue[i].eventTime);
     this.queue.splice(0, k + 1);
     app.stats.lastLatency = now - app.inputTime;
   },
@@ -979,7 +1007,6 @@ function resize() {
   app.needsRender = true;
 }
 window.addEventListener('resize', resize);
-orbit.addEventListener('change', () => { app.needsRender = true; });
 
 function frame(now) {
   requestAnimationFrame(frame);
@@ -997,6 +1024,7 @@ function frame(now) {
   }
   const pos = app.geometry.attributes.position;
   let shown = false;
+  const firstFrame = !app.framed; // the first frame also frames, colours and builds: not an update's cost
   if (app.positionRange) {
     const [lo, hi] = app.positionRange;
     pos.clearUpdateRanges();
@@ -1004,9 +1032,9 @@ function frame(now) {
     pos.needsUpdate = true;
     app.positionRange = null;
     if (!app.framed) {
-      app.framed = true;
       app.meanEdge = app.topo.meanEdgeLength(pos.array);
       frameMesh();
+      app.framed = true;
       recolour();
       updateMarkerSizes();
       if (app.smooth) app.normals.markAll();
@@ -1033,10 +1061,11 @@ function frame(now) {
     renderer.render(scene, camera);
     app.stats.frames++;
   }
-  if (shown) {
+  if (shown && !firstFrame) {
     const ms = performance.now() - t0 + app.stats.decodeMs;
     app.stats.pageMs = ms;
     app.stats.updatesShown++;
+    keep(app.stats.pageMsAll, ms);
     $('ov-page-ms').textContent = ms.toFixed(1);
     tracker.shown(performance.now());
   }
