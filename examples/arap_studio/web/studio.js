@@ -28,7 +28,18 @@ const CODE_OUTSIDE = 0, CODE_ROI = 1, CODE_CONTROL0 = 2;
 // ---------------------------------------------------------------------------------------------
 // The scene.
 const canvas = $('canvas');
-const renderer = new THREE.WebGLRenderer({ canvas, antialias: true, preserveDrawingBuffer: false });
+// Multisampling quadruples the fragments; on a GPU that is free, on the software renderer that
+// headless chromium falls back to (SwiftShader) it costs more than half of each frame, so it is off
+// there (and with ?antialias=0).
+function softwareRenderer() {
+  const gl = document.createElement('canvas').getContext('webgl2');
+  const info = gl && gl.getExtension('WEBGL_debug_renderer_info');
+  const name = info ? String(gl.getParameter(info.UNMASKED_RENDERER_WEBGL)) : '';
+  gl?.getExtension('WEBGL_lose_context')?.loseContext();
+  return /swiftshader|llvmpipe|software/i.test(name);
+}
+const antialias = new URLSearchParams(location.search).get('antialias') !== '0' && !softwareRenderer();
+const renderer = new THREE.WebGLRenderer({ canvas, antialias, preserveDrawingBuffer: false });
 renderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, 2));
 renderer.setClearColor(0x000000, 0); // the viewport's CSS gradient shows through
 const scene = new THREE.Scene();
@@ -110,6 +121,7 @@ const app = {
     decodeMs: 0,
     latencies: [],        // input event -> the end of the draw of the first frame that shows it (ms)
     pageMsAll: [],
+    longTasks: [],        // the longtask observer's durations (tasks over 50 ms)
     longestTask: 0,
     updatesShown: 0,
   },
@@ -125,6 +137,7 @@ app.vertexClient = (v) => app.toClient(new THREE.Vector3().fromArray(app.geometr
 app.pivotClient = (g) => app.toClient(app.pivots[g].getWorldPosition(new THREE.Vector3()));
 app.pickAt = (x, y) => pick(x, y);
 app.send = (msg, what) => send(msg, what);
+app._render = () => renderer.render(scene, camera);
 
 // The measurements' lists keep the last 10,000 values: a long session does not grow them forever.
 function keep(list, value) {
@@ -255,10 +268,7 @@ function buildMesh(trianglesFrame) {
   app.geometry = geometry;
   app.normals = new NormalUpdater(app.topo, positions.array, normals.array);
 
-  app.surface = new THREE.Mesh(geometry, new THREE.MeshStandardMaterial({
-    vertexColors: true, roughness: 0.62, metalness: 0.0, flatShading: !app.smooth, side: THREE.DoubleSide,
-    polygonOffset: true, polygonOffsetFactor: 1, polygonOffsetUnits: 1,
-  }));
+  app.surface = new THREE.Mesh(geometry, surfaceMaterial(app.smooth));
   app.surface.frustumCulled = false; // the bounding sphere of the rest shape says nothing of the deformed one
   scene.add(app.surface);
 
@@ -459,6 +469,54 @@ function recolour() {
   app.geometry.attributes.color.needsUpdate = true;
   app.colourDirty = false;
   app.needsRender = true;
+}
+
+// The surface's shading: a headlight and a key light, diffuse plus a little specular, lit per
+// vertex (smooth) or per fragment from the screen-space derivatives' normal (flat). A small shader
+// on purpose: without a GPU (SwiftShader in headless chromium) three.js's physically based
+// material takes seconds to compile and most of each frame's time to shade.
+function surfaceMaterial(smooth) {
+  const light = `
+    vec3 shade(vec3 n, vec3 viewDir, vec3 albedo) {
+      if (dot(n, viewDir) < 0.0) n = -n; // two-sided: the inside of an open surface is lit too
+      vec3 key = normalize(vec3(0.35, 0.55, 0.75));
+      float d = 0.55 * max(dot(n, key), 0.0) + 0.35 * max(dot(n, viewDir), 0.0);
+      float s = pow(max(dot(n, normalize(key + viewDir)), 0.0), 40.0);
+      return albedo * (0.28 + d) + vec3(0.12 * s);
+    }`;
+  return new THREE.ShaderMaterial({
+    vertexColors: true,
+    side: THREE.DoubleSide,
+    polygonOffset: true, polygonOffsetFactor: 1, polygonOffsetUnits: 1, // the wireframe draws on top
+    defines: smooth ? { SMOOTH: 1 } : {},
+    vertexShader: `
+      varying vec3 vColour;
+      varying vec3 vView;
+      ${light}
+      void main() {
+        vec4 mv = modelViewMatrix * vec4(position, 1.0);
+        vView = -mv.xyz;
+        #ifdef SMOOTH
+          vColour = shade(normalize(normalMatrix * normal), normalize(vView), color);
+        #else
+          vColour = color;
+        #endif
+        gl_Position = projectionMatrix * mv;
+      }`,
+    fragmentShader: `
+      varying vec3 vColour;
+      varying vec3 vView;
+      ${light}
+      void main() {
+        #ifdef SMOOTH
+          gl_FragColor = vec4(vColour, 1.0);
+        #else
+          vec3 n = normalize(cross(dFdx(vView), dFdy(vView)));
+          gl_FragColor = vec4(shade(-n, normalize(vView), vColour), 1.0);
+        #endif
+        #include <colorspace_fragment>
+      }`,
+  });
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -909,8 +967,8 @@ function setShading(smooth) {
   app.smooth = smooth;
   for (const b of document.querySelectorAll('#shade-seg button')) b.classList.toggle('active', (b.dataset.shade === 'smooth') === smooth);
   if (app.surface) {
-    app.surface.material.flatShading = !smooth;
-    app.surface.material.needsUpdate = true;
+    app.surface.material.dispose();
+    app.surface.material = surfaceMaterial(smooth);
     if (smooth) app.normals.markAll(); // flat shading let them go stale
   }
   app.needsRender = true;
@@ -1073,7 +1131,7 @@ function frame(now) {
 
 if ('PerformanceObserver' in window && PerformanceObserver.supportedEntryTypes?.includes('longtask')) {
   new PerformanceObserver((list) => {
-    for (const e of list.getEntries()) app.stats.longestTask = Math.max(app.stats.longestTask, e.duration);
+    for (const e of list.getEntries()) { app.stats.longestTask = Math.max(app.stats.longestTask, e.duration); keep(app.stats.longTasks, Math.round(e.duration)); }
   }).observe({ type: 'longtask', buffered: true });
 }
 
