@@ -4,7 +4,7 @@ find_package(CLI11 QUIET)
 # sanitizer pass leaves them out (scripts/test_sanitizers.sh): the library paths they run are the ones
 # the tests run there.
 option(ARAP_BUILD_EXAMPLE_PROGRAMS "Build the manual's example programs and volume_change" ON)
-set(ARAP_EXAMPLE_FRAGMENTS tool.cmake)
+set(ARAP_EXAMPLE_FRAGMENTS tool.cmake studio.cmake)
 if(ARAP_BUILD_EXAMPLE_PROGRAMS)
   list(APPEND ARAP_EXAMPLE_FRAGMENTS volume.cmake manual_examples.cmake)
 endif()

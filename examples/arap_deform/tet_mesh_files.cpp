@@ -36,6 +36,9 @@ std::ifstream open_input(const std::string& path)
   return in;
 }
 
+
+} // namespace
+
 Tet_mesh read_tet_mesh(const std::string& path)
 {
   const std::string ext = lower_extension(path);
@@ -60,8 +63,6 @@ Tet_mesh read_tet_mesh(const std::string& path)
     throw Tool_error{exit_input, std::string(e.what())};
   }
 }
-
-} // namespace
 
 Tet_input read_checked_tet_input(const Options& o)
 {

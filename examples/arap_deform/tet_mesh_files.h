@@ -29,6 +29,11 @@ struct Tet_input : Selection_input
   std::size_t boundary_faces = 0; // triangles in one tetrahedron only
 };
 
+// The tetrahedral mesh file at `path` (.mesh, .node with its .ele or .ele with its .node, .vtk,
+// .vtu), checked by the readers of ARAP/IO/Tetrahedral_mesh_file.h; also what arap_studio reads.
+// \throws Tool_error (exit_input).
+Tet_mesh read_tet_mesh(const std::string& path);
+
 // Checks the output locations, reads the tetrahedral MESH (and its .ele or .node), its selection,
 // transform and rigidity weights (one per rotation cell: per vertex, or per tetrahedron for element
 // cells), and says what it read. \throws Tool_error (exit_input for a bad file).

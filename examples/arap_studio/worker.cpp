@@ -1,0 +1,416 @@
+// Copyright (c) 2026 The ARAP project.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+
+#include "worker.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace arap_studio {
+
+namespace {
+
+double ms_since(std::chrono::steady_clock::time_point t)
+{
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
+}
+
+} // namespace
+
+Worker::Worker(Publish publish, bool threaded) : m_publish(std::move(publish)), m_threaded(threaded)
+{
+  if(m_threaded)
+    m_thread = std::thread([this] { loop(); });
+}
+
+Worker::~Worker()
+{
+  {
+    std::lock_guard<std::mutex> lock(m_mutex);
+    m_stop = true;
+  }
+  m_wake.notify_all();
+  if(m_thread.joinable())
+    m_thread.join();
+}
+
+void Worker::post_load(std::shared_ptr<const Loaded_mesh> mesh, std::optional<std::int64_t> id)
+{
+  Command c{Command::load, {}, {}, {}, {}, id, std::move(mesh), {}, {}, {}};
+  {
+    std::lock_guard<std::mutex> lock(m_mutex);
+    m_mailbox.clear();
+  }
+  post(std::move(c));
+}
+
+void Worker::post_load(const std::string& path, const std::string& name, std::optional<std::int64_t> id,
+                       std::function<void()> cleanup)
+{
+  Command c{Command::load, {}, {}, {}, {}, id, nullptr, path, name, std::move(cleanup)};
+  post(std::move(c));
+}
+
+void Worker::load(Command& c)
+{
+  Publication p;
+  p.load_id = c.id;
+  std::shared_ptr<const Loaded_mesh> mesh = c.mesh;
+  try
+  {
+    if(!mesh)
+    {
+      // The cleanup runs whatever happens: the uploaded file is read or refused, then removed.
+      struct Cleanup
+      {
+        std::function<void()>& f;
+        ~Cleanup()
+        {
+          if(f)
+            f();
+        }
+      } cleanup{c.cleanup};
+      mesh = std::make_shared<const Loaded_mesh>(load_mesh(c.path, c.name));
+    }
+    const Deformation_settings settings = default_settings(mesh->tetrahedral);
+    std::unique_ptr<Live_deformation> made = make_deformation(*mesh, mesh->rest, settings);
+    m_mesh = mesh;
+    m_rest = mesh->rest;
+    m_settings = settings;
+    m_deformation = std::move(made);
+    m_roi.clear();
+    m_controls.clear();
+    m_target_ids.clear();
+    m_targets.clear();
+    m_need_preprocess = false;
+    m_failed = false;
+    m_total_rounds = 0;
+    m_ms_per_round = 0;
+    m_update = 0;
+    m_edit = 0;
+    p.loaded = mesh;
+    p.settings = settings;
+    p.positions = std::make_shared<const std::vector<double>>(m_rest);
+    p.rest = p.positions;
+    p.phase = "stopped";
+  }
+  catch(const Studio_error& e)
+  {
+    p.load_error = e.what();
+  }
+  catch(const std::bad_alloc&)
+  {
+    p.load_error = c.name + ": out of memory reading the mesh";
+  }
+  p.update = m_update;
+  publish(std::move(p));
+}
+
+void Worker::post(Command c)
+{
+  {
+    std::lock_guard<std::mutex> lock(m_mutex);
+    // Targets coalesce: only the newest reaches the next update.
+    if(c.kind == Command::targets && !m_mailbox.empty() && m_mailbox.back().kind == Command::targets)
+      m_mailbox.back() = std::move(c);
+    else
+      m_mailbox.push_back(std::move(c));
+  }
+  m_wake.notify_one();
+}
+
+void Worker::post_selection(std::vector<std::uint32_t> roi, std::vector<std::uint32_t> controls, std::uint64_t edit)
+{
+  Command c{Command::selection, std::move(roi), std::move(controls), {}, {}, std::nullopt, nullptr, {}, {}, {}};
+  c.edit = edit;
+  post(std::move(c));
+}
+
+void Worker::post_targets(std::vector<std::uint32_t> controls, std::vector<double> xyz, std::uint64_t edit)
+{
+  Command c{Command::targets, std::move(controls), {}, std::move(xyz), {}, std::nullopt, nullptr, {}, {}, {}};
+  c.edit = edit;
+  post(std::move(c));
+}
+
+void Worker::post_settings(const Deformation_settings& s, std::optional<std::int64_t> id, std::uint64_t edit)
+{
+  Command c{Command::change_settings, {}, {}, {}, s, id, nullptr, {}, {}, {}};
+  c.edit = edit;
+  post(std::move(c));
+}
+
+void Worker::post_reset(std::uint64_t edit)
+{
+  Command c{Command::reset, {}, {}, {}, {}, std::nullopt, nullptr, {}, {}, {}};
+  c.edit = edit;
+  post(std::move(c));
+}
+
+void Worker::post_overwrite(std::uint64_t edit)
+{
+  Command c{Command::overwrite, {}, {}, {}, {}, std::nullopt, nullptr, {}, {}, {}};
+  c.edit = edit;
+  post(std::move(c));
+}
+
+bool Worker::active() const
+{
+  std::lock_guard<std::mutex> lock(m_mutex);
+  return m_active;
+}
+
+void Worker::loop()
+{
+  std::unique_lock<std::mutex> lock(m_mutex);
+  while(true)
+  {
+    m_wake.wait(lock, [this] { return m_stop || !m_mailbox.empty() || m_active; });
+    if(m_stop)
+      return;
+    std::deque<Command> commands;
+    commands.swap(m_mailbox);
+    lock.unlock();
+    guarded_turn(std::move(commands));
+    lock.lock();
+  }
+}
+
+bool Worker::run_once()
+{
+  std::deque<Command> commands;
+  {
+    std::lock_guard<std::mutex> lock(m_mutex);
+    if(m_mailbox.empty() && !m_active)
+      return false;
+    commands.swap(m_mailbox);
+  }
+  guarded_turn(std::move(commands));
+  return true;
+}
+
+void Worker::guarded_turn(std::deque<Command> commands)
+{
+  // Nothing a page sends may end the thread: a failure is published, and the deformation waits for
+  // the next change.
+  try
+  {
+    turn(std::move(commands));
+    return;
+  }
+  catch(const std::bad_alloc&)
+  {
+    publish_status("failed", "out of memory");
+  }
+  catch(const std::exception& e)
+  {
+    publish_status("failed", e.what());
+  }
+  m_failed = true;
+  std::lock_guard<std::mutex> lock(m_mutex);
+  m_active = false;
+}
+
+void Worker::publish(Publication p)
+{
+  p.edit = m_edit;
+  m_publish(std::move(p));
+}
+
+void Worker::publish_status(const std::string& phase, const std::string& reason)
+{
+  Publication p;
+  p.update = m_update;
+  p.phase = phase;
+  p.reason = reason;
+  p.total_rounds = m_total_rounds;
+  p.preprocess_ms = m_preprocess_ms;
+  publish(std::move(p));
+}
+
+void Worker::turn(std::deque<Command> commands)
+{
+  bool moving = false, changed = false;
+  for(Command& c : commands)
+  {
+    if(c.kind == Command::load)
+    {
+      load(c);
+      moving = changed = false;
+      continue;
+    }
+    if(!m_deformation)
+      continue;
+    m_edit = std::max(m_edit, c.edit);
+    switch(c.kind)
+    {
+      case Command::load:
+        break;
+      case Command::selection:
+        m_roi = std::move(c.a);
+        m_controls = std::move(c.b);
+        m_deformation->set_selection(m_roi, m_controls);
+        m_need_preprocess = true;
+        changed = true;
+        break;
+      case Command::targets:
+        m_target_ids = std::move(c.a);
+        m_targets = std::move(c.xyz);
+        moving = changed = true;
+        break;
+      case Command::change_settings:
+      {
+        Publication p;
+        p.settings_id = c.id;
+        try
+        {
+          if(!m_mesh->tetrahedral && c.new_settings.energy.compare(0, 4, "tet-") == 0)
+            publish_status("meshing", "");
+          std::unique_ptr<Live_deformation> made = make_deformation(*m_mesh, m_rest, c.new_settings);
+          made->set_selection(m_roi, m_controls);
+          m_deformation = std::move(made);
+          m_settings = c.new_settings;
+          m_need_preprocess = true;
+          m_failed = false;
+          p.settings = m_settings;
+          changed = true;
+        }
+        catch(const Studio_error& e)
+        {
+          p.settings_error = e.what();
+        }
+        catch(const std::exception& e)
+        {
+          p.settings_error = std::string("the settings cannot be applied: ") + e.what();
+        }
+        p.update = m_update;
+        p.phase = "stopped";
+        p.total_rounds = m_total_rounds;
+        publish(std::move(p));
+        break;
+      }
+      case Command::reset:
+        m_deformation->reset();
+        changed = true;
+        break;
+      case Command::overwrite:
+      {
+        m_deformation->overwrite_initial_geometry();
+        std::vector<double> xyz;
+        m_deformation->positions(xyz);
+        m_rest = xyz;
+        m_need_preprocess = true;
+        Publication p;
+        p.update = ++m_update;
+        p.positions = std::make_shared<const std::vector<double>>(xyz);
+        p.rest = p.positions;
+        p.phase = "stopped";
+        publish(std::move(p));
+        changed = true;
+        break;
+      }
+    }
+  }
+  if(!m_deformation)
+  {
+    std::lock_guard<std::mutex> lock(m_mutex);
+    m_active = false;
+    return;
+  }
+  if(changed)
+  {
+    m_total_rounds = 0;
+    m_failed = false;
+  }
+  if(m_failed || (m_roi.empty() && m_controls.empty()))
+  {
+    // Nothing to deform: the shape is the rest shape (a selection emptied sends the vertices back).
+    if(changed && !m_failed)
+    {
+      Publication p;
+      p.update = ++m_update;
+      p.positions = std::make_shared<const std::vector<double>>(m_rest);
+      p.phase = "stopped";
+      p.reason = "the region of interest is empty";
+      publish(std::move(p));
+      // A later selection starts from rest: the front's vertices that left the ROI went back there.
+      m_deformation->set_selection({}, {});
+    }
+    std::lock_guard<std::mutex> lock(m_mutex);
+    m_active = false;
+    return;
+  }
+  update(moving);
+}
+
+void Worker::update(bool moving)
+{
+  const auto start = std::chrono::steady_clock::now();
+  if(m_need_preprocess)
+  {
+    publish_status("preprocessing", "");
+    std::string message;
+    const auto t = std::chrono::steady_clock::now();
+    if(!m_deformation->preprocess(message))
+    {
+      m_failed = true;
+      publish_status("failed", message);
+      std::lock_guard<std::mutex> lock(m_mutex);
+      m_active = false;
+      return;
+    }
+    m_preprocess_ms = ms_since(t);
+    m_need_preprocess = false;
+  }
+  m_deformation->set_targets(m_target_ids, m_targets);
+  // As many rounds as the budget holds at the measured time per round, at least 2 (the distance rule
+  // estimates from two rounds), at most what is left of the iteration budget.
+  const double budget = m_settings.frame_budget_ms - ms_since(start);
+  unsigned rounds = m_ms_per_round > 0 ? unsigned((std::max)(0.0, budget) / m_ms_per_round) : 2;
+  rounds = (std::max)(rounds, 2u);
+  rounds = (std::min)(rounds, m_settings.iterations > m_total_rounds ? m_settings.iterations - m_total_rounds : 2u);
+  const auto t = std::chrono::steady_clock::now();
+  const Round_report r = m_deformation->run(rounds, !moving);
+  const double ms = ms_since(t);
+  if(!r.ok)
+  {
+    m_failed = true;
+    publish_status("failed", r.message);
+    std::lock_guard<std::mutex> lock(m_mutex);
+    m_active = false;
+    return;
+  }
+  if(r.rounds > 0)
+    m_ms_per_round = m_ms_per_round > 0 ? 0.5 * m_ms_per_round + 0.5 * ms / r.rounds : ms / r.rounds;
+  m_total_rounds += r.rounds;
+
+  Publication p;
+  p.update = ++m_update;
+  std::vector<double> xyz;
+  m_deformation->positions(xyz);
+  p.positions = std::make_shared<const std::vector<double>>(std::move(xyz));
+  p.rounds = r.rounds;
+  p.total_rounds = m_total_rounds;
+  if(std::isfinite(r.distance))
+    p.distance = r.distance;
+  if(r.energy_recorded)
+    p.energy = r.energy;
+  const bool stopped = !r.converged && m_total_rounds >= m_settings.iterations;
+  p.converged = r.converged && !moving;
+  p.phase = p.converged ? "converged" : stopped ? "stopped" : "deforming";
+  p.reason = r.stop;
+  p.server_ms = ms;
+  p.preprocess_ms = m_preprocess_ms;
+  const auto now = std::chrono::steady_clock::now();
+  m_recent.push_back(now);
+  while(!m_recent.empty() && now - m_recent.front() > std::chrono::seconds(1))
+    m_recent.pop_front();
+  p.updates_per_second = double(m_recent.size());
+  publish(std::move(p));
+  std::lock_guard<std::mutex> lock(m_mutex);
+  // While the targets move, the next message wakes the thread; once they stop, it goes on until the
+  // rule holds or the budget is spent.
+  m_active = !(r.converged && !moving) && !stopped;
+}
+
+} // namespace arap_studio

@@ -1,0 +1,130 @@
+// Copyright (c) 2026 The ARAP project.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+
+#ifndef ARAP_STUDIO_WORKER_H
+#define ARAP_STUDIO_WORKER_H
+
+// The deformation thread (doc/studio.md, Threads and the live update): it owns the Live_deformation,
+// takes what the I/O thread posts into its mailbox (a mutex and a condition variable; targets
+// coalesce), re-preprocesses when the selection or the settings changed, runs rounds within the frame
+// budget and publishes each update through a callback, which must not block (the server posts it to
+// its I/O thread). Without a thread (`threaded` false: the fuzz target, some tests) `run_once()` does
+// one turn of the loop in the caller's thread.
+
+#include "studio_mesh.h"
+
+#include <chrono>
+#include <condition_variable>
+#include <cstdint>
+#include <deque>
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <thread>
+#include <vector>
+
+namespace arap_studio {
+
+struct Publication
+{
+  std::uint32_t update = 0;
+  std::uint64_t edit = 0; // the newest edit of the session the deformation has taken (Worker::post_*)
+  std::shared_ptr<const std::vector<double>> positions; // null: unchanged since the last publication
+  std::shared_ptr<const std::vector<double>> rest;      // set when the rest shape changed
+  std::string phase;                                    // doc/studio.md, status
+  unsigned rounds = 0, total_rounds = 0;
+  std::optional<double> distance, energy;
+  bool converged = false;
+  std::string reason;
+  double server_ms = 0, preprocess_ms = 0, updates_per_second = 0;
+  // A `settings` request that could not be applied (its id), or applied.
+  std::optional<std::string> settings_error;
+  std::optional<std::int64_t> settings_id;
+  std::optional<Deformation_settings> settings; // the settings in force, when they changed
+  std::string description;
+  // A load: the new mesh (with the settings in force), or why it could not be loaded (the session
+  // then goes on as it was), and the id of the request.
+  std::shared_ptr<const Loaded_mesh> loaded;
+  std::optional<std::string> load_error;
+  std::optional<std::int64_t> load_id;
+};
+
+class Worker
+{
+public:
+  typedef std::function<void(Publication)> Publish;
+
+  Worker(Publish publish, bool threaded);
+  ~Worker();
+  Worker(const Worker&) = delete;
+  Worker& operator=(const Worker&) = delete;
+
+  // A new session on `mesh` (already read) or on the file at `path` (read in the deformation thread:
+  // a large file does not hold up the I/O thread), with the default settings of its kind. Commands
+  // posted before it are dropped. `cleanup` runs after the file was read (an upload's folder).
+  void post_load(std::shared_ptr<const Loaded_mesh> mesh, std::optional<std::int64_t> id);
+  void post_load(const std::string& path, const std::string& name, std::optional<std::int64_t> id,
+                 std::function<void()> cleanup);
+  // Each edit carries the session's edit number, which the publications after it echo.
+  void post_selection(std::vector<std::uint32_t> roi, std::vector<std::uint32_t> controls, std::uint64_t edit);
+  void post_targets(std::vector<std::uint32_t> controls, std::vector<double> xyz, std::uint64_t edit);
+  void post_settings(const Deformation_settings& s, std::optional<std::int64_t> id, std::uint64_t edit);
+  void post_reset(std::uint64_t edit);
+  void post_overwrite(std::uint64_t edit);
+
+  // One turn of the loop, in the calling thread (without a thread). \return whether there was work.
+  bool run_once();
+  // Whether the last update left work to do (not converged, not stopped).
+  bool active() const;
+
+private:
+  struct Command
+  {
+    enum Kind { selection, targets, change_settings, reset, overwrite, load } kind;
+    std::vector<std::uint32_t> a, b; // selection: roi, controls; targets: controls
+    std::vector<double> xyz;
+    Deformation_settings new_settings;
+    std::optional<std::int64_t> id;
+    std::shared_ptr<const Loaded_mesh> mesh; // load: read already, or
+    std::string path, name;                  // to read
+    std::function<void()> cleanup;
+    std::uint64_t edit = 0;
+  };
+  void load(Command& c);
+  void post(Command c);
+  void loop();
+  void turn(std::deque<Command> commands);
+  void guarded_turn(std::deque<Command> commands);
+  void update(bool moving);
+  void publish_status(const std::string& phase, const std::string& reason);
+  void publish(Publication p);
+
+  Publish m_publish;
+  bool m_threaded;
+  mutable std::mutex m_mutex;
+  std::condition_variable m_wake;
+  std::deque<Command> m_mailbox;
+  bool m_stop = false;
+  bool m_active = false; // guarded by m_mutex
+
+  // The deformation thread's own state.
+  std::shared_ptr<const Loaded_mesh> m_mesh;
+  std::vector<double> m_rest;
+  Deformation_settings m_settings;
+  std::unique_ptr<Live_deformation> m_deformation;
+  std::vector<std::uint32_t> m_roi, m_controls, m_target_ids;
+  std::vector<double> m_targets;
+  bool m_need_preprocess = false, m_failed = false;
+  std::uint32_t m_update = 0;
+  std::uint64_t m_edit = 0;
+  unsigned m_total_rounds = 0;
+  double m_ms_per_round = 0, m_preprocess_ms = 0;
+  std::deque<std::chrono::steady_clock::time_point> m_recent; // updates of the last second
+  std::thread m_thread;
+};
+
+} // namespace arap_studio
+
+#endif // ARAP_STUDIO_WORKER_H

@@ -1,0 +1,57 @@
+# ARAP Studio (doc/studio.md): the arap_studio server, its headless client arap_studio_client, and
+# the objects the tests and the fuzz target link. Boost.Beast serves the studio only: the library
+# gains no dependency. On by default when Beast's headers and the page's folder are there.
+include(CheckIncludeFileCXX)
+find_package(Boost QUIET)
+set(ARAP_STUDIO_DIR ${CMAKE_CURRENT_LIST_DIR}/arap_studio)
+set(ARAP_STUDIO_WEB_DIR ${ARAP_STUDIO_DIR}/web)
+set(ARAP_STUDIO_DEFAULT OFF)
+if(Boost_FOUND AND EXISTS ${Boost_INCLUDE_DIRS}/boost/beast.hpp AND EXISTS ${ARAP_STUDIO_WEB_DIR}/package.json)
+  set(ARAP_STUDIO_DEFAULT ON)
+endif()
+option(ARAP_BUILD_STUDIO "Build arap_studio (needs Boost.Beast's headers and the page in examples/arap_studio/web)"
+       ${ARAP_STUDIO_DEFAULT})
+if(NOT ARAP_BUILD_STUDIO)
+  message(STATUS "arap_studio not built (ARAP_BUILD_STUDIO is OFF: Boost.Beast or the page's folder is missing)")
+  return()
+endif()
+find_package(Threads REQUIRED)
+include(${CMAKE_CURRENT_LIST_DIR}/tool_dependencies.cmake)
+
+# Three translation units, each a unity group of one concern per file: the CGAL-heavy one (the mesh
+# through arap_deform's readers, the library's fronts; compiled once for the server, the tests and
+# the replay), the Beast server, and the rest (protocol, session, worker, glue), which needs neither.
+set(ARAP_STUDIO_HEAVY ${ARAP_STUDIO_DIR}/mesh_input.cpp ${ARAP_STUDIO_DIR}/live_deformation.cpp)
+set(ARAP_STUDIO_LIGHT ${ARAP_STUDIO_DIR}/protocol.cpp ${ARAP_STUDIO_DIR}/session.cpp ${ARAP_STUDIO_DIR}/worker.cpp
+                      ${ARAP_STUDIO_DIR}/studio.cpp ${ARAP_STUDIO_DIR}/access.cpp ${ARAP_STUDIO_DIR}/static_files.cpp
+                      ${ARAP_STUDIO_DIR}/options.cpp)
+add_library(arap_studio_objects OBJECT ${ARAP_STUDIO_HEAVY} ${ARAP_STUDIO_LIGHT} ${ARAP_STUDIO_DIR}/server.cpp)
+set_target_properties(arap_studio_objects PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
+set_source_files_properties(${ARAP_STUDIO_HEAVY} PROPERTIES UNITY_GROUP studio_heavy)
+set_source_files_properties(${ARAP_STUDIO_LIGHT} PROPERTIES UNITY_GROUP studio_light)
+target_include_directories(arap_studio_objects PUBLIC ${ARAP_STUDIO_DIR})
+target_link_libraries(arap_studio_objects PUBLIC ARAP::ARAP CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads
+                                          PRIVATE ARAP_warnings)
+# The mesh input and the fronts are arap_deform's (input.h, tet_mesh_files.h, front_run.h, child_meshing.h):
+# its objects, compiled once, are linked, not recompiled.
+arap_use_tool_dependencies(arap_studio_objects)
+target_include_directories(arap_studio_objects PUBLIC ${ARAP_DEFORM_SOURCE_DIR})
+if(TARGET ARAP::TetGen_support)
+  target_link_libraries(arap_studio_objects PUBLIC ARAP::TetGen_support)
+endif()
+
+add_executable(arap_studio ${ARAP_STUDIO_DIR}/main.cpp)
+target_link_libraries(arap_studio PRIVATE arap_studio_objects arap_deform_objects ARAP_warnings)
+target_compile_definitions(arap_studio PRIVATE ARAP_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
+                                               ARAP_STUDIO_WEB_DIR="${ARAP_STUDIO_WEB_DIR}")
+
+# The headless client: Beast's WebSocket client and the protocol's decoding; no CGAL.
+add_library(arap_studio_client_lib STATIC ${ARAP_STUDIO_DIR}/client.cpp ${ARAP_STUDIO_DIR}/protocol.cpp)
+target_include_directories(arap_studio_client_lib PUBLIC ${ARAP_STUDIO_DIR})
+target_link_libraries(arap_studio_client_lib PUBLIC nlohmann_json::nlohmann_json Threads::Threads PRIVATE ARAP_warnings)
+target_compile_features(arap_studio_client_lib PUBLIC cxx_std_17)
+if(Boost_FOUND)
+  target_include_directories(arap_studio_client_lib PUBLIC ${Boost_INCLUDE_DIRS})
+endif()
+add_executable(arap_studio_client ${ARAP_STUDIO_DIR}/client_main.cpp)
+target_link_libraries(arap_studio_client PRIVATE arap_studio_client_lib ARAP_warnings)
