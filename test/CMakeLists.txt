@@ -92,7 +92,7 @@ add_test(NAME install_and_consume
                  -DGENERATOR=${CMAKE_GENERATOR} -P ${CMAKE_CURRENT_SOURCE_DIR}/install_and_consume.cmake)
 set_tests_properties(install_and_consume PROPERTIES TIMEOUT 600)
 
-foreach(fragment tool.cmake sr_arap.cmake volume.cmake manual.cmake fuzz.cmake python.cmake cgal_examples.cmake)
+foreach(fragment tool.cmake studio.cmake sr_arap.cmake volume.cmake manual.cmake fuzz.cmake python.cmake cgal_examples.cmake)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${fragment})
     include(${CMAKE_CURRENT_SOURCE_DIR}/${fragment})
   endif()

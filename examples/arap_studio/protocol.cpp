@@ -72,6 +72,11 @@ bool nesting_within(const std::string& text, int limit)
   return true;
 }
 
+std::string integer_range(double low, double high)
+{
+  return "[" + std::to_string(std::int64_t(low)) + ", " + std::to_string(std::int64_t(high)) + "]";
+}
+
 class Fields
 {
 public:
@@ -127,14 +132,14 @@ public:
       // Unsigned values beyond int64 are refused by the range check on their double value.
       const double x = v.is_number_unsigned() ? double(v.get<std::uint64_t>()) : double(v.get<std::int64_t>());
       if(!(x >= low && x <= high))
-        fail("'" + name + "' is " + v.dump() + "; it must be in [" + json(low).dump() + ", " + json(high).dump() + "]");
+        fail("'" + name + "' is " + v.dump() + "; it must be an integer in " + integer_range(low, high));
       return v.is_number_unsigned() ? std::int64_t(v.get<std::uint64_t>()) : v.get<std::int64_t>();
     }
     const double x = v.get<double>();
     if(!std::isfinite(x) || std::floor(x) != x)
       fail("'" + name + "' must be an integer");
     if(!(x >= low && x <= high))
-      fail("'" + name + "' is " + json(x).dump() + "; it must be in [" + json(low).dump() + ", " + json(high).dump() + "]");
+      fail("'" + name + "' is " + json(x).dump() + "; it must be an integer in " + integer_range(low, high));
     return std::int64_t(x);
   }
 

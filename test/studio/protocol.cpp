@@ -65,7 +65,7 @@ TEST(Studio_protocol, refuses_what_it_must_with_a_message)
   EXPECT_EQ(refusal(R"({"type":5})"), "'type' must be a string, not number");
   EXPECT_EQ(refusal(R"({"type":"select","mode":"roi","vertices":[1.5]})"), "'vertices[]' must be an integer");
   EXPECT_EQ(refusal(R"({"type":"select","mode":"roi","vertices":[-1]})"),
-            "'vertices[]' is -1; it must be in [0, 4294967295]");
+            "'vertices[]' is -1; it must be an integer in [0, 4294967295]");
   EXPECT_EQ(refusal(R"({"type":"select","mode":"roi","vertices":"all"})"),
             "'vertices' must be an array of vertex ids, not string");
   EXPECT_EQ(refusal(R"({"type":"select","mode":"paint","vertices":[]})"),
@@ -79,9 +79,9 @@ TEST(Studio_protocol, refuses_what_it_must_with_a_message)
   // JSON has no NaN; a number too large for a double is what a page can send for infinity.
   EXPECT_NE(refusal(R"({"type":"transform","group":0,"matrix":[1e999,0,0,0,0,1,0,0,0,0,1,0,0,0,0,1]})"), "accepted");
   EXPECT_EQ(refusal(R"({"type":"settings","alpha":-1})"), "'alpha' is -1.0; it must be in [0.0, 1000000.0]");
-  EXPECT_EQ(refusal(R"({"type":"settings","iterations":0})"), "'iterations' is 0; it must be in [1.0, 1000000.0]");
+  EXPECT_EQ(refusal(R"({"type":"settings","iterations":0})"), "'iterations' is 0; it must be an integer in [1, 1000000]");
   EXPECT_EQ(refusal(R"({"type":"load_mesh","name":"a.off","data":"T0ZG*g=="})"), "'data' is not base64");
-  EXPECT_EQ(refusal(R"({"type":"hello","id":-3})"), "'id' is -3; it must be in [0.0, 9007199254740991.0]");
+  EXPECT_EQ(refusal(R"({"type":"hello","id":-3})"), "'id' is -3; it must be an integer in [0, 9007199254740991]");
   EXPECT_EQ(refusal(std::string(100, '[') + std::string(100, ']')), "the message nests deeper than 8 levels");
   try
   {
@@ -109,7 +109,7 @@ TEST(Studio_protocol, base64_round_trips_and_is_strict)
 TEST(Studio_protocol, frames_round_trip_with_the_documented_layout)
 {
   const std::vector<double> xyz{0, 1, 2, 3, 4, 5, 6, 7, 8.25, 9, 10, 11};
-  const std::vector<Run> runs = runs_where(4, [](std::size_t v) { return v != 1; });
+  const std::vector<arap_studio::Run> runs = runs_where(4, [](std::size_t v) { return v != 1; });
   ASSERT_EQ(runs.size(), 2u);
   EXPECT_EQ(runs[0].first, 0u);
   EXPECT_EQ(runs[1].count, 2u);
@@ -121,9 +121,9 @@ TEST(Studio_protocol, frames_round_trip_with_the_documented_layout)
   EXPECT_EQ(f64[12], 2); // runs
   const Frame d = decode_frame(f64);
   EXPECT_EQ(d.reals, (std::vector<double>{0, 1, 2, 6, 7, 8.25, 9, 10, 11}));
-  const Frame f = decode_frame(encode_positions(frame_positions_f32, 1, xyz, {Run{1, 1}}));
+  const Frame f = decode_frame(encode_positions(frame_positions_f32, 1, xyz, {arap_studio::Run{1, 1}}));
   EXPECT_EQ(f.reals, (std::vector<double>{3, 4, 5}));
-  const Frame c = decode_frame(encode_selection({0, 1, 2, 3}, {Run{2, 2}}));
+  const Frame c = decode_frame(encode_selection({0, 1, 2, 3}, {arap_studio::Run{2, 2}}));
   EXPECT_EQ(c.integers, (std::vector<std::uint32_t>{2, 3}));
   const Frame t = decode_frame(encode_triangles({0, 1, 2, 2, 1, 3}));
   EXPECT_EQ(t.n, 2u);

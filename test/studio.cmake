@@ -1,0 +1,23 @@
+# The studio's tests (doc/studio.md), label "studio": the protocol without a server (no CGAL), and the
+# real arap_studio driven by the headless client: a session against the library and arap_deform
+# (the one CGAL-heavy translation unit), and the refusals.
+if(NOT TARGET arap_studio)
+  return()
+endif()
+add_executable(test_studio_protocol studio/protocol.cpp ${PROJECT_SOURCE_DIR}/examples/arap_studio/session.cpp
+                                    ${PROJECT_SOURCE_DIR}/examples/arap_studio/access.cpp)
+target_link_libraries(test_studio_protocol PRIVATE arap_studio_client_lib Eigen3::Eigen ARAP_warnings GTest::gtest
+                                                   GTest::gtest_main)
+gtest_discover_tests(test_studio_protocol DISCOVERY_TIMEOUT 60 PROPERTIES LABELS studio TIMEOUT 120)
+
+add_executable(test_studio studio/session.cpp studio/access.cpp)
+target_link_libraries(test_studio PRIVATE ARAP::ARAP arap_studio_client_lib ARAP_warnings GTest::gtest GTest::gtest_main)
+target_include_directories(test_studio PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/studio)
+target_compile_definitions(test_studio PRIVATE ARAP_DATA_DIR="${ARAP_DATA_DIR}"
+                                               ARAP_STUDIO_EXE="$<TARGET_FILE:arap_studio>"
+                                               ARAP_DEFORM_EXE="$<TARGET_FILE:arap_deform>"
+                                               ARAP_STUDIO_TEST_WEB="${CMAKE_CURRENT_SOURCE_DIR}/studio/web"
+                                               ARAP_STUDIO_TEST_WORK="${CMAKE_CURRENT_BINARY_DIR}/studio_work")
+add_dependencies(test_studio arap_studio arap_deform)
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/studio_work)
+gtest_discover_tests(test_studio DISCOVERY_TIMEOUT 60 PROPERTIES LABELS studio TIMEOUT 300)
