@@ -55,3 +55,12 @@ if(Boost_FOUND)
 endif()
 add_executable(arap_studio_client ${ARAP_STUDIO_DIR}/client_main.cpp)
 target_link_libraries(arap_studio_client PRIVATE arap_studio_client_lib ARAP_warnings)
+
+# The studio's handler compiled into `target` with its flags (the instrumented libFuzzer target of
+# test/fuzz.cmake): the sources but the server's and main's, and the tool's.
+function(arap_add_studio_sources target)
+  target_sources(${target} PRIVATE ${ARAP_STUDIO_HEAVY} ${ARAP_STUDIO_LIGHT})
+  target_include_directories(${target} PRIVATE ${ARAP_STUDIO_DIR})
+  target_link_libraries(${target} PRIVATE Threads::Threads)
+  arap_add_tool_sources(${target})
+endfunction()
