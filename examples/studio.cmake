@@ -25,6 +25,10 @@ set(ARAP_STUDIO_HEAVY ${ARAP_STUDIO_DIR}/mesh_input.cpp ${ARAP_STUDIO_DIR}/live_
 set(ARAP_STUDIO_LIGHT ${ARAP_STUDIO_DIR}/protocol.cpp ${ARAP_STUDIO_DIR}/session.cpp ${ARAP_STUDIO_DIR}/worker.cpp
                       ${ARAP_STUDIO_DIR}/studio.cpp ${ARAP_STUDIO_DIR}/access.cpp ${ARAP_STUDIO_DIR}/static_files.cpp
                       ${ARAP_STUDIO_DIR}/options.cpp)
+# Kept for arap_add_studio_sources(), which test/ calls from its own directory scope.
+set(ARAP_STUDIO_DIR ${ARAP_STUDIO_DIR} CACHE INTERNAL "")
+set(ARAP_STUDIO_HEAVY ${ARAP_STUDIO_HEAVY} CACHE INTERNAL "")
+set(ARAP_STUDIO_LIGHT ${ARAP_STUDIO_LIGHT} CACHE INTERNAL "")
 add_library(arap_studio_objects OBJECT ${ARAP_STUDIO_HEAVY} ${ARAP_STUDIO_LIGHT} ${ARAP_STUDIO_DIR}/server.cpp)
 set_target_properties(arap_studio_objects PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
 set_source_files_properties(${ARAP_STUDIO_HEAVY} PROPERTIES UNITY_GROUP studio_heavy)
