@@ -5,14 +5,14 @@ set -euo pipefail
 packages=(build-essential cmake libcgal-dev libcgal-demo libeigen3-dev libboost-dev libgmp-dev libmpfr-dev libtbb-dev
           libtet1.5-dev libsuitesparse-dev libopenblas0-pthread libopenmesh-dev libcli11-dev nlohmann-json3-dev libgtest-dev doxygen valgrind
           pybind11-dev python3-dev python3-numpy python3-pytest
-          chromium) # chromium: ARAP Studio's browser tests only (examples/arap_studio/web/test), nothing else uses it
+          # arap_studio: Node for the page's npm packages, Chromium for its browser tests
+          nodejs chromium)
 missing=()
-# Node and npm build ARAP Studio's page (npm ci of three.js). A Node that came from elsewhere (e.g.
-# NodeSource's package, which bundles npm) is kept: Debian's npm would conflict with it.
-command -v node >/dev/null 2>&1 && command -v npm >/dev/null 2>&1 || packages+=(nodejs npm)
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
+# Debian's npm is a package of its own; a Node from elsewhere (NodeSource) brings its npm with it.
+command -v npm >/dev/null 2>&1 || missing+=(npm)
 [ ${#missing[@]} -eq 0 ] && exit 0
 echo "installing: ${missing[*]}" >&2
 sudo=""
