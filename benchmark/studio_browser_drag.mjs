@@ -5,7 +5,7 @@
 // time from a brush stroke's mouse-up to the first update with the new selection, and, for the same
 // mesh and handles, benchmark/drag_latency's library time per drag.
 //
-//   node benchmark/studio_drag.mjs --build BUILD [--frames 240] [--meshes plane,cactus3]
+//   node benchmark/studio_browser_drag.mjs --build BUILD [--frames 240] [--meshes plane,cactus3]
 //        [--json OUT.json] [--plot OUT.png]
 //
 // BUILD holds examples/arap_studio, benchmark/drag_latency and benchmark/loop_problem
@@ -36,7 +36,7 @@ const { values: opt } = parseArgs({
 const FRAMES = Number(opt.frames);
 const BIN = (rel) => {
   const p = path.join(opt.build, rel);
-  if (!fs.existsSync(p)) { console.error(`studio_drag: ${p} is missing (build it: cmake --build ${opt.build} --target ${path.basename(rel)})`); process.exit(2); }
+  if (!fs.existsSync(p)) { console.error(`studio_browser_drag: ${p} is missing (build it: cmake --build ${opt.build} --target ${path.basename(rel)})`); process.exit(2); }
   return p;
 };
 const SERVER = BIN('examples/arap_studio');

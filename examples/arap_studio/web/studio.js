@@ -290,9 +290,10 @@ function buildMesh(trianglesFrame) {
   app.groupInfo = [];
   app.activeGroup = -1;
   app.framed = false;
-  $('ov-name').textContent = m.name || 'mesh';
+  const base = (m.name || 'mesh').split(/[\\/]/).pop();
+  $('ov-name').textContent = base;
   $('ov-vertices').textContent = app.n.toLocaleString('en');
-  $('mesh-meta').textContent = `${m.name || 'mesh'} · ${app.n.toLocaleString('en')} vertices · ${m.triangles.toLocaleString('en')} triangles` +
+  $('mesh-meta').textContent = `${base} · ${app.n.toLocaleString('en')} vertices · ${m.triangles.toLocaleString('en')} triangles` +
     (m.tetrahedral ? ` · tetrahedral (${(m.interior_vertices || 0).toLocaleString('en')} inside)` : '') +
     (m.polygon_faces ? ' · polygon faces (drawn as fans)' : '');
   app.stats.meshMs = performance.now() - t0;
@@ -479,10 +480,10 @@ function surfaceMaterial(smooth) {
   const light = `
     vec3 shade(vec3 n, vec3 viewDir, vec3 albedo) {
       if (dot(n, viewDir) < 0.0) n = -n; // two-sided: the inside of an open surface is lit too
-      vec3 key = normalize(vec3(0.35, 0.55, 0.75));
-      float d = 0.55 * max(dot(n, key), 0.0) + 0.35 * max(dot(n, viewDir), 0.0);
-      float s = pow(max(dot(n, normalize(key + viewDir)), 0.0), 40.0);
-      return albedo * (0.28 + d) + vec3(0.12 * s);
+      vec3 key = normalize(vec3(-0.45, 0.65, 0.6)); // from the upper left, in view space
+      float d = 0.68 * max(dot(n, key), 0.0) + 0.22 * max(dot(n, viewDir), 0.0);
+      float s = pow(max(dot(n, normalize(key + viewDir)), 0.0), 48.0);
+      return albedo * (0.2 + d) + vec3(0.14 * s);
     }`;
   return new THREE.ShaderMaterial({
     vertexColors: true,

@@ -29,6 +29,7 @@ const { values: opt } = parseArgs({
   },
 });
 for (const k of ['server', 'tool', 'mesh', 'work']) if (!opt[k]) { console.error(`browser.test.mjs: --${k} is required`); process.exit(2); }
+for (const k of ['server', 'tool', 'mesh', 'work', 'screenshot']) if (opt[k]) opt[k] = path.resolve(opt[k]);
 if (opt.chromium) process.env.ARAP_CHROMIUM = opt.chromium;
 fs.rmSync(opt.work, { recursive: true, force: true });
 fs.mkdirSync(opt.work, { recursive: true });
@@ -95,7 +96,7 @@ async function waitFor(fn, what, timeout = 60000, ...args) {
 
 // Waits for a converged status newer than `after` (the update number).
 async function converged(after, what) {
-  await waitFor((u) => studio.status && studio.status.phase === 'converged' && studio.status.update > u && !studio.pendingShow,
+  await waitFor((u) => studio.status && studio.status.phase === 'converged' && studio.status.update > u && !studio.pendingShow && !studio.positionRange,
     what, 90000, after);
   await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
 }
@@ -153,7 +154,7 @@ test.after(async () => {
   if (closeBrowser) await closeBrowser();
   if (server && server.exitCode === null) {
     server.kill('SIGTERM');
-    const code = await new Promise((r) => { server.on('exit', r); setTimeout(() => r('timeout'), 10000); });
+    const code = await new Promise((r) => { server.on('exit', (c, sig) => r(c ?? sig)); setTimeout(() => r('no exit in 10 s'), 10000); });
     assert.equal(code, 0, 'arap_studio exits with 0 on SIGTERM');
   }
 });
@@ -178,12 +179,14 @@ test('the server refuses a missing or wrong token, foreign Hosts and Origins, an
 
 test('the page draws the mesh', async () => {
   await page.goto(url, { waitUntil: 'load' });
-  await waitFor(() => window.studio && studio.framed && studio.status && studio.normals && studio.normals.pending === 0, 'the mesh shown');
+  const t0 = Date.now();
+  await waitFor(() => window.studio && studio.framed && studio.normals && studio.normals.pending === 0, 'the mesh shown');
+  console.log(`# the page showed the mesh ${Date.now() - t0} ms after the navigation; its longest task: ${await page.evaluate(() => studio.stats.longestTask)} ms`);
   const { points, onMesh } = await page.evaluate(() => {
     const r = document.getElementById('canvas').getBoundingClientRect();
     const points = [], onMesh = [];
-    for (let i = 0; i < 48; ++i) for (let j = 0; j < 30; ++j) {
-      const x = r.left + (i + 0.5) * r.width / 48, y = r.top + (j + 0.5) * r.height / 30;
+    for (let i = 0; i < 24; ++i) for (let j = 0; j < 16; ++j) {
+      const x = r.left + (i + 0.5) * r.width / 24, y = r.top + (j + 0.5) * r.height / 16;
       if (document.elementFromPoint(x, y) !== document.getElementById('canvas')) continue; // under the overlay
       points.push([x, y]);
       onMesh.push(!!studio.pickAt(x, y));
@@ -214,37 +217,40 @@ test('a painted ROI, a handle and a mouse drag give arap_deform\'s deformation o
   await page.evaluate(() => { const i = document.getElementById('set-converge'); i.value = '1e-11'; i.dispatchEvent(new Event('change')); });
   await waitFor(() => studio.settings.converge_to === 1e-11, 'the converge_to setting');
 
-  // The ROI: the brush (key 1, the largest ring) dragged down the mesh's upper part.
-  const top = await page.evaluate(() => {
-    const P = studio.geometry.attributes.position.array;
-    // the vertex highest on screen that the pick sees (the front of the mesh's top)
-    let best = null;
-    for (let v = 0; v < studio.n; v += 3) {
-      const c = studio.vertexClient(v);
-      const hit = studio.pickAt(c.x, c.y);
-      if (hit && hit.vertex === v && (!best || c.y < best.y)) best = { v, x: c.x, y: c.y };
+  // The ROI: the brush (key 1, a 6-ring) dragged from the tip of the arm on the right down along it.
+  const tip = await page.evaluate(() => {
+    const n = studio.n, xs = new Float64Array(n), ys = new Float64Array(n);
+    let x0 = Infinity, x1 = -Infinity;
+    for (let v = 0; v < n; ++v) { const c = studio.vertexClient(v); xs[v] = c.x; ys[v] = c.y; x0 = Math.min(x0, c.x); x1 = Math.max(x1, c.x); }
+    // the topmost vertices right of the middle, nearest the top first, the first one the pick sees
+    const right = [];
+    for (let v = 0; v < n; ++v) if (xs[v] > x0 + 0.65 * (x1 - x0)) right.push(v);
+    right.sort((a, b) => ys[a] - ys[b]);
+    for (const v of right.slice(0, 60)) {
+      const hit = studio.pickAt(xs[v], ys[v] + 3);
+      if (hit) return { v, x: xs[v], y: ys[v] + 3 };
     }
-    return best;
+    return null;
   });
-  assert.ok(top, 'a visible vertex at the top');
+  assert.ok(tip, 'a visible vertex at the top of the arm on the right');
   await page.keyboard.press('1');
-  for (let i = 0; i < 6; ++i) await page.keyboard.press(']');
-  await page.mouse.move(top.x, top.y + 4);
+  for (let i = 0; i < 4; ++i) await page.keyboard.press(']');
+  await page.mouse.move(tip.x, tip.y);
   await page.mouse.down();
-  for (let i = 1; i <= 25; ++i) { await page.mouse.move(top.x + (i % 2 ? 6 : -6), top.y + 4 + i * 7); await sleep(10); }
+  for (let i = 1; i <= 24; ++i) { await page.mouse.move(tip.x + (i % 2 ? 4 : -4), tip.y + i * 6); await sleep(10); }
   await page.mouse.up();
-  await waitFor(() => studio.status && document.getElementById('sel-meta').textContent.match(/^[1-9]/), 'the ROI painted');
+  await waitFor(() => document.getElementById('sel-meta').textContent.match(/^[1-9]/), 'the ROI painted');
   const roi = await page.evaluate(() => studio.codes.reduce((a, c) => a + (c >= 1), 0));
   assert.ok(roi > 100, `the stroke painted ${roi} vertices into the ROI`);
 
-  // The handle: the control brush (key 2, a 2-ring) clicked on the top vertex.
+  // The handle: the control brush (key 2, a 2-ring) clicked on the tip.
   await page.keyboard.press('2');
-  for (let i = 0; i < 6; ++i) await page.keyboard.press('[');
-  await page.mouse.click(top.x, top.y);
+  for (let i = 0; i < 4; ++i) await page.keyboard.press('[');
+  await page.mouse.click(tip.x, tip.y + 2);
   await waitFor(() => studio.groups === 1 && studio.groupCounts[0] > 0 && studio.pivots[0], 'the handle group');
   const handles = await page.evaluate(() => studio.groupCounts[0]);
   assert.ok(handles >= 3, `the handle has ${handles} vertices`);
-  const u0 = await page.evaluate(() => studio.status.update);
+  const u0 = await page.evaluate(() => studio.status?.update ?? 0);
   await converged(u0 - 1, 'the shape after the selection');
 
   // The drag: W, then the gizmo's centre handle dragged with real mouse events.
@@ -255,11 +261,11 @@ test('a painted ROI, a handle and a mouse drag give arap_deform\'s deformation o
   await sleep(50);
   await page.mouse.down();
   const sent0 = await page.evaluate(() => studio.nextId);
-  for (let i = 1; i <= 40; ++i) { await page.mouse.move(p0.x + i * 3, p0.y + i * 1.5); await sleep(16); }
+  for (let i = 1; i <= 40; ++i) { await page.mouse.move(p0.x + i * 2, p0.y - i * 1.2); await sleep(16); }
   await page.mouse.up();
   const sent = await page.evaluate((s) => studio.nextId - s, sent0);
   assert.ok(sent >= 5, `the drag sent ${sent} messages`);
-  const u1 = await page.evaluate(() => studio.status.update);
+  const u1 = await page.evaluate(() => studio.status?.update ?? 0);
   await converged(u1, 'the shape after the drag');
   const moved = await page.evaluate(() => studio.groupInfo[0].matrix.slice(12, 15));
   assert.ok(Math.hypot(...moved) > 0.01 * diagonal, `the handle moved by ${moved}`);
@@ -301,7 +307,7 @@ test('a painted ROI, a handle and a mouse drag give arap_deform\'s deformation o
   console.log(`# the server's converged drag against arap_deform on the saved session: ${d.toExponential(2)} of the diagonal`);
   assert.ok(d <= 1e-9, `server and arap_deform differ by ${d} of the diagonal`);
   // And on the original mesh file, with the saved selection and transform only.
-  const sel = file.files.find((f) => f.name.endsWith('.sel')).name, def = file.files.find((f) => f.name.endsWith('_g0.def')).name;
+  const sel = words[words.indexOf('--sel') + 1], def = words[words.indexOf('--def') + 1];
   const energy = words.includes('--energy') ? ['--energy', words[words.indexOf('--energy') + 1]] : [];
   execFileSync(opt.tool, [opt.mesh, '--sel', path.join(dir, sel), '--def', path.join(dir, def), ...energy, '--converge-to', '1e-11',
     '--out', path.join(dir, 'from_original.off'), '--quiet'], { stdio: ['ignore', 'ignore', 'inherit'], timeout: 120000 });
@@ -311,6 +317,8 @@ test('a painted ROI, a handle and a mouse drag give arap_deform\'s deformation o
 
 test('a bad upload gets a message in the page and leaves the session as it was', async () => {
   assert.ok(dragged, 'after the drag');
+  const again = await positionsF64();
+  assert.equal(maxDistance(again, dragged), 0, 'a converged session stands still');
   const state0 = await page.evaluate(() => JSON.stringify({ n: studio.n, name: studio.mesh.name, groups: studio.groupInfo, codes: Array.from(studio.codes) }));
   const bad = path.join(opt.work, 'broken.off');
   fs.writeFileSync(bad, 'OFF\n3 1 0\n0 0 0\n1 0 nan\n0 1 0\n3 0 1 7\n');
@@ -326,5 +334,6 @@ test('a bad upload gets a message in the page and leaves the session as it was',
   const state1 = await page.evaluate(() => JSON.stringify({ n: studio.n, name: studio.mesh.name, groups: studio.groupInfo, codes: Array.from(studio.codes) }));
   assert.equal(state1, state0, 'mesh, groups and selection unchanged');
   const after = await positionsF64();
-  assert.deepEqual(after, dragged, 'the positions, bit for bit');
+  const changed = after.reduce((k, x, i) => k + (x !== dragged[i]), 0);
+  assert.equal(changed, 0, `${changed} coordinates changed, by up to ${maxDistance(after, dragged)}`);
 });
