@@ -6,10 +6,13 @@ find_package(Boost QUIET)
 set(ARAP_STUDIO_DIR ${CMAKE_CURRENT_LIST_DIR}/arap_studio)
 set(ARAP_STUDIO_WEB_DIR ${ARAP_STUDIO_DIR}/web)
 set(ARAP_STUDIO_DEFAULT OFF)
-if(Boost_FOUND AND EXISTS ${Boost_INCLUDE_DIRS}/boost/beast.hpp AND EXISTS ${ARAP_STUDIO_WEB_DIR}/package.json)
+# The page's npm step and browser tests (web.cmake): finds Node, npm and chromium.
+include(${ARAP_STUDIO_DIR}/web.cmake)
+if(Boost_FOUND AND EXISTS ${Boost_INCLUDE_DIRS}/boost/beast.hpp AND EXISTS ${ARAP_STUDIO_WEB_DIR}/package.json
+   AND ARAP_STUDIO_WEB_FOUND)
   set(ARAP_STUDIO_DEFAULT ON)
 endif()
-option(ARAP_BUILD_STUDIO "Build arap_studio (needs Boost.Beast's headers and the page in examples/arap_studio/web)"
+option(ARAP_BUILD_STUDIO "Build arap_studio (needs Boost.Beast's headers, the page in examples/arap_studio/web and Node 18+ with npm)"
        ${ARAP_STUDIO_DEFAULT})
 if(NOT ARAP_BUILD_STUDIO)
   message(STATUS "arap_studio not built (ARAP_BUILD_STUDIO is OFF: Boost.Beast or the page's folder is missing)")
@@ -48,6 +51,8 @@ add_executable(arap_studio ${ARAP_STUDIO_DIR}/main.cpp)
 target_link_libraries(arap_studio PRIVATE arap_studio_objects arap_deform_objects ARAP_warnings)
 target_compile_definitions(arap_studio PRIVATE ARAP_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
                                                ARAP_STUDIO_WEB_DIR="${ARAP_STUDIO_WEB_DIR}")
+# three.js in web/node_modules, which the server serves as /static/three/...
+add_dependencies(arap_studio arap_studio_web)
 
 # The headless client: Beast's WebSocket client and the protocol's decoding; no CGAL.
 add_library(arap_studio_client_lib STATIC ${ARAP_STUDIO_DIR}/client.cpp ${ARAP_STUDIO_DIR}/protocol.cpp)

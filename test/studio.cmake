@@ -21,3 +21,6 @@ target_compile_definitions(test_studio PRIVATE ARAP_DATA_DIR="${ARAP_DATA_DIR}"
 add_dependencies(test_studio arap_studio arap_deform)
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/studio_work)
 gtest_discover_tests(test_studio DISCOVERY_TIMEOUT 60 PROPERTIES LABELS studio TIMEOUT 300)
+
+# The page in a real browser (examples/arap_studio/web.cmake), label "browser".
+arap_studio_add_browser_tests(arap_studio arap_deform)
