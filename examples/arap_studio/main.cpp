@@ -10,6 +10,8 @@
 #include "studio.h"
 #include "worker.h"
 
+#include "atomic_output.h"
+
 #include <boost/asio/io_context.hpp>
 #include <boost/asio/post.hpp>
 #include <boost/asio/signal_set.hpp>
@@ -118,6 +120,11 @@ int main(int argc, char** argv)
     note(mesh->name + ": " + std::to_string(mesh->vertices()) + " vertices, " +
          std::to_string(mesh->triangles.size() / 3) + " triangles; page from " + o.web_dir + " (" +
          std::to_string(files.size()) + " files); saved files go to " + config.out_dir);
+    // arap_deform's atomic output installs its own SIGINT/SIGTERM handlers (remove the temporary, then
+    // die by the signal) on its first write, which would replace the signal set's after the first
+    // save. Installed now, before the signal set, they never are again: the signal set stops the
+    // server, and the outputs' destructors remove their temporaries.
+    arap_tool::internal::install_cleanup_handlers();
     boost::asio::signal_set signals(io, SIGINT, SIGTERM);
     signals.async_wait([&io](const boost::system::error_code&, int) { io.stop(); });
     io.run();
