@@ -231,6 +231,14 @@ void Worker::publish_status(const std::string& phase, const std::string& reason)
 void Worker::turn(std::deque<Command> commands)
 {
   bool moving = false, changed = false;
+  // Whether the shape was still converging: a command that changes nothing (an upload that fails to
+  // read, settings that cannot be applied) must not run rounds on a converged shape, which would
+  // move it by round-off and so not leave the session as it was.
+  bool was_active;
+  {
+    std::lock_guard<std::mutex> lock(m_mutex);
+    was_active = m_active;
+  }
   for(Command& c : commands)
   {
     if(c.kind == Command::load)
@@ -317,6 +325,8 @@ void Worker::turn(std::deque<Command> commands)
     m_active = false;
     return;
   }
+  if(!changed && !was_active)
+    return;
   if(changed)
   {
     m_total_rounds = 0;
