@@ -155,7 +155,7 @@ test.after(async () => {
   if (server && server.exitCode === null) {
     server.kill('SIGTERM');
     const code = await new Promise((r) => { server.on('exit', (c, sig) => r(c ?? sig)); setTimeout(() => r('no exit in 10 s'), 10000); });
-    assert.equal(code, 0, 'arap_studio exits with 0 on SIGTERM');
+    assert.equal(code, 0, `arap_studio exits with 0 on SIGTERM; its standard error: ${serverLog.join('').slice(-1500)}`);
   }
 });
 
