@@ -331,7 +331,7 @@ function frameMesh() {
   if (dir.lengthSq() < 1e-30) dir.set(0, 0, 1);
   dir.normalize();
   orbit.target.copy(s.center);
-  camera.position.copy(s.center).addScaledVector(dir, r / Math.sin(THREE.MathUtils.degToRad(camera.fov / 2)) * 1.05);
+  camera.position.copy(s.center).addScaledVector(dir, r / Math.sin(THREE.MathUtils.degToRad(camera.fov / 2)) * 1.15);
   camera.near = r / 100;
   camera.far = r * 100;
   camera.updateProjectionMatrix();

@@ -217,35 +217,48 @@ test('a painted ROI, a handle and a mouse drag give arap_deform\'s deformation o
   await page.evaluate(() => { const i = document.getElementById('set-converge'); i.value = '1e-11'; i.dispatchEvent(new Event('change')); });
   await waitFor(() => studio.settings.converge_to === 1e-11, 'the converge_to setting');
 
-  // The ROI: the brush (key 1, a 6-ring) dragged from the tip of the arm on the right down along it.
+  // The ROI: the whole arm on the right, as a person paints a tube: three strokes of the brush
+  // (key 1, a 12-ring) down its straight part, along its left side, its middle and its right side,
+  // so that the k-rings meet behind it (a strip left fixed at the back would make the drag a
+  // different problem from the one the saved files pose, with several minima).
   const tip = await page.evaluate(() => {
     const n = studio.n, xs = new Float64Array(n), ys = new Float64Array(n);
-    let x0 = Infinity, x1 = -Infinity;
-    for (let v = 0; v < n; ++v) { const c = studio.vertexClient(v); xs[v] = c.x; ys[v] = c.y; x0 = Math.min(x0, c.x); x1 = Math.max(x1, c.x); }
+    let x0 = Infinity, x1 = -Infinity, y0 = Infinity, y1 = -Infinity;
+    for (let v = 0; v < n; ++v) {
+      const c = studio.vertexClient(v); xs[v] = c.x; ys[v] = c.y;
+      x0 = Math.min(x0, c.x); x1 = Math.max(x1, c.x); y0 = Math.min(y0, c.y); y1 = Math.max(y1, c.y);
+    }
     // the topmost vertices right of the middle, nearest the top first, the first one the pick sees
     const right = [];
     for (let v = 0; v < n; ++v) if (xs[v] > x0 + 0.65 * (x1 - x0)) right.push(v);
     right.sort((a, b) => ys[a] - ys[b]);
     for (const v of right.slice(0, 60)) {
-      const hit = studio.pickAt(xs[v], ys[v] + 3);
-      if (hit) return { v, x: xs[v], y: ys[v] + 3 };
+      if (!studio.pickAt(xs[v], ys[v] + 3)) continue;
+      // the arm's width on the screen a little below the tip
+      const y = ys[v] + 0.06 * (y1 - y0);
+      let left = Infinity, rightEdge = -Infinity;
+      for (let x = xs[v] - 80; x <= xs[v] + 80; x += 2) if (studio.pickAt(x, y)) { left = Math.min(left, x); rightEdge = Math.max(rightEdge, x); }
+      return { v, x: xs[v], y: ys[v] + 3, height: y1 - y0, left, right: rightEdge, below: y };
     }
     return null;
   });
-  assert.ok(tip, 'a visible vertex at the top of the arm on the right');
+  assert.ok(tip && tip.right - tip.left > 10, `the arm on the right, its tip and width on the screen: ${JSON.stringify(tip)}`);
   await page.keyboard.press('1');
-  for (let i = 0; i < 4; ++i) await page.keyboard.press(']');
-  await page.mouse.move(tip.x, tip.y);
-  await page.mouse.down();
-  for (let i = 1; i <= 24; ++i) { await page.mouse.move(tip.x + (i % 2 ? 4 : -4), tip.y + i * 6); await sleep(10); }
-  await page.mouse.up();
+  for (let i = 0; i < 10; ++i) await page.keyboard.press(']');
+  const w = tip.right - tip.left;
+  for (const x of [tip.left + 0.15 * w, (tip.left + tip.right) / 2, tip.right - 0.15 * w]) {
+    await page.mouse.move(x, tip.below);
+    await page.mouse.down();
+    for (let i = 1; i <= 12; ++i) { await page.mouse.move(x, tip.below + (i / 12) * tip.height / 8); await sleep(16); }
+    await page.mouse.up();
+  }
   await waitFor(() => document.getElementById('sel-meta').textContent.match(/^[1-9]/), 'the ROI painted');
   const roi = await page.evaluate(() => studio.codes.reduce((a, c) => a + (c >= 1), 0));
   assert.ok(roi > 100, `the stroke painted ${roi} vertices into the ROI`);
 
   // The handle: the control brush (key 2, a 2-ring) clicked on the tip.
   await page.keyboard.press('2');
-  for (let i = 0; i < 4; ++i) await page.keyboard.press('[');
+  for (let i = 0; i < 10; ++i) await page.keyboard.press('[');
   await page.mouse.click(tip.x, tip.y + 2);
   await waitFor(() => studio.groups === 1 && studio.groupCounts[0] > 0 && studio.pivots[0], 'the handle group');
   const handles = await page.evaluate(() => studio.groupCounts[0]);
@@ -261,7 +274,7 @@ test('a painted ROI, a handle and a mouse drag give arap_deform\'s deformation o
   await sleep(50);
   await page.mouse.down();
   const sent0 = await page.evaluate(() => studio.nextId);
-  for (let i = 1; i <= 40; ++i) { await page.mouse.move(p0.x + i * 2, p0.y - i * 1.2); await sleep(16); }
+  for (let i = 1; i <= 40; ++i) { await page.mouse.move(p0.x + i * 1.6, p0.y + i * 0.3); await sleep(16); }
   await page.mouse.up();
   const sent = await page.evaluate((s) => studio.nextId - s, sent0);
   assert.ok(sent >= 5, `the drag sent ${sent} messages`);
