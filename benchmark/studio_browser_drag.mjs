@@ -79,22 +79,36 @@ async function run(name) {
   const files = meshFiles(name);
   const library = libraryFigure(files);
   const { server, url } = await startServer(files);
-  const { browser, close } = await launch({ width: 1280, height: 800 });
+  const { browser, close } = await launch({ width: 1280, height: 800, protocolTimeout: 900000 });
+  try {
+    return await measure(files, library, url, browser);
+  } finally {
+    await close();
+    server.kill('SIGTERM');
+  }
+}
+
+async function measure(files, library, url, browser) {
+  const name = files.label.replace(/[^A-Za-z0-9]+/g, '_');
   const page = await browser.newPage();
   page.on('pageerror', (e) => console.error('page error:', e.message));
   await page.goto(url, { waitUntil: 'load' });
-  const ready = () => page.waitForFunction(() => window.studio?.framed && studio.status?.phase === 'converged' && !studio.pendingShow &&
-    studio.normals.pending === 0 && studio.pivots[0], { timeout: 600000, polling: 100 });
+  // Settled: the shape converged (or its iterations ran out) and the page drew it.
+  const ready = () => page.waitForFunction(() => window.studio?.framed && ['converged', 'stopped'].includes(studio.status?.phase) &&
+    !studio.pendingShow && !studio.positionRange && studio.normals.pending === 0 && studio.pivots[0], { timeout: 600000, polling: 100 });
   await ready();
 
   // A brush stroke (ROI, on the mesh's free part) and the time to the first update with it.
   const stroke = await page.evaluate(() => {
-    // a visible ROI vertex
-    for (let v = 0; v < studio.n; v += 7) if (studio.codes[v] === 1) {
+    // a visible ROI vertex: the ROI vertices nearest the middle of the view first, a few picks only
+    const r = document.getElementById('canvas').getBoundingClientRect();
+    const cands = [];
+    for (let v = 0; v < studio.n; ++v) if (studio.codes[v] === 1) {
       const c = studio.vertexClient(v);
-      const h = studio.pickAt(c.x, c.y);
-      if (h && h.vertex === v) return c;
+      cands.push([Math.hypot(c.x - r.width / 2, c.y - r.height / 2), v, c]);
     }
+    cands.sort((a, b) => a[0] - b[0]);
+    for (const [, v, c] of cands.slice(0, 20)) { const h = studio.pickAt(c.x, c.y); if (h && h.vertex === v) return c; }
     return null;
   });
   let strokeMs = NaN;
@@ -103,7 +117,7 @@ async function run(name) {
     const u0 = await page.evaluate(() => studio.status.update);
     await page.mouse.click(stroke.x, stroke.y);
     const t0 = Date.now();
-    await page.waitForFunction((u) => studio.status.update > u && studio.status.phase !== 'preprocessing', { timeout: 120000, polling: 5 }, u0);
+    await page.waitForFunction((u) => studio.status.update > u && studio.status.phase !== 'preprocessing', { timeout: 300000, polling: 5 }, u0);
     strokeMs = Date.now() - t0;
     await page.keyboard.press('1');
     await page.mouse.click(stroke.x, stroke.y);
@@ -121,28 +135,26 @@ async function run(name) {
     const on = studio.ws.onmessage;
     studio.ws.onmessage = (e) => { if (typeof e.data === 'string' && e.data.includes('"status"')) studio.statusLog.push(JSON.parse(e.data)); on(e); };
   });
-  await page.tracing.start({ path: path.join(tmp, `${name}.trace.json`), categories: ['toplevel', 'disabled-by-default-devtools.timeline'] });
+  await page.tracing.start({ path: path.join(tmp, `${name}.trace.json`), categories: ['toplevel'] });
   await page.mouse.move(p0.x, p0.y);
   await page.evaluate(() => new Promise((r) => requestAnimationFrame(r)));
   await page.mouse.down();
   const tStart = await page.evaluate(() => performance.now());
-  // One mouse event per animation frame; the gizmo's centre moves in the view plane.
+  // One mouse event per animation frame; the gizmo's centre moves in the view plane, half a pixel
+  // a frame (120 pixels in all, along an arc).
   for (let i = 1; i <= FRAMES; ++i) {
     const a = (i / FRAMES) * Math.PI;
-    await page.mouse.move(p0.x + 140 * Math.sin(a) + i * 0.4, p0.y - 60 * (1 - Math.cos(a)));
+    await page.mouse.move(p0.x + 0.5 * i, p0.y - 40 * Math.sin(a));
     await page.evaluate(() => new Promise((r) => requestAnimationFrame(r)));
   }
   const tEnd = await page.evaluate(() => performance.now());
   const shownDuringDrag = await page.evaluate(() => studio.stats.updatesShown);
   await page.mouse.up();
-  await ready();
   await page.tracing.stop();
   const stats = await page.evaluate(() => ({
     latencies: studio.stats.latencies, pageMs: studio.stats.pageMsAll, statuses: studio.statusLog.map((s) => ({ u: s.updates_per_second, ms: s.server_ms, r: s.rounds, phase: s.phase })),
     longtask: studio.stats.longestTask, n: studio.n,
   }));
-  await close();
-  server.kill('SIGTERM');
 
   // The longest task on the page's main thread during the drag, from the trace.
   const trace = JSON.parse(fs.readFileSync(path.join(tmp, `${name}.trace.json`), 'utf8'));
@@ -167,7 +179,11 @@ async function run(name) {
 }
 
 const results = [];
-for (const name of opt.meshes.split(',')) results.push(await run(name));
+for (const name of opt.meshes.split(',')) {
+  results.push(await run(name));
+  const { latencies, ...summary } = results.at(-1);
+  console.error(JSON.stringify(summary)); // each mesh's figures as soon as they are there
+}
 
 const f = (x, d = 1) => (Number.isFinite(x) ? x.toFixed(d) : '–');
 console.log('| mesh | vertices | drag frames | updates/s shown | server updates/s | rounds per update | server ms per update | page ms per update (median, max) | input to pixels ms (median, p95) | longest main-thread task ms | stroke to update ms | drag_latency: s per drag (5 rounds), drags/s |');

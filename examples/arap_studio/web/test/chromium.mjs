@@ -17,7 +17,7 @@ export const FLAGS = [
   '--disable-renderer-backgrounding', '--disable-background-timer-throttling', '--disable-backgrounding-occluded-windows',
 ];
 
-export async function launch({ width = 1280, height = 800 } = {}) {
+export async function launch({ width = 1280, height = 800, protocolTimeout = 120000 } = {}) {
   if (!fs.existsSync(CHROMIUM)) throw new Error(`${CHROMIUM} is missing: apt-get install chromium (scripts/install_dependencies.sh does)`);
   const userDataDir = fs.mkdtempSync(path.join(os.tmpdir(), 'arap-studio-chromium-'));
   const browser = await puppeteer.launch({
@@ -26,7 +26,7 @@ export async function launch({ width = 1280, height = 800 } = {}) {
     userDataDir,
     args: [...FLAGS, `--window-size=${width},${height}`],
     defaultViewport: { width, height, deviceScaleFactor: 1 },
-    protocolTimeout: 120000,
+    protocolTimeout,
   });
   const close = async () => {
     await browser.close().catch(() => {});
