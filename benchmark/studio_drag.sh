@@ -3,7 +3,8 @@
 # scripted drag of 240 moves, one every 16 ms, to the .def's translation, through arap_studio_client;
 # prints the updates per second, the milliseconds of each update's rounds (median, 95th percentile),
 # the time from the release to "converged", and the time from a brush stroke (a new control set)
-# to its first update. Usage: benchmark/studio_drag.sh BUILD_DIR [MESH_STEM]
+# to its first update. Usage: [STUDIO_SETTINGS=JSON] benchmark/studio_drag.sh BUILD_DIR [MESH_STEM]
+# (STUDIO_SETTINGS: the fields of a settings message, e.g. {"acceleration":"none"})
 set -euo pipefail
 build="$1"
 stem="${2:-$(cd "$(dirname "$0")/.." && pwd)/data/botsch08/plane}"
@@ -14,7 +15,7 @@ trap 'kill "$server" 2>/dev/null || true; rm -rf "$work"' EXIT
 server=$!
 while [ ! -s "$work/url" ]; do sleep 0.1; done
 python3 - "$stem" "$work" <<'PY'
-import json, sys
+import json, os, sys
 stem, work = sys.argv[1], sys.argv[2]
 sel = [int(l) for l in open(stem + ".sel") if l.strip() and not l.startswith("#")]
 d = [[float(x) for x in l.split()] for l in open(stem + ".def") if l.strip() and not l.startswith("#")]
@@ -23,6 +24,9 @@ controls = [v for v, s in enumerate(sel) if s == 2]
 half = controls[: len(controls) // 2]
 with open(work + "/script", "w") as f:
     f.write(json.dumps({"type": "hello"}) + "\n")
+    settings = os.environ.get("STUDIO_SETTINGS")
+    if settings:
+        f.write(json.dumps(dict(json.loads(settings), type="settings")) + "\n")
     f.write(json.dumps({"type": "select", "mode": "roi", "vertices": roi}) + "\n")
     f.write(json.dumps({"type": "select", "mode": "control", "vertices": controls, "group": 0}) + "\n")
     f.write("wait converged\n")

@@ -44,3 +44,12 @@ arap_use_tool_dependencies(fuzz_arap_deform_replay)
 if(TARGET fuzz_arap_deform)
   arap_add_tool_sources(fuzz_arap_deform) # instrumented like the target itself
 endif()
+
+# The studio's message handler (examples/arap_studio), when the studio is built.
+if(TARGET arap_studio_objects)
+  arap_add_fuzz_target(studio_messages)
+  target_link_libraries(fuzz_studio_messages_replay PRIVATE arap_studio_objects arap_deform_objects)
+  if(TARGET fuzz_studio_messages)
+    arap_add_studio_sources(fuzz_studio_messages)
+  endif()
+endif()

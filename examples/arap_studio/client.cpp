@@ -44,6 +44,8 @@ struct Studio_client::Impl
   net::io_context io;
   websocket::stream<beast::tcp_stream> ws{io};
   beast::flat_buffer buffer;
+  bool reading = false, done = false;
+  beast::error_code result;
 };
 
 Studio_client::Studio_client(const Studio_address& a, const std::optional<std::string>& origin)
@@ -87,22 +89,28 @@ void Studio_client::send(const json& message)
 
 Received Studio_client::receive(std::chrono::milliseconds timeout)
 {
-  beast::error_code result = net::error::would_block;
-  bool done = false;
-  m_impl->ws.async_read(m_impl->buffer, [&](beast::error_code ec, std::size_t) {
-    result = ec;
-    done = true;
-  });
-  m_impl->io.restart();
-  m_impl->io.run_for(timeout);
-  if(!done)
+  // A read that outlives its timeout stays pending: the next receive() waits on for it, so that a
+  // timeout loses no message and keeps the connection.
+  Impl& m = *m_impl;
+  if(!m.reading)
   {
-    // A read cannot be cancelled alone on a WebSocket: the connection is given up.
-    beast::get_lowest_layer(m_impl->ws).cancel();
-    m_impl->io.restart();
-    m_impl->io.run();
-    throw Client_error("no message from the studio within " + std::to_string(timeout.count()) + " ms");
+    m.reading = true;
+    m.done = false;
+    m.ws.async_read(m.buffer, [&m](beast::error_code ec, std::size_t) {
+      m.result = ec;
+      m.done = true;
+    });
   }
+  const auto end = std::chrono::steady_clock::now() + timeout;
+  while(!m.done && std::chrono::steady_clock::now() < end)
+  {
+    m.io.restart();
+    m.io.run_until(end);
+  }
+  if(!m.done)
+    throw Client_error("no message from the studio within " + std::to_string(timeout.count()) + " ms");
+  m.reading = false;
+  const beast::error_code result = m.result;
   if(result)
     throw Client_error("the studio's WebSocket failed: " + result.message());
   Received r;
