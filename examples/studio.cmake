@@ -49,9 +49,10 @@ target_link_libraries(arap_studio PRIVATE arap_studio_objects arap_deform_object
 target_compile_definitions(arap_studio PRIVATE ARAP_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
                                                ARAP_STUDIO_WEB_DIR="${ARAP_STUDIO_WEB_DIR}")
 
-# The headless client: Beast's WebSocket client and the protocol's decoding; no CGAL.
+# The headless client: Beast's WebSocket client and the protocol's decoding; no CGAL (the protocol
+# reads the library's option names, Solver/Option_names.h, which need only the standard library).
 add_library(arap_studio_client_lib STATIC ${ARAP_STUDIO_DIR}/client.cpp ${ARAP_STUDIO_DIR}/protocol.cpp)
-target_include_directories(arap_studio_client_lib PUBLIC ${ARAP_STUDIO_DIR})
+target_include_directories(arap_studio_client_lib PUBLIC ${ARAP_STUDIO_DIR} PRIVATE ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(arap_studio_client_lib PUBLIC nlohmann_json::nlohmann_json Threads::Threads PRIVATE ARAP_warnings)
 target_compile_features(arap_studio_client_lib PUBLIC cxx_std_17)
 if(Boost_FOUND)

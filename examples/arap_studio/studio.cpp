@@ -542,9 +542,10 @@ std::string Studio::mesh_message() const
                         {"smooth_rotations", e.smooth_rotations},
                         {"summary", e.summary},
                         {"available", e.available}});
-  json meshers = json::array({"cgal"});
-  if(tetgen_available())
-    meshers = json::array({"tetgen", "cgal"});
+  json meshers = json::array();
+  for(const std::string& name : mesher_names())
+    if(name != "tetgen" || tetgen_available())
+      meshers.push_back(name);
   const json j{{"type", "mesh"},
                {"name", m.name},
                {"vertices", m.vertices()},
@@ -555,8 +556,8 @@ std::string Studio::mesh_message() const
                {"diagonal", m.diagonal},
                {"bbox", m.bbox},
                {"energies", energies},
-               {"weights", {"cotangent", "intrinsic-delaunay", "uniform"}},
-               {"accelerations", {"automatic", "anderson", "lbfgs", "newton", "none"}},
+               {"weights", weights_names()},
+               {"accelerations", acceleration_names()},
                {"meshers", meshers},
                {"defaults", settings_json(default_settings(m.tetrahedral))},
                {"limits",
