@@ -83,7 +83,7 @@ void bind_report(py::module_& m)
     .def_readonly("converged", &Report::converged, "whether the stopping rule asked for held")
     .def_property_readonly(
       "stop_reason", [](const Report& r) { return std::string(ARAP::to_string(r.stop)); },
-      "why the rounds stopped: budget, energy_rule, distance_rule or failed")
+      "why the rounds stopped: budget, energy_rule, distance_rule, failed or interrupted")
     .def_readonly("estimated_distance", &Report::estimated_distance,
                   "the estimated distance to the minimum over the bounding-box diagonal at the end")
     .def_readonly("gradient_norm", &Report::gradient_norm,

@@ -137,6 +137,7 @@ std::string stop_summary(const Options& o, const ARAP::Run_report& run)
       break;
     case ARAP::Stop_reason::budget:
     case ARAP::Stop_reason::failed:
+    case ARAP::Stop_reason::interrupted: // the tool sets no interrupt
       if(o.converge_to > 0 || o.tolerance > 0)
         m << "iteration limit reached, ";
       m << "estimated distance to the minimum " << run.estimated_distance << " of the diagonal";

@@ -7,8 +7,10 @@
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <numeric>
 #include <vector>
@@ -92,12 +94,14 @@ Solver::Positions bent_targets(const Block& b, double scale)
 }
 
 ARAP::Run_report run_block(const Block& b, const Solver::Positions& start, ARAP::Acceleration a, double converge_to,
-                           unsigned iterations, double tolerance, Solver::Positions* result = nullptr)
+                           unsigned iterations, double tolerance, Solver::Positions* result = nullptr,
+                           std::function<bool()> interrupt = {})
 {
   ARAP::Solver_options options;
   options.acceleration = a;
   options.converge_to = converge_to;
   options.threads = 1;
+  options.interrupt = std::move(interrupt);
   Solver solver(options);
   EXPECT_TRUE(solver.factor(b.terms, b.rest, b.is_free));
   Solver::Positions q = start;
@@ -275,6 +279,44 @@ TEST(Stopping_rule, each_stop_reason_is_reported)
     EXPECT_FALSE(failed.converged);
   }
   EXPECT_STREQ(ARAP::to_string(ARAP::Stop_reason::distance_rule), "distance_rule");
+}
+
+// The interrupt stops a run between rounds, from the second on, with the shape of the rounds done:
+// a run interrupted at its third call (after round 4) is the run of a budget of 4 rounds, and it is
+// never asked after the last round.
+TEST(Stopping_rule, an_interrupt_stops_between_rounds_with_the_rounds_done)
+{
+  const Block b = make_block(identity_labels(), 1.0);
+  const Solver::Positions start = bent_targets(b, 1.0);
+  for(ARAP::Acceleration a : every_acceleration)
+  {
+    unsigned calls = 0;
+    Solver::Positions cut, budget;
+    const ARAP::Run_report r = run_block(b, start, a, 1e-12, 5000, 0, &cut, [&] { return ++calls == 3; });
+    EXPECT_EQ(r.stop, ARAP::Stop_reason::interrupted) << int(a);
+    EXPECT_FALSE(r.converged) << int(a);
+    EXPECT_EQ(r.iterations, 4u) << int(a);
+    EXPECT_EQ(calls, 3u) << int(a);
+    const ARAP::Run_report four = run_block(b, start, a, 1e-12, 4, 0, &budget);
+    EXPECT_EQ(four.stop, ARAP::Stop_reason::budget) << int(a);
+    double largest = 0;
+    for(std::size_t k = 0; k < cut.size(); ++k)
+      largest = (std::max)(largest, (cut[k] - budget[k]).norm());
+    EXPECT_EQ(largest, 0.0) << int(a);
+    double moved = 0;
+    for(std::size_t k = 0; k < cut.size(); ++k)
+      moved = (std::max)(moved, (cut[k] - start[k]).norm());
+    EXPECT_GT(moved, 1e-3) << int(a);
+
+    calls = 0;
+    const ARAP::Run_report never = run_block(b, start, a, 1e-12, 4, 0, nullptr, [&] {
+      ++calls;
+      return false;
+    });
+    EXPECT_EQ(never.stop, ARAP::Stop_reason::budget) << int(a);
+    EXPECT_EQ(calls, 2u) << int(a); // after rounds 2 and 3
+  }
+  EXPECT_STREQ(ARAP::to_string(ARAP::Stop_reason::interrupted), "interrupted");
 }
 
 } // namespace

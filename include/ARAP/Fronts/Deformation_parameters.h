@@ -136,6 +136,12 @@ public:
   /// makes `deform()` evaluate the energy at every round (about a local step each). An empty function
   /// (the default) is not called.
   void set_progress(typename Solver::Progress progress) { m_progress = std::move(progress); }
+  /// \brief A function `deform()` calls between rounds, from the second on, to ask whether to stop
+  /// there (`Solver_options::interrupt`): an editor runs one long `deform()` after the input stops
+  /// and cuts it short when new input arrives, so that the acceleration keeps its history.
+  /// \param interrupt returns true to stop; `last_run().stop` is then `Stop_reason::interrupted` and
+  /// the shape is that of the rounds done. An empty function (the default) is not called.
+  void set_interrupt(std::function<bool()> interrupt) { m_solver.options().interrupt = std::move(interrupt); }
   /// @}
 
 

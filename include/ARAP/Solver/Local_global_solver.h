@@ -404,6 +404,8 @@ public:
           break;
         }
       }
+      if(ite != 0 && ite + 1 < iterations && run.interrupted())
+        break;
     }
     return run.finish();
   }

@@ -10,6 +10,7 @@
 
 #include <ARAP/Deformation_status.h>
 
+#include <functional>
 #include <vector>
 
 namespace ARAP {
@@ -52,11 +53,12 @@ enum class Stop_reason
   budget,      ///< it ran every round it was given (no rule held, or none was asked)
   energy_rule, ///< CGAL's rule: the relative energy change fell below the tolerance
   distance_rule, ///< the estimated distance to the minimum fell below `Solver_options::converge_to`
-  failed       ///< a round failed (`Run_report::status` says why)
+  failed,      ///< a round failed (`Run_report::status` says why)
+  interrupted  ///< `Solver_options::interrupt` returned true between two rounds
 };
 
 /// \brief A short stable name for a stop reason, as the command-line tool prints it in its stats:
-/// `"budget"`, `"energy_rule"`, `"distance_rule"`, `"failed"`.
+/// `"budget"`, `"energy_rule"`, `"distance_rule"`, `"failed"`, `"interrupted"`.
 /// \param r the reason.
 /// \return a static string.
 inline const char* to_string(Stop_reason r)
@@ -67,6 +69,7 @@ inline const char* to_string(Stop_reason r)
     case Stop_reason::energy_rule: return "energy_rule";
     case Stop_reason::distance_rule: return "distance_rule";
     case Stop_reason::failed: return "failed";
+    case Stop_reason::interrupted: return "interrupted";
   }
   return "unknown";
 }
@@ -126,6 +129,16 @@ struct Solver_options
   /// `recommended_converge_to` (1e-4) is the documented default for accelerated runs, and the
   /// command-line tool's.
   double converge_to = 0;
+  /// \brief If not empty, called between rounds, from the second round on; when it returns true the
+  /// run stops there, with the positions and rotations of the rounds done (`Stop_reason::interrupted`,
+  /// not converged).
+  ///
+  /// An interactive editor runs one long run after the input stops, so that the acceleration keeps
+  /// its history, and cuts it short when new input arrives; a run of many calls of a few rounds each
+  /// starts the history again at every call. It is not called after the first round, which an
+  /// accelerated run takes plain to start from. It must be cheap (an atomic flag, a clock); the
+  /// result does not depend on it otherwise.
+  std::function<bool()> interrupt;
 };
 
 /// \brief The distance rule's recommended bound, for accelerated runs (`Solver_options::converge_to`):

@@ -144,18 +144,30 @@ public:
   }
   // The stopping rule after an accelerated round `ite` of `iterations`: the distance rule with
   // `Solver_options::converge_to` > 0, else CGAL's, from the energy before the round and after:
-  // true, the run marked converged, if the relative change is below `tolerance`.
+  // true, the run marked converged, if the relative change is below `tolerance`. Then the
+  // interrupt, if no rule held.
   bool stops(unsigned ite, unsigned iterations, double tolerance, double energy_last, double energy)
   {
     if(m_solver.m_options.converge_to > 0)
-      return distance_rule_holds();
-    if(tolerance > 0.0 && ite < iterations && std::abs((energy_last - energy) / energy) < tolerance)
+    {
+      if(distance_rule_holds())
+        return true;
+    }
+    else if(tolerance > 0.0 && ite < iterations && std::abs((energy_last - energy) / energy) < tolerance)
     {
       m_report.converged = true;
       m_report.stop = Stop_reason::energy_rule;
       return true;
     }
-    return false;
+    return ite < iterations && interrupted();
+  }
+  // `Solver_options::interrupt` after a round: true, the run marked interrupted, if it asks to stop.
+  bool interrupted()
+  {
+    if(!m_solver.m_options.interrupt || !m_solver.m_options.interrupt())
+      return false;
+    m_report.stop = Stop_reason::interrupted;
+    return true;
   }
   // The report of a run whose linear solve of round `ite` failed.
   Run_report fail(unsigned ite)
