@@ -17,10 +17,11 @@
 
 #include <ARAP/Surface_deformation_3.h>
 #include <ARAP/Volume_deformation_3.h>
-#include <ARAP/mesh_3_tetrahedralize.h>
-#include <ARAP/option_names.h>
+#include <ARAP/Energies/Edge_weights.h>
+#include <ARAP/Meshing/mesh_3_tetrahedralize.h>
+#include <ARAP/Solver/Option_names.h>
 #if defined(ARAP_TETGEN_ENABLED)
-#include <ARAP/tetrahedralize.h>
+#include <ARAP/Meshing/tetrahedralize.h>
 #endif
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -37,9 +38,8 @@ namespace {
 template <class Enum>
 Enum value_of(const ARAP::Option_names<Enum>& names, const std::string& name, const char* what)
 {
-  for(const auto& [n, v] : names)
-    if(n == name)
-      return v;
+  if(const Enum* v = ARAP::find_option(names, name))
+    return *v;
   throw Studio_error(std::string("unknown ") + what + " " + name);
 }
 
@@ -329,8 +329,7 @@ std::unique_ptr<Live_deformation> make_deformation(const Loaded_mesh& mesh, cons
   }
   if(!volume)
   {
-    if(settings.weights != "cotangent" && settings.weights != "intrinsic-delaunay" && settings.weights != "uniform")
-      throw Studio_error("unknown weights " + settings.weights);
+    value_of(ARAP::edge_weights_names(), settings.weights, "weights");
     arap_tool::Mesh surface = data.surface;
     for(arap_tool::Vertex v : vertices(surface))
       surface.point(v) = arap_tool::Point(rest[3 * v.idx()], rest[3 * v.idx() + 1], rest[3 * v.idx() + 2]);

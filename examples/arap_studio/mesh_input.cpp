@@ -113,18 +113,19 @@ Loaded_mesh load_mesh(const std::string& path, const std::string& display_name)
 
 Deformation_settings default_settings(bool tetrahedral)
 {
-  // Until the library declares its defaults once (DESIGN.md), they are what arap_deform starts from.
+  // The library's defaults (Energies/, Solver/Solver_options.h): the tool's run policy, "to the
+  // answer", and the family's default energy; the mesher and the weights as arap_deform starts.
   const arap_tool::Options tool;
+  const ARAP::Run_policy& policy = ARAP::to_the_answer_policy;
   Deformation_settings s;
-  s.energy = tetrahedral ? "tet-spokes-and-rims" : tool.energy;
+  s.energy = tetrahedral ? ARAP::Default_volume_energy::name() : ARAP::Default_surface_energy::name();
   s.weights = arap_tool::name_of(tool.weights);
-  s.acceleration = arap_tool::name_of(tool.accelerate);
+  s.acceleration = ARAP::option_name(ARAP::acceleration_names(), policy.acceleration);
   s.mesher = tool.mesher;
-  s.alpha = tool.alpha;
-  s.converge_to = tool.converge_to;
-  s.tolerance = tool.tolerance;
-  s.iterations = tool.iterations;
-  s.frame_budget_ms = 12;
+  s.alpha = ARAP::default_sr_alpha;
+  s.converge_to = policy.converge_to;
+  s.tolerance = policy.tolerance;
+  s.iterations = policy.iterations;
   return s;
 }
 

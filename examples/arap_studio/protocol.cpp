@@ -7,6 +7,9 @@
 
 #include "protocol.h"
 
+#include <ARAP/Energies/Edge_weights.h>
+#include <ARAP/Solver/Option_names.h>
+
 #include <nlohmann/json.hpp>
 
 #include <cmath>
@@ -19,6 +22,16 @@ namespace arap_studio {
 namespace {
 
 using nlohmann::json;
+
+// The names of a library option table (Solver/Option_names.h), as the tool spells them.
+template <class Enum>
+std::vector<std::string> names_of(const ARAP::Option_names<Enum>& table)
+{
+  std::vector<std::string> names;
+  for(const auto& entry : table)
+    names.push_back(entry.first);
+  return names;
+}
 
 const std::pair<const char*, Request_type> request_names[] = {
   {"hello", Request_type::hello},
@@ -182,17 +195,17 @@ public:
   }
 
   // A string among `choices`.
-  std::optional<std::string> optional_choice(const char* name, std::initializer_list<const char*> choices) const
+  std::optional<std::string> optional_choice(const char* name, const std::vector<std::string>& choices) const
   {
     std::optional<std::string> s = optional_string(name, 64);
     if(!s)
       return s;
     std::string listed;
-    for(const char* c : choices)
+    for(const std::string& c : choices)
     {
       if(*s == c)
         return s;
-      listed += std::string(listed.empty() ? "" : ", ") + c;
+      listed += (listed.empty() ? "" : ", ") + c;
     }
     fail(std::string("'") + name + "' is \"" + *s + "\"; it must be one of " + listed);
   }
@@ -212,9 +225,25 @@ private:
   Protocol_error& m_context;
 };
 
-const char* const surface_weights[] = {"cotangent", "intrinsic-delaunay", "uniform"};
-
 } // namespace
+
+const std::vector<std::string>& weights_names()
+{
+  static const std::vector<std::string> names = names_of(ARAP::edge_weights_names());
+  return names;
+}
+
+const std::vector<std::string>& acceleration_names()
+{
+  static const std::vector<std::string> names = names_of(ARAP::acceleration_names());
+  return names;
+}
+
+const std::vector<std::string>& mesher_names()
+{
+  static const std::vector<std::string> names = {"tetgen", "cgal"};
+  return names;
+}
 
 const char* name_of(Request_type t)
 {
@@ -311,9 +340,9 @@ Request decode_request(const std::string& text, std::size_t max_vertices)
     {
       Settings_change& s = r.settings;
       s.energy = f.optional_string("energy", 64);
-      s.weights = f.optional_choice("weights", {surface_weights[0], surface_weights[1], surface_weights[2]});
-      s.acceleration = f.optional_choice("acceleration", {"automatic", "anderson", "lbfgs", "newton", "none"});
-      s.mesher = f.optional_choice("mesher", {"tetgen", "cgal"});
+      s.weights = f.optional_choice("weights", weights_names());
+      s.acceleration = f.optional_choice("acceleration", acceleration_names());
+      s.mesher = f.optional_choice("mesher", mesher_names());
       s.alpha = f.optional_number("alpha", 0, 1e6);
       s.frame_budget_ms = f.optional_number("frame_budget_ms", 1, 1000);
       s.converge_to = f.optional_number("converge_to", 0, 1);

@@ -56,6 +56,12 @@ enum class Request_type
 
 const char* name_of(Request_type t);
 
+// The names `settings` accepts: the library's tables of weights and accelerations
+// (Solver/Option_names.h), and the meshers of arap_deform's --mesher.
+const std::vector<std::string>& weights_names();
+const std::vector<std::string>& acceleration_names();
+const std::vector<std::string>& mesher_names();
+
 // What `settings` may change; absent fields stay as they are.
 struct Settings_change
 {
