@@ -140,16 +140,20 @@ async function measure(files, library, url, browser) {
   await page.evaluate(() => new Promise((r) => requestAnimationFrame(r)));
   await page.mouse.down();
   const tStart = await page.evaluate(() => performance.now());
-  // One mouse event per animation frame; the gizmo's centre moves in the view plane, half a pixel
-  // a frame (120 pixels in all, along an arc).
+  // One mouse event every 1/60 s, as a hand on a 60 Hz display moves it, whatever the page's frame
+  // rate: the gizmo's centre moves in the view plane, half a pixel a frame (120 pixels in all,
+  // along an arc). The page coalesces what arrives between two of its frames.
+  const t0 = Date.now();
   for (let i = 1; i <= FRAMES; ++i) {
     const a = (i / FRAMES) * Math.PI;
     await page.mouse.move(p0.x + 0.5 * i, p0.y - 40 * Math.sin(a));
-    await page.evaluate(() => new Promise((r) => requestAnimationFrame(r)));
+    const wait = t0 + (i * 1000) / 60 - Date.now();
+    if (wait > 0) await sleep(wait);
   }
   const tEnd = await page.evaluate(() => performance.now());
   const shownDuringDrag = await page.evaluate(() => studio.stats.updatesShown);
   await page.mouse.up();
+  await sleep(1000); // the last inputs' frames
   await page.tracing.stop();
   const stats = await page.evaluate(() => ({
     latencies: studio.stats.latencies, pageMs: studio.stats.pageMsAll, statuses: studio.statusLog.map((s) => ({ u: s.updates_per_second, ms: s.server_ms, r: s.rounds, phase: s.phase })),
@@ -159,9 +163,18 @@ async function measure(files, library, url, browser) {
   // The longest task on the page's main thread during the drag, from the trace.
   const trace = JSON.parse(fs.readFileSync(path.join(tmp, `${name}.trace.json`), 'utf8'));
   const events = trace.traceEvents || trace;
-  const main = events.find((e) => e.name === 'thread_name' && e.args?.name === 'CrRendererMain');
-  let longest = 0;
-  for (const e of events) if (main && e.tid === main.tid && e.pid === main.pid && e.name === 'RunTask' && e.dur) longest = Math.max(longest, e.dur / 1000);
+  // Every renderer's main thread is named CrRendererMain; the page's is the busiest one.
+  const mains = new Set(events.filter((e) => e.name === 'thread_name' && e.args?.name === 'CrRendererMain').map((e) => `${e.pid}:${e.tid}`));
+  const perThread = new Map();
+  for (const e of events) {
+    const key = `${e.pid}:${e.tid}`;
+    if (!mains.has(key) || e.name !== 'RunTask' || !e.dur) continue;
+    const t = perThread.get(key) || { count: 0, longest: 0 };
+    t.count++;
+    t.longest = Math.max(t.longest, e.dur / 1000);
+    perThread.set(key, t);
+  }
+  const longest = [...perThread.values()].sort((a, b) => b.count - a.count)[0]?.longest ?? NaN;
 
   const seconds = (tEnd - tStart) / 1000;
   const dragStatuses = stats.statuses.filter((s) => s.phase === 'deforming' || s.phase === 'converged');

@@ -1067,6 +1067,22 @@ function resize() {
 }
 window.addEventListener('resize', resize);
 
+// Normals left after a frame's slice go on between frames, in tasks of at most 6 ms, so that a slow
+// frame rate (a software renderer, a large mesh) does not hold them back; the next frame uploads
+// what they wrote.
+let normalsTask = false;
+function scheduleNormals() {
+  if (normalsTask || !app.normals || !app.normals.pending) return;
+  normalsTask = true;
+  setTimeout(() => {
+    normalsTask = false;
+    if (!app.smooth || !app.normals || !app.normals.pending) return;
+    app.normals.run(6);
+    app.needsRender = true;
+    scheduleNormals();
+  }, 0);
+}
+
 function frame(now) {
   requestAnimationFrame(frame);
   if (app.dirtyGroups.size) flushTransforms();
@@ -1105,6 +1121,9 @@ function frame(now) {
   if (app.smooth && app.normals.pending) {
     // The first full pass may take several frames on a large mesh; later ones touch the moved part.
     app.normals.run(6);
+    scheduleNormals();
+  }
+  if (app.smooth) {
     const r = app.normals.takeRange();
     if (r) {
       const nrm = app.geometry.attributes.normal;
