@@ -31,6 +31,7 @@ const { values: opt } = parseArgs({
     json: { type: 'string' },
     plot: { type: 'string' },
     'library-drags': { type: 'string', default: '30' },
+    'from-json': { type: 'string' }, // table and plot of an earlier run's --json, without running
   },
 });
 const FRAMES = Number(opt.frames);
@@ -43,6 +44,7 @@ const SERVER = BIN('examples/arap_studio');
 const DRAG_LATENCY = BIN('benchmark/drag_latency');
 const LOOP_PROBLEM = BIN('benchmark/loop_problem');
 const tmp = fs.mkdtempSync(path.join(os.tmpdir(), 'arap-studio-bench-'));
+process.on('exit', () => fs.rmSync(tmp, { recursive: true, force: true }));
 const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
 const quantile = (xs, q) => { const s = [...xs].sort((a, b) => a - b); return s.length ? s[Math.min(s.length - 1, Math.floor(q * s.length))] : NaN; };
 
@@ -130,6 +132,8 @@ async function measure(files, library, url, browser) {
   await page.evaluate(() => {
     studio.stats.latencies = [];
     studio.stats.updatesShown = 0;
+    studio.stats.longestTask = 0;
+    studio.stats.longTasks = [];
     studio.stats.pageMsAll = [];
     studio.statusLog = [];
     const on = studio.ws.onmessage;
@@ -157,7 +161,7 @@ async function measure(files, library, url, browser) {
   await page.tracing.stop();
   const stats = await page.evaluate(() => ({
     latencies: studio.stats.latencies, pageMs: studio.stats.pageMsAll, statuses: studio.statusLog.map((s) => ({ u: s.updates_per_second, ms: s.server_ms, r: s.rounds, phase: s.phase })),
-    longtask: studio.stats.longestTask, n: studio.n,
+    longtask: studio.stats.longestTask, longTasks: studio.stats.longTasks.length, n: studio.n,
   }));
 
   // The longest task on the page's main thread during the drag, from the trace.
@@ -168,7 +172,7 @@ async function measure(files, library, url, browser) {
   const perThread = new Map();
   for (const e of events) {
     const key = `${e.pid}:${e.tid}`;
-    if (!mains.has(key) || e.name !== 'RunTask' || !e.dur) continue;
+    if (!mains.has(key) || !/RunTask$/.test(e.name) || !e.dur) continue;
     const t = perThread.get(key) || { count: 0, longest: 0 };
     t.count++;
     t.longest = Math.max(t.longest, e.dur / 1000);
@@ -185,17 +189,18 @@ async function measure(files, library, url, browser) {
     server_ms_median: quantile(dragStatuses.map((s) => s.ms), 0.5), rounds_median: quantile(dragStatuses.map((s) => s.r), 0.5),
     page_ms_median: quantile(stats.pageMs, 0.5), page_ms_max: Math.max(...stats.pageMs),
     latency_median: quantile(stats.latencies, 0.5), latency_p95: quantile(stats.latencies, 0.95), inputs_measured: stats.latencies.length,
-    longest_main_thread_task_ms: longest, stroke_to_update_ms: strokeMs,
+    longest_main_thread_task_ms: longest, longtask_observer_ms: stats.longtask, tasks_over_50ms: stats.longTasks, stroke_to_update_ms: strokeMs,
     library: { rounds: library.rounds, seconds_per_drag: library.seconds, drags_per_second: 1 / library.seconds },
     latencies: stats.latencies,
   };
 }
 
-const results = [];
-for (const name of opt.meshes.split(',')) {
+const results = opt['from-json'] ? JSON.parse(fs.readFileSync(opt['from-json'], 'utf8')) : [];
+for (const name of opt['from-json'] ? [] : opt.meshes.split(',')) {
   results.push(await run(name));
   const { latencies, ...summary } = results.at(-1);
   console.error(JSON.stringify(summary)); // each mesh's figures as soon as they are there
+  if (opt.json) fs.writeFileSync(opt.json, JSON.stringify(results, null, 1));
 }
 
 const f = (x, d = 1) => (Number.isFinite(x) ? x.toFixed(d) : '–');
@@ -203,7 +208,6 @@ console.log('| mesh | vertices | drag frames | updates/s shown | server updates/
 console.log('|---|---|---|---|---|---|---|---|---|---|---|---|');
 for (const r of results)
   console.log(`| ${r.mesh} | ${r.vertices} | ${r.frames} | ${f(r.updates_per_second)} | ${f(r.server_updates_per_second)} | ${f(r.rounds_median, 0)} | ${f(r.server_ms_median)} | ${f(r.page_ms_median)}, ${f(r.page_ms_max)} | ${f(r.latency_median)}, ${f(r.latency_p95)} | ${f(r.longest_main_thread_task_ms)} | ${f(r.stroke_to_update_ms, 0)} | ${r.library.seconds_per_drag.toFixed(4)}, ${f(r.library.drags_per_second)} |`);
-if (opt.json) fs.writeFileSync(opt.json, JSON.stringify(results, null, 1));
 if (opt.plot) await plot(results, opt.plot);
 fs.rmSync(tmp, { recursive: true, force: true });
 
@@ -219,13 +223,15 @@ async function plot(rs, file) {
     const x = (i) => L + (i / Math.max(1, r.latencies.length - 1)) * (W - L - R);
     svg += `<text x="${L}" y="${top - 8}" font-weight="bold">${r.mesh} (${r.vertices.toLocaleString('en')} vertices): ${f(r.updates_per_second)} updates/s shown; input to pixels median ${f(r.latency_median)} ms, p95 ${f(r.latency_p95)} ms</text>`;
     svg += `<rect x="${L}" y="${top}" width="${W - L - R}" height="${h}" fill="none" stroke="#888"/>`;
-    for (const [v, c, t] of [[16.7, '#2a9d8f', '16.7 ms'], [33.3, '#e76f51', '33 ms']]) if (v < ymax)
+    for (const [v, c, t] of [[16.7, '#2a9d8f', '16.7 ms'], [33.3, '#e76f51', '33 ms']]) if (v < ymax && ymax < 400)
       svg += `<line x1="${L}" x2="${W - R}" y1="${y(v)}" y2="${y(v)}" stroke="${c}" stroke-dasharray="4 3"/><text x="${W - R - 50}" y="${y(v) - 3}" fill="${c}">${t}</text>`;
-    for (let t = 0; t <= ymax; t += ymax > 200 ? 100 : ymax > 100 ? 50 : 10)
-      svg += `<text x="${L - 8}" y="${y(t) + 4}" text-anchor="end">${t}</text>`;
+    const raw = ymax / 5, mag = 10 ** Math.floor(Math.log10(raw));
+    const step = [1, 2, 5, 10].map((m) => m * mag).find((st) => st >= raw);
+    for (let t = 0; t <= ymax; t += step)
+      svg += `<text x="${L - 8}" y="${y(t) + 4}" text-anchor="end">${t}</text><line x1="${L}" x2="${L + 4}" y1="${y(t)}" y2="${y(t)}" stroke="#888"/>`;
     svg += `<polyline fill="none" stroke="#264653" stroke-width="1.2" points="${r.latencies.map((v, i) => `${x(i).toFixed(1)},${y(v).toFixed(1)}`).join(' ')}"/>`;
     svg += `<text x="18" y="${top + h / 2}" transform="rotate(-90 18 ${top + h / 2})" text-anchor="middle">ms</text>`;
-    svg += `<text x="${(L + W - R) / 2}" y="${top + h + 18}" text-anchor="middle">input event of the drag (mouse moves, one per frame), in order</text>`;
+    svg += `<text x="${(L + W - R) / 2}" y="${top + h + 18}" text-anchor="middle">input events of the drag (mouse moves at 60 Hz), in order; drag_latency: ${r.library.seconds_per_drag.toFixed(4)} s per drag of ${r.library.rounds} rounds</text>`;
   });
   svg += '</svg>';
   const { browser, close } = await launch({ width: W, height: H });
