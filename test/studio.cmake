@@ -8,7 +8,9 @@ add_executable(test_studio_protocol studio/protocol.cpp ${PROJECT_SOURCE_DIR}/ex
                                     ${PROJECT_SOURCE_DIR}/examples/arap_studio/access.cpp)
 target_link_libraries(test_studio_protocol PRIVATE arap_studio_client_lib Eigen3::Eigen ARAP_warnings GTest::gtest
                                                    GTest::gtest_main)
-gtest_discover_tests(test_studio_protocol DISCOVERY_TIMEOUT 60 PROPERTIES LABELS studio TIMEOUT 120)
+# Label memory too: the protocol decoding is where a client's bytes meet the server's memory
+# (scripts/test_sanitizers.sh runs it instrumented).
+gtest_discover_tests(test_studio_protocol DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "studio;memory" TIMEOUT 120)
 
 add_executable(test_studio studio/session.cpp studio/access.cpp)
 target_link_libraries(test_studio PRIVATE ARAP::ARAP arap_studio_client_lib ARAP_warnings GTest::gtest GTest::gtest_main)
