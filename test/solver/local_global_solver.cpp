@@ -91,6 +91,41 @@ TEST(Solver, soft_constraints_enter_the_global_step_and_the_energy)
   EXPECT_NEAR(solver.energy(q, R), solver.fitting_energy(q, R) + handle, 1e-12 * handle);
 }
 
+// A soft constraint on four points (a point of a tetrahedron) and one on the same point twice: the
+// global step is the minimum of the whole energy (its central differences vanish), and the handle
+// energy is the constraint's term.
+TEST(Solver, a_soft_constraint_on_four_points_is_minimised_by_the_global_step)
+{
+  ARAP::Energy_terms terms;
+  terms.num_points = 5;
+  terms.edges = {{0, 1, 1.0}, {1, 2, 0.5}, {2, 3, 2.0}, {3, 4, 1.0}, {1, 3, 0.25}};
+  terms.close_cell();
+  terms.soft_constraints.push_back(ARAP::Soft_constraint{{1, 2, 3, 4}, {0.1, 0.2, 0.3, 0.4}, 3.0});
+  terms.soft_constraints.push_back(ARAP::Soft_constraint{{4, 2, 4, 4}, {0.5, 0.25, 0.25, 0.0}, 1.0});
+  typedef ARAP::Local_global_solver<> Solver;
+  const Solver::Positions rest{{0, 0, 0}, {1, 0, 0}, {2, 0.5, 0}, {3, 0, 0.2}, {4, 0.1, 0}};
+  Solver solver;
+  ASSERT_TRUE(solver.factor(terms, rest, {0, 1, 1, 1, 1}));
+  const Eigen::Vector3d t0(1, 2, 3), t1(5, -1, 0);
+  ASSERT_TRUE(solver.set_soft_targets({t0, t1}));
+  Solver::Positions q = rest;
+  Solver::Rotations R(1, Eigen::Matrix3d::Identity());
+  ASSERT_TRUE(solver.global_step(q, R));
+  const double s = solver.handle_scale();
+  const Eigen::Vector3d p0 = 0.1 * q[1] + 0.2 * q[2] + 0.3 * q[3] + 0.4 * q[4], p1 = 0.75 * q[4] + 0.25 * q[2];
+  const double handle = 3.0 * s * (p0 - t0).squaredNorm() + 1.0 * s * (p1 - t1).squaredNorm();
+  EXPECT_NEAR(solver.handle_energy(q), handle, 1e-12 * handle);
+  const double h = 1e-3;
+  for(std::size_t i = 1; i < 5; ++i)
+    for(int k = 0; k < 3; ++k)
+    {
+      Solver::Positions plus = q, minus = q;
+      plus[i][k] += h;
+      minus[i][k] -= h;
+      EXPECT_NEAR((solver.energy(plus, R) - solver.energy(minus, R)) / (2 * h), 0.0, 1e-8) << "point " << i;
+    }
+}
+
 // A run keeps its arrays in the solver for the next one (Run_scratch): a second run from the same
 // start, a run after a failed one, and two runs at once on one solver from two threads (one of them
 // in arrays of its own) each give, bit for bit, what the first run gave; the failed run leaves its

@@ -32,21 +32,25 @@ struct Cell_neighbour
 };
 
 /// \brief A soft positional constraint, the handle term `W |sum_k b_k q_{point_k} - t|^2` of the
-/// energy: a point of the mesh (a vertex, or a point of a face by its barycentric coordinates)
-/// pulled towards a target `t` that `Local_global_solver::set_soft_targets()` gives.
+/// energy: a point of the mesh (a vertex, a point of a face or of a tetrahedron by its barycentric
+/// coordinates) pulled towards a target `t` that `Local_global_solver::set_soft_targets()` gives.
 ///
 /// `W = weight * s`, where `s` is the mean diagonal of the Laplacian of the cell terms over the free
 /// points (`Local_global_solver::handle_scale()`): a weight of 1 pulls a point as hard as its cells
-/// hold it, whatever the mesh, its size and its resolution. A vertex handle has `b = (1, 0, 0)`; an
-/// unused slot has the weight 0.
+/// hold it, whatever the mesh, its size and its resolution. A vertex handle has `b = (1, 0, 0, 0)`, a
+/// point of a triangle `b = (b0, b1, b2, 0)`, a point of a tetrahedron four coordinates: a slot whose
+/// coordinate is 0 is not read (its point index may be anything in range), so that a constraint on
+/// fewer points costs nothing more.
 struct Soft_constraint
 {
   /// How far from 1 the sum of the barycentric coordinates of a point on a face may be.
   static constexpr double barycentric_tolerance = 1e-9;
+  /// The most points one constraint combines: the four corners of a tetrahedron.
+  static constexpr int max_points = 4;
 
-  std::uint32_t point[3]; ///< dense indices of the points (a vertex: the same index three times)
-  double b[3];            ///< the barycentric coordinates of the handle in them, summing to 1
-  double weight;          ///< the relative weight, positive and finite
+  std::uint32_t point[max_points]; ///< dense indices of the points (a vertex: the same index in every slot)
+  double b[max_points];            ///< the barycentric coordinates of the handle in them, summing to 1
+  double weight;                   ///< the relative weight, positive and finite
 };
 
 /// \brief The energy of a deformation as plain arrays: weighted edges per rotation cell, and optional

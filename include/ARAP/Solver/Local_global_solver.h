@@ -270,7 +270,7 @@ public:
     {
       const Soft_constraint& s = m_terms.soft_constraints[c];
       Vector3 p = -t[c];
-      for(int k = 0; k < 3; ++k)
+      for(int k = 0; k < Soft_constraint::max_points; ++k)
         if(s.b[k] != 0)
           p += s.b[k] * q[s.point[k]];
       e += s.weight * m_system.handle_scale() * p.squaredNorm();

@@ -122,14 +122,14 @@ public:
     // A soft constraint of positive weight links its free points and anchors them: its term makes
     // the Laplacian positive definite on their set (its barycentric coordinates sum to 1).
     auto first_free = [&](const Soft_constraint& s) -> std::int64_t {
-      for(int k = 0; k < 3; ++k)
+      for(int k = 0; k < Soft_constraint::max_points; ++k)
         if(s.b[k] != 0 && m_free_index[s.point[k]] >= 0)
           return s.point[k];
       return -1;
     };
     for(const Soft_constraint& s : terms.soft_constraints)
       if(const std::int64_t first = first_free(s); first >= 0 && s.weight > 0)
-        for(int k = 0; k < 3; ++k)
+        for(int k = 0; k < Soft_constraint::max_points; ++k)
           if(s.b[k] != 0 && m_free_index[s.point[k]] >= 0)
             parent[find(s.point[k])] = find(std::uint32_t(first));
     for(const Soft_constraint& s : terms.soft_constraints)
@@ -326,10 +326,10 @@ public:
         const Soft_constraint& s = terms.soft_constraints[m_soft_by_free[k]];
         const double W = s.weight * m_handle_scale;
         double bf = 0;
-        for(int a = 0; a < 3; ++a)
+        for(int a = 0; a < Soft_constraint::max_points; ++a)
           if(s.point[a] == m_free_points[f])
             bf += s.b[a];
-        for(int a = 0; a < 3; ++a)
+        for(int a = 0; a < Soft_constraint::max_points; ++a)
         {
           const std::uint32_t p = s.point[a];
           if(s.b[a] == 0)
@@ -379,7 +379,7 @@ private:
     for(std::size_t c = 0; c < terms.soft_constraints.size(); ++c)
     {
       const Soft_constraint& s = terms.soft_constraints[c];
-      for(int a = 0; a < 3; ++a)
+      for(int a = 0; a < Soft_constraint::max_points; ++a)
       {
         const std::int64_t f = m_free_index[s.point[a]];
         if(s.b[a] == 0 || f < 0)
