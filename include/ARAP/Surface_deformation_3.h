@@ -202,11 +202,10 @@ public:
   }
 
   /// \name Soft control points on faces
-  /// A soft control point is a point of a face, given by barycentric coordinates, pulled towards a
-  /// target by the handle term `weight * s * |b_0 q_0 + b_1 q_1 + b_2 q_2 - target|^2` (`s` as for
-  /// `insert_soft_control_vertex()`): the handle a user clicks on a surface is rarely a vertex. The
-  /// face's vertices must be in the region of solution (ROI or fixed). Inserting or clearing points
-  /// refactors at the next `preprocess()` or `deform()`; moving their targets does not.
+  /// A point of a face pulled towards a target (see the soft control points of `Deformation_region`,
+  /// whose `set_soft_point_target()`, `soft_point_target()`, `number_of_soft_control_points()` and
+  /// `clear_soft_control_points()` this front has): the energy gains
+  /// `weight * s * |b_0 q_0 + b_1 q_1 + b_2 q_2 - target|^2`.
   /// @{
 
   /// \brief Adds a soft control point on face `f`.
@@ -221,49 +220,17 @@ public:
   /// \throws std::invalid_argument if `f` is not a triangle, or `b` or `weight` is not as stated.
   std::size_t insert_soft_control_point(face_descriptor f, const std::array<double, 3>& b, double weight)
   {
-    internal::Soft_handles::check_weight(weight, "soft control point");
-    if(!std::isfinite(b[0]) || !std::isfinite(b[1]) || !std::isfinite(b[2]) ||
-       !(std::abs(b[0] + b[1] + b[2] - 1.0) <= Soft_constraint::barycentric_tolerance))
-      throw std::invalid_argument("the barycentric coordinates of a soft control point must be finite and sum to 1 "
-                                  "(within 1e-9)");
-    internal::Soft_handles::Point_handle p{{0, 0, 0}, {b[0], b[1], b[2]}, weight, Eigen::Vector3d::Zero()};
-    int k = 0;
+    std::array<vertex_descriptor, 3> corners;
+    std::size_t k = 0;
     for(vertex_descriptor v : CGAL::vertices_around_face(halfedge(f, m_tm), m_tm))
     {
       if(k == 3)
         throw std::invalid_argument("a soft control point must lie on a triangle face");
-      p.vertex[k] = vertex_index(v);
-      p.target += b[std::size_t(k)] * this->current_position(v);
-      ++k;
+      corners[k++] = v;
     }
     if(k != 3)
       throw std::invalid_argument("a soft control point must lie on a triangle face");
-    this->m_soft.points().push_back(p);
-    this->m_need_factorization = true;
-    return this->m_soft.points().size() - 1;
-  }
-
-  /// \brief Sets the target of soft control point `i`; no new factorization is needed.
-  /// \param i a point's index, as `insert_soft_control_point()` returned it.
-  /// \param target the target position.
-  void set_soft_point_target(std::size_t i, const Point& target) { this->m_soft.points().at(i).target = this->to_vector(target); }
-
-  /// \brief The target of soft control point `i`.
-  /// \param i a point's index.
-  /// \return its target.
-  Point soft_point_target(std::size_t i) const { return this->to_point(this->m_soft.points().at(i).target); }
-
-  /// \brief The number of soft control points.
-  /// \return how many `insert_soft_control_point()` added since the last `clear_soft_control_points()`.
-  std::size_t number_of_soft_control_points() const { return this->m_soft.points().size(); }
-
-  /// \brief Removes every soft control point.
-  void clear_soft_control_points()
-  {
-    if(this->m_soft.points().empty())
-      return;
-    this->m_soft.points().clear();
-    this->m_need_factorization = true;
+    return this->add_soft_point(corners, b, weight);
   }
   /// @}
 

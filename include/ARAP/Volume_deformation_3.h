@@ -27,6 +27,8 @@
 #include <array>
 #include <cstdint>
 #include <functional>
+#include <stdexcept>
+#include <string>
 #include <type_traits>
 #include <vector>
 
@@ -155,6 +157,53 @@ public:
     if constexpr(EnergyTag::smooth_rotations)
       m_volume = tetrahedral_mesh_volume(tm, this->m_vpm);
   }
+
+  /// \name Soft control points in tetrahedra and on triangles
+  /// A point of the solid pulled towards a target (see the soft control points of
+  /// `Deformation_region`, whose `set_soft_point_target()`, `soft_point_target()`,
+  /// `number_of_soft_control_points()` and `clear_soft_control_points()` this front has): a user can
+  /// pull on any point of the solid, not only on its vertices.
+  /// @{
+
+  /// \brief Adds a soft control point in tetrahedron `c`: the energy gains
+  /// `weight * s * |b_0 q_0 + b_1 q_1 + b_2 q_2 + b_3 q_3 - target|^2`, `q_i` the position of
+  /// `vertex(c, i, tm)`.
+  ///
+  /// Its target is its current position in the deformation until `set_soft_point_target()` moves it.
+  /// A point at `b = (1, 0, 0, 0)` is a soft control vertex at `vertex(c, 0, tm)`, to the bit.
+  /// \param c a tetrahedron of the mesh.
+  /// \param b the barycentric coordinates of the point for the vertices `vertex(c, 0..3, tm)`: finite,
+  /// summing to 1 within `Soft_constraint::barycentric_tolerance` (1e-9); a point outside the
+  /// tetrahedron (a negative coordinate) is allowed, as an affine combination of its corners.
+  /// \param weight the relative weight, positive and finite.
+  /// \return the point's index, from 0 in insertion order.
+  /// \throws std::invalid_argument if `b` or `weight` is not as stated.
+  std::size_t insert_soft_control_point(cell_descriptor c, const std::array<double, 4>& b, double weight)
+  {
+    std::array<vertex_descriptor, 4> corners;
+    for(int k = 0; k < 4; ++k)
+      corners[std::size_t(k)] = ARAP::vertex(c, k, m_tm);
+    return this->add_soft_point(corners, b, weight);
+  }
+
+  /// \brief Adds a soft control point on the triangle of three vertices, for instance a boundary face
+  /// of the solid, or a face of the surface a mesher made the solid of (whose vertices it keeps): the
+  /// energy gains `weight * s * |b_0 q_0 + b_1 q_1 + b_2 q_2 - target|^2`.
+  /// \param triangle three distinct vertices of the mesh.
+  /// \param b the barycentric coordinates of the point for them, as for the tetrahedron's.
+  /// \param weight the relative weight, positive and finite.
+  /// \return the point's index, from 0 in insertion order.
+  /// \throws std::invalid_argument if two vertices are the same, or `b` or `weight` is not as stated.
+  std::size_t insert_soft_control_point(const std::array<vertex_descriptor, 3>& triangle, const std::array<double, 3>& b,
+                                        double weight)
+  {
+    for(std::size_t k = 0; k < 3; ++k)
+      if(vertex_index(triangle[k]) == vertex_index(triangle[(k + 1) % 3]))
+        throw std::invalid_argument("the triangle of a soft control point has vertex " +
+                                    std::to_string(vertex_index(triangle[k])) + " twice");
+    return this->add_soft_point(triangle, b, weight);
+  }
+  /// @}
 
   /// \name The mesh and its cells
   /// @{

@@ -27,10 +27,12 @@
 #include <Eigen/Core>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <functional>
 #include <sstream>
+#include <stdexcept>
 #include <type_traits>
 #include <vector>
 
@@ -252,6 +254,42 @@ public:
   const std::vector<vertex_descriptor>& region_of_solution_vertices() { region_of_solution(); return m_ros; }
   /// @}
 
+  /// \name Soft control points
+  /// A soft control point is a point of a face or of a tetrahedron, given by barycentric coordinates,
+  /// pulled towards a target by the handle term `weight * s * |sum_k b_k q_k - target|^2` (`s` as for
+  /// `insert_soft_control_vertex()`): the handle a user clicks on a mesh is rarely a vertex. Each
+  /// front adds its own `insert_soft_control_point()` (on a face of a surface; on a tetrahedron or a
+  /// triangle of a volume); the element's vertices must be in the region of solution (ROI or fixed).
+  /// Inserting or clearing points refactors at the next `preprocess()` or `deform()`; moving their
+  /// targets does not.
+  /// @{
+
+  /// \brief Sets the target of soft control point `i`; no new factorization is needed.
+  /// \param i a point's index, as `insert_soft_control_point()` returned it.
+  /// \param target the target position.
+  /// \throws std::out_of_range if there is no point `i`.
+  void set_soft_point_target(std::size_t i, const Point& target) { m_soft.points().at(i).target = to_vector(target); }
+
+  /// \brief The target of soft control point `i`.
+  /// \param i a point's index.
+  /// \return its target.
+  /// \throws std::out_of_range if there is no point `i`.
+  Point soft_point_target(std::size_t i) const { return to_point(m_soft.points().at(i).target); }
+
+  /// \brief The number of soft control points.
+  /// \return how many `insert_soft_control_point()` added since the last `clear_soft_control_points()`.
+  std::size_t number_of_soft_control_points() const { return m_soft.points().size(); }
+
+  /// \brief Removes every soft control point.
+  void clear_soft_control_points()
+  {
+    if(m_soft.points().empty())
+      return;
+    m_soft.points().clear();
+    m_need_factorization = true;
+  }
+  /// @}
+
   /// \cond SKIP_IN_MANUAL
   // The region's state and steps, for Deformation_front and the fronts: not part of the API.
 protected:
@@ -304,6 +342,39 @@ protected:
     if(!m_need_region && i != no_id && i < m_solution.size())
       return m_solution[i];
     return to_vector(get(m_vpm, vd));
+  }
+
+  // A soft control point on the N vertices `corners` (N = 3: a triangle, 4: a tetrahedron) with
+  // barycentric coordinates `b`, checked; its target is where the point is now. \return its index.
+  template <std::size_t N>
+  std::size_t add_soft_point(const std::array<vertex_descriptor, N>& corners, const std::array<double, N>& b,
+                             double weight)
+  {
+    static_assert(N >= 1 && N <= std::size_t(Soft_constraint::max_points), "a soft point has 1 to 4 vertices");
+    internal::Soft_handles::check_weight(weight, "soft control point");
+    double sum = 0;
+    bool finite = true;
+    for(std::size_t k = 0; k < N; ++k)
+    {
+      sum += b[k];
+      finite = finite && std::isfinite(b[k]);
+    }
+    if(!finite || !(std::abs(sum - 1.0) <= Soft_constraint::barycentric_tolerance))
+      throw std::invalid_argument("the barycentric coordinates of a soft control point must be finite and sum to 1 "
+                                  "(within 1e-9)");
+    internal::Soft_handles::Point_handle p{{}, {}, weight, Eigen::Vector3d::Zero()};
+    for(int k = 0; k < Soft_constraint::max_points; ++k)
+    {
+      // The slots past N repeat the first vertex with a coordinate of 0, which nothing reads.
+      const std::size_t from = std::size_t(k) < N ? std::size_t(k) : 0;
+      p.vertex[k] = id(corners[from]);
+      p.b[k] = std::size_t(k) < N ? b[from] : 0.0;
+    }
+    for(std::size_t k = 0; k < N; ++k)
+      p.target += b[k] * current_position(corners[k]);
+    m_soft.points().push_back(p);
+    m_need_factorization = true;
+    return m_soft.points().size() - 1;
   }
 
   // The rigidity weights of the region's cells, checked: empty without a cell weight map.

@@ -33,11 +33,12 @@ class Soft_handles
 public:
   static constexpr std::size_t no_id = (std::numeric_limits<std::size_t>::max)();
 
-  // A soft constraint at a point of an element: its vertices, barycentric coordinates, weight, target.
+  // A soft constraint at a point of an element (a face: three vertices, the fourth slot's coordinate
+  // 0; a tetrahedron: four): its vertices, barycentric coordinates, weight, target.
   struct Point_handle
   {
-    std::size_t vertex[3];
-    double b[3];
+    std::size_t vertex[Soft_constraint::max_points];
+    double b[Soft_constraint::max_points];
     double weight;
     Eigen::Vector3d target;
   };
@@ -86,21 +87,22 @@ public:
       if(is_soft(v))
       {
         const std::uint32_t i = static_cast<std::uint32_t>(ros_id[v]);
-        out.push_back(Soft_constraint{{i, i, i}, {1.0, 0.0, 0.0}, m_weight[v]});
+        out.push_back(Soft_constraint{{i, i, i, i}, {1.0, 0.0, 0.0, 0.0}, m_weight[v]});
         m_order.push_back(v);
       }
     for(std::size_t k = 0; k < m_points.size(); ++k)
     {
       const Point_handle& p = m_points[k];
-      Soft_constraint s{{0, 0, 0}, {p.b[0], p.b[1], p.b[2]}, p.weight};
-      for(int a = 0; a < 3; ++a)
+      Soft_constraint s{{0, 0, 0, 0}, {p.b[0], p.b[1], p.b[2], p.b[3]}, p.weight};
+      for(int a = 0; a < Soft_constraint::max_points; ++a)
       {
         const std::size_t i = ros_id[p.vertex[a]];
         if(i == no_id && p.b[a] != 0)
           return Deformation_report::failure(
             Deformation_status::unconstrained_region,
-            "soft control point " + std::to_string(k) + " lies on a face whose vertex " + std::to_string(p.vertex[a]) +
-              " is outside the region of solution; insert the face's vertices in the region of interest");
+            "soft control point " + std::to_string(k) + " lies on an element (a face or a tetrahedron) whose vertex " +
+              std::to_string(p.vertex[a]) +
+              " is outside the region of solution; insert the element's vertices in the region of interest");
         s.point[a] = static_cast<std::uint32_t>(i == no_id ? 0 : i);
       }
       out.push_back(s);
@@ -128,7 +130,7 @@ public:
     for(Point_handle& p : m_points)
     {
       Eigen::Vector3d at_rest = Eigen::Vector3d::Zero();
-      for(int a = 0; a < 3; ++a)
+      for(int a = 0; a < Soft_constraint::max_points; ++a)
         if(p.b[a] != 0 && ros_id[p.vertex[a]] != no_id)
           at_rest += p.b[a] * rest[ros_id[p.vertex[a]]];
       p.target = at_rest;

@@ -74,7 +74,7 @@ std::pair<std::size_t, std::size_t> hold_unconstrained_parts(const std::vector<S
 {
   std::vector<char> is_held(is_free.size(), 0);
   for(const Soft_constraint& s : soft_constraints)
-    for(int k = 0; k < 3; ++k)
+    for(int k = 0; k < Soft_constraint::max_points; ++k)
       if(s.b[k] != 0 && s.point[k] < is_held.size())
         is_held[s.point[k]] = 1;
   std::vector<std::vector<std::size_t>> parts;
