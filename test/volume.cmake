@@ -6,7 +6,8 @@
 if(TARGET ARAP::TetGen_support)
   set(ARAP_VOLUME_TESTS volume/energies.cpp volume/through_volume.cpp volume/tetrahedral_mesh_models.cpp
                         volume/bad_input.cpp volume/tetrahedralize.cpp volume/through_wrap.cpp
-                        volume/tetrahedral_mesh_files.cpp volume/tool_tet_mesh_file.cpp volume/through_mesh_3.cpp)
+                        volume/tetrahedral_mesh_files.cpp volume/tool_tet_mesh_file.cpp volume/through_mesh_3.cpp
+                        volume/rigidity_and_handles.cpp)
   arap_add_gtest(test_volume ${ARAP_VOLUME_TESTS})
   target_link_libraries(test_volume PRIVATE ARAP::TetGen_support)
   # volume/tool_tet_mesh_file.cpp runs the tool on a tetrahedral mesh file.

@@ -13,6 +13,7 @@
 #include <iterator>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace ARAP {
@@ -52,10 +53,12 @@ namespace ARAP {
 /// | `ARAP::parameters::cell_weight_map` | a property map on vertices | 1 everywhere | the rigidity weight of each vertex cell |
 /// | `ARAP::parameters::vertex_copy_map` | a property map vertex -> vertex | every vertex its own | the copies of one point (a repaired non-manifold vertex), which share its position |
 /// | `ARAP::parameters::soft_controls` | `std::vector<double>` | empty: hard controls | one weight per control vertex, making it soft (`insert_soft_control_vertex()`) |
+/// | `ARAP::parameters::point_handles` | a range of `IO::Point_handle` | none | soft control points on triangle faces (faces by `face_index_map`; `insert_soft_control_point()`) |
 ///
 /// \returns what the iteration did: rounds run, whether the stopping rule was met, Anderson fallbacks.
-/// \throws std::invalid_argument if `controls` and `targets` differ in length, or `soft_controls`
-/// does not give one positive finite weight per control vertex.
+/// \throws std::invalid_argument if `controls` and `targets` differ in length, `soft_controls`
+/// does not give one positive finite weight per control vertex, or a point handle is not on a
+/// triangle face or not as `IO::Point_handle` says.
 /// \throws Deformation_error if the input cannot be deformed (empty ROI, non-finite coordinates,
 /// non-triangle or degenerate faces, a free region with no constraint, a non-finite result, ...);
 /// `tm` is then unchanged.
@@ -81,6 +84,26 @@ Run_report deform_surface(TriangleMesh& tm, const VertexRange& roi, const Contro
     std::size_t k = 0;
     for(auto c = std::begin(controls); c != std::end(controls); ++c)
       deformation.insert_soft_control_vertex(*c, soft[k++]);
+  }
+  if constexpr(!std::is_same<typename CGAL::internal_np::Lookup_named_param_def<
+                               internal_np::point_handles_t, NamedParameters, CGAL::internal_np::Param_not_found>::type,
+                             CGAL::internal_np::Param_not_found>::value)
+  {
+    const auto& points = CGAL::parameters::get_parameter_reference(np, internal_np::point_handles);
+    typedef typename boost::graph_traits<TriangleMesh>::face_descriptor face_descriptor;
+    const auto fim = CGAL::get_initialized_face_index_map(tm, np);
+    std::vector<face_descriptor> face_of(static_cast<std::size_t>(num_faces(tm)));
+    for(face_descriptor f : faces(tm))
+      face_of[static_cast<std::size_t>(get(fim, f))] = f;
+    for(const auto& h : points)
+    {
+      if(h.face >= face_of.size())
+        throw std::invalid_argument("deform_surface: a point handle is on face " + std::to_string(h.face) +
+                                    ", but the mesh has " + std::to_string(face_of.size()) + " faces");
+      const std::size_t k =
+        deformation.insert_soft_control_point(face_of[h.face], {double(h.b[0]), double(h.b[1]), double(h.b[2])}, h.weight);
+      deformation.set_soft_point_target(k, typename decltype(deformation)::Point(h.target[0], h.target[1], h.target[2]));
+    }
   }
   if(!deformation.preprocess())
     throw Deformation_error(deformation.last_report());

@@ -4,8 +4,8 @@
 #ifndef ARAP_DEFORM_SURFACE_THROUGH_VOLUME_H
 #define ARAP_DEFORM_SURFACE_THROUGH_VOLUME_H
 
-/// ile deform_surface_through_volume.h
-/// rief A closed surface deformed as the boundary of an as-rigid-as-possible volume, in one call:
+/// \file deform_surface_through_volume.h
+/// \brief A closed surface deformed as the boundary of an as-rigid-as-possible volume, in one call:
 /// `deform_surface_through_mesher()` with any mesher, and its two shorthands,
 /// `deform_surface_through_volume()` (TetGen: link `ARAP::TetGen_support`) and
 /// `deform_surface_through_mesh_3()` (CGAL's Mesh_3: `ARAP::ARAP` is enough).
@@ -19,16 +19,29 @@
 #include <ARAP/Meshing/tetrahedralize.h>
 #endif
 #include <ARAP/Volume_deformation_3.h>
+#include <ARAP/Fronts/internal/Soft_handles.h>
 
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/boost/graph/named_params_helper.h>
 
+#include <CGAL/boost/graph/iterator.h>
+#include <CGAL/property_map.h>
+
+#include <Eigen/Core>
+
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstddef>
 #include <functional>
 #include <iterator>
+#include <limits>
+#include <optional>
+#include <queue>
+#include <sstream>
 #include <stdexcept>
 #include <string>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -50,26 +63,237 @@ struct Through_volume_report
 };
 
 namespace internal {
+
+// What the energy's terms beyond the cells' hard controls are in the solid's terms: the rigidity
+// weight of each tetrahedral vertex, the weights of soft controls, and the soft points. The surface's
+// are read and checked by the functions below, then carried to the solid's vertices by each path.
+struct Solid_handles
+{
+  // By tetrahedral vertex; empty: no cell_weight_map (nothing is scaled).
+  std::vector<double> vertex_rigidity;
+  // By control vertex, in their order; empty: hard controls.
+  std::vector<double> soft_controls;
+  // A soft point of the solid: on three vertices (a triangle), or in tetrahedron `cell` (then
+  // `vertex` is empty and `b` has its four coordinates in the cell's vertex order).
+  struct Point
+  {
+    std::vector<std::size_t> vertex;
+    std::vector<double> b;
+    Eigen::Vector3d target;
+    double weight;
+    std::size_t cell = 0;
+  };
+  std::vector<Point> points;
+};
+
+template <class NamedParameters, class Tag>
+constexpr bool has_parameter()
+{
+  return !std::is_same<typename CGAL::internal_np::Lookup_named_param_def<Tag, NamedParameters,
+                                                                          CGAL::internal_np::Param_not_found>::type,
+                       CGAL::internal_np::Param_not_found>::value;
+}
+
+// The rigidity weights of cell_weight_map on the surface's vertices, by vertex index, checked
+// (finite, non-negative: Deformation_error otherwise, as a front's preprocess() says); empty without
+// the parameter.
+template <class TriangleMesh, class VertexIndexMap, class NamedParameters>
+std::vector<double> surface_rigidity(TriangleMesh& surface, const VertexIndexMap& vim, const NamedParameters& np)
+{
+  std::vector<double> w;
+  if constexpr(has_parameter<NamedParameters, internal_np::cell_weight_map_t>())
+  {
+    const auto map = CGAL::parameters::get_parameter(np, internal_np::cell_weight_map);
+    w.assign(static_cast<std::size_t>(num_vertices(surface)), 0.0);
+    for(auto v : vertices(surface))
+    {
+      const std::size_t i = static_cast<std::size_t>(get(vim, v));
+      w[i] = double(get(map, v));
+      if(!(w[i] >= 0) || !std::isfinite(w[i]))
+      {
+        std::ostringstream msg;
+        msg << "the rigidity weight of surface vertex " << i << " is " << w[i]
+            << "; rigidity weights must be finite and non-negative";
+        throw Deformation_error(Deformation_report::failure(Deformation_status::non_finite_input, msg.str()));
+      }
+    }
+  }
+  return w;
+}
+
+// The soft_controls weights, one positive finite weight per control (std::invalid_argument naming
+// `function` otherwise, as deform_surface() says); empty without the parameter.
+template <class NamedParameters>
+std::vector<double> soft_control_weights(const NamedParameters& np, std::size_t controls, const char* function)
+{
+  std::vector<double> soft = CGAL::parameters::choose_parameter(
+    CGAL::parameters::get_parameter(np, internal_np::soft_controls), std::vector<double>());
+  if(!soft.empty() && soft.size() != controls)
+    throw std::invalid_argument(std::string(function) + ": soft_controls has " + std::to_string(soft.size()) +
+                                " weights; give one per control vertex");
+  for(double w : soft)
+    Soft_handles::check_weight(w, "soft control vertex");
+  return soft;
+}
+
+// The point_handles on the surface's faces as points on three surface vertex indices, checked
+// (std::invalid_argument naming `function`: a face out of range or not a triangle, coordinates that
+// are not finite or do not sum to 1, a weight that is not positive and finite, a target that is not
+// finite).
+template <class TriangleMesh, class VertexIndexMap, class NamedParameters>
+std::vector<Solid_handles::Point> surface_points(TriangleMesh& surface, const VertexIndexMap& vim,
+                                                 const NamedParameters& np, const char* function)
+{
+  std::vector<Solid_handles::Point> points;
+  if constexpr(has_parameter<NamedParameters, internal_np::point_handles_t>())
+  {
+    const auto& handles = CGAL::parameters::get_parameter_reference(np, internal_np::point_handles);
+    typedef typename boost::graph_traits<TriangleMesh>::face_descriptor face_descriptor;
+    const auto fim = CGAL::get_initialized_face_index_map(surface, np);
+    std::vector<face_descriptor> face_of(static_cast<std::size_t>(num_faces(surface)));
+    for(face_descriptor f : faces(surface))
+      face_of[static_cast<std::size_t>(get(fim, f))] = f;
+    std::size_t k = 0;
+    for(auto it = std::begin(handles); it != std::end(handles); ++it, ++k)
+    {
+      const auto& h = *it;
+      const std::string what = std::string(function) + ": point handle " + std::to_string(k) + " ";
+      if(h.face >= face_of.size())
+        throw std::invalid_argument(what + "is on face " + std::to_string(h.face) + ", but the surface has " +
+                                    std::to_string(face_of.size()) + " faces");
+      Soft_handles::check_weight(h.weight, "soft control point");
+      const double sum = h.b[0] + h.b[1] + h.b[2];
+      if(!std::isfinite(h.b[0]) || !std::isfinite(h.b[1]) || !std::isfinite(h.b[2]) ||
+         !(std::abs(sum - 1.0) <= Soft_constraint::barycentric_tolerance))
+        throw std::invalid_argument(what + "has barycentric coordinates that are not finite or do not sum to 1 "
+                                           "(within 1e-9)");
+      Solid_handles::Point p{{}, {h.b[0], h.b[1], h.b[2]}, Eigen::Vector3d(h.target[0], h.target[1], h.target[2]), h.weight};
+      if(!p.target.allFinite())
+        throw std::invalid_argument(what + "has a target that is not finite");
+      for(auto v : CGAL::vertices_around_face(halfedge(face_of[h.face], surface), surface))
+        p.vertex.push_back(static_cast<std::size_t>(get(vim, v)));
+      if(p.vertex.size() != 3)
+        throw std::invalid_argument(what + "is on face " + std::to_string(h.face) + ", which has " +
+                                    std::to_string(p.vertex.size()) + " vertices; point handles lie on triangle faces");
+      points.push_back(std::move(p));
+    }
+  }
+  return points;
+}
+
+// The rigidity weight of every vertex of `volume` from those of `known` (NaN: none): a vertex without
+// one takes the weight of the nearest vertex with one along the mesh's edges (rest lengths; a tie
+// goes to the lower index), so that a uniform weight stays uniform to the bit and a part's inside is
+// as stiff as its own surface. A part of the mesh without a known vertex gets 1.
+template <class Tet_mesh>
+std::vector<double> solid_vertex_weights(const Tet_mesh& volume, std::vector<double> known)
+{
+  const std::size_t m = volume.number_of_vertices();
+  std::vector<std::vector<std::size_t>> adjacent(m);
+  for(const auto& c : volume.cells())
+    for(std::size_t a = 0; a < 4; ++a)
+      for(std::size_t b = 0; b < 4; ++b)
+        if(a != b)
+          adjacent[c[a]].push_back(c[b]);
+  for(std::vector<std::size_t>& list : adjacent)
+  {
+    std::sort(list.begin(), list.end());
+    list.erase(std::unique(list.begin(), list.end()), list.end());
+  }
+  const double infinity = std::numeric_limits<double>::infinity();
+  std::vector<double> distance(m, infinity);
+  std::vector<std::size_t> source(m, m);
+  typedef std::tuple<double, std::size_t, std::size_t> Entry; // distance, source, vertex
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
+  for(std::size_t v = 0; v < m; ++v)
+    if(!std::isnan(known[v]))
+    {
+      distance[v] = 0;
+      source[v] = v;
+      queue.emplace(0.0, v, v);
+    }
+  auto position = [&](std::size_t v) {
+    const auto& p = volume.point(v);
+    return Eigen::Vector3d(CGAL::to_double(p[0]), CGAL::to_double(p[1]), CGAL::to_double(p[2]));
+  };
+  while(!queue.empty())
+  {
+    const auto [d, from, v] = queue.top();
+    queue.pop();
+    if(d != distance[v] || from != source[v])
+      continue;
+    for(std::size_t u : adjacent[v])
+    {
+      const double du = d + (position(u) - position(v)).norm();
+      if(du < distance[u] || (du == distance[u] && from < source[u]))
+      {
+        distance[u] = du;
+        source[u] = from;
+        queue.emplace(du, from, u);
+      }
+    }
+  }
+  for(std::size_t v = 0; v < m; ++v)
+    if(std::isnan(known[v]))
+      known[v] = source[v] < m ? known[source[v]] : 1.0;
+  return known;
+}
+
 // The volume part of deform_surface_through_volume() and deform_surface_through_wrap(): `volume`
 // deformed with `free_vertices` free, `control_vertices` going to `targets` (same order), any other
-// vertex fixed; fills `report` but for `meshing`. \throws Deformation_error, `volume` then unchanged
-// in the caller's eyes (it is the caller's own copy).
+// vertex fixed, with the rigidity, soft controls and soft points of `handles`; fills `report` but for
+// `meshing`. \throws Deformation_error, `volume` then unchanged in the caller's eyes (it is the
+// caller's own copy).
 template <class EnergyTag, class Tet_mesh, class PointRange, class NamedParameters>
 void deform_tet_mesh(Tet_mesh& volume, const std::vector<std::size_t>& free_vertices,
                      const std::vector<std::size_t>& control_vertices, const PointRange& targets,
-                     const NamedParameters& np, Through_volume_report& report)
+                     const NamedParameters& np, Through_volume_report& report,
+                     const Solid_handles& handles = Solid_handles())
 {
   using CGAL::parameters::choose_parameter;
   using CGAL::parameters::get_parameter;
   typedef typename Tet_mesh::Point_3 Tet_point;
+  typedef Volume_deformation_3<Tet_mesh, EnergyTag> Deformation;
   const auto start = std::chrono::steady_clock::now();
   // The named parameters go to the volume as they are, but for the point map, which is the
-  // tetrahedral mesh's own (the first match in a pack wins).
-  Volume_deformation_3<Tet_mesh, EnergyTag> deformation(volume, np.vertex_point_map(get(tet_vertex_point, volume)));
+  // tetrahedral mesh's own, and the rigidity weights, which are the solid's cells' (the first match
+  // in a pack wins).
+  const auto volume_np = np.vertex_point_map(get(tet_vertex_point, volume));
+  std::vector<double> cell_rigidity;
+  std::optional<Deformation> made;
+  if constexpr(has_parameter<NamedParameters, internal_np::cell_weight_map_t>())
+  {
+    if(EnergyTag::cells == Rotation_cells::tetrahedra)
+    {
+      // A tetrahedron is as stiff as its corners on average: ones stay ones to the bit.
+      cell_rigidity.reserve(volume.number_of_cells());
+      for(const auto& c : volume.cells())
+        cell_rigidity.push_back(0.25 * (((handles.vertex_rigidity[c[0]] + handles.vertex_rigidity[c[1]]) +
+                                         handles.vertex_rigidity[c[2]]) + handles.vertex_rigidity[c[3]]));
+    }
+    else
+      cell_rigidity = handles.vertex_rigidity;
+    made.emplace(volume, ARAP::parameters::cell_weight_map(CGAL::make_property_map(cell_rigidity), volume_np));
+  }
+  else
+    made.emplace(volume, volume_np);
+  Deformation& deformation = *made;
   for(std::size_t v : free_vertices)
     deformation.insert_roi_vertex(v);
-  for(std::size_t v : control_vertices)
-    deformation.insert_control_vertex(v);
+  for(std::size_t k = 0; k < control_vertices.size(); ++k)
+    if(handles.soft_controls.empty())
+      deformation.insert_control_vertex(control_vertices[k]);
+    else
+      deformation.insert_soft_control_vertex(control_vertices[k], handles.soft_controls[k]);
+  for(const Solid_handles::Point& p : handles.points)
+  {
+    const std::size_t k =
+      p.vertex.empty()
+        ? deformation.insert_soft_control_point(p.cell, {p.b[0], p.b[1], p.b[2], p.b[3]}, p.weight)
+        : deformation.insert_soft_control_point({p.vertex[0], p.vertex[1], p.vertex[2]}, {p.b[0], p.b[1], p.b[2]},
+                                                p.weight);
+    deformation.set_soft_point_target(k, Tet_point(p.target.x(), p.target.y(), p.target.z()));
+  }
   if(!deformation.preprocess())
     throw Deformation_error(deformation.last_report());
   report.preprocess_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -148,7 +372,20 @@ Through_volume_report deform_surface_in_volume(TriangleMesh& surface,
     free_vertices.push_back(i);
   for(auto v : controls)
     control_vertices.push_back(static_cast<std::size_t>(get(vim, v)));
-  internal::deform_tet_mesh<EnergyTag>(volume, free_vertices, control_vertices, targets, np, report);
+
+  // Surface vertex i is tetrahedral vertex i: its weight, its soft control and its faces' points are
+  // the solid's as they are; the inside's vertices take their weights by the rule of
+  // solid_vertex_weights().
+  internal::Solid_handles handles;
+  const char* function = "deform_surface_in_volume";
+  handles.soft_controls = internal::soft_control_weights(np, control_vertices.size(), function);
+  handles.points = internal::surface_points(surface, vim, np, function);
+  if(std::vector<double> w = internal::surface_rigidity(surface, vim, np); !w.empty())
+  {
+    w.resize(volume.number_of_vertices(), std::numeric_limits<double>::quiet_NaN());
+    handles.vertex_rigidity = internal::solid_vertex_weights(volume, std::move(w));
+  }
+  internal::deform_tet_mesh<EnergyTag>(volume, free_vertices, control_vertices, targets, np, report, handles);
 
   // Nothing can fail from here on: the surface changes only once the deformation has succeeded.
   auto write_back = [&](auto v) {
@@ -214,13 +451,18 @@ Through_volume_report deform_surface_in_volume(TriangleMesh& surface,
 /// | `ARAP::parameters::smooth_rotation_update` | `Smooth_rotation_update` | `jacobi` | tet SR-ARAP's update order |
 /// | `ARAP::parameters::acceleration` | `Acceleration` | `none` | plain, Anderson-accelerated, L-BFGS or Newton iteration |
 /// | `ARAP::parameters::negative_weights` | `Negative_weights` | `keep` | keep or clamp negative term weights (obtuse dihedral angles) |
+/// | `ARAP::parameters::cell_weight_map` | readable map vertex -> `double` | 1 everywhere (nothing scaled) | the rigidity weight of each surface vertex: the solid's vertex cells at the surface take it, an inside vertex takes that of the surface vertex nearest to it along the solid's edges, a tetrahedron (`Tet_elements_tag`) the mean of its four vertices' (@ref rigidity_and_handles) |
+/// | `ARAP::parameters::soft_controls` | `std::vector<double>` | empty: hard controls | one weight per control vertex, making its vertex of the solid a soft control vertex (`insert_soft_control_vertex()`) |
+/// | `ARAP::parameters::point_handles` | a range of `IO::Point_handle` | none | soft control points on triangle faces of the surface (faces by `face_index_map`), which are points of the solid (`Volume_deformation_3::insert_soft_control_point()` on the face's three vertices) |
 /// | `ARAP::parameters::record_energy` | `bool` | true | fill `Through_volume_report::energy_trace` (about a local step per round) |
 /// | `ARAP::parameters::progress` | `Progress_callback` | none | called after every round |
 /// \returns the mesher's report, the time spent, the factorization, and the rounds, convergence and
 /// energy trace of the iteration.
 /// \throws Tetrahedralization_error from the mesher, Deformation_error if the volume cannot be
-/// deformed, std::invalid_argument if `controls` and `targets` differ in length. `surface` is
-/// unchanged on any failure.
+/// deformed (a negative or non-finite rigidity weight too), std::invalid_argument if `controls` and
+/// `targets` differ in length, `soft_controls` does not give one positive finite weight per control,
+/// or a point handle is not on a triangle face or not as `IO::Point_handle` says. `surface` is unchanged
+/// on any failure.
 template <class EnergyTag = Default_volume_energy, class TriangleMesh, class VertexRange, class ControlRange,
           class PointRange, class Mesher, class NamedParameters = CGAL::parameters::Default_named_parameters>
 Through_volume_report deform_surface_through_mesher(TriangleMesh& surface, const VertexRange& roi,

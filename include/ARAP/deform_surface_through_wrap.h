@@ -19,9 +19,12 @@
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/named_params_helper.h>
 
+#include <Eigen/Core>
+
 #include <algorithm>
 #include <cstddef>
 #include <iterator>
+#include <limits>
 #include <map>
 #include <numeric>
 #include <stdexcept>
@@ -112,18 +115,51 @@ Through_wrap_report deform_surface_in_wrap(PolygonMesh& surface,
   for(auto v : vertices(surface))
     if(!listed[static_cast<std::size_t>(get(vim, v))] && vertex_of[static_cast<std::size_t>(get(vim, v))] != none)
       role[vertex_of[static_cast<std::size_t>(get(vim, v))]] = 1;
+  const char* function = "deform_surface_through_wrap";
+  const std::vector<double> soft = internal::soft_control_weights(
+    np, static_cast<std::size_t>(std::distance(std::begin(controls), std::end(controls))), function);
+  internal::Solid_handles handles;
+  std::vector<const Wrap_embedding*> embedding_of(vertex_of.size(), nullptr);
+  for(const Wrap_embedding& e : wrap.embedded)
+    embedding_of[e.input_vertex] = &e;
+  // The tetrahedron of an embedded vertex, and its coordinates there in the cell's vertex order.
+  auto embedded_point = [&](const Wrap_embedding& e, const Eigen::Vector3d& target, double weight) {
+    for(std::size_t c = 0; c < volume.number_of_cells(); ++c)
+    {
+      const auto& cell = volume.cells()[c];
+      internal::Solid_handles::Point p{{}, {}, target, weight, c};
+      for(std::size_t k = 0; k < 4; ++k)
+        for(std::size_t j = 0; j < 4; ++j)
+          if(cell[k] == e.tet[j])
+            p.b.push_back(e.weights[j]);
+      if(p.b.size() == 4)
+        return p;
+    }
+    throw std::invalid_argument(std::string(function) + ": the tetrahedron of embedded vertex " +
+                                std::to_string(e.input_vertex) + " is not one of the mesh's");
+  };
+
   std::vector<std::size_t> control_vertices;
   std::vector<Tet_point> control_targets;
   std::map<std::size_t, std::size_t> control_at;
-  std::map<std::size_t, Tet_point> embedded_target; // the controls TetGen did not insert
+  std::map<std::size_t, Tet_point> embedded_target; // the hard controls TetGen did not insert
+  std::vector<char> soft_embedded(vertex_of.size(), 0); // the soft ones: points of their tetrahedra
   auto t = std::begin(targets);
-  for(auto c = std::begin(controls); c != std::end(controls); ++c, ++t)
+  std::size_t k = 0;
+  for(auto c = std::begin(controls); c != std::end(controls); ++c, ++t, ++k)
   {
-    const std::size_t tv = vertex_of[static_cast<std::size_t>(get(vim, *c))];
+    const std::size_t i = static_cast<std::size_t>(get(vim, *c));
+    const std::size_t tv = vertex_of[i];
     const Tet_point target(CGAL::to_double((*t)[0]), CGAL::to_double((*t)[1]), CGAL::to_double((*t)[2]));
     if(tv == none)
     {
-      embedded_target[static_cast<std::size_t>(get(vim, *c))] = target;
+      if(!soft.empty() && embedding_of[i])
+      {
+        handles.points.push_back(embedded_point(*embedding_of[i], Eigen::Vector3d(target.x(), target.y(), target.z()), soft[k]));
+        soft_embedded[i] = 1;
+      }
+      else
+        embedded_target[i] = target;
       continue;
     }
     const auto seen = control_at.emplace(tv, control_vertices.size());
@@ -132,11 +168,39 @@ Through_wrap_report deform_surface_in_wrap(PolygonMesh& surface,
       if(!(control_targets[seen.first->second] == target))
         throw std::invalid_argument("deform_surface_through_wrap: two control vertices at one position have different "
                                     "targets (surface vertex " + std::to_string(get(vim, *c)) + ")");
+      if(!soft.empty() && handles.soft_controls[seen.first->second] != soft[k])
+        throw std::invalid_argument("deform_surface_through_wrap: two control vertices at one position have different "
+                                    "soft_controls weights (surface vertex " + std::to_string(get(vim, *c)) + ")");
       continue;
     }
     role[tv] = 2;
     control_vertices.push_back(tv);
     control_targets.push_back(target);
+    if(!soft.empty())
+      handles.soft_controls.push_back(soft[k]);
+  }
+  // A point of a face is a point of the solid when the face's vertices are the solid's.
+  for(internal::Solid_handles::Point& p : internal::surface_points(surface, vim, np, function))
+  {
+    for(std::size_t& v : p.vertex)
+    {
+      if(vertex_of[v] == none)
+        throw std::invalid_argument(std::string(function) + ": a point handle is on a face with vertex " +
+                                    std::to_string(v) +
+                                    ", which TetGen did not insert in the wrap's solid (Wrap_report::embedded); put "
+                                    "the point on another face");
+      v = vertex_of[v];
+    }
+    handles.points.push_back(std::move(p));
+  }
+  // A tetrahedral vertex takes the largest weight of the surface vertices on it.
+  if(const std::vector<double> w = internal::surface_rigidity(surface, vim, np); !w.empty())
+  {
+    std::vector<double> known(m, std::numeric_limits<double>::quiet_NaN());
+    for(std::size_t i = 0; i < n; ++i)
+      if(vertex_of[i] != none && !(known[vertex_of[i]] >= w[i]))
+        known[vertex_of[i]] = w[i];
+    handles.vertex_rigidity = internal::solid_vertex_weights(volume, std::move(known));
   }
 
   // Connected parts of the tetrahedral mesh (union-find over the cells); a part without a fixed or
@@ -169,14 +233,11 @@ Through_wrap_report deform_surface_in_wrap(PolygonMesh& surface,
   for(std::size_t v = 0; v < m; ++v)
     report.unconstrained_parts += (has_free[v] && find(v) == v) ? 1 : 0;
 
-  internal::deform_tet_mesh<EnergyTag>(volume, free_vertices, control_vertices, control_targets, np, report);
+  internal::deform_tet_mesh<EnergyTag>(volume, free_vertices, control_vertices, control_targets, np, report, handles);
 
   // Nothing can fail from here on: the surface changes only once the deformation has succeeded.
-  // An embedded vertex: a control goes to its target, a fixed one stays, a free one follows its
-  // tetrahedron.
-  std::vector<const Wrap_embedding*> embedding_of(vertex_of.size(), nullptr);
-  for(const Wrap_embedding& e : report.wrap.embedded)
-    embedding_of[e.input_vertex] = &e;
+  // An embedded vertex: a hard control goes to its target, a fixed one stays, a free one and a soft
+  // control follow their tetrahedron.
   std::vector<char> in_roi(vertex_of.size(), 0);
   for(auto v : roi)
     in_roi[static_cast<std::size_t>(get(vim, v))] = 1;
@@ -193,7 +254,7 @@ Through_wrap_report deform_surface_in_wrap(PolygonMesh& surface,
       const Tet_point& p = embedded_target[i];
       put(vpm, v, Surface_point(p.x(), p.y(), p.z()));
     }
-    else if(in_roi[i] && embedding_of[i])
+    else if((in_roi[i] || soft_embedded[i]) && embedding_of[i])
     {
       const Wrap_embedding& e = *embedding_of[i];
       double c[3] = {0, 0, 0};
@@ -241,6 +302,10 @@ Through_wrap_report deform_surface_in_wrap(PolygonMesh& surface,
 /// \param controls the control vertices.
 /// \param targets the target of each control vertex, in the order of `controls`.
 /// \param np the named parameters of `deform_surface_through_volume()` and `wrap_alpha`, `wrap_offset`.
+/// Through the wrap, `cell_weight_map` gives each tetrahedral vertex the largest weight of the
+/// surface vertices on it, and the wrap's and inside vertices that of the nearest one along the
+/// solid's edges; a soft control that TetGen did not insert is a soft point of its tetrahedron; a
+/// point handle must be on a face whose vertices TetGen inserted.
 /// \return the wrap's and TetGen's reports, the iteration's, the number of unconstrained parts.
 /// \throws Tetrahedralization_error as `wrap_and_tetrahedralize()`, Deformation_error if the volume
 /// cannot be deformed, std::invalid_argument if `controls` and `targets` differ in length or two

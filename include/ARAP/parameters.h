@@ -33,6 +33,7 @@ enum negative_weights_t { negative_weights };
 enum cell_weight_map_t { cell_weight_map };
 enum vertex_copy_map_t { vertex_copy_map };
 enum soft_controls_t { soft_controls };
+enum point_handles_t { point_handles };
 enum converge_to_t { converge_to };
 enum weights_t { weights };
 enum unconstrained_parts_t { unconstrained_parts };
@@ -217,7 +218,11 @@ ARAP_NAMED_PARAMETER(negative_weights, Negative_weights)
 /// those of a map of ones (@ref rigidity_and_handles).
 ///
 /// Read by the constructors of `Surface_deformation_3` and `Volume_deformation_3` and by
-/// `deform_surface()`.
+/// `deform_surface()`; by the through-volume functions (`deform_surface_through_volume()`,
+/// `deform_surface_through_mesh_3()`, `deform_surface_through_wrap()` and their second halves) as a
+/// map on the surface's vertices, whose weights the solid's cells take by the rule of
+/// @ref rigidity_and_handles "the rigidity page" (an inside vertex takes the weight of the surface
+/// vertex nearest to it through the solid; a tetrahedron the mean of its four vertices').
 /// \tparam PropertyMap a readable property map.
 /// \param m the map.
 /// \return a named-parameter pack holding `m`.
@@ -275,14 +280,49 @@ vertex_copy_map(const PropertyMap& m, const CGAL::Named_function_parameters<T, T
                                          CGAL::Named_function_parameters<T, Tag, Base>>(m, np);
 }
 
-/// \brief The weights that make the controls of `deform_surface()` soft (default: hard controls).
+/// \brief The weights that make the controls of `deform_surface()` and of the through-volume
+/// functions soft (default: hard controls).
 ///
 /// One positive weight per control vertex, in their order: the control pulls its vertex with the
 /// handle term `weight * s * |q - target|^2` instead of pinning it (`insert_soft_control_vertex()`,
-/// @ref rigidity_and_handles).
+/// @ref rigidity_and_handles). Through the volume the control's vertex of the solid is soft.
 /// \param v the weights, one per control vertex.
 /// \return a named-parameter pack holding `v`.
 ARAP_NAMED_PARAMETER(soft_controls, std::vector<double>)
+
+/// \brief Soft control points on faces of the surface (default: none): each adds the handle term
+/// `weight * s * |b_0 q_0 + b_1 q_1 + b_2 q_2 - target|^2` of a point of a triangle face
+/// (`Surface_deformation_3::insert_soft_control_point()`, @ref rigidity_and_handles).
+///
+/// Read by `deform_surface()`, and by the through-volume functions (`deform_surface_through_volume()`,
+/// `deform_surface_through_mesh_3()`, `deform_surface_through_wrap()` and their second halves), for
+/// which the face's vertices are vertices of the solid: the point is one of the solid's
+/// (`Volume_deformation_3::insert_soft_control_point()` on a triangle).
+/// \tparam PointHandleRange a range of points with the members of `IO::Point_handle` (what the
+/// tool's `--point-handles` file gives, `IO::read_point_handles()`): `face` (an index by the
+/// surface's face index map), `b` (three barycentric coordinates, for the face's vertices in the order
+/// of `CGAL::vertices_around_face(halfedge(f, tm), tm)`), `target` (three coordinates) and `weight`
+/// (positive and finite), e.g. `std::vector<ARAP::IO::Point_handle>`.
+/// \param points the points.
+/// \return a named-parameter pack holding `points`.
+template <class PointHandleRange>
+CGAL::Named_function_parameters<PointHandleRange, internal_np::point_handles_t> point_handles(const PointHandleRange& points)
+{
+  return CGAL::Named_function_parameters<PointHandleRange, internal_np::point_handles_t>(points);
+}
+
+/// \brief `point_handles(points)` appended to the pack `np`.
+/// \tparam PointHandleRange as for the single-argument overload.
+/// \param points the points.
+/// \param np the pack to extend.
+/// \return the extended pack.
+template <class PointHandleRange, class T, class Tag, class Base>
+CGAL::Named_function_parameters<PointHandleRange, internal_np::point_handles_t, CGAL::Named_function_parameters<T, Tag, Base>>
+point_handles(const PointHandleRange& points, const CGAL::Named_function_parameters<T, Tag, Base>& np)
+{
+  return CGAL::Named_function_parameters<PointHandleRange, internal_np::point_handles_t,
+                                         CGAL::Named_function_parameters<T, Tag, Base>>(points, np);
+}
 
 /// \brief The distance rule (default 0: off): stop when the estimated distance of the shape to the
 /// energy's minimum is at most `v` times the bounding-box diagonal (`Solver_options::converge_to`,

@@ -1,6 +1,7 @@
 // The seed's whole energy: rigidity weights per cell and handle energies (soft control vertices,
 // soft control points on faces), against the default energy, the hard controls and invariants.
 #include "fronts/grids.h"
+#include "support/one_ring_residual.h"
 #include "support/surface_models.h"
 
 #include <ARAP/Surface_deformation_3.h>
@@ -43,37 +44,6 @@ std::vector<Point> deform_with_handles(const Model& m, double w, unsigned iterat
   if(run)
     *run = d.last_run();
   return positions(g);
-}
-
-// The ARAP residual of the one-ring cells of `cells` with uniform weights: sum over the cells of
-// min_R sum_j |(q_i - q_j) - R (p_i - p_j)|^2, the rotation by SVD.
-double own_residual(const Mesh& rest, const Mesh& deformed, const std::vector<vertex_descriptor>& cells)
-{
-  double e = 0;
-  auto vec = [](const Point& p) { return Eigen::Vector3d(p.x(), p.y(), p.z()); };
-  for(vertex_descriptor v : cells)
-  {
-    Eigen::Matrix3d S = Eigen::Matrix3d::Zero();
-    std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> edges;
-    for(auto h : CGAL::halfedges_around_target(v, rest))
-    {
-      const vertex_descriptor u = source(h, rest);
-      const Eigen::Vector3d p = vec(rest.point(v)) - vec(rest.point(u)), q = vec(deformed.point(v)) - vec(deformed.point(u));
-      S += p * q.transpose();
-      edges.emplace_back(p, q);
-    }
-    const Eigen::JacobiSVD<Eigen::Matrix3d> svd(S, Eigen::ComputeFullU | Eigen::ComputeFullV);
-    Eigen::Matrix3d R = svd.matrixV() * svd.matrixU().transpose();
-    if(R.determinant() < 0)
-    {
-      Eigen::Matrix3d V = svd.matrixV();
-      V.col(2) *= -1;
-      R = V * svd.matrixU().transpose();
-    }
-    for(const auto& [p, q] : edges)
-      e += (q - R * p).squaredNorm();
-  }
-  return e;
 }
 
 } // namespace
@@ -161,8 +131,8 @@ TEST(Rigidity, a_stiff_region_keeps_its_shape_better)
     EXPECT_TRUE(d.deform(200, 1e-8));
     return g;
   };
-  const double uniform = own_residual(m.mesh, deformed(false), stiff);
-  const double weighted = own_residual(m.mesh, deformed(true), stiff);
+  const double uniform = one_ring_residual(m.mesh, deformed(false), stiff);
+  const double weighted = one_ring_residual(m.mesh, deformed(true), stiff);
   std::printf("stiff middle's own residual: uniform %.3e, weight 100 %.3e\n", uniform, weighted);
   EXPECT_LT(weighted, 0.5 * uniform);
 }
