@@ -11,13 +11,13 @@
 #include "output.h"
 #include "report.h"
 
+#include <ARAP/IO/Polygon_soup_repair.h>
 #include <ARAP/IO/Weight_file.h>
 
 #include <CGAL/IO/OBJ.h>
 #include <CGAL/IO/OFF.h>
 #include <CGAL/IO/PLY.h>
 #include <CGAL/IO/STL.h>
-#include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 
 #include <algorithm>
@@ -100,48 +100,15 @@ bool check_soup(const std::string& path, const std::vector<Point>& points,
   return !CGAL::Polygon_mesh_processing::is_polygon_soup_a_polygon_mesh(polygons);
 }
 
-// What orient_polygon_soup() did: the file's vertex each copy copies, and the faces it turned.
-struct Repair_visitor : CGAL::Polygon_mesh_processing::Default_orientation_visitor
-{
-  std::vector<std::size_t>* original;
-  std::vector<char>* turned;
-
-  void duplicated_vertex(std::size_t of, std::size_t copy)
-  {
-    if(original->size() <= copy)
-      original->resize(copy + 1, 0);
-    (*original)[copy] = of;
-  }
-  void polygon_orientation_reversed(std::size_t f) { (*turned)[f] ^= 1; }
-};
-
-// Makes the faces a mesh as CGAL repairs a soup: faces turned to agree with their neighbours, and
-// every point where the faces still do not form a surface split into copies, one per sheet. The file's
-// faces are kept for the output; a copy of a copy is mapped to the file's vertex.
+// Makes the faces a mesh as CGAL repairs a soup (ARAP::IO::repair_polygon_soup(), which the Python
+// module calls too); the file's faces are kept for the output.
 void repair_soup(std::vector<Point>& points, std::vector<std::vector<std::size_t>>& polygons, Mesh_repair& repair)
 {
-  repair.file_vertices = points.size();
   repair.faces = polygons;
-  std::vector<std::size_t> original;
-  std::vector<char> turned(polygons.size(), 0);
-  Repair_visitor visitor;
-  visitor.original = &original;
-  visitor.turned = &turned;
-  CGAL::Polygon_mesh_processing::orient_polygon_soup(points, polygons, CGAL::parameters::visitor(visitor));
-  repair.original.resize(points.size());
-  for(std::size_t v = 0; v < points.size(); ++v)
-  {
-    std::size_t o = v;
-    while(o >= repair.file_vertices)
-      o = original[o];
-    repair.original[v] = o;
-  }
-  // A turned face starts at the file's first vertex, as the face of a consistent file would: the
-  // mesh is then that file's, halfedge for halfedge.
-  for(std::size_t f = 0; f < polygons.size(); ++f)
-    if(turned[f])
-      std::rotate(polygons[f].begin(), polygons[f].end() - 1, polygons[f].end());
-  repair.reoriented_faces = std::size_t(std::count(turned.begin(), turned.end(), 1));
+  const ARAP::IO::Soup_repair r = ARAP::IO::repair_polygon_soup(points, polygons);
+  repair.file_vertices = r.input_vertices;
+  repair.original = r.original;
+  repair.reoriented_faces = r.reoriented_faces;
 }
 
 template <class Checker>

@@ -248,14 +248,16 @@ std::optional<int> parse_command_line(int argc, char** argv, Options& o)
     ->type_name("K")
     ->capture_default_str();
   app.add_option("--rigidity", o.rigidity,
-                 "rigidity weight of each vertex cell (surface energies): one number >= 0 per vertex, as --sel")
+                 "rigidity weight of each rotation cell: one number >= 0 per vertex, as --sel (through the volume, the "
+                 "inside takes the nearest surface vertex's; a tetrahedral MESH with tet-elements: one per tetrahedron)")
     ->type_name("FILE");
   app.add_option("--soft-handles", o.soft_handles,
                  "make the handles (status 2) soft, pulling with weight W (1: as hard as the cells hold)")
     ->check(finite_positive)
     ->type_name("W");
   app.add_option("--point-handles", o.point_handles,
-                 "soft handles at points of faces: lines 'face b0 b1 b2 x y z weight' (surface energies)")
+                 "soft handles at points of faces: lines 'face b0 b1 b2 x y z weight' (a tetrahedral MESH: points of "
+                 "tetrahedra, 'tet b0 b1 b2 b3 x y z weight')")
     ->type_name("FILE");
   app.add_option("--out", o.out,
                  "deformed mesh; the extension chooses the format (a tetrahedral MESH: .mesh, .node, .vtk, .vtu, or "
@@ -356,17 +358,9 @@ void complete_options(Options& o)
     if(!o.stats.empty() && same_file(o.stats, output))
       throw usage("--stats and --out name the same file " + output);
 
-  if(o.energy_info().family == ARAP::Energy_family::volume && !o.tet_input)
-    for(const auto& [given, option] : {std::pair<bool, const char*>{!o.rigidity.empty(), "--rigidity"},
-                                       {o.soft_handles > 0, "--soft-handles"},
-                                       {!o.point_handles.empty(), "--point-handles"},
-                                       {o.weights_given, "--weights"}})
-      if(given)
-        throw usage(std::string(option) + " applies to the surface energies only: the tet-* energies deform the "
-                    "vertices TetGen makes; choose a surface --energy");
-  if(o.tet_input && !o.point_handles.empty())
-    throw usage("--point-handles: points on surface faces; a tetrahedral MESH has handles by vertex only (status 2 "
-                "in --sel, made soft by --soft-handles)");
+  if(o.energy_info().family == ARAP::Energy_family::volume && !o.tet_input && o.weights_given)
+    throw usage("--weights applies to the surface energies only: the tet-* energies have the tetrahedra's cotangent "
+                "weights; choose a surface --energy");
   for(const std::string* input : {&o.rigidity, &o.point_handles})
     if(!input->empty())
       for(const std::string& output : outputs)

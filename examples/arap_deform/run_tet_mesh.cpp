@@ -50,6 +50,11 @@ Deformation_result deform_tet_mesh(const Options& o, Tet_input& in)
   Deformation& deformation = make_front(o, in.mesh, in.rigidity, made);
   auto vertex_of = [](std::size_t i) { return i; };
   const std::vector<std::size_t> controls = set_up_front(o, deformation, in, vertex_of);
+  for(const ARAP::IO::Tet_point_handle& h : in.point_handles)
+  {
+    const std::size_t k = deformation.insert_soft_control_point(h.tet, h.b, h.weight);
+    deformation.set_soft_point_target(k, Point(h.target[0], h.target[1], h.target[2]));
+  }
   Deformation_result result = preprocess_and_deform(o, deformation, in, controls, vertex_of,
                                                     o.mesh + ": --energy " + o.energy + ": ", [](Deformation_result&) {});
   Tetrahedralization tet;

@@ -25,10 +25,12 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/boost/graph/helpers.h>
+#include <CGAL/property_map.h>
 
 #include <algorithm>
 #include <cstdio>
 #include <iostream>
+#include <stdexcept>
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -106,6 +108,24 @@ auto volume_parameters(const Options& o, Progress_display& progress)
 #endif
 }
 
+// The handle energies of the selection (--soft-handles: every handle soft, --point-handles: points of
+// faces, which are points of the solid) added to `np`, and `f` called with the result, with
+// --rigidity's weights per surface vertex (the library carries them to the solid's cells) or without
+// them (nothing scaled). Empty soft weights and points are the plain run.
+template <class NamedParameters, class F>
+void with_handle_parameters(const Options& o, const Surface_input& in, std::size_t controls, const NamedParameters& np,
+                            const F& f)
+{
+  const auto handles = ARAP::parameters::point_handles(
+    in.point_handles,
+    ARAP::parameters::soft_controls(o.soft_handles > 0 ? std::vector<double>(controls, o.soft_handles) : std::vector<double>(),
+                                    np));
+  if(in.rigidity.empty())
+    f(handles);
+  else
+    f(ARAP::parameters::cell_weight_map(CGAL::make_property_map(in.rigidity), handles));
+}
+
 // Thrown by deform_through_volume() when TetGen cannot mesh the surface as it is but its alpha wrap can
 // stand in for it: why, for the notice.
 struct Needs_wrap
@@ -162,7 +182,7 @@ Deformation_result deform_through_volume(const Options& o, Surface_input& in)
   split_selection(in, roi, controls, targets);
 
   Progress_display progress(o.verbosity, o.iterations);
-  const auto np = volume_parameters(o, progress);
+  const auto meshing_np = volume_parameters(o, progress);
 
   const bool mesh_3 = o.mesher == "cgal";
   const std::string mesher = mesh_3 ? "Mesh_3" : "TetGen";
@@ -180,15 +200,24 @@ Deformation_result deform_through_volume(const Options& o, Surface_input& in)
       context, mesher,
       mesh_3 ? "try --mesher tetgen, or a surface energy" : "try --wrap, other --tetgen switches, or a surface energy",
       o.quiet(), false, [&](Meshing_result& m) {
-        m.meshing = mesh_3 ? ARAP::Mesh_3_mesher()(surface, m.volume, np) : ARAP::Tetgen_mesher()(surface, m.volume, np);
+        m.meshing = mesh_3 ? ARAP::Mesh_3_mesher()(surface, m.volume, meshing_np)
+                           : ARAP::Tetgen_mesher()(surface, m.volume, meshing_np);
       });
     meshing_peak_mb = meshed.peak_memory_mb;
-    report = ARAP::deform_surface_in_volume<EnergyTag>(surface, std::move(meshed.volume), meshed.meshing, roi, controls,
-                                                       targets, np);
+    with_handle_parameters(o, in, controls.size(), meshing_np, [&](const auto& np) {
+      report = ARAP::deform_surface_in_volume<EnergyTag>(surface, std::move(meshed.volume), meshed.meshing, roi,
+                                                         controls, targets, np);
+    });
 #else
-    report = ARAP::deform_surface_through_mesh_3<EnergyTag>(surface, roi, controls, targets, np);
+    with_handle_parameters(o, in, controls.size(), meshing_np, [&](const auto& np) {
+      report = ARAP::deform_surface_through_mesh_3<EnergyTag>(surface, roi, controls, targets, np);
+    });
 #endif
     progress.finish();
+  }
+  catch(const std::invalid_argument& e)
+  {
+    throw Tool_error{exit_input, context + e.what()};
   }
   catch(const ARAP::Tetrahedralization_error& e)
   {
@@ -281,8 +310,10 @@ Deformation_result deform_through_wrap(const Options& o, Surface_input& in)
                     "try other --wrap-alpha, --wrap-offset or --tetgen switches, or a surface energy", o.quiet(), true,
                     [&](Meshing_result& m) { m.wrap = ARAP::wrap_and_tetrahedralize(deformed, m.volume, m.vertex_of, np); });
     meshing_peak_mb = meshed.peak_memory_mb;
-    report = ARAP::deform_surface_in_wrap<EnergyTag>(deformed, std::move(meshed.volume), meshed.vertex_of, meshed.wrap,
-                                                     roi, controls, targets, np);
+    with_handle_parameters(o, in, controls.size(), np, [&](const auto& handle_np) {
+      report = ARAP::deform_surface_in_wrap<EnergyTag>(deformed, std::move(meshed.volume), meshed.vertex_of,
+                                                       meshed.wrap, roi, controls, targets, handle_np);
+    });
     progress.finish();
   }
   catch(const ARAP::Tetrahedralization_error& e)

@@ -80,6 +80,15 @@ Tet_input read_checked_tet_input(const Options& o)
   read_selection_files(o, in, element_cells ? in.mesh.number_of_cells() : in.mesh.number_of_vertices(),
                        element_cells ? "tetrahedra (--energy " + o.energy + " has a rotation per tetrahedron)"
                                      : "vertices");
+  try
+  {
+    if(!o.point_handles.empty())
+      in.point_handles = ARAP::IO::read_tet_point_handles(o.point_handles, in.mesh.number_of_cells());
+  }
+  catch(const ARAP::IO::Format_error& e)
+  {
+    throw Tool_error{exit_input, e.what()};
+  }
   in.boundary_faces = boundary_triangles(in.mesh).size();
   in.read_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   say_what_is_read(o, in, std::to_string(in.mesh.number_of_vertices()) + " vertices, " +

@@ -27,11 +27,12 @@ struct Tet_input : Selection_input
 {
   Tet_mesh mesh;
   std::size_t boundary_faces = 0; // triangles in one tetrahedron only
+  std::vector<ARAP::IO::Tet_point_handle> point_handles; // --point-handles: points of tetrahedra
 };
 
 // Checks the output locations, reads the tetrahedral MESH (and its .ele or .node), its selection,
-// transform and rigidity weights (one per rotation cell: per vertex, or per tetrahedron for element
-// cells), and says what it read. \throws Tool_error (exit_input for a bad file).
+// transform, rigidity weights (one per rotation cell: per vertex, or per tetrahedron for element
+// cells) and points of tetrahedra (--point-handles), and says what it read. \throws Tool_error (exit_input for a bad file).
 Tet_input read_checked_tet_input(const Options& o);
 
 // The boundary triangles of `mesh` (those of one tetrahedron only), oriented outwards for a mesh of

@@ -108,8 +108,18 @@ function(tool_case_tet_mesh_options)
   # What a tetrahedral mesh cannot take: exit 2, nothing written.
   expect_failure(2 "is a tetrahedral mesh, and --energy spokes-and-rims deforms surfaces; choose a volume energy"
                  "${mesh}" --energy spokes-and-rims)
-  file(WRITE "${WORK}/points.txt" "0 1 0 0 0 0 0 1\n")
-  expect_failure(2 "--point-handles: points on surface faces" "${mesh}" --point-handles points.txt)
+  # Points of tetrahedra: 'tet b0 b1 b2 b3 x y z weight', checked as the points of faces.
+  file(WRITE "${WORK}/points.txt" "# tet b0 b1 b2 b3 x y z weight\n0 0.25 0.25 0.25 0.25 0 0 0 1\n")
+  expect_success(r ${common} --energy tet-elements --point-handles points.txt --out points.mesh --stats points.json)
+  expect_json("${WORK}/points.json" point_handles points.txt)
+  expect_different_files("${WORK}/plain.mesh" "${WORK}/points.mesh")
+  file(WRITE "${WORK}/face_points.txt" "0 1 0 0 0 0 0 1\n")
+  expect_failure(3 "7 numbers where 'tet b0 b1 b2 b3 x y z weight' needs 9" "${mesh}" --point-handles face_points.txt)
+  file(WRITE "${WORK}/far.txt" "${TET_CACTUS_TETS} 1 0 0 0 0 0 0 1\n")
+  expect_failure(3 "is not a tetrahedron index below the mesh's ${TET_CACTUS_TETS} tetrahedra" "${mesh}"
+                 --point-handles far.txt)
+  file(WRITE "${WORK}/sum.txt" "0 0.5 0.5 0.5 0 0 0 0 1\n")
+  expect_failure(3 "the barycentric coordinates sum to" "${mesh}" --point-handles sum.txt)
   expect_failure(2 "a tetrahedral mesh is written only from a tetrahedral MESH" "${CACTUS}.off" --out x.mesh)
   expect_failure(2 "name the TetGen output by its .node" "${mesh}" --out x.ele)
   expect_failure(2 "unsupported extension '.xyz'; use .mesh, .node, .vtk, .vtu" "${mesh}" --out x.xyz)
