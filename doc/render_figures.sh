@@ -18,12 +18,14 @@
 #                              supports it, else from examples/ex_volume_tetgen MESH OUT.off)
 #
 #   bar_stiff-middle.png, cactus_soft-handles.png, plane_point-handle.png   the rigidity weights and
-#                              handle energies of doc/rigidity_and_handles.md (the last section)
+#                              handle energies of doc/rigidity_and_handles.md (the last sections)
+#   cactus_volume-handles.png  the same through the volume (tet-elements)
 #
 #   fandisk_weights.png        rest | cotangent | intrinsic Delaunay weights, spokes-and-rims, on CGAL's
 #                              demo mesh fandisk (doc/robustness.md; needs libcgal-demo)
 #
-# Environment: ARAP_FIGURE_SETS=handles makes only the three handle pictures, =weights only the last; ARAP_FIGURE_MODELS,
+# Environment: ARAP_FIGURE_SETS=handles makes only the four handle pictures, =volume only the last of
+# them, =weights only the fandisk; ARAP_FIGURE_MODELS,
 # ARAP_FIGURE_ENERGIES restrict the first set; ARAP_FIGURE_SIZE
 # (default 900,560) is the picture size.
 set -euo pipefail
@@ -164,7 +166,6 @@ for model in cylinder cactus; do
 done
 fi
 
-if [ "${ARAP_FIGURE_SETS:-all}" = all ] || [ "${ARAP_FIGURE_SETS:-all}" = handles ]; then
 # Rigidity weights and handle energies (doc/rigidity_and_handles.md).
 data="$root/data/botsch08"
 handles() { # handles MODEL OUT.off extra arguments...
@@ -172,16 +173,23 @@ handles() { # handles MODEL OUT.off extra arguments...
   shift 2
   "$tool" "$data/$model.off" --iterations 300 --tolerance 1e-6 --quiet --out "$result" "$@"
 }
+# stiff_middle DATA/MODEL: a --rigidity file, 100 for the ROI vertices in the middle third of the
+# ROI's extent along its longest axis, 1 elsewhere.
+stiff_middle() {
+  awk 'NR == FNR { if ($0 !~ /^#/ && NF) s[++n] = $1; next }
+       FNR == 1 { next } FNR == 2 { nv = $1; next }
+       v < nv { v++; for (k = 1; k <= 3; k++) { p[v, k] = $k
+                  if (s[v] != 0) { if (!seen[k] || $k < lo[k]) lo[k] = $k; if (!seen[k] || $k > hi[k]) hi[k] = $k; seen[k] = 1 } } }
+       END { a = 1; for (k = 2; k <= 3; k++) if (hi[k] - lo[k] > hi[a] - lo[a]) a = k
+             from = lo[a] + (hi[a] - lo[a]) / 3; to = hi[a] - (hi[a] - lo[a]) / 3
+             for (i = 1; i <= n; i++) print (s[i] != 0 && p[i, a] > from && p[i, a] < to ? 100 : 1) }' \
+    "$1.sel" "$1.off"
+}
+
+if [ "${ARAP_FIGURE_SETS:-all}" = all ] || [ "${ARAP_FIGURE_SETS:-all}" = handles ]; then
 #   bar_stiff-middle.png       rest | uniform rigidity | the middle third of the ROI along the bar's
 #                              long axis at rigidity 100 (the handle twists the bar about it)
-awk 'NR == FNR { if ($0 !~ /^#/ && NF) s[++n] = $1; next }
-     FNR == 1 { next } FNR == 2 { nv = $1; next }
-     v < nv { v++; for (k = 1; k <= 3; k++) { p[v, k] = $k
-                if (s[v] != 0) { if (!seen[k] || $k < lo[k]) lo[k] = $k; if (!seen[k] || $k > hi[k]) hi[k] = $k; seen[k] = 1 } } }
-     END { a = 1; for (k = 2; k <= 3; k++) if (hi[k] - lo[k] > hi[a] - lo[a]) a = k
-           from = lo[a] + (hi[a] - lo[a]) / 3; to = hi[a] - (hi[a] - lo[a]) / 3
-           for (i = 1; i <= n; i++) print (s[i] != 0 && p[i, a] > from && p[i, a] < to ? 100 : 1) }' \
-  "$data/bar.sel" "$data/bar.off" >"$work/bar.rigidity"
+stiff_middle "$data/bar" >"$work/bar.rigidity"
 handles bar "$work/bar-uniform.off"
 handles bar "$work/bar-stiff.off" --rigidity "$work/bar.rigidity"
 figure bar stiff-middle "$work/bar-uniform.off" "$work/bar-stiff.off"
@@ -206,6 +214,18 @@ awk 'NR == FNR { if ($0 !~ /^#/ && NF) s[++n] = $1; next }
   "$data/plane.sel" "$data/plane.off" >"$work/plane.points"
 handles plane "$work/plane-point.off" --sel "$work/plane-free.sel" --point-handles "$work/plane.points"
 figure plane point-handle "$work/plane-point.off"
+fi
+
+# The same energies through the volume (doc/rigidity_and_handles.md, section Through the volume).
+#   cactus_volume-handles.png  rest | tet-elements through the volume | with the middle third of the
+#                              ROI 100 times stiffer | with soft handles of weight 1e-3
+if [ "${ARAP_FIGURE_SETS:-all}" = all ] || [ "${ARAP_FIGURE_SETS:-all}" = handles ] ||
+   [ "${ARAP_FIGURE_SETS:-all}" = volume ]; then
+stiff_middle "$data/cactus" >"$work/cactus.rigidity"
+handles cactus "$work/cactus-volume.off" --energy tet-elements
+handles cactus "$work/cactus-volume-stiff.off" --energy tet-elements --rigidity "$work/cactus.rigidity"
+handles cactus "$work/cactus-volume-soft.off" --energy tet-elements --soft-handles 1e-3
+figure cactus volume-handles "$work/cactus-volume.off" "$work/cactus-volume-stiff.off" "$work/cactus-volume-soft.off"
 fi
 
 # Weights on a CAD mesh (doc/robustness.md): fandisk of CGAL's demo data (not bundled: the Debian
