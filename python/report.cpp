@@ -21,6 +21,18 @@ double final_energy(const Report& r)
   return r.energy_trace.empty() ? std::numeric_limits<double>::quiet_NaN() : r.energy_trace.back();
 }
 
+// As arap_deform's stats: the final energy's two parts, the handles' and the cells' (rigidity, with
+// the smoothness).
+double final_handle_energy(const Report& r)
+{
+  return r.handle_trace.empty() ? std::numeric_limits<double>::quiet_NaN() : r.handle_trace.back();
+}
+
+double final_rigidity_energy(const Report& r)
+{
+  return r.energy_trace.empty() ? std::numeric_limits<double>::quiet_NaN() : r.energy_trace.back() - r.handle_trace.back();
+}
+
 double seconds_per_iteration(const Report& r)
 {
   return r.iterations > 0 ? r.deform_seconds / r.iterations : std::numeric_limits<double>::quiet_NaN();
@@ -61,7 +73,10 @@ py::dict as_dict(const Report& r)
   d["deform_seconds"] = r.deform_seconds;
   d["seconds_per_iteration"] = seconds_per_iteration(r);
   d["final_energy"] = final_energy(r);
+  d["final_handle_energy"] = final_handle_energy(r);
+  d["final_rigidity_energy"] = final_rigidity_energy(r);
   d["energy_trace"] = r.energy_trace;
+  d["handle_trace"] = r.handle_trace;
   return d;
 }
 
@@ -105,6 +120,14 @@ void bind_report(py::module_& m)
     .def_property_readonly("final_energy", &final_energy, "the last entry of energy_trace, NaN if it is empty")
     .def_readonly("energy_trace", &Report::energy_trace,
                   "the energy after each round, when recorded (record_energy=True), else empty")
+    .def_property_readonly("final_handle_energy", &final_handle_energy,
+                           "the handle energies' part of final_energy (soft controls and points; 0 without them), "
+                           "NaN if the energy was not recorded")
+    .def_property_readonly("final_rigidity_energy", &final_rigidity_energy,
+                           "the cells' part of final_energy (the rigidity energy, with the smoothness), NaN if the "
+                           "energy was not recorded")
+    .def_readonly("handle_trace", &Report::handle_trace,
+                  "the handle energies' part of energy_trace after each round, when recorded")
     .def("as_dict", &as_dict, "the report as a dict")
     .def("__repr__", [](const Report& r) {
       return "<arap.Report energy=" + r.energy + " iterations=" + std::to_string(r.iterations) +

@@ -36,6 +36,7 @@ struct Report
   double preprocess_seconds = 0;
   double deform_seconds = 0;
   std::vector<double> energy_trace;
+  std::vector<double> handle_trace; // the handle energies' part of energy_trace (soft controls and points)
   // Through a volume only.
   std::optional<std::size_t> tet_vertices, tets;
   std::optional<std::string> tetgen_switches;
@@ -56,6 +57,7 @@ struct Report
     fallbacks = run.fallbacks;
     newton_rounds = run.newton_rounds;
     energy_trace = run.energy_trace;
+    handle_trace = run.handle_trace;
   }
 };
 

@@ -5,8 +5,12 @@
 
 #include <ARAP/Solver/Option_names.h>
 
+#include <ARAP/Solver/Energy_terms.h>
+
 #include <Eigen/LU>
 
+#include <cmath>
+#include <optional>
 #include <sstream>
 
 namespace arap_python {
@@ -68,6 +72,88 @@ Checked_array control_indices(Session& s, py::handle indices)
       throw py::value_error("indices: vertex " + std::to_string(a.index(i)) +
                             " is not a control vertex; insert it with insert_controls() first");
   return a;
+}
+
+std::vector<double> rigidity_argument(py::handle weights, std::size_t rows, const char* name)
+{
+  if(weights.is_none())
+    return {};
+  const Checked_array a = Checked_array(weights, name).real_matrix(rows, 1);
+  std::vector<double> w(rows);
+  for(std::size_t i = 0; i < rows; ++i)
+  {
+    w[i] = a.real(i);
+    if(!(w[i] >= 0))
+      throw py::value_error(std::string(name) + " has the negative weight " + std::to_string(w[i]) + " at " +
+                            std::to_string(i) + "; rigidity weights must be finite and non-negative");
+  }
+  return w;
+}
+
+Checked_array weight_argument(py::handle weights, std::size_t rows, const char* name)
+{
+  py::object w = py::reinterpret_borrow<py::object>(weights);
+  if(py::isinstance<py::float_>(weights) || py::isinstance<py::int_>(weights))
+    w = py::module_::import("numpy").attr("full")(rows, weights, "float64");
+  Checked_array a = Checked_array(w, name);
+  a.real_matrix(rows, 1);
+  for(std::size_t i = 0; i < rows; ++i)
+    if(!(a.real(i) > 0))
+      throw py::value_error(std::string(name) + " has the weight " + std::to_string(a.real(i)) + " at " +
+                            std::to_string(i) + "; weights must be positive and finite");
+  return a;
+}
+
+Checked_array barycentric_argument(py::handle b, std::size_t rows, std::size_t corners, const char* name)
+{
+  Checked_array a = Checked_array(b, name);
+  a.real_matrix(rows, corners);
+  for(std::size_t i = 0; i < rows; ++i)
+  {
+    double sum = 0;
+    for(std::size_t k = 0; k < corners; ++k)
+      sum += a.real(i, k);
+    if(!(std::abs(sum - 1.0) <= ARAP::Soft_constraint::barycentric_tolerance))
+      throw py::value_error(std::string(name) + " row " + std::to_string(i) + " sums to " + std::to_string(sum) +
+                            "; barycentric coordinates must sum to 1 (within 1e-9)");
+  }
+  return a;
+}
+
+py::array_t<std::int64_t> insert_points(Session& s, py::handle elements, py::handle barycentric, py::handle weights,
+                                        py::handle targets, const char* elements_name, const char* barycentric_name,
+                                        const char* weights_name, const char* targets_name)
+{
+  const Checked_array e = Checked_array(elements, elements_name).indices(s.num_elements());
+  for(std::size_t i = 0; i < e.rows(); ++i)
+    s.check_element(e.index(i), elements_name, i);
+  const Checked_array b = barycentric_argument(barycentric, e.rows(), s.element_corners(), barycentric_name);
+  const Checked_array w = weight_argument(weights, e.rows(), weights_name);
+  std::optional<Checked_array> t;
+  if(!targets.is_none())
+    t.emplace(Checked_array(targets, targets_name).points(e.rows()));
+  const std::size_t first = s.insert_points(e, b, w, t ? &*t : nullptr);
+  py::array_t<std::int64_t> out(py::ssize_t(e.rows()));
+  for(std::size_t i = 0; i < e.rows(); ++i)
+    out.mutable_data()[i] = std::int64_t(first + i);
+  return out;
+}
+
+void insert_point_arguments(Session& s, py::handle elements, py::handle barycentric, py::handle targets,
+                            py::handle weights, const char* elements_name)
+{
+  if(elements.is_none())
+  {
+    for(const auto& [given, name] : {std::pair<py::handle, const char*>{barycentric, "point_barycentric"},
+                                     {targets, "point_targets"}, {weights, "point_weights"}})
+      if(!given.is_none())
+        throw py::value_error(std::string(name) + " is given without " + elements_name);
+    return;
+  }
+  if(barycentric.is_none() || targets.is_none() || weights.is_none())
+    throw py::value_error(std::string(elements_name) + " needs point_barycentric, point_targets and point_weights");
+  insert_points(s, elements, barycentric, weights, targets, elements_name, "point_barycentric", "point_weights",
+                "point_targets");
 }
 
 ARAP::Acceleration acceleration_argument(const std::string& name)

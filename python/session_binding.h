@@ -18,8 +18,10 @@
 #include <Eigen/Geometry>
 
 #include <cmath>
+#include <cstdint>
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace arap_python {
 
@@ -59,6 +61,22 @@ Eigen::Vector3d vector_argument(py::handle v, const char* name);
 Checked_array control_indices(Session& s, py::handle indices);
 // The acceleration named `name`.
 ARAP::Acceleration acceleration_argument(const std::string& name);
+// Rigidity weights, `rows` finite non-negative numbers (None: empty, nothing scaled).
+std::vector<double> rigidity_argument(py::handle weights, std::size_t rows, const char* name);
+// `rows` positive finite weights of soft controls or points; a number gives every row that weight.
+Checked_array weight_argument(py::handle weights, std::size_t rows, const char* name);
+// Barycentric coordinates, shape (rows, corners), finite, each row summing to 1 within 1e-9.
+Checked_array barycentric_argument(py::handle b, std::size_t rows, std::size_t corners, const char* name);
+// The soft points of the one-off functions' keywords (point_faces or point_tets, point_barycentric,
+// point_targets, point_weights): none when the elements are None, else all four are needed.
+void insert_point_arguments(Session& s, py::handle elements, py::handle barycentric, py::handle targets,
+                            py::handle weights, const char* elements_name);
+// The soft points of (elements, barycentric, weights, targets), all checked before the session
+// changes: the elements must be in range and hold a point. Returns the new points' indices.
+py::array_t<std::int64_t> insert_points(Session& s, py::handle elements, py::handle barycentric, py::handle weights,
+                                        py::handle targets, const char* elements_name,
+                                        const char* barycentric_name = "barycentric",
+                                        const char* weights_name = "weights", const char* targets_name = "targets");
 
 template <class Handle>
 void add_session_methods(py::class_<Handle>& c)
@@ -80,6 +98,44 @@ void add_session_methods(py::class_<Handle>& c)
       },
       py::arg("indices"), "Adds control vertices (they join the region of interest).")
     .def(
+      "insert_soft_controls",
+      [](Handle& h, py::handle indices, py::handle weights) {
+        typename Handle::Use s(h);
+        const Checked_array a = Checked_array(indices, "indices").indices(s->num_vertices());
+        const Checked_array w = weight_argument(weights, a.rows(), "weights");
+        s->insert_soft_controls(a, w);
+      },
+      py::arg("indices"), py::arg("weights"),
+      "Adds soft control vertices (they join the region of interest): each is pulled towards its target with the "
+      "handle term weight * s * |q - target|^2 instead of being pinned (s: the mean diagonal of the cells' "
+      "Laplacian, so that 1 pulls as hard as the cells hold). weights: (len(indices),) positive, or one number. "
+      "set_targets(), translate() and rotate() move their targets; a new weight refactors, a new target does not.")
+    .def(
+      "insert_points",
+      [](Handle& h, py::handle elements, py::handle barycentric, py::handle weights, py::handle targets) {
+        typename Handle::Use s(h);
+        return insert_points(*s, elements, barycentric, weights, targets, "elements");
+      },
+      py::arg("elements"), py::arg("barycentric"), py::arg("weights"), py::arg("targets") = py::none(),
+      "Adds soft control points: the point of each element (a face of a SurfaceDeformation, a tetrahedron of a "
+      "VolumeDeformation) with barycentric coordinates barycentric ((k, 3) or (k, 4), rows summing to 1 within "
+      "1e-9, for the element's vertices in the order of F or T), pulled towards its target with weight * s as a "
+      "soft control. targets: (k, 3), or None for where the points are. Returns the points' indices (int64), "
+      "for set_point_targets().")
+    .def(
+      "set_point_targets",
+      [](Handle& h, py::handle points, py::handle positions) {
+        typename Handle::Use s(h);
+        const Checked_array a = Checked_array(points, "points").indices(s->num_points());
+        const Checked_array p = Checked_array(positions, "positions").points(a.rows());
+        s->set_point_targets(a, p);
+      },
+      py::arg("points"), py::arg("positions"),
+      "Moves the targets of soft control points (indices from insert_points()): positions is (len(points), 3). "
+      "No new factorization.")
+    .def_property_readonly(
+      "num_points", [](Handle& h) { return h.session->num_points(); }, "The number of soft control points.")
+    .def(
       "preprocess",
       [](Handle& h) {
         typename Handle::Use s(h);
@@ -95,7 +151,8 @@ void add_session_methods(py::class_<Handle>& c)
         const Checked_array p = Checked_array(positions, "positions").points(a.rows());
         s->set_targets(a, p);
       },
-      py::arg("indices"), py::arg("positions"), "Sets the targets of control vertices: positions is (len(indices), 3).")
+      py::arg("indices"), py::arg("positions"),
+      "Sets the targets of control vertices, hard or soft: positions is (len(indices), 3).")
     .def(
       "translate",
       [](Handle& h, py::handle indices, py::handle vector) {

@@ -13,6 +13,9 @@
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/Surface_mesh.h>
 
+#include <cstddef>
+#include <vector>
+
 namespace arap_python {
 
 typedef CGAL::Simple_cartesian<double> Kernel;
@@ -20,10 +23,14 @@ typedef Kernel::Point_3 Point;
 typedef CGAL::Surface_mesh<Point> Mesh;
 typedef Mesh::Vertex_index Vertex;
 
-// The mesh of V (n, 3) and F (m, k >= 3), both checked: V points, F indices below n. ValueError if
-// the faces do not make a surface (a face repeating a vertex, a non-manifold edge or vertex, an
-// orientation that disagrees with a neighbour's).
-Mesh make_surface_mesh(const Checked_array& V, const Checked_array& F);
+// The mesh of V (n, 3) and F (m, k >= 3), both checked: V points, F indices below n. Faces that are
+// not a mesh as they are (a non-manifold edge or vertex, an orientation that disagrees with a
+// neighbour's) are repaired as arap_deform repairs them when `repair` is true
+// (ARAP::IO::repair_polygon_soup(): `original` then maps each mesh vertex, copies after the n
+// input vertices, to the input vertex it copies; it stays empty when nothing needed a repair), and
+// are a ValueError otherwise; so is a face repeating a vertex.
+Mesh make_surface_mesh(const Checked_array& V, const Checked_array& F, bool repair = false,
+                       std::vector<std::size_t>* original = nullptr);
 
 } // namespace arap_python
 

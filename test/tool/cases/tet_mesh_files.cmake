@@ -114,7 +114,7 @@ function(tool_case_tet_mesh_options)
   expect_json("${WORK}/points.json" point_handles points.txt)
   expect_different_files("${WORK}/plain.mesh" "${WORK}/points.mesh")
   file(WRITE "${WORK}/face_points.txt" "0 1 0 0 0 0 0 1\n")
-  expect_failure(3 "7 numbers where 'tet b0 b1 b2 b3 x y z weight' needs 9" "${mesh}" --point-handles face_points.txt)
+  expect_failure(3 "8 numbers where 'tet b0 b1 b2 b3 x y z weight' needs 9" "${mesh}" --point-handles face_points.txt)
   file(WRITE "${WORK}/far.txt" "${TET_CACTUS_TETS} 1 0 0 0 0 0 0 1\n")
   expect_failure(3 "is not a tetrahedron index below the mesh's ${TET_CACTUS_TETS} tetrahedra" "${mesh}"
                  --point-handles far.txt)

@@ -230,7 +230,8 @@ endfunction()
 
 # The whole energy through the volume: --rigidity of ones changes nothing to the bit (the inside takes
 # its nearest surface vertex's weight, a tetrahedron the mean of its corners'); soft and point handles
-# run, and the statistics split the energy as on the surface.
+# run, and the statistics split the energy as on the surface. Three runs through TetGen; Python's
+# test_handle_energies.py compares each option with the library to the bit.
 function(tool_case_tet_rigidity_and_handles)
   file(WRITE "${WORK}/ones.rig" "")
   foreach(i RANGE 1 ${CYLINDER_VERTICES})
@@ -241,18 +242,16 @@ function(tool_case_tet_rigidity_and_handles)
   expect_success(r ${common} --out ones.off --rigidity ones.rig --stats ones.json)
   expect_same_file("${WORK}/plain.off" "${WORK}/ones.off")
   expect_json("${WORK}/ones.json" rigidity ones.rig)
-  expect_success(r ${common} --out soft.off --soft-handles 1 --stats soft.json)
+  # Face 480 is in the region of interest (its three vertices free).
+  file(WRITE "${WORK}/points.txt" "480 0.2 0.3 0.5 0 0 0 1\n")
+  expect_success(r ${common} --out soft.off --soft-handles 1 --point-handles points.txt --stats soft.json)
   expect_json("${WORK}/soft.json" soft_handles 1.0)
+  expect_json("${WORK}/soft.json" point_handles points.txt)
   json_get(handle_energy "${WORK}/soft.json" final_handle_energy)
   if(NOT handle_energy GREATER 0)
     fail("soft handles through the volume: final_handle_energy ${handle_energy}")
   endif()
   expect_different_files("${WORK}/plain.off" "${WORK}/soft.off")
-  # Face 480 is in the region of interest (its three vertices free).
-  file(WRITE "${WORK}/points.txt" "480 0.2 0.3 0.5 0 0 0 1\n")
-  expect_success(r ${common} --out points.off --point-handles points.txt --stats points.json)
-  expect_json("${WORK}/points.json" point_handles points.txt)
-  expect_different_files("${WORK}/plain.off" "${WORK}/points.off")
   file(WRITE "${WORK}/far.txt" "${CYLINDER_FACES} 1 0 0 0 0 0 1\n")
   expect_failure(3 "is not a face index below the mesh's ${CYLINDER_FACES} faces" ${common} --point-handles far.txt)
   expect_failure(2 "--weights applies to the surface energies only" ${common} --weights uniform)
