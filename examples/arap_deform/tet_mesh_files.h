@@ -27,6 +27,7 @@ struct Tet_input : Selection_input
 {
   Tet_mesh mesh;
   std::size_t boundary_faces = 0; // triangles in one tetrahedron only
+  std::vector<ARAP::IO::Tet_point_handle> point_handles; // --point-handles: points of tetrahedra
 };
 
 // The tetrahedral mesh file at `path` (.mesh, .node with its .ele or .ele with its .node, .vtk,
@@ -35,8 +36,8 @@ struct Tet_input : Selection_input
 Tet_mesh read_tet_mesh(const std::string& path);
 
 // Checks the output locations, reads the tetrahedral MESH (and its .ele or .node), its selection,
-// transform and rigidity weights (one per rotation cell: per vertex, or per tetrahedron for element
-// cells), and says what it read. \throws Tool_error (exit_input for a bad file).
+// transform, rigidity weights (one per rotation cell: per vertex, or per tetrahedron for element
+// cells) and points of tetrahedra (--point-handles), and says what it read. \throws Tool_error (exit_input for a bad file).
 Tet_input read_checked_tet_input(const Options& o);
 
 // The boundary triangles of `mesh` (those of one tetrahedron only), oriented outwards for a mesh of
