@@ -269,6 +269,8 @@ Surface_input read_surface_input(const Options& o)
     {
       in.rest.push_back(in.rest[r.original[v]]);
       in.status.push_back(in.status[r.original[v]]);
+      if(!in.targets.empty())
+        in.targets.push_back(in.targets[r.original[v]]);
       if(!in.rigidity.empty())
         in.rigidity.push_back(in.rigidity[r.original[v]]);
     }
@@ -294,6 +296,35 @@ Surface_input read_surface_input(const Options& o)
 
 } // namespace
 
+namespace {
+
+// The --targets file for the selection read into `in`: exactly the handle vertices, each once.
+// \throws ARAP::IO::Format_error.
+void read_targets(const std::string& path, Selection_input& in)
+{
+  const std::vector<ARAP::IO::Vertex_target> listed = ARAP::IO::read_vertex_targets(path, in.status.size());
+  std::vector<char> has(in.status.size(), 0);
+  in.targets.assign(in.status.size(), Point(0, 0, 0));
+  for(const ARAP::IO::Vertex_target& t : listed)
+  {
+    if(in.status[t.vertex] != ARAP::IO::Selection_status::control)
+      throw ARAP::IO::Format_error(path + ": vertex " + std::to_string(t.vertex) +
+                                   " has a target, and the selection makes it no handle (status " +
+                                   std::to_string(int(in.status[t.vertex])) + ", not 2)");
+    has[t.vertex] = 1;
+    in.targets[t.vertex] = Point(t.target[0], t.target[1], t.target[2]);
+  }
+  std::size_t missing = 0, first = 0;
+  for(std::size_t v = 0; v < in.status.size(); ++v)
+    if(in.status[v] == ARAP::IO::Selection_status::control && !has[v] && missing++ == 0)
+      first = v;
+  if(missing > 0)
+    throw ARAP::IO::Format_error(path + ": " + std::to_string(missing) + " handle vertices have no target, vertex " +
+                                 std::to_string(first) + " the first; list every handle (status 2) once");
+}
+
+} // namespace
+
 void read_selection_files(const Options& o, Selection_input& in, std::size_t cells, const std::string& cells_what)
 {
   auto defaulted = [](bool given, const char* option) {
@@ -309,11 +340,14 @@ void read_selection_files(const Options& o, Selection_input& in, std::size_t cel
   }
   try
   {
-    in.transform = ARAP::IO::read_transform(o.transform);
+    if(o.targets_given)
+      read_targets(o.targets, in);
+    else
+      in.transform = ARAP::IO::read_transform(o.transform);
   }
   catch(const ARAP::IO::Format_error& e)
   {
-    throw input_error(e.what() + defaulted(o.transform_given, "--def"));
+    throw input_error(e.what() + (o.targets_given ? std::string() : defaulted(o.transform_given, "--def")));
   }
   try
   {

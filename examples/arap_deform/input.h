@@ -11,6 +11,7 @@
 
 #include <ARAP/IO/Botsch08.h>
 #include <ARAP/IO/Point_handle_file.h>
+#include <ARAP/IO/Vertex_target_file.h>
 
 #include <Eigen/Core>
 
@@ -27,14 +28,18 @@ struct Selection_input
   std::vector<Point> rest;
   std::vector<ARAP::IO::Selection_status> status;
   Eigen::Matrix4d transform;
+  std::vector<Point> targets;   // --targets: by vertex, a handle's target (others unread); empty without it
   std::vector<double> rigidity; // --rigidity, one per rotation cell; empty without it
   std::size_t roi = 0;
   std::size_t control = 0;
   double read_seconds = 0;
 
-  // Where the transform takes the rest position of vertex i.
+  // The target of handle vertex i: its line of --targets, or where the transform takes its rest
+  // position.
   Point target(std::size_t i) const
   {
+    if(!targets.empty())
+      return targets[i];
     const Eigen::Matrix3d linear = transform.topLeftCorner<3, 3>();
     const Eigen::Vector3d shift = transform.topRightCorner<3, 1>();
     const Point& p = rest[i];
@@ -65,7 +70,7 @@ struct Surface_input : Selection_input
   std::vector<ARAP::IO::Point_handle> point_handles; // --point-handles
 };
 
-// Reads --sel and --def for `in.rest.size()` vertices, and --rigidity for `cells` rotation cells
+// Reads --sel and --def (or --targets, every handle listed once) for `in.rest.size()` vertices, and --rigidity for `cells` rotation cells
 // (`cells_what` names them in messages); counts the ROI and the handles. \throws Tool_error (exit_input).
 void read_selection_files(const Options& o, Selection_input& in, std::size_t cells, const std::string& cells_what);
 

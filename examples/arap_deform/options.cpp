@@ -93,7 +93,8 @@ std::string usage_footer()
 Defaults: MESH is the bundled cactus; --sel and --def are MESH with the extension
 replaced by .sel and .def; --out is <MESH's name without extension>_deformed.off in
 the current directory. The handle (status 2) vertices go to the .def transform of
-their rest positions, the other ROI (status 1) vertices are free, the rest is fixed.
+their rest positions (or each to its line of --targets), the other ROI (status 1)
+vertices are free, the rest is fixed.
 
 The tet-* energies deform the closed surface as the boundary of its inside, which
 TetGen (AGPL; --tetgen replaces its switches) or, with --mesher cgal, CGAL's Mesh_3
@@ -180,7 +181,12 @@ std::optional<int> parse_command_line(int argc, char** argv, Options& o)
                  "tetrahedral mesh (.mesh, .node with its .ele, .vtk, .vtu), deformed as it is by the tet-* energies")
     ->type_name("FILE");
   app.add_option("--sel", o.selection, "vertex selection: 0 fixed, 1 region of interest, 2 handle")->type_name("FILE");
-  app.add_option("--def", o.transform, "4x4 affine handle transform")->type_name("FILE");
+  CLI::Option* def = app.add_option("--def", o.transform, "4x4 affine handle transform")->type_name("FILE");
+  app.add_option("--targets", o.targets,
+                 "a target per handle vertex instead of --def, one 'vertex x y z' line each (several handle groups "
+                 "moved differently)")
+    ->type_name("FILE")
+    ->excludes(def);
   app.add_option("--energy", o.energy, "the energy to minimise (the list below)")
     ->check(CLI::IsMember(energy_names()))
     ->type_name("NAME")
@@ -286,6 +292,7 @@ std::optional<int> parse_command_line(int argc, char** argv, Options& o)
   o.energy_given = app.count("--energy") > 0;
   o.selection_given = app.count("--sel") > 0;
   o.transform_given = app.count("--def") > 0;
+  o.targets_given = app.count("--targets") > 0;
   o.alpha_given = app.count("--alpha") > 0;
   o.tolerance_given = app.count("--tolerance") > 0;
   o.converge_to_given = app.count("--converge-to") > 0;
@@ -319,8 +326,10 @@ void complete_options(Options& o)
   }
   if(!o.selection_given)
     o.selection = fs::path(o.mesh).replace_extension(".sel").string();
-  if(!o.transform_given)
+  if(!o.transform_given && !o.targets_given)
     o.transform = fs::path(o.mesh).replace_extension(".def").string();
+  if(o.targets_given && o.targets.empty())
+    throw usage("--targets names no file");
   if(o.out.empty())
   {
     const std::string ext = lower_extension(o.mesh);
@@ -339,7 +348,7 @@ void complete_options(Options& o)
                 (o.tet_input ? ".mesh, .node, .vtk, .vtu (or .off, .obj, .ply, .stl for the boundary surface)"
                              : ".off, .obj, .ply or .stl"));
   // The files read and written, a TetGen pair counting as both of its files.
-  std::vector<std::string> inputs{o.mesh, o.selection, o.transform}, outputs{o.out};
+  std::vector<std::string> inputs{o.mesh, o.selection, o.targets_given ? o.targets : o.transform}, outputs{o.out};
   if(!tetgen_companion_of(o.mesh).empty())
     inputs.push_back(tetgen_companion_of(o.mesh));
   if(!tetgen_companion_of(o.out).empty())

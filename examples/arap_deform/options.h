@@ -24,6 +24,7 @@ struct Options
   std::string mesh;
   std::string selection;
   std::string transform;
+  std::string targets; // --targets: a target per handle vertex (instead of --def); empty: none
   std::string energy = ARAP::Default_surface_energy::name();
   unsigned iterations = ARAP::to_the_answer_policy.iterations;
   double tolerance = ARAP::to_the_answer_policy.tolerance;
@@ -63,6 +64,7 @@ struct Options
   bool mesh_given = false;
   bool selection_given = false;
   bool transform_given = false;
+  bool targets_given = false;
 
   const Energy_info& energy_info() const { return *find_energy(energy); }
   bool quiet() const { return verbosity == Verbosity::quiet; }

@@ -38,7 +38,8 @@ Stats make_stats(const Options& o, const Selection_input& in, std::size_t vertic
   s["version"] = ARAP_VERSION;
   s["mesh"] = o.mesh;
   s["selection"] = o.selection;
-  s["transform"] = o.transform;
+  s["transform"] = or_null(!o.targets_given, o.transform);
+  s["targets"] = or_null(o.targets_given, o.targets);
   s["output"] = o.out;
   s["vertices"] = vertices;
   s["faces"] = faces;

@@ -258,6 +258,23 @@ function(tool_case_transform_count)
   expect_failure(3 "short.def: 15 numbers where a 4x4 matrix needs 16" tiny.off --def short.def)
 endfunction()
 
+function(tool_case_targets_errors)
+  write_tiny(tiny)
+  expect_bad_file(--targets short.targets "2 2 0 0.5\n5 2 1\n"
+                  "short.targets:2: 3 numbers where 'vertex x y z' needs 4")
+  expect_bad_file(--targets range.targets "2 2 0 0.5\n9 2 1 0\n"
+                  "range.targets:2: vertex 9 is not a vertex index below the mesh's 9 vertices")
+  expect_bad_file(--targets twice.targets "2 2 0 0.5\n5 2 1 0\n2 2 0 1\n8 2 2 0\n"
+                  "twice.targets:3: vertex 2 has a target already, on line 1")
+  expect_bad_file(--targets free.targets "2 2 0 0.5\n5 2 1 0\n8 2 2 0\n4 1 1 0\n"
+                  "free.targets: vertex 4 has a target, and the selection makes it no handle (status 1, not 2)")
+  expect_bad_file(--targets missing.targets "2 2 0 0.5\n"
+                  "missing.targets: 2 handle vertices have no target, vertex 5 the first")
+  expect_bad_file(--targets nan.targets "2 2 0 nan\n5 2 1 0\n8 2 2 0\n" "nan.targets:1: 'nan' is not finite")
+  expect_failure(3 "none.targets: cannot open the target file" tiny.off --targets none.targets)
+  expect_failure(2 "--def excludes --targets" tiny.off --targets missing.targets --def tiny.def)
+endfunction()
+
 function(tool_case_transform_values)
   write_tiny(tiny)
   file(WRITE "${WORK}/projective.def" "1 0 0 0\n0 1 0 0\n0 0 1 0\n0 0 1 1\n")

@@ -332,6 +332,48 @@ function(tool_case_tiny)
   expect_json("${WORK}/tiny.json" control_vertices 3)
 endfunction()
 
+# off_vertex(<var> <file> <index>): the coordinates of vertex <index> of an OFF file, as a list.
+function(off_vertex var file index)
+  file(STRINGS "${file}" lines)
+  list(FILTER lines EXCLUDE REGEX "^[ \t]*(#|$)")
+  math(EXPR at "${index} + 2")
+  list(GET lines ${at} line)
+  string(STRIP "${line}" line)
+  string(REGEX REPLACE "[ \t]+" ";" coordinates "${line}")
+  set(${var} "${coordinates}" PARENT_SCOPE)
+endfunction()
+
+function(tool_case_targets)
+  # --targets listing where the .def takes each handle is the .def's run, byte for byte.
+  write_tiny(tiny)
+  file(WRITE "${WORK}/same.targets" "# vertex x y z\n2 2 0 0.5\n5 2 1 0.5\n\n8 2 2 0.5\n")
+  expect_success(r tiny.off --out by_def.off --quiet)
+  expect_success(r tiny.off --targets same.targets --out by_targets.off --stats targets.json --quiet)
+  expect_same_file("${WORK}/by_def.off" "${WORK}/by_targets.off")
+  expect_json("${WORK}/targets.json" targets same.targets)
+  expect_json_null("${WORK}/targets.json" transform)
+  # Two groups moved differently, which no one .def says: the handles of the right column go up,
+  # down and stay, each exactly to its target, and the free column follows its own handle.
+  file(WRITE "${WORK}/twist.targets" "2 2 0 0.5\n5 2 1 0\n8 2 2 -0.5\n")
+  expect_success(r tiny.off --targets twist.targets --out twist.off --quiet)
+  foreach(pair "2;0.5" "5;0" "8;-0.5")
+    list(GET pair 0 vertex)
+    list(GET pair 1 z)
+    off_vertex(p "${WORK}/twist.off" ${vertex})
+    list(GET p 2 pz)
+    if(NOT pz EQUAL z)
+      fail("handle ${vertex} is at z = ${pz}, its target is ${z}")
+    endif()
+  endforeach()
+  off_vertex(low "${WORK}/twist.off" 1)
+  off_vertex(high "${WORK}/twist.off" 7)
+  list(GET low 2 low_z)
+  list(GET high 2 high_z)
+  if(NOT low_z GREATER 0.05 OR NOT high_z LESS -0.05)
+    fail("the free vertices 1 and 7 are at z = ${low_z} and ${high_z}; their handles went up and down")
+  endif()
+endfunction()
+
 function(tool_case_rigidity_and_handles)
   # Uniform rigidity changes nothing, bit for bit; soft and point handles run and report the
   # handle part of the energy.
