@@ -3,13 +3,14 @@
 # scripted drag of 240 moves, one every 16 ms, to the .def's translation, through arap_studio_client;
 # prints the updates per second, the milliseconds of each update's rounds (median, 95th percentile),
 # the time from the release to "converged", and the time from a brush stroke (a new control set)
-# to its first update. Usage: [STUDIO_SETTINGS=JSON] benchmark/studio_drag.sh BUILD_DIR [MESH_STEM]
-# (STUDIO_SETTINGS: the fields of a settings message, e.g. {"acceleration":"none"})
+# to its first update. Usage: [STUDIO_SETTINGS=JSON] [STUDIO_KEEP=1] benchmark/studio_drag.sh BUILD_DIR [MESH_STEM]
+# (STUDIO_SETTINGS: the fields of a settings message, e.g. {"acceleration":"none"}; STUDIO_KEEP: keep
+# the work folder with the client's log, named on stderr)
 set -euo pipefail
 build="$1"
 stem="${2:-$(cd "$(dirname "$0")/.." && pwd)/data/botsch08/plane}"
-work="$(mktemp -d)"
-trap 'kill "$server" 2>/dev/null || true; rm -rf "$work"' EXIT
+work="$(mktemp -d)"; [ -z "${STUDIO_KEEP:-}" ] || echo "work folder $work" >&2
+trap 'kill "$server" 2>/dev/null || true; [ -n "${STUDIO_KEEP:-}" ] || rm -rf "$work"' EXIT
 "$build/examples/arap_studio" "$stem.off" --port 0 --quiet --web-dir "$(dirname "$0")/../test/studio/web" \
   --out-dir "$work/out" > "$work/url" &
 server=$!
@@ -38,5 +39,20 @@ with open(work + "/script", "w") as f:
 PY
 "$build/examples/arap_studio_client" "$(head -1 "$work/url")" --script "$work/script" > "$work/log"
 cat "$work/drag.json"
+# How the drag settled: the second run that ends (the first is the settle before the drag).
+python3 - "$work/log" <<'PY'
+import json, sys
+ends = 0
+for line in open(sys.argv[1]):
+    try:
+        m = json.loads(line)
+    except ValueError:
+        continue
+    if m.get("type") == "status" and m.get("rounds", 0) > 0 and m.get("phase") in ("converged", "stopped", "failed"):
+        ends += 1
+        if ends == 2:
+            print("settled:", json.dumps({k: m.get(k) for k in ("phase", "reason", "rounds", "total_rounds", "distance", "server_ms")}))
+            break
+PY
 grep '"time_ms"' "$work/log"
 grep '"preprocess_ms"' "$work/log" | tail -1 | python3 -c 'import json,sys; s=json.loads(sys.stdin.read()); print("preprocess_ms", s["preprocess_ms"])'

@@ -12,6 +12,7 @@
 #include <cmath>
 #include <fstream>
 #include <iostream>
+#include <set>
 #include <sstream>
 #include <thread>
 
@@ -104,7 +105,7 @@ int main(int argc, char** argv)
     // The drag's record, for bench.
     std::vector<double> server_ms, gaps;
     double drag_seconds = 0, settle_ms = 0;
-    std::size_t drag_updates = 0;
+    std::size_t drag_updates = 0, drag_edits = 0;
     for(std::string line; std::getline(*script, line);)
     {
       if(line.empty() || line[0] == '#')
@@ -176,15 +177,18 @@ int main(int argc, char** argv)
         server_ms.clear();
         gaps.clear();
         drag_updates = 0;
+        std::set<std::uint64_t> edits; // the changes the updates took: an update per answered input
         auto& st = client.statuses();
         for(std::size_t k = first_status; k < st.size(); ++k)
           if(st[k].at <= end && st[k].status.value("rounds", 0) > 0)
           {
             ++drag_updates;
+            edits.insert(st[k].status.value("edit", std::uint64_t(0)));
             server_ms.push_back(st[k].status.value("server_ms", 0.0));
             if(k > first_status)
               gaps.push_back(std::chrono::duration<double, std::milli>(st[k].at - st[k - 1].at).count());
           }
+        drag_edits = edits.size();
       }
       else if(word == "bench")
       {
@@ -192,6 +196,8 @@ int main(int argc, char** argv)
         words >> file;
         const json j{{"drag_seconds", drag_seconds},
                      {"updates", drag_updates},
+                     {"inputs_answered", drag_edits},
+                     {"inputs_answered_per_second", drag_seconds > 0 ? double(drag_edits) / drag_seconds : 0},
                      {"updates_per_second", drag_seconds > 0 ? double(drag_updates) / drag_seconds : 0},
                      {"server_ms_median", percentile(server_ms, 0.5)},
                      {"server_ms_p95", percentile(server_ms, 0.95)},

@@ -27,7 +27,9 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/boost/graph/copy_face_graph.h>
 
+#include <array>
 #include <cmath>
+#include <map>
 #include <optional>
 #include <type_traits>
 
@@ -138,11 +140,14 @@ public:
       m_front->set_target_position(vertex(controls[k]), Point(xyz[3 * k], xyz[3 * k + 1], xyz[3 * k + 2]));
   }
 
-  Round_report run(unsigned rounds, bool record_energy) override
+  Round_report run(unsigned rounds, bool record_energy, std::function<bool()> interrupt) override
   {
     Round_report r;
     m_front->set_record_energy(record_energy);
-    if(!m_front->deform(rounds, m_tolerance))
+    m_front->set_interrupt(std::move(interrupt));
+    const bool ok = m_front->deform(rounds, m_tolerance);
+    m_front->set_interrupt({}); // it refers to the caller's state
+    if(!ok)
     {
       const ARAP::Deformation_report& f = m_front->last_report();
       r.ok = false;
@@ -152,6 +157,7 @@ public:
     const ARAP::Run_report& run = m_front->last_run();
     r.rounds = run.iterations;
     r.converged = run.converged;
+    r.interrupted = run.stop == ARAP::Stop_reason::interrupted;
     r.stop = ARAP::to_string(run.stop);
     r.distance = run.estimated_distance;
     r.energy_recorded = !run.energy_trace.empty();
@@ -234,7 +240,10 @@ public:
   {
     m_inner->set_targets(controls, xyz);
   }
-  Round_report run(unsigned rounds, bool record_energy) override { return m_inner->run(rounds, record_energy); }
+  Round_report run(unsigned rounds, bool record_energy, std::function<bool()> interrupt) override
+  {
+    return m_inner->run(rounds, record_energy, std::move(interrupt));
+  }
   void positions(std::vector<double>& xyz) const override { m_inner->positions(xyz); }
   void reset() override { m_inner->reset(); }
   void overwrite_initial_geometry() override
@@ -249,6 +258,227 @@ private:
   std::unique_ptr<Front_deformation<Deformation, arap_tool::Tet_mesh>> m_inner;
   Mesh_data& m_data;
 };
+
+} // namespace
+
+// The tetrahedral mesh of a surface's alpha wrap, at the rest positions (updated by
+// overwrite_initial_geometry()), and which tetrahedral vertex each surface vertex is.
+struct Wrap_solid
+{
+  arap_tool::Tet_mesh volume;
+  std::vector<std::size_t> vertex_of; // by surface vertex; std::size_t(-1): embedded or isolated
+  ARAP::Wrap_report report;
+};
+
+namespace {
+
+// Through the solid of the alpha wrap, as ARAP::deform_surface_in_wrap() deforms it, kept live: a
+// tetrahedral vertex is a control if a control of the surface is it, fixed if a fixed vertex of the
+// surface is it, free otherwise (the wrap's own vertices and TetGen's included) while the ROI is not
+// empty; a part of the solid that nothing holds stays in place (Unconstrained_parts::keep, the
+// tool's). A surface vertex TetGen did not insert (embedded) follows its tetrahedron when free and
+// goes to its target when a control; one in no face and outside the wrap (isolated) stays.
+template <class Deformation>
+class Wrap_through final : public Live_deformation
+{
+public:
+  Wrap_through(Wrap_solid& solid, const std::vector<double>& rest, const arap_tool::Options& o, std::string description)
+    : m_solid(solid), m_rest(rest)
+  {
+    const std::size_t m = solid.volume.number_of_vertices();
+    m_inner = std::make_unique<Front_deformation<Deformation, arap_tool::Tet_mesh>>(solid.volume, m, o,
+                                                                                    std::vector<std::size_t>(),
+                                                                                    std::move(description));
+    m_embedding.assign(solid.vertex_of.size(), nullptr);
+    for(const ARAP::Wrap_embedding& e : solid.report.embedded)
+      m_embedding[e.input_vertex] = &e;
+    m_in_roi.assign(solid.vertex_of.size(), 0);
+    m_is_control.assign(solid.vertex_of.size(), 0);
+  }
+
+  void set_selection(const std::vector<std::uint32_t>& roi, const std::vector<std::uint32_t>& controls) override
+  {
+    const std::size_t n = m_solid.vertex_of.size(), m = m_solid.volume.number_of_vertices();
+    std::vector<char> listed(n, 0), is_control(n, 0);
+    for(const std::vector<std::uint32_t>* list : {&roi, &controls})
+      for(std::uint32_t v : *list)
+      {
+        if(v >= n)
+          throw Studio_error("vertex " + std::to_string(v) + " is not a vertex of the mesh");
+        listed[v] = 1;
+      }
+    for(std::uint32_t v : controls)
+      is_control[v] = 1;
+    // Roles per tetrahedral vertex, as deform_surface_in_wrap() gives them: 0 free, 1 fixed, 2 control.
+    const bool any = !roi.empty() || !controls.empty();
+    std::vector<char> role(m, 0);
+    for(std::size_t v = 0; v < n; ++v)
+      if(m_solid.vertex_of[v] != none && !listed[v])
+        role[m_solid.vertex_of[v]] = 1;
+    for(std::size_t v = 0; v < n; ++v)
+      if(is_control[v] && m_solid.vertex_of[v] != none)
+        role[m_solid.vertex_of[v]] = 2;
+    std::vector<std::uint32_t> tet_roi, tet_controls;
+    for(std::size_t t = 0; t < m; ++t)
+    {
+      if(role[t] == 2)
+        tet_controls.push_back(std::uint32_t(t));
+      else if(role[t] == 0 && any)
+        tet_roi.push_back(std::uint32_t(t));
+    }
+    m_inner->set_selection(tet_roi, tet_controls);
+    m_in_roi = listed;
+    m_is_control = is_control;
+    m_embedded_target.clear();
+  }
+
+  bool preprocess(std::string& message) override { return m_inner->preprocess(message); }
+
+  void set_targets(const std::vector<std::uint32_t>& controls, const std::vector<double>& xyz) override
+  {
+    std::vector<std::uint32_t> tet_controls;
+    std::vector<double> tet_xyz;
+    for(std::size_t k = 0; k < controls.size(); ++k)
+    {
+      const std::size_t t = m_solid.vertex_of.at(controls[k]);
+      if(t == none)
+      {
+        m_embedded_target[controls[k]] = {xyz[3 * k], xyz[3 * k + 1], xyz[3 * k + 2]};
+        continue;
+      }
+      // Two controls at one tetrahedral vertex (the wrap merges coincident points): the last wins.
+      tet_controls.push_back(std::uint32_t(t));
+      tet_xyz.insert(tet_xyz.end(), {xyz[3 * k], xyz[3 * k + 1], xyz[3 * k + 2]});
+    }
+    m_inner->set_targets(tet_controls, tet_xyz);
+  }
+
+  Round_report run(unsigned rounds, bool record_energy, std::function<bool()> interrupt) override
+  {
+    return m_inner->run(rounds, record_energy, std::move(interrupt));
+  }
+
+  void positions(std::vector<double>& xyz) const override
+  {
+    std::vector<double> tet;
+    m_inner->positions(tet);
+    const std::size_t n = m_solid.vertex_of.size();
+    xyz.assign(m_rest.begin(), m_rest.begin() + std::ptrdiff_t(3 * n));
+    for(std::size_t v = 0; v < n; ++v)
+    {
+      const std::size_t t = m_solid.vertex_of[v];
+      if(t != none)
+        std::copy(tet.begin() + std::ptrdiff_t(3 * t), tet.begin() + std::ptrdiff_t(3 * t + 3),
+                  xyz.begin() + std::ptrdiff_t(3 * v));
+      else if(m_is_control[v] && m_embedded_target.count(v))
+        std::copy(m_embedded_target.at(v).begin(), m_embedded_target.at(v).end(), xyz.begin() + std::ptrdiff_t(3 * v));
+      else if(m_in_roi[v] && m_embedding[v])
+      {
+        const ARAP::Wrap_embedding& e = *m_embedding[v];
+        for(int j = 0; j < 3; ++j)
+        {
+          double c = 0;
+          for(std::size_t k = 0; k < 4; ++k)
+            c += e.weights[k] * tet[3 * e.tet[k] + std::size_t(j)];
+          xyz[3 * v + std::size_t(j)] = c;
+        }
+      }
+    }
+  }
+
+  void reset() override
+  {
+    m_inner->reset();
+    m_embedded_target.clear();
+  }
+  void overwrite_initial_geometry() override
+  {
+    std::vector<double> now;
+    positions(now);
+    m_inner->overwrite_initial_geometry();
+    m_solid.volume = m_inner->mesh(); // a later switch starts from this shape
+    m_rest = std::move(now);
+  }
+  std::string description() const override { return m_inner->description(); }
+
+private:
+  static constexpr std::size_t none = std::size_t(-1);
+  Wrap_solid& m_solid;
+  std::vector<double> m_rest; // the surface's, for the vertices the solid does not move
+  std::unique_ptr<Front_deformation<Deformation, arap_tool::Tet_mesh>> m_inner;
+  std::vector<const ARAP::Wrap_embedding*> m_embedding;
+  std::vector<char> m_in_roi, m_is_control;
+  std::map<std::size_t, std::array<double, 3>> m_embedded_target;
+};
+
+// Whether a tetrahedral mesh made earlier still starts where the surface rests: a surface energy's
+// overwrite_initial_geometry() moves the rest without it, and it is then made again.
+bool same_point(const arap_tool::Point& p, const std::vector<double>& rest, std::size_t v)
+{
+  return p.x() == rest[3 * v] && p.y() == rest[3 * v + 1] && p.z() == rest[3 * v + 2];
+}
+bool at_rest(const arap_tool::Tet_mesh& volume, const std::vector<double>& rest)
+{
+  for(std::size_t v = 0; v < rest.size() / 3; ++v)
+    if(!same_point(volume.point(v), rest, v))
+      return false;
+  return true;
+}
+bool at_rest(const Wrap_solid& solid, const std::vector<double>& rest)
+{
+  for(std::size_t v = 0; v < solid.vertex_of.size(); ++v)
+    if(solid.vertex_of[v] != std::size_t(-1) && !same_point(solid.volume.point(solid.vertex_of[v]), rest, v))
+      return false;
+  return true;
+}
+
+// The solid of the alpha wrap of `mesh` at `rest`, meshed by TetGen, in a child process (as
+// arap_deform's deform_through_wrap()).
+std::shared_ptr<Wrap_solid> wrap_solid(const Loaded_mesh& mesh, const std::vector<double>& rest)
+{
+  const std::string context = mesh.name + ": the tet-* energies through the alpha wrap: ";
+#if defined(ARAP_TETGEN_ENABLED)
+  arap_tool::Mesh surface = mesh.data->surface;
+  for(arap_tool::Vertex v : vertices(surface))
+    surface.point(v) = arap_tool::Point(rest[3 * v.idx()], rest[3 * v.idx() + 1], rest[3 * v.idx() + 2]);
+  try
+  {
+    arap_tool::Meshing_result meshed = arap_tool::mesh_in_child(
+      context, "the alpha wrap or TetGen", "try a surface energy", true, true, [&](arap_tool::Meshing_result& m) {
+        m.wrap = ARAP::wrap_and_tetrahedralize(surface, m.volume, m.vertex_of, CGAL::parameters::default_values());
+      });
+    if(meshed.vertex_of.size() != mesh.vertices())
+      throw Studio_error(context + "the wrap's vertex mapping does not fit the surface");
+    auto solid = std::make_shared<Wrap_solid>();
+    solid->volume = std::move(meshed.volume);
+    solid->vertex_of = std::move(meshed.vertex_of);
+    solid->report = std::move(meshed.wrap);
+    for(std::size_t t : solid->vertex_of)
+      if(t != std::size_t(-1) && t >= solid->volume.number_of_vertices())
+        throw Studio_error(context + "the wrap's vertex mapping does not fit its tetrahedral mesh");
+    for(const ARAP::Wrap_embedding& e : solid->report.embedded)
+      for(std::size_t t : e.tet)
+        if(e.input_vertex >= mesh.vertices() || t >= solid->volume.number_of_vertices())
+          throw Studio_error(context + "an embedded vertex does not fit the meshes");
+    return solid;
+  }
+  catch(const arap_tool::Tool_error& e)
+  {
+    throw Studio_error(e.message);
+  }
+  catch(const ARAP::Tetrahedralization_error& e)
+  {
+    throw Studio_error(context + "cannot tetrahedralize the wrap: " + e.what());
+  }
+  catch(const std::invalid_argument& e)
+  {
+    throw Studio_error(context + e.what());
+  }
+#else
+  (void)rest;
+  throw Studio_error(context + "this build has no TetGen support, which meshes the wrap; choose a surface energy");
+#endif
+}
 
 // The tetrahedral mesh of the inside of `mesh` at `rest`, by `mesher`, in a child process.
 arap_tool::Tet_mesh mesh_inside(const Loaded_mesh& mesh, const std::vector<double>& rest, const std::string& mesher)
@@ -340,16 +570,29 @@ std::unique_ptr<Live_deformation> make_deformation(const Loaded_mesh& mesh, cons
     });
     return made;
   }
-  // A tet-* energy on a surface: through its inside.
-  if(!mesh.closed)
-    throw Studio_error(mesh.name + ": " + settings.energy + " deforms a closed triangle surface through its inside, "
-                       "and this surface is " + (mesh.polygon_faces ? "made of polygons" : "open") +
-                       "; choose a surface energy (" + arap_tool::energy_names_of(ARAP::Energy_family::surface) +
-                       "), or run arap_deform, which deforms it through its alpha wrap");
-  if(data.repair.copies() > 0)
-    throw Studio_error(mesh.name + ": vertices where separate sheets of faces meet cannot be meshed as they are; "
-                                   "choose a surface energy");
-  if(!data.volume || data.volume_mesher != settings.mesher)
+  // A tet-* energy on a surface: through its inside when it is a closed triangle surface, else (open,
+  // polygon faces, sheets meeting at a vertex) through its alpha wrap, as arap_deform.
+  if(!mesh.closed || data.repair.copies() > 0)
+  {
+    if(settings.mesher == "cgal")
+      throw Studio_error(mesh.name + ": " + settings.energy + " deforms this surface (" +
+                         (mesh.polygon_faces ? "polygon faces" : !mesh.closed ? "open" : "sheets meeting at a vertex") +
+                         ") through its alpha wrap, which TetGen meshes: choose the mesher tetgen, or a surface "
+                         "energy (" + arap_tool::energy_names_of(ARAP::Energy_family::surface) + ")");
+    if(!data.wrap || !at_rest(*data.wrap, rest))
+      data.wrap = wrap_solid(mesh, rest);
+    const ARAP::Wrap_report& w = data.wrap->report;
+    const std::string description = "alpha wrap (alpha " + std::to_string(w.alpha) + ", offset " +
+                                    std::to_string(w.offset) + "), TetGen: " +
+                                    std::to_string(data.wrap->volume.number_of_vertices()) + " vertices, " +
+                                    std::to_string(data.wrap->volume.number_of_cells()) + " tetrahedra";
+    arap_tool::with_energy(ARAP::Volume_energies(), settings.energy, [&](auto tag) {
+      typedef ARAP::Volume_deformation_3<arap_tool::Tet_mesh, decltype(tag)> Deformation;
+      made = std::make_unique<Wrap_through<Deformation>>(*data.wrap, rest, o, description);
+    });
+    return made;
+  }
+  if(!data.volume || data.volume_mesher != settings.mesher || !at_rest(*data.volume, rest))
   {
     data.volume = mesh_inside(mesh, rest, settings.mesher);
     data.volume_mesher = settings.mesher;

@@ -149,8 +149,10 @@ std::vector<Energy_entry> energy_entries(const Loaded_mesh& mesh)
     entry.family = e.family == ARAP::Energy_family::volume ? "volume" : "surface";
     entry.smooth_rotations = e.smooth_rotations;
     // A tetrahedral mesh takes the volume energies; a surface takes the surface energies, and the
-    // volume ones through its inside when it is a closed triangle surface.
-    entry.available = mesh.tetrahedral ? entry.family == "volume" : entry.family == "surface" || mesh.closed;
+    // volume ones through its inside when it is a closed triangle surface (TetGen or Mesh_3), else
+    // through its alpha wrap (TetGen).
+    entry.available =
+      mesh.tetrahedral ? entry.family == "volume" : entry.family == "surface" || mesh.closed || tetgen_available();
     list.push_back(entry);
   }
   return list;

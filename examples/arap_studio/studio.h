@@ -107,7 +107,8 @@ private:
   std::shared_ptr<const Loaded_mesh> m_mesh;
   Worker& m_worker;
   Session m_session;
-  Deformation_settings m_settings;
+  Deformation_settings m_settings;  // in force: what the deformation thread last published
+  Deformation_settings m_requested; // the newest `settings` request's, the base of the next
   std::vector<std::shared_ptr<Page>> m_pages;
   std::shared_ptr<const std::vector<double>> m_positions;
   std::uint32_t m_update = 0;
@@ -115,7 +116,7 @@ private:
   bool m_converged = false;
   bool m_rest_is_file = true; // the rest shape is the file's (no overwrite_initial_geometry yet)
   std::string m_last_status;
-  std::map<std::int64_t, Pending> m_pending_settings, m_pending_loads;
+  std::map<std::int64_t, Pending> m_pending_settings, m_pending_loads, m_pending_saves;
   std::int64_t m_next_pending = 0;
   bool m_loading = false; // an upload is being read: the session waits for it
 };

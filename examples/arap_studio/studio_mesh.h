@@ -10,6 +10,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -77,6 +78,7 @@ struct Round_report
   std::string message;         // on failure
   unsigned rounds = 0;
   bool converged = false;
+  bool interrupted = false;    // the interrupt cut the rounds short
   std::string stop;            // the library's stop reason
   double distance = 0;         // estimated distance over the diagonal (infinite after one round)
   double energy = 0;           // last round's energy, when recorded
@@ -93,7 +95,10 @@ public:
   // \return false with `message` if preprocessing fails; the deformation then keeps its shape.
   virtual bool preprocess(std::string& message) = 0;
   virtual void set_targets(const std::vector<std::uint32_t>& controls, const std::vector<double>& xyz) = 0;
-  virtual Round_report run(unsigned rounds, bool record_energy) = 0;
+  // At most `rounds` rounds in one call of the front's deform(), so that the acceleration keeps its
+  // history through them; `interrupt` (may be empty) is asked between rounds, from the second on,
+  // whether to stop there (Solver_options::interrupt).
+  virtual Round_report run(unsigned rounds, bool record_energy, std::function<bool()> interrupt) = 0;
   // Every vertex of the session's mesh, 3 doubles each.
   virtual void positions(std::vector<double>& xyz) const = 0;
   virtual void reset() = 0;

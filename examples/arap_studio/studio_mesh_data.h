@@ -12,10 +12,13 @@
 #include "input.h"
 #include "tet_mesh_files.h"
 
+#include <memory>
 #include <optional>
 #include <string>
 
 namespace arap_studio {
+
+struct Wrap_solid; // live_deformation.cpp
 
 struct Mesh_data
 {
@@ -26,6 +29,10 @@ struct Mesh_data
   // alone touches it), at the rest positions.
   std::string volume_mesher;
   std::optional<arap_tool::Tet_mesh> volume;
+  // The solid of the alpha wrap of an open or polygon surface (the tet-* energies as arap_deform
+  // deforms such a surface), made once (live_deformation.cpp; a shared pointer, so that the wrap's
+  // headers stay there).
+  std::shared_ptr<Wrap_solid> wrap;
 };
 
 } // namespace arap_studio

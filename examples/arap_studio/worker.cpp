@@ -36,7 +36,9 @@ Worker::~Worker()
 
 void Worker::post_load(std::shared_ptr<const Loaded_mesh> mesh, std::optional<std::int64_t> id)
 {
-  Command c{Command::load, {}, {}, {}, {}, id, std::move(mesh), {}, {}, {}};
+  Command c(Command::load);
+  c.id = id;
+  c.mesh = std::move(mesh);
   {
     std::lock_guard<std::mutex> lock(m_mutex);
     m_mailbox.clear();
@@ -47,7 +49,11 @@ void Worker::post_load(std::shared_ptr<const Loaded_mesh> mesh, std::optional<st
 void Worker::post_load(const std::string& path, const std::string& name, std::optional<std::int64_t> id,
                        std::function<void()> cleanup)
 {
-  Command c{Command::load, {}, {}, {}, {}, id, nullptr, path, name, std::move(cleanup)};
+  Command c(Command::load);
+  c.id = id;
+  c.path = path;
+  c.name = name;
+  c.cleanup = std::move(cleanup);
   post(std::move(c));
 }
 
@@ -85,7 +91,6 @@ void Worker::load(Command& c)
     m_need_preprocess = false;
     m_failed = false;
     m_total_rounds = 0;
-    m_ms_per_round = 0;
     m_update = 0;
     m_edit = 0;
     p.loaded = mesh;
@@ -115,41 +120,55 @@ void Worker::post(Command c)
       m_mailbox.back() = std::move(c);
     else
       m_mailbox.push_back(std::move(c));
+    m_pending.store(true, std::memory_order_relaxed);
   }
   m_wake.notify_one();
 }
 
 void Worker::post_selection(std::vector<std::uint32_t> roi, std::vector<std::uint32_t> controls, std::uint64_t edit)
 {
-  Command c{Command::selection, std::move(roi), std::move(controls), {}, {}, std::nullopt, nullptr, {}, {}, {}};
+  Command c(Command::selection);
+  c.a = std::move(roi);
+  c.b = std::move(controls);
   c.edit = edit;
   post(std::move(c));
 }
 
 void Worker::post_targets(std::vector<std::uint32_t> controls, std::vector<double> xyz, std::uint64_t edit)
 {
-  Command c{Command::targets, std::move(controls), {}, std::move(xyz), {}, std::nullopt, nullptr, {}, {}, {}};
+  Command c(Command::targets);
+  c.a = std::move(controls);
+  c.xyz = std::move(xyz);
   c.edit = edit;
   post(std::move(c));
 }
 
 void Worker::post_settings(const Deformation_settings& s, std::optional<std::int64_t> id, std::uint64_t edit)
 {
-  Command c{Command::change_settings, {}, {}, {}, s, id, nullptr, {}, {}, {}};
+  Command c(Command::change_settings);
+  c.new_settings = s;
+  c.id = id;
   c.edit = edit;
   post(std::move(c));
 }
 
 void Worker::post_reset(std::uint64_t edit)
 {
-  Command c{Command::reset, {}, {}, {}, {}, std::nullopt, nullptr, {}, {}, {}};
+  Command c(Command::reset);
   c.edit = edit;
+  post(std::move(c));
+}
+
+void Worker::post_job(std::function<Publication()> job)
+{
+  Command c(Command::job);
+  c.work = std::move(job);
   post(std::move(c));
 }
 
 void Worker::post_overwrite(std::uint64_t edit)
 {
-  Command c{Command::overwrite, {}, {}, {}, {}, std::nullopt, nullptr, {}, {}, {}};
+  Command c(Command::overwrite);
   c.edit = edit;
   post(std::move(c));
 }
@@ -170,6 +189,7 @@ void Worker::loop()
       return;
     std::deque<Command> commands;
     commands.swap(m_mailbox);
+    m_pending.store(false, std::memory_order_relaxed);
     lock.unlock();
     guarded_turn(std::move(commands));
     lock.lock();
@@ -184,6 +204,7 @@ bool Worker::run_once()
     if(m_mailbox.empty() && !m_active)
       return false;
     commands.swap(m_mailbox);
+    m_pending.store(false, std::memory_order_relaxed);
   }
   guarded_turn(std::move(commands));
   return true;
@@ -230,21 +251,35 @@ void Worker::publish_status(const std::string& phase, const std::string& reason)
 
 void Worker::turn(std::deque<Command> commands)
 {
-  bool moving = false, changed = false;
+  bool moving = false, changed = false, edits = false;
+  bool was_active;
+  {
+    std::lock_guard<std::mutex> lock(m_mutex);
+    was_active = m_active;
+  }
   for(Command& c : commands)
   {
     if(c.kind == Command::load)
     {
       load(c);
       moving = changed = false;
+      edits = true;
       continue;
     }
+    if(c.kind == Command::job)
+    {
+      // A job is no edit: it leaves the deformation where it was (moving or settling).
+      m_publish(c.work());
+      continue;
+    }
+    edits = true;
     if(!m_deformation)
       continue;
     m_edit = std::max(m_edit, c.edit);
     switch(c.kind)
     {
       case Command::load:
+      case Command::job:
         break;
       case Command::selection:
         m_roi = std::move(c.a);
@@ -317,6 +352,8 @@ void Worker::turn(std::deque<Command> commands)
     m_active = false;
     return;
   }
+  if(!edits && !was_active)
+    return; // only jobs: the shape had come to rest, and stays
   if(changed)
   {
     m_total_rounds = 0;
@@ -363,14 +400,18 @@ void Worker::update(bool moving)
     m_need_preprocess = false;
   }
   m_deformation->set_targets(m_target_ids, m_targets);
-  // As many rounds as the budget holds at the measured time per round, at least 2 (the distance rule
-  // estimates from two rounds), at most what is left of the iteration budget.
-  const double budget = m_settings.frame_budget_ms - ms_since(start);
-  unsigned rounds = m_ms_per_round > 0 ? unsigned((std::max)(0.0, budget) / m_ms_per_round) : 2;
-  rounds = (std::max)(rounds, 2u);
-  rounds = (std::min)(rounds, m_settings.iterations > m_total_rounds ? m_settings.iterations - m_total_rounds : 2u);
+  // One call of the front's deform() per update, so that the acceleration keeps its history through
+  // the update's rounds: while the targets move it ends at the frame budget; once they stopped it runs
+  // on to the stopping rule in one call (many short calls would start the history again at each).
+  // Either way new input cuts it short (from the second round on: the distance rule estimates from
+  // two), so that the next update takes it.
+  const auto deadline = start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                  std::chrono::duration<double, std::milli>(m_settings.frame_budget_ms));
+  const unsigned rounds = m_settings.iterations > m_total_rounds ? m_settings.iterations - m_total_rounds : 2u;
   const auto t = std::chrono::steady_clock::now();
-  const Round_report r = m_deformation->run(rounds, !moving);
+  const Round_report r = m_deformation->run(rounds, !moving, [this, moving, deadline] {
+    return m_pending.load(std::memory_order_relaxed) || (moving && std::chrono::steady_clock::now() >= deadline);
+  });
   const double ms = ms_since(t);
   if(!r.ok)
   {
@@ -380,8 +421,6 @@ void Worker::update(bool moving)
     m_active = false;
     return;
   }
-  if(r.rounds > 0)
-    m_ms_per_round = m_ms_per_round > 0 ? 0.5 * m_ms_per_round + 0.5 * ms / r.rounds : ms / r.rounds;
   m_total_rounds += r.rounds;
 
   Publication p;

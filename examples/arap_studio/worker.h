@@ -13,6 +13,7 @@
 
 #include "studio_mesh.h"
 
+#include <atomic>
 #include <chrono>
 #include <condition_variable>
 #include <cstdint>
@@ -49,11 +50,15 @@ struct Publication
   std::shared_ptr<const Loaded_mesh> loaded;
   std::optional<std::string> load_error;
   std::optional<std::int64_t> load_id;
+  // A job's result (Worker::post_job): its id, and its reply or why it failed. Nothing else is set.
+  std::optional<std::int64_t> job_id;
+  std::optional<std::string> job_reply, job_error;
 };
 
 class Worker
 {
 public:
+
   typedef std::function<void(Publication)> Publish;
 
   Worker(Publish publish, bool threaded);
@@ -73,6 +78,10 @@ public:
   void post_settings(const Deformation_settings& s, std::optional<std::int64_t> id, std::uint64_t edit);
   void post_reset(std::uint64_t edit);
   void post_overwrite(std::uint64_t edit);
+  // Work that must not hold up the I/O thread (a save: the files' texts and their writing), run on
+  // the deformation thread in its turn; what it returns is published. It must not touch the
+  // deformation's state.
+  void post_job(std::function<Publication()> job);
 
   // One turn of the loop, in the calling thread (without a thread). \return whether there was work.
   bool run_once();
@@ -82,7 +91,8 @@ public:
 private:
   struct Command
   {
-    enum Kind { selection, targets, change_settings, reset, overwrite, load } kind;
+    enum Kind { selection, targets, change_settings, reset, overwrite, load, job } kind;
+    explicit Command(Kind k) : kind(k) {}
     std::vector<std::uint32_t> a, b; // selection: roi, controls; targets: controls
     std::vector<double> xyz;
     Deformation_settings new_settings;
@@ -91,6 +101,7 @@ private:
     std::string path, name;                  // to read
     std::function<void()> cleanup;
     std::uint64_t edit = 0;
+    std::function<Publication()> work; // job
   };
   void load(Command& c);
   void post(Command c);
@@ -108,6 +119,9 @@ private:
   std::deque<Command> m_mailbox;
   bool m_stop = false;
   bool m_active = false; // guarded by m_mutex
+  // Set when a command is posted, cleared when the deformation thread takes the mailbox: the
+  // interrupt of the running update reads it without the mutex.
+  std::atomic<bool> m_pending{false};
 
   // The deformation thread's own state.
   std::shared_ptr<const Loaded_mesh> m_mesh;
@@ -120,7 +134,7 @@ private:
   std::uint32_t m_update = 0;
   std::uint64_t m_edit = 0;
   unsigned m_total_rounds = 0;
-  double m_ms_per_round = 0, m_preprocess_ms = 0;
+  double m_preprocess_ms = 0;
   std::deque<std::chrono::steady_clock::time_point> m_recent; // updates of the last second
   std::thread m_thread;
 };

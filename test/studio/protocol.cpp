@@ -98,7 +98,7 @@ TEST(Studio_protocol, refuses_what_it_must_with_a_message)
 
 TEST(Studio_protocol, base64_round_trips_and_is_strict)
 {
-  for(const std::string s : {std::string(), std::string("a"), std::string("ab"), std::string("abc"), std::string("\0\xff\x80", 3)})
+  for(const std::string& s : {std::string(), std::string("a"), std::string("ab"), std::string("abc"), std::string("\0\xff\x80", 3)})
     EXPECT_EQ(*decode_base64(encode_base64(s)), s);
   EXPECT_FALSE(decode_base64("abc"));
   EXPECT_FALSE(decode_base64("ab=c"));
