@@ -10,11 +10,14 @@
 // Usage: convergence [--models bar,cactus,cylinder,plane] [--energy spokes|spokes-and-rims]
 //                    [--budget SECONDS] [--max-rounds N] [--plain-budget SECONDS] [--plain-rounds N]
 //        convergence --defaults [--models bar,cactus,cylinder,plane,cactus+loop]
-//                    [--energy spokes|spokes-and-rims|sr-arap]
+//                    [--energy spokes|spokes-and-rims|sr-arap] [--accelerate automatic|newton-krylov|...]
+//                    [--no-cgal]
 //
 // --defaults prints one table instead: our default run (Acceleration::automatic with the distance
-// rule at ARAP::recommended_converge_to, at most 1000 rounds) and CGAL's deform(1000, 1e-5), each
-// with its rounds, seconds and largest distance to the converged shape over the diagonal. A model
+// rule at ARAP::recommended_converge_to, at most 1000 rounds; --accelerate another acceleration) and
+// CGAL's deform(1000, 1e-5), each
+// with its rounds, seconds and largest distance to the converged shape over the diagonal (--no-cgal:
+// ours alone). A model
 // name ending in +loop is that model Loop-subdivided once. With sr-arap, which has no Newton rounds,
 // the converged shape is the local-global map's fixed point (Anderson's rounds to an estimate of 1e-9),
 // and CGAL's run is SRE_ARAP's.
@@ -26,6 +29,7 @@
 
 #include <ARAP/Surface_deformation_3.h>
 #include <ARAP/Energies/CGAL_energy_tags.h>
+#include <ARAP/Solver/Option_names.h>
 
 #include <CGAL/Surface_mesh_deformation.h>
 
@@ -171,9 +175,21 @@ double cpu_seconds_of(const F& f)
   return double(std::clock() - t0) / CLOCKS_PER_SEC;
 }
 
+// Which second-order rounds a run took: "3 Newton", "12 truncated Newton, 85 CG", or "plain".
+std::string rounds_of(const ARAP::Run_report& run)
+{
+  std::string s;
+  if(run.newton_rounds > 0)
+    s += std::to_string(run.newton_rounds) + " Newton";
+  if(run.newton_krylov_rounds > 0)
+    s += (s.empty() ? "" : ", ") + std::to_string(run.newton_krylov_rounds) + " truncated Newton, " +
+         std::to_string(run.cg_iterations) + " CG";
+  return s.empty() ? "first-order" : s;
+}
+
 // Our default run and CGAL's stop at its tolerance 1e-5, against the converged shape.
 template <CGAL::Deformation_algorithm_tag tag>
-void run_defaults(const Problem& p)
+void run_defaults(const Problem& p, ARAP::Acceleration acceleration, bool with_cgal)
 {
   typedef typename ARAP::Energy_tag_of<tag>::type Tag;
   Mesh reference = p.mesh;
@@ -195,35 +211,39 @@ void run_defaults(const Problem& p)
   }
   Mesh ours = p.mesh;
   ARAP::Surface_deformation_3<Mesh, Tag> d(
-    ours, ARAP::parameters::acceleration(ARAP::Acceleration::automatic,
-                                         ARAP::parameters::converge_to(ARAP::recommended_converge_to)));
+    ours, ARAP::parameters::acceleration(acceleration, ARAP::parameters::converge_to(ARAP::recommended_converge_to)));
   setup(d, p, ours);
   double ours_cpu = 0;
   const double ours_seconds = seconds_of([&] { ours_cpu = cpu_seconds_of([&] { d.deform(1000, 0); }); });
   const ARAP::Run_report& run = d.last_run();
   Mesh cgal_mesh = p.mesh;
-  CGAL::Surface_mesh_deformation<Mesh, CGAL::Default, CGAL::Default, tag> c(cgal_mesh);
-  setup(c, p, cgal_mesh);
-  // CGAL's deform() does not say how many rounds it ran: count them by the energy rule's own stop,
-  // running ours plain (whose rounds equal CGAL's) with the same arguments.
-  double cgal_cpu = 0;
-  const double cgal_seconds = seconds_of([&] { cgal_cpu = cpu_seconds_of([&] { c.deform(1000, 1e-5); }); });
-  Mesh plain_mesh = p.mesh;
-  // SR-ARAP's plain rounds are CGAL's in CGAL's order.
-  ARAP::Surface_deformation_3<Mesh, Tag> plain(
-    plain_mesh, ARAP::parameters::smooth_rotation_update(Tag::smooth_rotations ? ARAP::Smooth_rotation_update::gauss_seidel
-                                                                               : ARAP::Smooth_rotation_update::jacobi));
-  setup(plain, p, plain_mesh);
-  plain.deform(1000, 1e-5);
+  double cgal_cpu = NAN, cgal_seconds = NAN;
+  unsigned cgal_rounds = 0;
+  if(with_cgal)
+  {
+    CGAL::Surface_mesh_deformation<Mesh, CGAL::Default, CGAL::Default, tag> c(cgal_mesh);
+    setup(c, p, cgal_mesh);
+    cgal_seconds = seconds_of([&] { cgal_cpu = cpu_seconds_of([&] { c.deform(1000, 1e-5); }); });
+    // CGAL's deform() does not say how many rounds it ran: count them by the energy rule's own stop,
+    // running ours plain (whose rounds equal CGAL's) with the same arguments.
+    Mesh plain_mesh = p.mesh;
+    // SR-ARAP's plain rounds are CGAL's in CGAL's order.
+    ARAP::Surface_deformation_3<Mesh, Tag> plain(
+      plain_mesh, ARAP::parameters::smooth_rotation_update(Tag::smooth_rotations ? ARAP::Smooth_rotation_update::gauss_seidel
+                                                                                 : ARAP::Smooth_rotation_update::jacobi));
+    setup(plain, p, plain_mesh);
+    plain.deform(1000, 1e-5);
+    cgal_rounds = plain.last_run().iterations;
+  }
   const double ours_distance = max_distance(ours, reference) / p.diagonal();
-  const double cgal_distance = max_distance(cgal_mesh, reference) / p.diagonal();
+  const double cgal_distance = with_cgal ? max_distance(cgal_mesh, reference) / p.diagonal() : NAN;
   char buf[1024];
   std::snprintf(buf, sizeof buf,
-                "| %s | %s | %zu | %u (%u Newton) / %.2f s (%.2f s CPU) | %s | %.1e | %.1e | %u / %.2f s (%.2f s CPU) | %.1e | "
+                "| %s | %s | %zu | %u (%s) / %.2f s (%.2f s CPU) | %s | %.1e | %.1e | %u / %.2f s (%.2f s CPU) | %.1e | "
                 "%.1f | %.1f |",
-                p.name.c_str(), Tag::name(), std::size_t(num_vertices(p.mesh)), run.iterations, run.newton_rounds,
+                p.name.c_str(), Tag::name(), std::size_t(num_vertices(p.mesh)), run.iterations, rounds_of(run).c_str(),
                 ours_seconds, ours_cpu, ARAP::to_string(run.stop), run.estimated_distance, ours_distance,
-                plain.last_run().iterations, cgal_seconds, cgal_cpu, cgal_distance, cgal_seconds / ours_seconds,
+                cgal_rounds, cgal_seconds, cgal_cpu, cgal_distance, cgal_seconds / ours_seconds,
                 cgal_cpu / ours_cpu);
   default_rows.push_back(buf);
   std::fprintf(stderr, "%s\n", buf);
@@ -280,13 +300,14 @@ int main(int argc, char** argv)
   long max_rounds = 20000;
   double plain_budget = -1;
   long plain_rounds = -1;
-  bool defaults = false;
+  bool defaults = false, with_cgal = true;
+  ARAP::Acceleration acceleration = ARAP::Acceleration::automatic;
   for(int i = 1; i < argc; i += 2)
   {
     const std::string a = argv[i];
-    if(a == "--defaults")
+    if(a == "--defaults" || a == "--no-cgal")
     {
-      defaults = true;
+      (a == "--defaults" ? defaults : with_cgal) = a == "--defaults";
       --i;
       continue;
     }
@@ -300,6 +321,17 @@ int main(int argc, char** argv)
       models = split(v);
     else if(a == "--energy")
       energy = v;
+    else if(a == "--accelerate")
+    {
+      const ARAP::Acceleration* found = ARAP::find_option(ARAP::acceleration_names(), v);
+      if(!found)
+      {
+        std::fprintf(stderr, "--accelerate: %s is not one of %s\n", v.c_str(),
+                     ARAP::option_list(ARAP::acceleration_names()).c_str());
+        return 2;
+      }
+      acceleration = *found;
+    }
     else if(a == "--budget")
       budget = std::stod(v);
     else if(a == "--max-rounds")
@@ -327,11 +359,11 @@ int main(int argc, char** argv)
       if(loop)
         subdivide(p);
       if(energy == "spokes")
-        run_defaults<CGAL::ORIGINAL_ARAP>(p);
+        run_defaults<CGAL::ORIGINAL_ARAP>(p, acceleration, with_cgal);
       else if(energy == "sr-arap")
-        run_defaults<CGAL::SRE_ARAP>(p);
+        run_defaults<CGAL::SRE_ARAP>(p, acceleration, with_cgal);
       else
-        run_defaults<CGAL::SPOKES_AND_RIMS>(p);
+        run_defaults<CGAL::SPOKES_AND_RIMS>(p, acceleration, with_cgal);
     }
     std::printf("\n| model | energy | vertices | ours default: rounds / seconds | stop | estimated distance | "
                 "distance | CGAL 1e-5: rounds / seconds | distance | CGAL / ours | CGAL / ours, CPU |\n");

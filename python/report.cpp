@@ -48,6 +48,9 @@ py::dict as_dict(const Report& r)
   d["gradient_norm"] = r.gradient_norm;
   d["fallbacks"] = r.fallbacks;
   d["newton_rounds"] = r.newton_rounds;
+  d["newton_krylov_rounds"] = r.newton_krylov_rounds;
+  d["cg_iterations"] = r.cg_iterations;
+  d["hessian_products"] = r.hessian_products;
   d["factorization"] = r.factorization;
   d["weight_terms"] = r.weights.terms;
   d["negative_weight_terms"] = r.weights.negative;
@@ -90,6 +93,10 @@ void bind_report(py::module_& m)
                   "the last fixed-point residual's largest point length over the diagonal (NaN: not computed)")
     .def_readonly("fallbacks", &Report::fallbacks, "accelerated rounds rejected for the plain one")
     .def_readonly("newton_rounds", &Report::newton_rounds, "rounds that took a Newton step")
+    .def_readonly("newton_krylov_rounds", &Report::newton_krylov_rounds,
+                  "rounds that took a truncated Newton step (conjugate gradients)")
+    .def_readonly("cg_iterations", &Report::cg_iterations, "conjugate-gradient steps of those rounds")
+    .def_readonly("hessian_products", &Report::hessian_products, "Hessian-vector products of those rounds")
     .def_readonly("factorization", &Report::factorization, "the sparse factorization used")
     .def_property_readonly("weight_terms", [](const Report& r) { return r.weights.terms; })
     .def_property_readonly("negative_weight_terms", [](const Report& r) { return r.weights.negative; })

@@ -31,6 +31,9 @@ struct Report
   double gradient_norm = 0;
   unsigned fallbacks = 0;
   unsigned newton_rounds = 0;
+  unsigned newton_krylov_rounds = 0;
+  unsigned cg_iterations = 0;
+  unsigned hessian_products = 0;
   std::string factorization;
   ARAP::Weight_summary weights;
   double preprocess_seconds = 0;
@@ -55,6 +58,9 @@ struct Report
     gradient_norm = run.gradient_norm;
     fallbacks = run.fallbacks;
     newton_rounds = run.newton_rounds;
+    newton_krylov_rounds = run.newton_krylov_rounds;
+    cg_iterations = run.cg_iterations;
+    hessian_products = run.hessian_products;
     energy_trace = run.energy_trace;
   }
 };

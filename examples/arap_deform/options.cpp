@@ -218,9 +218,10 @@ std::optional<int> parse_command_line(int argc, char** argv, Options& o)
              "or handle vertex holds (surface energies)",
              "MODE");
   add_choice(app, "--accelerate", o.accelerate, accelerations,
-             "automatic (newton, or anderson for " + smooth + "), anderson, lbfgs, newton (L-BFGS, then Newton "
-             "near the minimum), or none for the plain iteration (equal to CGAL's); " + smooth +
-               " run anderson for lbfgs and newton",
+             "automatic (newton-krylov, or anderson for " + smooth + "), anderson, lbfgs, newton (L-BFGS, then "
+             "Newton near the minimum, each Newton round a factorization), newton-krylov (truncated Newton by "
+             "conjugate gradients, no factorization beyond the Laplacian's), or none for the plain iteration "
+             "(equal to CGAL's); " + smooth + " run anderson for lbfgs, newton and newton-krylov",
              "METHOD");
   app.add_option("--tetgen", o.tetgen, std::string("TetGen switches for the tet-* energies (default ") +
                                          default_tetgen_switches + ")")

@@ -14,7 +14,7 @@ ARAP::Acceleration acceleration_run(const Options& o)
     return o.accelerate;
   if(o.energy_info().smooth_rotations)
     return ARAP::Acceleration::anderson;
-  return o.accelerate == ARAP::Acceleration::automatic ? ARAP::Acceleration::newton : o.accelerate;
+  return o.accelerate == ARAP::Acceleration::automatic ? ARAP::Acceleration::newton_krylov : o.accelerate;
 }
 
 std::string acceleration_notice(const Options& o)
@@ -27,6 +27,7 @@ std::string acceleration_notice(const Options& o)
     case ARAP::Acceleration::anderson: notice = ", Anderson acceleration"; break;
     case ARAP::Acceleration::lbfgs: notice = ", L-BFGS"; break;
     case ARAP::Acceleration::newton: notice = ", L-BFGS then Newton"; break;
+    case ARAP::Acceleration::newton_krylov: notice = ", truncated Newton (conjugate gradients)"; break;
     case ARAP::Acceleration::automatic: break; // acceleration_run() resolves it
   }
   if(o.accelerate == ARAP::Acceleration::automatic)

@@ -52,6 +52,9 @@ Stats make_stats(const Options& o, const Selection_input& in, std::size_t vertic
   s["accelerate_requested"] = name_of(o.accelerate);
   s["fallbacks"] = run.fallbacks;
   s["newton_rounds"] = run.newton_rounds;
+  s["newton_krylov_rounds"] = run.newton_krylov_rounds;
+  s["cg_iterations"] = run.cg_iterations;
+  s["hessian_products"] = run.hessian_products;
   s["threads"] = o.threads;
 #if defined(ARAP_HAS_TBB)
   s["threads_used"] = o.threads == 0 ? ARAP::internal::default_thread_count() : o.threads;

@@ -17,6 +17,8 @@
 #include <ARAP/Solver/internal/Lbfgs.h>
 #include <ARAP/Solver/internal/Local_step.h>
 #include <ARAP/Solver/internal/Newton.h>
+#include <ARAP/Solver/internal/Newton_krylov.h>
+#include <ARAP/Solver/internal/Plain_rounds.h>
 #include <ARAP/Solver/internal/Run_scratch.h>
 #include <ARAP/Solver/internal/Solver_run.h>
 #include <ARAP/Solver/internal/Spd_factorization.h>
@@ -118,9 +120,10 @@ public:
   const Weight_summary& weights() const { return m_weights; }
 
   /// \brief The method `run()` uses for the options' acceleration and the factored terms: energies
-  /// with a smoothness term run `Acceleration::anderson` for `lbfgs`, `newton` and `automatic`
-  /// (their rotations have no closed-form minimiser), and `automatic` is `newton` for the others.
-  /// \return `Acceleration::none`, `anderson`, `lbfgs` or `newton`.
+  /// with a smoothness term run `Acceleration::anderson` for `lbfgs`, `newton`, `newton_krylov` and
+  /// `automatic` (their rotations have no closed-form minimiser), and `automatic` is
+  /// `newton_krylov` for the others (@ref acceleration "the acceleration page" has the measurements).
+  /// \return `Acceleration::none`, `anderson`, `lbfgs`, `newton` or `newton_krylov`.
   Acceleration acceleration_run() const
   {
     const Acceleration a = m_options.acceleration;
@@ -128,7 +131,7 @@ public:
       return a;
     if(m_terms.has_smoothness())
       return Acceleration::anderson;
-    return a == Acceleration::automatic ? Acceleration::newton : a;
+    return a == Acceleration::automatic ? Acceleration::newton_krylov : a;
   }
 
   /// \brief The length the distance rule's fractions are of: the bounding-box diagonal of the rest
@@ -316,15 +319,15 @@ public:
   /// rule: after each round but the first and the last, stop when the relative change of the energy is
   /// below `tolerance`.
   ///
-  /// This is the deformation itself; the fronts' `deform()` calls it. With `Acceleration::anderson` in
-  /// `options()`, more than one round and at least one free point, it is `run_anderson()`; with
-  /// `Acceleration::lbfgs` or `Acceleration::newton`, `run_lbfgs()` or `run_newton()`
-  /// (`run_anderson()` for energies with a smoothness term); otherwise the
-  /// rounds are plain, and the energy of the rule is the fitting energy (plus the handle energy of
-  /// soft constraints) when smooth rotations are updated Gauss-Seidel (as CGAL), the full energy
-  /// otherwise. A plain round computes the energy only
-  /// when the rule, `record_trace` or `progress` needs it (no energy is computed when `tolerance <= 0`,
-  /// `record_trace` is false and `progress` is empty).
+  /// This is the deformation itself; the fronts' `deform()` calls it. With more than one round, at
+  /// least one free point and an acceleration in `options()`, it runs the method
+  /// `acceleration_run()` names (`run_anderson()`, `run_lbfgs()`, `run_newton()` or
+  /// `run_newton_krylov()`); otherwise the rounds are plain (internal/Plain_rounds.h), and the energy
+  /// of the rule is the fitting energy (plus the handle energy of soft constraints) when smooth
+  /// rotations are updated Gauss-Seidel (as CGAL), the full energy otherwise. A plain round computes
+  /// the energy only when the rule, `record_trace` or `progress` needs it (no energy is computed when
+  /// `tolerance <= 0`, `record_trace` is false and `progress` is empty). With
+  /// `Solver_options::converge_to` > 0 the distance rule replaces CGAL's, whatever the acceleration.
   /// \param q the positions, one per point, the constrained ones at their targets; on success, the
   /// positions after the last round.
   /// \param R the rotations, one per cell, from which the first global step starts; on success, those
@@ -333,7 +336,7 @@ public:
   /// \param tolerance the relative energy change below which the rounds stop; 0 (or less) runs every round.
   /// \param record_trace whether to record the full energy after every round in `Run_report::energy_trace`.
   /// \param progress if not empty, called after every round (see `Progress`).
-  /// \return the number of rounds run, whether the rule stopped them, the Anderson fallbacks, the trace
+  /// \return the number of rounds run, why they stopped, the accelerated rounds' counts, the trace
   /// if asked, and the status: `Deformation_status::non_finite_result` if a global step produced a
   /// non-finite position, in which case `q` and `R` are left as they were.
   /// \pre `is_factored()`; `q` has `num_points` entries and `R` has `num_cells()` entries of the
@@ -358,92 +361,29 @@ public:
         return run_lbfgs(q, R, iterations, tolerance, record_trace, progress);
       if(a == Acceleration::newton)
         return run_newton(q, R, iterations, tolerance, record_trace, progress);
+      if(a == Acceleration::newton_krylov)
+        return run_newton_krylov(q, R, iterations, tolerance, record_trace, progress);
       return run_anderson(q, R, iterations, tolerance, record_trace, progress);
     }
     Run run(*this, q, R, record_trace, progress);
-    Positions& work_q = run.scratch().q;
-    Rotations& work_R = run.scratch().R;
-    Run_report& report = run.report();
-    const bool cgal_rule = m_options.smooth_update == Smooth_rotation_update::gauss_seidel;
-    const bool distance_rule = m_options.converge_to > 0;
-    double energy_this = 0, energy_last = 0;
-    for(unsigned ite = 0; ite < iterations; ++ite)
-    {
-      // The step of the round is the fixed-point residual at the positions it starts from.
-      m_system.gather_free(work_q, run.scratch().x);
-      if(!run.global_step(work_q, work_R))
-        return run.fail(ite + 1);
-      run.local_step(work_q, work_R, nullptr);
-      report.iterations = ite + 1;
-      m_system.gather_free(work_q, run.scratch().x_next);
-      const double move = internal::largest_point_move(run.scratch().x_next, run.scratch().x);
-      run.note_move(move, false, move, true);
-
-      double fitting = std::numeric_limits<double>::quiet_NaN();
-      double full = fitting;
-      const bool rule = !distance_rule && tolerance > 0.0 && (ite + 1) < iterations;
-      if(rule || record_trace || progress)
-      {
-        fitting = fitting_energy(work_q, work_R);
-        // CGAL's rule reads the fitting energy; with handles it is the fitting and the handle part.
-        if(!m_terms.soft_constraints.empty())
-          fitting += handle_energy(work_q);
-        full = fitting + smoothness_energy(work_R);
-      }
-      run.record(ite + 1, full);
-      if(distance_rule && run.distance_rule_holds())
-        break;
-      if(rule)
-      {
-        energy_last = energy_this;
-        energy_this = cgal_rule ? fitting : full;
-        if(ite != 0 && std::abs((energy_last - energy_this) / energy_this) < tolerance)
-        {
-          report.converged = true;
-          report.stop = Stop_reason::energy_rule;
-          break;
-        }
-      }
-    }
-    return run.finish();
+    return internal::plain_rounds(run, iterations, tolerance);
   }
 
+  /// \name Accelerated runs
+  /// What `run()` does for each `Acceleration` (@ref acceleration "the acceleration page" says how
+  /// each works; the internal header named says it in full). `run()` calls them only for more than
+  /// one round and at least one free point; called directly, each runs its first round, a plain one,
+  /// even for `iterations` 0. Their parameters, preconditions and report are `run()`'s; the rounds
+  /// stop on CGAL's rule, on the full energy which every round computes, or on the distance rule.
+  /// The accepted energies never rise when the Laplacian is positive definite (no
+  /// `fell_back_to_lu()`), except Anderson's with a smoothness term, whose fixed point is not a
+  /// minimum.
+  /// @{
 
-  /// \brief Anderson-accelerated rounds (Peng et al. 2018, "Anderson Acceleration for Geometry Optimization
-  /// and Physics Simulation"): what `run()` does with `Acceleration::anderson`.
-  ///
-  /// Without a smoothness term the fixed-point map is G(x) = global step with the rotations of x; each
-  /// round extrapolates from the last `anderson_depth` rounds, and the extrapolated positions are kept
-  /// only if their energy (after their local step) does not exceed the last accepted energy; otherwise
-  /// the round falls back to the plain step, which is kept whatever its energy, and the history
-  /// restarts. The accepted energies therefore never rise when the plain steps' do not: when the
-  /// Laplacian is positive definite (no `fell_back_to_lu()`), the global and the local step are exact
-  /// minimisations.
-  ///
-  /// With a smoothness term (SR-ARAP) the local step reads the rotations it starts from, so the state
-  /// extrapolated is the positions and the rotations' entries, a rotation change of 1 weighing as a
-  /// move of the bounding-box diagonal; the local step at the extrapolated positions makes rotations
-  /// of the extrapolated matrices. Each cell's rotation is fitted to its neighbours' with its own
-  /// weights (as CGAL's SRE_ARAP), so the map's fixed point is not a minimum of the energy and the
-  /// rounds pass below its energy on their way there: an extrapolation is refused (the plain round
-  /// taken, the history restarted) only if its energy exceeds the plain round's by more than 1e-3 of
-  /// it, and the history restarts when the fixed-point residual grew more than twice over a round.
-  ///
-  /// The first round is a plain one. The stopping rule is CGAL's, on the full energy, which every
-  /// round computes, or the distance rule with `Solver_options::converge_to`.
-  ///
-  /// `run()` calls it only for more than one round and at least one free point; called directly it
-  /// always runs the first round, even for `iterations` 0.
-  /// \param q the positions, one per point, the constrained ones at their targets; on success, the
-  /// positions after the last round.
-  /// \param R the rotations, one per cell, from which the first global step starts; on success, those
-  /// after the last round.
-  /// \param iterations the maximum number of rounds.
-  /// \param tolerance the relative energy change below which the rounds stop; 0 (or less) runs every round.
-  /// \param record_trace whether to record the full energy after every round in `Run_report::energy_trace`.
-  /// \param progress if not empty, called after every round (see `Progress`).
-  /// \return as `run()`; `Run_report::fallbacks` counts the rounds whose extrapolation was rejected.
-  /// \pre as `run()`.
+  /// \brief Anderson acceleration of the local-global map (Peng et al. 2018): `Acceleration::anderson`
+  /// (internal/Anderson.h). Each round extrapolates from the last `anderson_depth` rounds, with an
+  /// energy safeguard; with a smoothness term the rotations are extrapolated with the positions.
+  /// `Run_report::fallbacks` counts the rounds whose extrapolation was rejected.
   Run_report run_anderson(Positions& q, Rotations& R, unsigned iterations, double tolerance, bool record_trace,
                           const Progress& progress) const
   {
@@ -451,32 +391,9 @@ public:
     return internal::anderson_rounds(run, iterations, tolerance, m_options.anderson_depth);
   }
 
-
-  /// \brief L-BFGS rounds on the energy with the rotations minimised out: what `run()` does with
-  /// `Acceleration::lbfgs` for energies without a smoothness term.
-  ///
-  /// With the rotations at their closest, E(x) = min_R E(x, R) has the gradient 2 (L x - b(R(x))) in
-  /// the free positions x (the rotations' own derivative vanishes at their minimum), and a plain
-  /// round is the step -L^-1 (L x - b): preconditioned gradient descent. Each round here takes the
-  /// L-BFGS direction of the last `lbfgs_depth` steps with L as the initial Hessian (one solve with
-  /// the factorization, as a plain round), halves the step until the energy falls by the Armijo
-  /// amount, and falls back to the plain step, which always does, when ten halvings do not (or the
-  /// direction does not descend); the history then restarts. The energies therefore never rise when
-  /// the Laplacian is positive definite. The first round is a plain one; the stopping rule is
-  /// CGAL's, on the energy, which every round computes. The Laplacian's rows, which the gradient
-  /// needs, are built at the first call after each `factor()` and kept.
-  ///
-  /// `run()` calls it only for more than one round, at least one free point and no smoothness term;
-  /// called directly it always runs the first round, even for `iterations` 0.
-  /// \param q the positions, one per point, the constrained ones at their targets; on success, the
-  /// positions after the last round.
-  /// \param R the rotations, one per cell, from which the first global step starts; on success, those
-  /// after the last round.
-  /// \param iterations the maximum number of rounds.
-  /// \param tolerance the relative energy change below which the rounds stop; 0 (or less) runs every round.
-  /// \param record_trace whether to record the energy after every round in `Run_report::energy_trace`.
-  /// \param progress if not empty, called after every round (see `Progress`).
-  /// \return as `run()`; `Run_report::fallbacks` counts the rounds that took the plain step.
+  /// \brief L-BFGS on the energy with the rotations minimised out (Liu, Bouaziz and Kavan 2017), the
+  /// Laplacian as initial Hessian: `Acceleration::lbfgs` for energies without a smoothness term
+  /// (internal/Lbfgs.h). `Run_report::fallbacks` counts the rounds that took the plain step.
   /// \pre as `run()`, and the terms have no smoothness term.
   Run_report run_lbfgs(Positions& q, Rotations& R, unsigned iterations, double tolerance, bool record_trace,
                        const Progress& progress) const
@@ -486,37 +403,11 @@ public:
                                          static_cast<internal::No_second_order*>(nullptr));
   }
 
-
-  /// \brief L-BFGS rounds that turn into Newton rounds once the energy's Hessian is positive definite:
-  /// what `run()` does with `Acceleration::newton` for energies without a smoothness term.
-  ///
-  /// Per cell, min_R -2 trace(R S) = -2 (s_1 + s_2 + s_3) with the singular values s of the
-  /// covariance S (the last one negative when det S < 0), whose second derivative along dS is
-  /// sum_{i<j} (u_i^T dS v_j - u_j^T dS v_i)^2 / (s_i + s_j). The Hessian of E(x) (`run_lbfgs()`) is
-  /// therefore 2 (L - N), N a sum of three rank-one terms per cell (a pair with s_i + s_j <= 0 is
-  /// left out). Far from the minimum L - N is indefinite (compressed cells curve down), so the rounds
-  /// start as `run_lbfgs()`'s. When a round lowers the energy by less than 1e-4 of it, the next one
-  /// factors L - N; if it is positive definite and its step, halved until the energy falls by the
-  /// Armijo amount (at most ten times), descends, that round is a Newton round, and the next one tries
-  /// again. Otherwise the round is an L-BFGS one, and the next try waits twice as
-  /// many rounds as the last (16 at first). A Newton round factors a matrix of 3x3 blocks over the
-  /// free points, two of them coupled when a cell holds both: several times a plain round's
-  /// factorization, once per round, in exchange for quadratic convergence near the minimum. The
-  /// sparsity is analysed once per call, at the first try. The energies never rise when the
-  /// Laplacian is positive definite.
-  ///
-  /// `run()` calls it only for more than one round, at least one free point and no smoothness term;
-  /// called directly it always runs the first round, even for `iterations` 0.
-  /// \param q the positions, one per point, the constrained ones at their targets; on success, the
-  /// positions after the last round.
-  /// \param R the rotations, one per cell, from which the first global step starts; on success, those
-  /// after the last round.
-  /// \param iterations the maximum number of rounds.
-  /// \param tolerance the relative energy change below which the rounds stop; 0 (or less) runs every round.
-  /// \param record_trace whether to record the energy after every round in `Run_report::energy_trace`.
-  /// \param progress if not empty, called after every round (see `Progress`).
-  /// \return as `run()`; `Run_report::newton_rounds` counts the Newton rounds, `Run_report::fallbacks`
-  /// the L-BFGS rounds that took the plain step.
+  /// \brief L-BFGS rounds that turn into exact Newton rounds, each factoring the Hessian, once it is
+  /// positive definite: `Acceleration::newton` for energies without a smoothness term
+  /// (internal/Newton.h for the Hessian, internal/Lbfgs.h for the rounds).
+  /// `Run_report::newton_rounds` counts the Newton rounds, `Run_report::fallbacks` the L-BFGS rounds
+  /// that took the plain step.
   /// \pre as `run()`, and the terms have no smoothness term.
   Run_report run_newton(Positions& q, Rotations& R, unsigned iterations, double tolerance, bool record_trace,
                         const Progress& progress) const
@@ -526,6 +417,20 @@ public:
     return internal::quasi_newton_rounds(run, iterations, tolerance, m_options.lbfgs_depth, &newton);
   }
 
+  /// \brief Truncated Newton rounds on the same Hessian without factoring it: conjugate gradients
+  /// preconditioned by the Laplacian's factorization, the Hessian applied cell by cell:
+  /// `Acceleration::newton_krylov` for energies without a smoothness term (internal/Newton_krylov.h).
+  /// `Run_report::newton_krylov_rounds` counts the rounds that took the truncated Newton step,
+  /// `Run_report::cg_iterations` and `Run_report::hessian_products` their work, and
+  /// `Run_report::fallbacks` the rounds that took the plain step.
+  /// \pre as `run()`, and the terms have no smoothness term.
+  Run_report run_newton_krylov(Positions& q, Rotations& R, unsigned iterations, double tolerance,
+                               bool record_trace, const Progress& progress) const
+  {
+    Run run(*this, q, R, record_trace, progress);
+    return internal::newton_krylov_rounds(run, iterations, tolerance);
+  }
+  /// @}
 private:
   // The driver of one run (internal/Solver_run.h) reads the solver's state.
   typedef internal::Solver_run<Local_global_solver> Run;

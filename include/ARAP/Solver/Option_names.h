@@ -52,7 +52,7 @@ std::string option_list(const Option_names<Enum>& names)
   return list;
 }
 
-/// \brief The names of the accelerations: `automatic`, `anderson`, `lbfgs`, `newton`, `none`.
+/// \brief The names of the accelerations: `automatic`, `anderson`, `lbfgs`, `newton`, `newton-krylov`, `none`.
 /// \return the table, in the order help texts list it.
 inline const Option_names<Acceleration>& acceleration_names()
 {
@@ -60,6 +60,7 @@ inline const Option_names<Acceleration>& acceleration_names()
                                                    {"anderson", Acceleration::anderson},
                                                    {"lbfgs", Acceleration::lbfgs},
                                                    {"newton", Acceleration::newton},
+                                                   {"newton-krylov", Acceleration::newton_krylov},
                                                    {"none", Acceleration::none}};
   return names;
 }

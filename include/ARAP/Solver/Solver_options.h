@@ -40,9 +40,17 @@ enum class Acceleration
   /// bent out of their plane.
   /// Energies with a smoothness term run `anderson` instead.
   newton,
-  /// The method that reaches the minimum soonest for the energy: `newton` (L-BFGS rounds, Newton
-  /// rounds once the energy stalls) for energies without a smoothness term, `anderson` for those
-  /// with one. Meant with the distance rule (`Solver_options::converge_to`).
+  /// Truncated Newton rounds that never refactor: each solves Newton's system on that energy's exact
+  /// Hessian by conjugate gradients preconditioned with the Laplacian's factorization (the one every
+  /// round uses), the Hessian applied cell by cell without being assembled, to a tolerance that
+  /// tightens as the gradient falls (Eisenstat and Walker), stopping on a direction of negative
+  /// curvature (Steihaug), with the energy's backtracking line search. A round costs a few plain
+  /// rounds and no memory beyond a few vectors. Energies with a smoothness term run `anderson`
+  /// instead.
+  newton_krylov,
+  /// The method that reaches the minimum soonest for the energy: `newton_krylov` for energies
+  /// without a smoothness term, `anderson` for those with one. Meant with the distance rule
+  /// (`Solver_options::converge_to`).
   automatic
 };
 
@@ -191,6 +199,10 @@ struct Run_report
   double gradient_norm = 0;
   unsigned fallbacks = 0;           ///< accelerated rounds whose step was rejected for the plain one
   unsigned newton_rounds = 0;       ///< rounds that took a Newton step (`Acceleration::newton`)
+  /// rounds that took a truncated Newton step (`Acceleration::newton_krylov`)
+  unsigned newton_krylov_rounds = 0;
+  unsigned cg_iterations = 0;    ///< conjugate-gradient steps of those rounds, one preconditioner solve each
+  unsigned hessian_products = 0; ///< Hessian-vector products of those rounds (a step, or the test that ended it)
   std::vector<double> energy_trace; ///< full energy after each round (when requested)
   /// \brief The handle part of `energy_trace` (soft constraints), round by round; the rigidity part
   /// (cell terms and smoothness) is the difference. All zero without soft constraints.

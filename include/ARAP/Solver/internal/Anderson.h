@@ -37,18 +37,29 @@ struct Rotation_state_rules
   static constexpr double residual_growth = 2.0;
 };
 
-/// The rounds of `Local_global_solver::run_anderson()` (see there), `depth` being
-/// `Solver_options::anderson_depth`. `run` is the solver's run driver: its scratch holds the
-/// positions and rotations of the run, and it gives the steps, the energy, the record of the rounds
-/// and the free positions as one vector.
+/// The rounds of `Local_global_solver::run_anderson()` (Peng et al. 2018, "Anderson Acceleration for
+/// Geometry Optimization and Physics Simulation"), `depth` being `Solver_options::anderson_depth`.
+/// `run` is the solver's run driver: its scratch holds the positions and rotations of the run, and it
+/// gives the steps, the energy, the record of the rounds and the free positions as one vector. The
+/// first round is a plain one.
 ///
-/// Without a smoothness term the state is the free positions and the extrapolation is kept only if
-/// its energy does not exceed the last accepted one. With one, the local step reads the rotations
+/// Without a smoothness term the state is the free positions, the fixed-point map G(x) the global
+/// step with the rotations of x; each round extrapolates from the last `depth` rounds, and the
+/// extrapolation is kept only if its energy (after its local step) does not exceed the last
+/// accepted one; otherwise the round falls back to the plain step, which is kept whatever its
+/// energy, and the history restarts. The accepted energies therefore never rise when the plain
+/// steps' do not: when the Laplacian is positive definite, the global and the local step are exact
+/// minimisations. With one, the local step reads the rotations
 /// it starts from, so the map's state is the positions and the rotations: extrapolating the
 /// positions alone leaves the rotations to spread one ring of cells per round. The map's fixed
 /// point (each cell's rotation fitted to its neighbours', as CGAL has it) is then not a minimum of
 /// the energy, whose weights w_cd and w_dc of a pair differ: the rounds pass below its energy on
-/// their way, so that the energy cannot judge them. `Rotation_state_rules` says what does.
+/// their way, so that the energy cannot judge them. `Rotation_state_rules` says what does: an
+/// extrapolation is refused (the plain round taken, the history restarted) only if its energy exceeds
+/// the plain round's by more than 1e-3 of it, and the history restarts when the fixed-point residual
+/// grew more than twice over a round. A rotation change of 1 weighs as a move of the bounding-box
+/// diagonal, and the local step at the extrapolated positions makes rotations of the extrapolated
+/// matrices.
 template <class Run>
 Run_report anderson_rounds(Run& run, unsigned iterations, double tolerance, unsigned depth_option)
 {

@@ -88,9 +88,10 @@ public:
   double diagonal() const { return m_diagonal; }
 
   /// A round moved the free points by at most `move` (a length); `quadratic` if it was a whole
-  /// Newton step; `start_residual` is the largest point length of x - G(x) at the round's start
-  /// (negative or NaN: not known).
-  void add_round(double move, bool quadratic, double start_residual = -1.0)
+  /// Newton step; `start_residual` is the largest point length of x - G(x) at the round's start,
+  /// `end_residual` at its result (negative or NaN: not known). A contraction's fixed point is at
+  /// least half the residual away from the result too, so the estimate is never below that.
+  void add_round(double move, bool quadratic, double start_residual = -1.0, double end_residual = -1.0)
   {
     const bool newton_pair = quadratic && m_last_quadratic;
     m_last_quadratic = quadratic;
@@ -119,6 +120,8 @@ public:
     m_estimate = m * rho / (1.0 - rho);
     if(start_residual > 0)
       m_estimate = (std::max)(m_estimate, 0.5 * start_residual / m_diagonal - m);
+    if(end_residual > 0)
+      m_estimate = (std::max)(m_estimate, 0.5 * end_residual / m_diagonal);
   }
 
   /// The estimated distance to the minimum over the diagonal, after the last round.

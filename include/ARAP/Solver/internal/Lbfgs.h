@@ -31,10 +31,29 @@ struct No_second_order
 };
 
 /// The rounds of `Local_global_solver::run_lbfgs()` and, with `newton` not null, of
-/// `Local_global_solver::run_newton()` (see there), `depth` being `Solver_options::lbfgs_depth`.
+/// `Local_global_solver::run_newton()`, `depth` being `Solver_options::lbfgs_depth`.
 /// `newton->direction(rows, q, g, d)` sets `d` to the Newton direction at `q` for the half gradient
 /// `g`, or returns false if the Hessian is not positive definite. `run` is the solver's run driver,
 /// as for `anderson_rounds()`.
+///
+/// With the rotations at their closest, E(x) = min_R E(x, R) has the gradient 2 (L x - b(R(x))) in
+/// the free positions x (the rotations' own derivative vanishes at their minimum), and a plain
+/// round is the step -L^-1 (L x - b): preconditioned gradient descent. Each L-BFGS round takes the
+/// direction of the last `depth` steps with L as the initial Hessian (one solve with the
+/// factorization, as a plain round), halves the step until the energy falls by the Armijo amount,
+/// and falls back to the plain step, which always does, when ten halvings do not (or the direction
+/// does not descend); the history then restarts. The first round is a plain one. The Laplacian's
+/// rows, which the gradient needs, are built at the first call after each `factor()` and kept.
+///
+/// With `newton` (`Newton_direction` has the Hessian), far from the minimum the Hessian is
+/// indefinite (compressed cells curve down), so the rounds start as L-BFGS's. When a round lowers
+/// the energy by less than 1e-4 of it, the next one factors the Hessian; if it is positive definite
+/// and its step, halved until the energy falls by the Armijo amount (at most ten times), descends,
+/// that round is a Newton round, and the next one tries again. Otherwise the round is an L-BFGS one,
+/// and the next try waits twice as many rounds as the last (16 at first). A Newton round factors a
+/// matrix of 3x3 blocks over the free points, two of them coupled when a cell holds both: several
+/// times a plain round's factorization, once per round, in exchange for quadratic convergence near
+/// the minimum. The sparsity is analysed once per call, at the first try.
 template <class Run, class Second_order>
 Run_report quasi_newton_rounds(Run& run, unsigned iterations, double tolerance, unsigned depth_option,
                                Second_order* newton)
@@ -45,9 +64,8 @@ Run_report quasi_newton_rounds(Run& run, unsigned iterations, double tolerance, 
   Run_report& report = run.report();
   // A plain first round: the rotations then belong to the positions.
   double energy = 0;
-  if(!run.first_round(energy))
+  if(!run.start(energy))
     return run.fail(1);
-  run.record(1, energy);
 
   const auto& rows = run.laplacian_rows();
   const Eigen::Index depth = Eigen::Index((std::max)(1u, depth_option));
@@ -67,18 +85,7 @@ Run_report quasi_newton_rounds(Run& run, unsigned iterations, double tolerance, 
   double step = 1.0; // the fraction of the direction the last line search took
   // Tries `d` from x, halving it until the energy falls by the Armijo amount; `slope` is 2 g.d.
   auto line_search = [&](const Eigen::VectorXd& d, double slope) {
-    if(!d.allFinite() || !(slope < 0))
-      return false;
-    for(double t = 1.0; t > 1e-3; t *= 0.5)
-    {
-      step = t;
-      run.system().scatter_free(x + t * d, candidate_q);
-      candidate_R = work_R;
-      run.local_step(candidate_q, candidate_R, &energy_next);
-      if(energy_next <= energy + 1e-4 * t * slope)
-        return true;
-    }
-    return false;
+    return run.line_search(x, d, slope, energy, energy_next, step);
   };
 
   bool newton_now = false;

@@ -27,8 +27,14 @@
 namespace ARAP {
 namespace internal {
 
-/// \brief The Newton direction of `Local_global_solver::run_newton()` (see there for the Hessian),
-/// for `quasi_newton_rounds()`. The sparsity is analysed at the first `direction()`, once per run.
+/// \brief The Newton direction of `Local_global_solver::run_newton()`, for `quasi_newton_rounds()`.
+/// The sparsity is analysed at the first `direction()`, once per run.
+///
+/// Per cell, min_R -2 trace(R S) = -2 (s_1 + s_2 + s_3) with the singular values s of the
+/// covariance S (the last one negative when det S < 0), whose second derivative along dS is
+/// sum_{i<j} (u_i^T dS v_j - u_j^T dS v_i)^2 / (s_i + s_j). The Hessian of E(x) (`quasi_newton_rounds()`)
+/// is therefore 2 (L - N), N a sum of three rank-one terms per cell (a pair with s_i + s_j <= 0 is
+/// left out).
 class Newton_direction
 {
 public:

@@ -10,7 +10,9 @@
 /// trace, the stopping rules).
 
 #include <ARAP/Deformation_status.h>
+#include <ARAP/Solver/Energy_terms.h>
 #include <ARAP/Solver/Solver_options.h>
+#include <ARAP/Solver/internal/Cell_layout.h>
 #include <ARAP/Solver/internal/Distance_rule.h>
 #include <ARAP/Solver/internal/Laplacian_system.h>
 #include <ARAP/Solver/internal/Run_scratch.h>
@@ -46,6 +48,14 @@ public:
   double diagonal() const { return m_distance.diagonal(); }
   Run_report& report() { return m_report; }
   const internal::Laplacian_system& system() const { return m_solver.m_system; }
+  const Energy_terms& terms() const { return m_solver.m_terms; }
+  // The cells' lists of the local step, which the right-hand side and the Hessians read too.
+  const internal::Cell_layout& layout() const { return m_solver.m_local.layout(); }
+  unsigned threads() const { return m_solver.m_options.threads; }
+  const Solver_options& options() const { return m_solver.m_options; }
+  double fitting_energy(const Positions& q, const Rotations& R) const { return m_solver.fitting_energy(q, R); }
+  double handle_energy(const Positions& q) const { return m_solver.handle_energy(q); }
+  bool has_progress() const { return bool(m_progress); }
 
   // The global step in the scratch's solve buffer.
   bool global_step(Positions& q, const Rotations& R) const { return m_solver.solve_positions(q, R, m_lease->solve); }
@@ -62,6 +72,36 @@ public:
   // Whether the local step reads the rotations it starts from (the smoothness term), so that the
   // rotations are part of the fixed-point map's state.
   bool rotations_are_state() const { return m_solver.m_terms.has_smoothness(); }
+  // The first round of L-BFGS's and truncated Newton's runs: the plain first round, recorded with its
+  // energy `energy`; false if its solve failed.
+  bool start(double& energy)
+  {
+    if(!first_round(energy))
+      return false;
+    record(1, energy);
+    return true;
+  }
+  // The energy's Armijo line search of L-BFGS's and truncated Newton's rounds: from the free positions
+  // x of energy `energy`, tries x + t d for t = 1, 1/2, ... down to 1/512 in the candidate, the
+  // rotations iterated from the current ones, until the energy falls by 1e-4 t `slope` (2 g.d);
+  // `energy_next` and `step` receive the last try's energy and t. False if no try did, or `d` is not a
+  // descent direction.
+  bool line_search(const Eigen::VectorXd& x, const Eigen::VectorXd& d, double slope, double energy,
+                   double& energy_next, double& step)
+  {
+    if(!d.allFinite() || !(slope < 0))
+      return false;
+    for(double t = 1.0; t > 1e-3; t *= 0.5)
+    {
+      step = t;
+      system().scatter_free(x + t * d, m_lease->candidate_q);
+      m_lease->candidate_R = m_lease->R;
+      local_step(m_lease->candidate_q, m_lease->candidate_R, &energy_next);
+      if(energy_next <= energy + 1e-4 * t * slope)
+        return true;
+    }
+    return false;
+  }
   // The plain first round of an accelerated run, in the scratch's state: false if its solve failed,
   // else `fitting` receives the fitting energy after it.
   bool first_round(double& fitting)
@@ -85,6 +125,14 @@ public:
     m_report.estimated_distance = m_distance.estimate();
     if(!(residual < 0))
       m_report.gradient_norm = residual / m_distance.diagonal();
+  }
+  // A round that knows the residual at its result, `end_residual` (truncated Newton's rounds, which
+  // need it for the next round anyway): the estimate is at least half of it, and it is the report's.
+  void note_move_to(double move, bool quadratic, double end_residual)
+  {
+    m_distance.add_round(move, quadratic, -1.0, end_residual);
+    m_report.estimated_distance = m_distance.estimate();
+    m_report.gradient_norm = end_residual / m_distance.diagonal();
   }
   // The fixed-point residual at the result, when it is computed after its round was recorded.
   void note_residual(double residual) { m_report.gradient_norm = residual / m_distance.diagonal(); }
