@@ -132,8 +132,9 @@ ARAP_NAMED_PARAMETER(smooth_rotation_update, Smooth_rotation_update)
 /// `Acceleration::none` is CGAL's plain iteration, equal to it round by round;
 /// `Acceleration::anderson` is Anderson acceleration with an energy safeguard: the same converged
 /// shape in far fewer rounds; `Acceleration::lbfgs` and `Acceleration::newton` are L-BFGS, and
-/// L-BFGS turning into Newton near the minimum, on the energy with the rotations minimised out
-/// (@ref acceleration "the acceleration page").
+/// L-BFGS turning into Newton near the minimum, on the energy with the rotations minimised out;
+/// `Acceleration::newton_krylov` is truncated Newton on it without a second factorization, and
+/// `Acceleration::automatic` the fastest for the energy (@ref acceleration "the acceleration page").
 ///
 /// Read by the constructors of `Surface_deformation_3` and `Volume_deformation_3`, by
 /// `deform_surface()` and by `deform_surface_through_volume()` (it sets `Solver_options::acceleration`).

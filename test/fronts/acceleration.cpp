@@ -70,22 +70,59 @@ TEST(Accelerated, newton_rounds_converge_quadratically)
   EXPECT_LT(e[k + 2] - last, 1e-3 * (e[k] - last)) << "round " << k << " of " << e.size();
 }
 
+// Truncated Newton rounds (conjugate gradients, no factorization of the Hessian) reach exact
+// Newton's minimum on a Botsch08 model to 1e-8 of the diagonal, both run to the distance rule at
+// 1e-11, lowering the energy at every round, and say what they did.
+TEST(Accelerated, truncated_newton_reaches_exact_newtons_shape)
+{
+  const Model& m = model("cylinder");
+  const double diagonal = bbox_diagonal(m.mesh);
+  std::vector<Point> results[2];
+  ARAP::Run_report reports[2];
+  int k = 0;
+  for(ARAP::Acceleration a : {ARAP::Acceleration::newton, ARAP::Acceleration::newton_krylov})
+  {
+    Mesh g = m.mesh;
+    ARAP::Surface_deformation_3<Mesh, ARAP::Spokes_and_rims_tag> d(
+      g, ARAP::parameters::acceleration(a, ARAP::parameters::converge_to(1e-11)));
+    select(d, m, g);
+    set_targets(d, m, g);
+    d.set_record_energy(true);
+    ASSERT_TRUE(d.deform(5000, 0));
+    reports[k] = d.last_run();
+    EXPECT_EQ(reports[k].stop, ARAP::Stop_reason::distance_rule);
+    const std::vector<double>& e = reports[k].energy_trace;
+    for(std::size_t r = 1; r < e.size(); ++r)
+      EXPECT_LE(e[r], e[r - 1] * (1 + 1e-12)) << "acceleration " << int(a) << " round " << r;
+    results[k++] = positions(g);
+  }
+  EXPECT_LE(max_deviation(results[0], results[1]) / diagonal, 1e-8);
+  const ARAP::Run_report& r = reports[1];
+  EXPECT_EQ(r.newton_rounds, 0u);
+  EXPECT_GT(r.newton_krylov_rounds, r.iterations / 2);
+  EXPECT_GE(r.cg_iterations, r.newton_krylov_rounds);
+  EXPECT_GE(r.hessian_products, r.cg_iterations);
+  // Stationary at the stop: the plain residual is within the bound.
+  EXPECT_LE(r.gradient_norm, 1e-11);
+}
+
 TEST(Accelerated, smooth_rotations_run_anderson_for_lbfgs_and_newton)
 {
   const Model& m = model("cactus");
   std::vector<Mesh> results;
-  for(ARAP::Acceleration a : {ARAP::Acceleration::anderson, ARAP::Acceleration::lbfgs, ARAP::Acceleration::newton})
+  for(ARAP::Acceleration a : {ARAP::Acceleration::anderson, ARAP::Acceleration::lbfgs, ARAP::Acceleration::newton,
+                              ARAP::Acceleration::newton_krylov})
   {
     Mesh g = m.mesh;
     ARAP::Surface_deformation_3<Mesh, ARAP::SR_ARAP_tag> d(g, ARAP::parameters::acceleration(a));
     select(d, m, g);
     set_targets(d, m, g);
     ASSERT_TRUE(d.deform(60, 0));
-    EXPECT_EQ(d.last_run().newton_rounds, 0u);
+    EXPECT_EQ(d.last_run().newton_rounds + d.last_run().newton_krylov_rounds, 0u);
     results.push_back(g);
   }
-  EXPECT_EQ(max_deviation(positions(results[0]), positions(results[1])), 0.0);
-  EXPECT_EQ(max_deviation(positions(results[0]), positions(results[2])), 0.0);
+  for(std::size_t k = 1; k < results.size(); ++k)
+    EXPECT_EQ(max_deviation(positions(results[0]), positions(results[k])), 0.0);
 }
 
 // The default of the tool and the recommended one of the library (Acceleration::automatic, the

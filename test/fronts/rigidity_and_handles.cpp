@@ -220,7 +220,8 @@ TEST(Soft_handles, every_acceleration_reaches_the_same_minimum_of_the_whole_ener
       w[v.idx()] = 4.0;
   std::vector<std::vector<Point>> results;
   std::vector<double> energies;
-  for(ARAP::Acceleration a : {ARAP::Acceleration::anderson, ARAP::Acceleration::lbfgs, ARAP::Acceleration::newton})
+  for(ARAP::Acceleration a : {ARAP::Acceleration::anderson, ARAP::Acceleration::lbfgs, ARAP::Acceleration::newton,
+                              ARAP::Acceleration::newton_krylov})
   {
     Mesh g = m.mesh;
     Handles_deformation d(g, ARAP::parameters::cell_weight_map(CGAL::make_property_map(w)));
@@ -246,10 +247,11 @@ TEST(Soft_handles, every_acceleration_reaches_the_same_minimum_of_the_whole_ener
   // As for the hard handles (acceleration.cpp): a relative energy change of 1e-13 leaves each method
   // within about 1e-6 of the diagonal of the minimum.
   const double diagonal = bbox_diagonal(m.mesh);
-  EXPECT_LT(max_deviation(results[1], results[0]) / diagonal, 1e-5);
-  EXPECT_LT(max_deviation(results[2], results[0]) / diagonal, 1e-5);
-  EXPECT_NEAR(energies[1], energies[0], 1e-9 * energies[0]);
-  EXPECT_NEAR(energies[2], energies[0], 1e-9 * energies[0]);
+  for(std::size_t k = 1; k < results.size(); ++k)
+  {
+    EXPECT_LT(max_deviation(results[k], results[0]) / diagonal, 1e-5) << k;
+    EXPECT_NEAR(energies[k], energies[0], 1e-9 * energies[0]) << k;
+  }
 }
 
 TEST(Soft_handles, moving_a_target_does_not_refactor_and_a_new_weight_does)

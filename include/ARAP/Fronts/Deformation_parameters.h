@@ -83,8 +83,9 @@ public:
   /// @ref acceleration "the acceleration page").
   /// \param a `Acceleration::none` (default) is CGAL's plain iteration; `Acceleration::anderson`
   /// reaches the converged shape in far fewer rounds (no longer equal to CGAL round by round).
-  /// `Acceleration::lbfgs` and `Acceleration::newton` (L-BFGS, then Newton rounds near the minimum)
-  /// reach it too on energies without smooth rotations, and run `anderson` on those with them.
+  /// `Acceleration::lbfgs`, `Acceleration::newton` (L-BFGS, then Newton rounds near the minimum) and
+  /// `Acceleration::newton_krylov` (truncated Newton by conjugate gradients) reach it too on energies
+  /// without smooth rotations, and run `anderson` on those with them.
   void set_acceleration(Acceleration a) { m_solver.options().acceleration = a; }
   /// \brief Sets what the next `preprocess()` does with negative term weights
   /// (`Solver_options::negative_weights`, `ARAP::parameters::negative_weights`).
