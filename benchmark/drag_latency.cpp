@@ -1,12 +1,15 @@
 // Interactive use: after the first deform, each drag moves the handles a little and deforms again
 // from the last solution, reusing the factorization. Prints the per-drag latency (ours and CGAL's) on
-// the Botsch08 plane and on the Loop-subdivided cactus, as a Markdown table.
+// the Botsch08 plane and on the Loop-subdivided cactus, as a Markdown table, and ours "to
+// converged": the same drags, each from the converged shape of the one before, run by the library's
+// answer policy (ARAP::to_the_answer_policy: Acceleration::automatic to the distance rule).
 //
 // Usage: drag_latency [--levels L] [--drags D] [--rounds K] [--no-cgal]
 //   --levels L  the cactus Loop-subdivided L times (default 4: 1.35M vertices)
 //   --rounds K  local-global rounds per drag (default 5)
 #include "benchmark_support.h"
 
+#include <ARAP/Solver/Solver_options.h>
 #include <ARAP/Surface_deformation_3.h>
 
 #include <CGAL/Surface_mesh_deformation.h>
@@ -41,6 +44,43 @@ double drag_seconds(D& d, const Problem& p, const Mesh& m, unsigned drags, unsig
   return total / drags;
 }
 
+struct To_converged
+{
+  double seconds = 0; // per drag
+  double rounds = 0;  // per drag
+  bool every_drag_converged = true;
+};
+
+// The drags of drag_seconds(), each run to the distance rule from the converged shape of the last.
+To_converged converged_drags(const Problem& p, unsigned drags)
+{
+  Mesh m = p.mesh;
+  ARAP::Surface_deformation_3<Mesh> d(m);
+  const ARAP::Run_policy policy = ARAP::to_the_answer_policy;
+  d.set_acceleration(policy.acceleration);
+  d.set_converge_to(policy.converge_to);
+  select(d, p, m);
+  std::vector<Mesh::Vertex_index> handles;
+  for(auto v : vertices(m))
+    if(p.selection[v.idx()] == Status::control)
+      handles.push_back(v);
+  d.preprocess();
+  d.deform(policy.iterations, policy.tolerance); // the converged shape the drags start from, untimed
+  To_converged r;
+  for(unsigned k = 0; k < drags; ++k)
+  {
+    const auto t0 = std::chrono::steady_clock::now();
+    d.translate(handles.begin(), handles.end(), Eigen::Vector3d(0.002, 0.001, 0.003));
+    d.deform(policy.iterations, policy.tolerance);
+    r.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    r.rounds += d.last_run().iterations;
+    r.every_drag_converged = r.every_drag_converged && d.last_run().stop == ARAP::Stop_reason::distance_rule;
+  }
+  r.seconds /= drags;
+  r.rounds /= drags;
+  return r;
+}
+
 void row(const Problem& p, unsigned drags, unsigned rounds, bool with_cgal)
 {
   Mesh ours_mesh = p.mesh;
@@ -53,8 +93,10 @@ void row(const Problem& p, unsigned drags, unsigned rounds, bool with_cgal)
     CGAL::Surface_mesh_deformation<Mesh> cgal(cgal_mesh);
     t_cgal = drag_seconds(cgal, p, cgal_mesh, drags, rounds);
   }
-  std::printf("| %s | %zu | %u | %.4f | %.4f | %.1f |\n", p.name.c_str(), std::size_t(num_vertices(p.mesh)), rounds, t_cgal,
-              t_ours, t_cgal / t_ours);
+  const To_converged c = converged_drags(p, drags);
+  std::printf("| %s | %zu | %u | %.4f | %.4f | %.1f | %.4f (%.1f rounds%s) |\n", p.name.c_str(),
+              std::size_t(num_vertices(p.mesh)), rounds, t_cgal, t_ours, t_cgal / t_ours, c.seconds, c.rounds,
+              c.every_drag_converged ? "" : ", not every drag converged");
   std::fflush(stdout);
 }
 
@@ -81,7 +123,8 @@ int main(int argc, char** argv)
       return 2;
     }
   }
-  std::printf("| mesh | vertices | rounds per drag | CGAL s per drag | ours s per drag | ratio |\n|---|---|---|---|---|---|\n");
+  std::printf("| mesh | vertices | rounds per drag | CGAL s per drag | ours s per drag | ratio | ours to converged, s per drag |\n"
+              "|---|---|---|---|---|---|---|\n");
   for(const char* name : {"plane", "cactus"})
   {
     Problem p = load(name);

@@ -41,7 +41,7 @@ echo "$(grep -c . "$ARAP_TU_TIMES") translation units, $(awk '{ s += $2 } END { 
 echo
 echo "| the ten slowest translation units | CPU seconds | wall seconds |"
 echo "|---|---|---|"
-sort -k2,2 -rn "$ARAP_TU_TIMES" | head -10 | while read -r wall cpu o; do
+sort -k2,2 -rn "$ARAP_TU_TIMES" | { head -10; cat >/dev/null; } | while read -r wall cpu o; do
   echo "| \`${o#CMakeFiles/}\` | $cpu | $wall |"
 done
 echo
@@ -50,5 +50,5 @@ echo
 echo "| the ten slowest tests | seconds |"
 echo "|---|---|"
 grep -E "^ *[0-9]+/[0-9]+ Test +#" "$build/ctest.txt" |
-  sed -E 's/^ *[0-9]+\/[0-9]+ Test +#[0-9]+: ([^ ]+) .* ([0-9.]+) sec$/\2 \1/' | sort -rn | head -10 |
+  sed -E 's/^ *[0-9]+\/[0-9]+ Test +#[0-9]+: ([^ ]+) .* ([0-9.]+) sec$/\2 \1/' | sort -rn | { head -10; cat >/dev/null; } |
   while read -r s n; do echo "| \`$n\` | $s |"; done

@@ -40,7 +40,7 @@ def test_small_problem_works():
         (dict(targets=np.array([[np.nan, 0, 0]])), "targets row 0 has a non-finite coordinate"),
         (dict(V=np.array([[0, 0, 0], [1, 0, 0], [0, np.inf, 0], [1, 1, 0]])), "V row 2 has a non-finite"),
         (dict(energy="tet-elements"), "energy 'tet-elements' is not one of spokes, spokes-and-rims, sr-arap"),
-        (dict(acceleration="fast"), "acceleration 'fast' is not one of automatic, anderson, lbfgs, newton, none"),
+        (dict(acceleration="fast"), "acceleration 'fast' is not one of automatic, anderson, lbfgs, newton, newton-krylov, none"),
         (dict(sr_update="random"), "sr_update"),
         (dict(alpha=-1.0), "alpha"),
         (dict(tolerance=float("nan")), "tolerance"),

@@ -179,11 +179,11 @@ function(expect_tet_energy energy mesh vertices faces)
   expect_json("${stats}" vertices ${vertices})
   expect_json("${stats}" iterations 20)
   expect_json("${stats}" converged OFF)
-  # The default, --accelerate automatic: Newton's rounds, Anderson's for smooth rotations.
+  # The default, --accelerate automatic: truncated Newton rounds, Anderson's for smooth rotations.
   if(energy MATCHES "sr-arap")
     expect_json("${stats}" accelerate anderson)
   else()
-    expect_json("${stats}" accelerate newton)
+    expect_json("${stats}" accelerate newton-krylov)
   endif()
   expect_json("${stats}" tetgen_switches ${DEFAULT_TETGEN_SWITCHES})
   json_get(tet_vertices "${stats}" tet_vertices)

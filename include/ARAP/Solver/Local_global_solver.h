@@ -384,6 +384,7 @@ public:
   /// (internal/Anderson.h). Each round extrapolates from the last `anderson_depth` rounds, with an
   /// energy safeguard; with a smoothness term the rotations are extrapolated with the positions.
   /// `Run_report::fallbacks` counts the rounds whose extrapolation was rejected.
+  /// \acceleratedRunParams
   Run_report run_anderson(Positions& q, Rotations& R, unsigned iterations, double tolerance, bool record_trace,
                           const Progress& progress) const
   {
@@ -395,6 +396,7 @@ public:
   /// Laplacian as initial Hessian: `Acceleration::lbfgs` for energies without a smoothness term
   /// (internal/Lbfgs.h). `Run_report::fallbacks` counts the rounds that took the plain step.
   /// \pre as `run()`, and the terms have no smoothness term.
+  /// \acceleratedRunParams
   Run_report run_lbfgs(Positions& q, Rotations& R, unsigned iterations, double tolerance, bool record_trace,
                        const Progress& progress) const
   {
@@ -409,6 +411,7 @@ public:
   /// `Run_report::newton_rounds` counts the Newton rounds, `Run_report::fallbacks` the L-BFGS rounds
   /// that took the plain step.
   /// \pre as `run()`, and the terms have no smoothness term.
+  /// \acceleratedRunParams
   Run_report run_newton(Positions& q, Rotations& R, unsigned iterations, double tolerance, bool record_trace,
                         const Progress& progress) const
   {
@@ -424,6 +427,7 @@ public:
   /// `Run_report::cg_iterations` and `Run_report::hessian_products` their work, and
   /// `Run_report::fallbacks` the rounds that took the plain step.
   /// \pre as `run()`, and the terms have no smoothness term.
+  /// \acceleratedRunParams
   Run_report run_newton_krylov(Positions& q, Rotations& R, unsigned iterations, double tolerance,
                                bool record_trace, const Progress& progress) const
   {

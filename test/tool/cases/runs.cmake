@@ -19,10 +19,10 @@ function(tool_case_default_run)
   expect_contains("${r_err}" "wrote cactus_deformed.off" "summary on stderr")
   expect_no_temporaries()
   # stderr is not a terminal here: a few periodic progress lines (the first iteration, then every
-  # tenth of the 1000-iteration budget or every 5 s), not one per iteration.
+  # tenth of the 1000-iteration budget or every 5 s), not one per iteration (the run takes tens).
   string(REGEX MATCHALL "(^|\n)iteration [0-9]+ energy" lines "${r_err}")
   list(LENGTH lines count)
-  if(count LESS 2 OR count GREATER 20)
+  if(count LESS 1 OR count GREATER 20)
     fail("${count} progress lines on stderr, expected a few:\n${r_err}")
   endif()
   if(r_err MATCHES "\r")

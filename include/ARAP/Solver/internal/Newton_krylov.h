@@ -355,6 +355,10 @@ constexpr std::size_t preconditioner_pairs = 8;
 /// The most conjugate-gradient steps of one round.
 constexpr unsigned max_cg_steps = 200;
 
+/// The relative change of the energy that its rounding can make: a sum over the cells, each term
+/// exact to about 1e-16 of the energy, over up to millions of cells.
+constexpr double rounding_of_the_energy = 1e-12;
+
 /// The rounds of `Local_global_solver::run_newton_krylov()` (see there). `run` is the solver's run
 /// driver, as for `anderson_rounds()`; `max_cg` bounds the conjugate-gradient steps of a round.
 template <class Run>
@@ -414,6 +418,16 @@ Run_report newton_krylov_rounds(Run& run, unsigned iterations, double tolerance,
         return run.fail(ite + 1);
       candidate_R = work_R;
       run.local_step(candidate_q, candidate_R, &energy_next);
+      // At the minimum the line search fails because the energy cannot fall, and the plain round
+      // may then raise it in its last bits: the round keeps the point (a null move, which the
+      // distance rule reads as converged), so that the accepted energies never rise. A larger rise
+      // is no rounding (an indefinite Laplacian): that round is kept, as before.
+      if(energy_next > energy && energy_next <= energy * (1 + rounding_of_the_energy))
+      {
+        candidate_q = work_q;
+        candidate_R = work_R;
+        energy_next = energy;
+      }
     }
     run.system().gather_free(candidate_q, x_next);
     g_next = run.half_gradient(rows, candidate_q, candidate_R);
