@@ -47,7 +47,12 @@ if(ARAP_STUDIO_WEB_FOUND AND NOT TARGET arap_studio_web)
     COMMENT "ARAP Studio: npm ci (three.js, puppeteer-core) in examples/arap_studio/web"
     VERBATIM)
   add_custom_target(arap_studio_web DEPENDS "${_arap_npm_stamp}"
-    SOURCES "${ARAP_STUDIO_WEB_DIR}/index.html" "${ARAP_STUDIO_WEB_DIR}/studio.js" "${ARAP_STUDIO_WEB_DIR}/studio.css"
+    SOURCES "${ARAP_STUDIO_WEB_DIR}/index.html" "${ARAP_STUDIO_WEB_DIR}/studio.css"
+            "${ARAP_STUDIO_WEB_DIR}/studio.js" "${ARAP_STUDIO_WEB_DIR}/app.js" "${ARAP_STUDIO_WEB_DIR}/colours.js"
+            "${ARAP_STUDIO_WEB_DIR}/viewer.js" "${ARAP_STUDIO_WEB_DIR}/mesh.js" "${ARAP_STUDIO_WEB_DIR}/picking.js"
+            "${ARAP_STUDIO_WEB_DIR}/brush.js" "${ARAP_STUDIO_WEB_DIR}/groups.js" "${ARAP_STUDIO_WEB_DIR}/tools.js"
+            "${ARAP_STUDIO_WEB_DIR}/keys.js" "${ARAP_STUDIO_WEB_DIR}/settings.js" "${ARAP_STUDIO_WEB_DIR}/files.js"
+            "${ARAP_STUDIO_WEB_DIR}/overlay.js" "${ARAP_STUDIO_WEB_DIR}/connection.js" "${ARAP_STUDIO_WEB_DIR}/frame_loop.js"
             "${ARAP_STUDIO_WEB_DIR}/protocol.js" "${ARAP_STUDIO_WEB_DIR}/topology.js")
 endif()
 
