@@ -1,5 +1,7 @@
-// The brush: a circle of the k-ring's size on the surface; a stroke paints locally at once and
-// goes to the server as one select message (one undo step) when the button comes up.
+// The brush: a circle of the k-ring's size on the surface, and its strokes, which paint the page's
+// preview codes at once and go to the server as select messages with the stroke's id (one undo
+// step); and the pointer's listeners on the canvas (the Move tool's click on a pivot marker is
+// groups.js's).
 import * as THREE from 'three';
 import { app } from './app.js';
 import { COLOUR_ROI, groupColour, CODE_OUTSIDE, CODE_ROI, CODE_CONTROL0 } from './colours.js';
