@@ -325,13 +325,12 @@ private:
 /// step) and |g|_max the largest seen in the run. Early rounds, far from the minimum, solve loosely
 /// (a few conjugate-gradient steps); as the gradient falls the solves tighten (Dembo, Eisenstat and
 /// Steihaug 1982), down to `floor`, so that the error shrinks by about a tenth per round near the
-/// minimum. Measured on the Botsch08 models (conjugate-gradient steps to the default stop): without
-/// the floor (down to 1e-8) the plane took 1235 steps in 47 rounds, with it 598 in 48, the bar 419
-/// and 306; tighter solves do not save rounds there, as the energy is far from its quadratic model
-/// over a step (the plane's rounds with solves to 1e-6: 30 rounds, 4269 steps). Against the
-/// gradient's previous norm (Eisenstat and Walker's choices) the term jumps to its ceiling after
-/// every round whose gradient grew, which far from the minimum, where the energy is not convex, is
-/// every other round: on the bar it alternated single steps and long solves.
+/// minimum. Without the floor the thin models took about twice the conjugate-gradient steps, and
+/// tighter solves saved no rounds, as the energy is far from its quadratic model over a step.
+/// Against the gradient's previous norm (Eisenstat and Walker's choices) the term jumps to its
+/// ceiling after every round whose gradient grew, which far from the minimum, where the energy is
+/// not convex, is every other round: on the bar it alternated single steps and long solves. The
+/// steps each choice took are in doc/benchmarks.md ("Truncated Newton's choices").
 struct Forcing_sequence
 {
   static constexpr double ceiling = 0.5, floor = 0.1;
@@ -347,9 +346,9 @@ struct Forcing_sequence
   }
 };
 
-/// Pairs of the quasi-Newton preconditioner (`Quasi_newton_preconditioner`). Measured on the
-/// Botsch08 models (conjugate-gradient steps to the default stop, spokes-and-rims): 2 pairs, bar 783;
-/// 8, bar 419 (plane 1235); 16, bar 350 (plane 1272); 4, plane 733 against 8's 598 (forcing floor 0.1).
+/// Pairs of the quasi-Newton preconditioner (`Quasi_newton_preconditioner`): the fewest steps on the
+/// plane among 2, 4, 8 and 16, and near the fewest on the bar (doc/benchmarks.md, "Truncated
+/// Newton's choices").
 constexpr std::size_t preconditioner_pairs = 8;
 
 /// The most conjugate-gradient steps of one round.
