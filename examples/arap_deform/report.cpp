@@ -9,12 +9,8 @@ namespace arap_tool {
 
 ARAP::Acceleration acceleration_run(const Options& o)
 {
-  // As Local_global_solver::acceleration_run(), from the energy's declaration.
-  if(o.accelerate == ARAP::Acceleration::none || o.accelerate == ARAP::Acceleration::anderson)
-    return o.accelerate;
-  if(o.energy_info().smooth_rotations)
-    return ARAP::Acceleration::anderson;
-  return o.accelerate == ARAP::Acceleration::automatic ? ARAP::Acceleration::newton_krylov : o.accelerate;
+  // The library's rule, from the energy's declaration and the bound the run will have.
+  return ARAP::acceleration_run(o.accelerate, o.energy_info().smooth_rotations, o.converge_to);
 }
 
 std::string acceleration_notice(const Options& o)

@@ -119,19 +119,13 @@ public:
   /// \return the counts of the last `factor()`, also when it failed.
   const Weight_summary& weights() const { return m_weights; }
 
-  /// \brief The method `run()` uses for the options' acceleration and the factored terms: energies
-  /// with a smoothness term run `Acceleration::anderson` for `lbfgs`, `newton`, `newton_krylov` and
-  /// `automatic` (their rotations have no closed-form minimiser), and `automatic` is
-  /// `newton_krylov` for the others (@ref acceleration "the acceleration page" has the measurements).
+  /// \brief The method `run()` uses for the options' acceleration and the factored terms:
+  /// `ARAP::acceleration_run()` of the options' acceleration and bound and of whether the terms have
+  /// a smoothness term (@ref acceleration "the acceleration page" has the measurements).
   /// \return `Acceleration::none`, `anderson`, `lbfgs`, `newton` or `newton_krylov`.
   Acceleration acceleration_run() const
   {
-    const Acceleration a = m_options.acceleration;
-    if(a == Acceleration::none || a == Acceleration::anderson)
-      return a;
-    if(m_terms.has_smoothness())
-      return Acceleration::anderson;
-    return a == Acceleration::automatic ? Acceleration::newton_krylov : a;
+    return ARAP::acceleration_run(m_options.acceleration, m_terms.has_smoothness(), m_options.converge_to);
   }
 
   /// \brief The length the distance rule's fractions are of: the bounding-box diagonal of the rest

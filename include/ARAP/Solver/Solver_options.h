@@ -193,6 +193,34 @@ inline Run_policy stopping_rule(const double* tolerance, const double* converge_
   return policy;
 }
 
+/// \brief The finest distance-rule bound (over the diagonal) that `Acceleration::automatic` reaches
+/// with `Acceleration::newton_krylov`; below it, it runs `Acceleration::newton`. Truncated Newton's
+/// steps are accepted by the energy's line search, and along the nearly free bending modes of thin
+/// shapes the energy changes by less than its rounding over steps shorter than about 1e-8 of the
+/// diagonal, so its rounds stop moving before a finer bound holds; exact Newton's rounds converge
+/// quadratically there (@ref acceleration "the acceleration page").
+constexpr double newton_krylov_finest_bound = 1e-7;
+
+/// \brief The method a run of `asked` uses (`Local_global_solver::acceleration_run()`): energies with
+/// smooth rotations run `Acceleration::anderson` for `lbfgs`, `newton`, `newton_krylov` and
+/// `automatic` (their rotations have no closed-form minimiser); `automatic` is `newton_krylov` for
+/// the others, or `newton` when the distance rule's bound is below `newton_krylov_finest_bound`.
+/// \param asked the acceleration of the options.
+/// \param smooth_rotations whether the energy has a smoothness term.
+/// \param converge_to the distance rule's bound (0: the rule is off).
+/// \return `Acceleration::none`, `anderson`, `lbfgs`, `newton` or `newton_krylov`.
+constexpr Acceleration acceleration_run(Acceleration asked, bool smooth_rotations, double converge_to)
+{
+  if(asked == Acceleration::none || asked == Acceleration::anderson)
+    return asked;
+  if(smooth_rotations)
+    return Acceleration::anderson;
+  if(asked != Acceleration::automatic)
+    return asked;
+  return converge_to > 0 && converge_to < newton_krylov_finest_bound ? Acceleration::newton
+                                                                      : Acceleration::newton_krylov;
+}
+
 /// \brief What `Local_global_solver::run()` did.
 struct Run_report
 {

@@ -126,6 +126,8 @@ public:
 
   /// The estimated distance to the minimum over the diagonal, after the last round.
   double estimate() const { return m_estimate; }
+  /// A bound on the distance known otherwise (over the diagonal) raises the estimate to it.
+  void raise_to(double distance) { m_estimate = (std::max)(m_estimate, distance); }
   /// The last round's move over the diagonal.
   double last_move() const { return m_last; }
 

@@ -25,6 +25,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 namespace ARAP {
@@ -354,6 +355,12 @@ constexpr std::size_t preconditioner_pairs = 8;
 /// The most conjugate-gradient steps of one round.
 constexpr unsigned max_cg_steps = 200;
 
+/// The forcing term and the most steps of the solve that certifies a stop of the distance rule
+/// (`newton_krylov_rounds()`): tight enough that the step is the distance to the minimum to a few
+/// per cent.
+constexpr double certifying_forcing = 1e-3;
+constexpr unsigned certifying_cg_steps = 4 * max_cg_steps;
+
 /// The relative change of the energy that its rounding can make: a sum over the cells, each term
 /// exact to about 1e-16 of the energy, over up to millions of cells.
 constexpr double rounding_of_the_energy = 1e-12;
@@ -390,19 +397,33 @@ Run_report newton_krylov_rounds(Run& run, unsigned iterations, double tolerance,
   Eigen::VectorXd plain = g, plain_next;
   if(!laplacian_inverse(plain))
     return run.fail(2);
-  for(unsigned ite = 1; ite < iterations; ++ite)
-  {
-    const double eta = forcing.next(std::sqrt((std::max)(0.0, g.dot(plain))));
+  // The truncated solve from the current point, with the forcing term `term`.
+  Cg_result cg;
+  auto solve = [&](double term, unsigned steps) {
     z0 = quasi_newton.size() > 0 ? g : plain;
     if(quasi_newton.size() > 0 && !precondition(z0))
-      return run.fail(ite + 1);
+      return false;
     hessian.prepare(work_q, work_R);
-    Cg_result cg;
-    if(!truncated_cg(hessian, precondition, g, z0, eta, max_cg, s, cg, quasi_newton))
-      return run.fail(ite + 1);
+    if(!truncated_cg(hessian, precondition, g, z0, term, steps, s, cg, quasi_newton))
+      return false;
     quasi_newton.next_solve();
     report.cg_iterations += cg.iterations;
     report.hessian_products += cg.products;
+    return true;
+  };
+  const double converge_to = run.options().converge_to;
+  bool have_step = false;   // the certifying solve's step, refused as a stop, is the next round's
+  double unmoved_bound = 0; // that step's length over the diagonal, until a round moves the point
+  double eta = Forcing_sequence::ceiling;
+  for(unsigned ite = 1; ite < iterations; ++ite)
+  {
+    if(!have_step)
+    {
+      eta = forcing.next(std::sqrt((std::max)(0.0, g.dot(plain))));
+      if(!solve(eta, max_cg))
+        return run.fail(ite + 1);
+    }
+    have_step = false;
     // The energy's Armijo line search: the step halved until the energy falls by 1e-4 of the slope.
     double step = 1.0;
     const bool accepted = run.line_search(x, s, 2.0 * g.dot(s), energy, energy_next, step);
@@ -437,13 +458,42 @@ Run_report newton_krylov_rounds(Run& run, unsigned iterations, double tolerance,
     // much: the distance rule's rate may then read the last two moves (`Distance_estimate`). Looser
     // solves, far from the minimum, stopped the bar 5.7e-2 from it when they counted too.
     const bool newton_step = accepted && step == 1.0 && cg.converged && eta <= Forcing_sequence::floor;
-    run.note_move_to(largest_point_move(x_next, x), newton_step, largest_point_length(plain_next));
+    const double move = largest_point_move(x_next, x);
+    if(move > 0)
+      unmoved_bound = 0;
+    run.note_move_to(move, newton_step, largest_point_length(plain_next));
     x.swap(x_next);
     g.swap(g_next);
     plain.swap(plain_next);
     run.accept_candidate(ite + 1, energy_next);
     const double energy_last = energy;
     energy = energy_next;
+    // The moves the distance rule reads miss the error that loose solves leave in the nearly free
+    // bending modes of thin shapes (the moves' ratios fall while that error stays; doc/acceleration.md
+    // has the case that showed it). Near the minimum the exact Newton step is the error, so before
+    // the rule may stop the run a tight solve from the result measures it: the estimate is raised to
+    // that step's largest point move (to infinity on negative curvature, which no minimum has), and
+    // a step too long to stop on is the next round's. While the point does not move (rounds at the
+    // rounding's floor) the last such measure stands, without a new solve.
+    if(converge_to > 0 && run.estimated_distance() <= converge_to)
+    {
+      if(unmoved_bound > 0)
+        run.raise_estimate(unmoved_bound);
+      else
+      {
+        eta = certifying_forcing;
+        if(!solve(eta, certifying_cg_steps))
+          return run.fail(ite + 1);
+        const double step_length = cg.negative_curvature ? std::numeric_limits<double>::infinity()
+                                                         : largest_point_length(s) / run.diagonal();
+        run.raise_estimate(step_length);
+        if(step_length > converge_to)
+        {
+          unmoved_bound = step_length;
+          have_step = true;
+        }
+      }
+    }
     if(run.stops(ite + 1, iterations, tolerance, energy_last, energy))
       break;
   }

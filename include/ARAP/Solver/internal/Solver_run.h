@@ -134,6 +134,14 @@ public:
     m_report.estimated_distance = m_distance.estimate();
     m_report.gradient_norm = end_residual / m_distance.diagonal();
   }
+  // The distance rule's estimate after the last round (over the diagonal).
+  double estimated_distance() const { return m_distance.estimate(); }
+  // A distance to the minimum known otherwise (over the diagonal) raises the estimate to it.
+  void raise_estimate(double distance)
+  {
+    m_distance.raise_to(distance);
+    m_report.estimated_distance = m_distance.estimate();
+  }
   // The fixed-point residual at the result, when it is computed after its round was recorded.
   void note_residual(double residual) { m_report.gradient_norm = residual / m_distance.diagonal(); }
   // The fixed-point residual's length at the positions q, from the half gradient g there (one solve).
