@@ -25,8 +25,9 @@ include(${CMAKE_CURRENT_LIST_DIR}/tool_dependencies.cmake)
 # through arap_deform's readers, the library's fronts; compiled once for the server, the tests and
 # the replay), the Beast server, and the rest (protocol, session, worker, glue), which needs neither.
 set(ARAP_STUDIO_HEAVY ${ARAP_STUDIO_DIR}/mesh_input.cpp ${ARAP_STUDIO_DIR}/live_deformation.cpp)
-set(ARAP_STUDIO_LIGHT ${ARAP_STUDIO_DIR}/protocol.cpp ${ARAP_STUDIO_DIR}/session.cpp ${ARAP_STUDIO_DIR}/worker.cpp
-                      ${ARAP_STUDIO_DIR}/studio.cpp ${ARAP_STUDIO_DIR}/access.cpp ${ARAP_STUDIO_DIR}/static_files.cpp
+set(ARAP_STUDIO_LIGHT ${ARAP_STUDIO_DIR}/protocol.cpp ${ARAP_STUDIO_DIR}/frames.cpp ${ARAP_STUDIO_DIR}/session.cpp ${ARAP_STUDIO_DIR}/worker.cpp
+                      ${ARAP_STUDIO_DIR}/studio.cpp ${ARAP_STUDIO_DIR}/studio_messages.cpp ${ARAP_STUDIO_DIR}/studio_save.cpp
+                      ${ARAP_STUDIO_DIR}/access.cpp ${ARAP_STUDIO_DIR}/static_files.cpp
                       ${ARAP_STUDIO_DIR}/options.cpp)
 # Kept for arap_add_studio_sources(), which test/ calls from its own directory scope.
 set(ARAP_STUDIO_DIR ${ARAP_STUDIO_DIR} CACHE INTERNAL "")
@@ -56,7 +57,8 @@ add_dependencies(arap_studio arap_studio_web)
 
 # The headless client: Beast's WebSocket client and the protocol's decoding; no CGAL (the protocol
 # reads the library's option names, Solver/Option_names.h, which need only the standard library).
-add_library(arap_studio_client_lib STATIC ${ARAP_STUDIO_DIR}/client.cpp ${ARAP_STUDIO_DIR}/protocol.cpp)
+add_library(arap_studio_client_lib STATIC ${ARAP_STUDIO_DIR}/client.cpp ${ARAP_STUDIO_DIR}/protocol.cpp
+                                             ${ARAP_STUDIO_DIR}/frames.cpp)
 target_include_directories(arap_studio_client_lib PUBLIC ${ARAP_STUDIO_DIR} PRIVATE ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(arap_studio_client_lib PUBLIC nlohmann_json::nlohmann_json Threads::Threads PRIVATE ARAP_warnings)
 target_compile_features(arap_studio_client_lib PUBLIC cxx_std_17)
