@@ -23,14 +23,21 @@ using namespace arap_benchmark;
 
 namespace {
 
-template <class D>
-double drag_seconds(D& d, const Problem& p, const Mesh& m, unsigned drags, unsigned rounds)
+// The vertices the drags translate: the problem's controls.
+std::vector<Mesh::Vertex_index> control_vertices(const Problem& p, const Mesh& m)
 {
-  select(d, p, m);
   std::vector<Mesh::Vertex_index> handles;
   for(auto v : vertices(m))
     if(p.selection[v.idx()] == Status::control)
       handles.push_back(v);
+  return handles;
+}
+
+template <class D>
+double drag_seconds(D& d, const Problem& p, const Mesh& m, unsigned drags, unsigned rounds)
+{
+  select(d, p, m);
+  const std::vector<Mesh::Vertex_index> handles = control_vertices(p, m);
   d.preprocess();
   d.deform(rounds, 0); // the first deform, outside the timing
   double total = 0;
@@ -60,10 +67,7 @@ To_converged converged_drags(const Problem& p, unsigned drags)
   d.set_acceleration(policy.acceleration);
   d.set_converge_to(policy.converge_to);
   select(d, p, m);
-  std::vector<Mesh::Vertex_index> handles;
-  for(auto v : vertices(m))
-    if(p.selection[v.idx()] == Status::control)
-      handles.push_back(v);
+  const std::vector<Mesh::Vertex_index> handles = control_vertices(p, m);
   d.preprocess();
   d.deform(policy.iterations, policy.tolerance); // the converged shape the drags start from, untimed
   To_converged r;
