@@ -21,10 +21,12 @@ endif()
 find_package(Threads REQUIRED)
 include(${CMAKE_CURRENT_LIST_DIR}/tool_dependencies.cmake)
 
-# Three translation units, each a unity group of one concern per file: the CGAL-heavy one (the mesh
-# through arap_deform's readers, the library's fronts; compiled once for the server, the tests and
-# the replay), the Beast server, and the rest (protocol, session, worker, glue), which needs neither.
-set(ARAP_STUDIO_HEAVY ${ARAP_STUDIO_DIR}/mesh_input.cpp ${ARAP_STUDIO_DIR}/live_deformation.cpp)
+# The CGAL-heavy sources (the mesh through arap_deform's readers, the library's fronts; compiled once
+# for the server, the tests and the replay) one translation unit each, so that they build in
+# parallel; the Beast server; and the rest (protocol, session, worker, glue), which needs neither, as
+# one unity group of one concern per file.
+set(ARAP_STUDIO_HEAVY ${ARAP_STUDIO_DIR}/mesh_input.cpp ${ARAP_STUDIO_DIR}/live_deformation.cpp
+                      ${ARAP_STUDIO_DIR}/solid_meshing.cpp)
 set(ARAP_STUDIO_LIGHT ${ARAP_STUDIO_DIR}/protocol.cpp ${ARAP_STUDIO_DIR}/frames.cpp ${ARAP_STUDIO_DIR}/session.cpp ${ARAP_STUDIO_DIR}/worker.cpp
                       ${ARAP_STUDIO_DIR}/studio.cpp ${ARAP_STUDIO_DIR}/studio_messages.cpp ${ARAP_STUDIO_DIR}/studio_save.cpp
                       ${ARAP_STUDIO_DIR}/access.cpp ${ARAP_STUDIO_DIR}/static_files.cpp
@@ -35,7 +37,7 @@ set(ARAP_STUDIO_HEAVY ${ARAP_STUDIO_HEAVY} CACHE INTERNAL "")
 set(ARAP_STUDIO_LIGHT ${ARAP_STUDIO_LIGHT} CACHE INTERNAL "")
 add_library(arap_studio_objects OBJECT ${ARAP_STUDIO_HEAVY} ${ARAP_STUDIO_LIGHT} ${ARAP_STUDIO_DIR}/server.cpp)
 set_target_properties(arap_studio_objects PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
-set_source_files_properties(${ARAP_STUDIO_HEAVY} PROPERTIES UNITY_GROUP studio_heavy)
+set_source_files_properties(${ARAP_STUDIO_HEAVY} PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 set_source_files_properties(${ARAP_STUDIO_LIGHT} PROPERTIES UNITY_GROUP studio_light)
 target_include_directories(arap_studio_objects PUBLIC ${ARAP_STUDIO_DIR})
 target_link_libraries(arap_studio_objects PUBLIC ARAP::ARAP CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads

@@ -14,7 +14,8 @@ set(ARAP_DEFORM_SOURCES
     ${ARAP_DEFORM_SOURCE_DIR}/tool.cpp ${ARAP_DEFORM_SOURCE_DIR}/options.cpp ${ARAP_DEFORM_SOURCE_DIR}/input.cpp
     ${ARAP_DEFORM_SOURCE_DIR}/output.cpp ${ARAP_DEFORM_SOURCE_DIR}/progress.cpp ${ARAP_DEFORM_SOURCE_DIR}/report.cpp
     ${ARAP_DEFORM_SOURCE_DIR}/stats.cpp ${ARAP_DEFORM_SOURCE_DIR}/run_surface.cpp
-    ${ARAP_DEFORM_SOURCE_DIR}/run_volume.cpp ${ARAP_DEFORM_SOURCE_DIR}/run_tet_mesh.cpp
+    ${ARAP_DEFORM_SOURCE_DIR}/run_volume.cpp ${ARAP_DEFORM_SOURCE_DIR}/run_wrap.cpp
+    ${ARAP_DEFORM_SOURCE_DIR}/run_tet_mesh.cpp
     ${ARAP_DEFORM_SOURCE_DIR}/tet_mesh_files.cpp ${ARAP_DEFORM_SOURCE_DIR}/child_meshing.cpp)
 
 # The tool's sources compiled into `target` with what they need (for a target with flags of its

@@ -20,8 +20,9 @@ jobs="${ARAP_JOBS:-$(nproc)}"
 "$root/scripts/install_dependencies.sh"
 flags="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
 # -O1 keeps the stack traces readable and the suite fast enough; NDEBUG as in the release build, so
-# that the same code is checked.
-cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g -DNDEBUG" \
+# that the same code is checked. -g1 (line tables) is all a sanitizer's stack trace reads (function,
+# file and line); full debug information costs a third of the compile and nothing a report shows.
+cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
       -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
       -DARAP_BUILD_BENCHMARKS=OFF -DARAP_BUILD_DOC=OFF -DARAP_BUILD_PYTHON=OFF -DARAP_BUILD_CGAL_PROGRAMS=OFF \
       -DARAP_BUILD_EXAMPLE_PROGRAMS=OFF >/dev/null

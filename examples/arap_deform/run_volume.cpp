@@ -4,13 +4,16 @@
 // The volume driver: the closed surface deformed as the boundary of its inside, which TetGen
 // (ARAP::deform_surface_through_volume) or CGAL's Mesh_3 (--mesher cgal,
 // ARAP::deform_surface_through_mesh_3) tetrahedralizes, with the tag of --energy, or through its
-// alpha wrap. The meshing runs once, in a child process (mesh_in_child(), child_meshing.h), so that a
-// crash in it ends the child, not the tool (without TetGen, Mesh_3 runs in process).
+// alpha wrap (run_wrap.cpp). The meshing runs once, in a child process (mesh_in_child(),
+// child_meshing.h), so that a crash in it ends the child, not the tool (without TetGen, Mesh_3 runs in
+// process).
 
 #include "child_meshing.h"
+#include "energies.h"
 #include "progress.h"
 #include "report.h"
 #include "run.h"
+#include "volume_run.h"
 
 // The Mesh_3 path needs no TetGen: a build without it deforms through the volume with --mesher cgal.
 #include <ARAP/Meshing/mesh_3_tetrahedralize.h>
@@ -18,7 +21,6 @@
 #include <ARAP/Energies/Volume_energy_tags.h>
 #include <ARAP/deform_surface_through_volume.h>
 #if defined(ARAP_TETGEN_ENABLED)
-#include <ARAP/deform_surface_through_wrap.h>
 #include <ARAP/Meshing/tetrahedralize.h>
 #endif
 
@@ -28,13 +30,7 @@
 #include <CGAL/property_map.h>
 
 #include <algorithm>
-#include <cstdio>
-#include <iostream>
 #include <stdexcept>
-
-#include <fcntl.h>
-#include <unistd.h>
-
 #include <string>
 #include <utility>
 #include <vector>
@@ -43,115 +39,12 @@ namespace arap_tool {
 
 namespace {
 
-// TetGen's library prints with printf on standard output, which the tool keeps for --help: while it
-// runs, file descriptor 1 goes to standard error (to /dev/null with --quiet).
-class Stdout_to_stderr
-{
-public:
-  explicit Stdout_to_stderr(bool discard)
-  {
-    std::cout.flush();
-    std::fflush(stdout);
-    m_saved = ::dup(STDOUT_FILENO);
-    const int target = discard ? ::open("/dev/null", O_WRONLY | O_CLOEXEC) : ::dup(STDERR_FILENO);
-    if(m_saved >= 0 && target >= 0)
-      ::dup2(target, STDOUT_FILENO);
-    if(target >= 0)
-      ::close(target);
-  }
-  ~Stdout_to_stderr()
-  {
-    std::fflush(stdout);
-    if(m_saved >= 0)
-    {
-      ::dup2(m_saved, STDOUT_FILENO);
-      ::close(m_saved);
-    }
-  }
-  Stdout_to_stderr(const Stdout_to_stderr&) = delete;
-  Stdout_to_stderr& operator=(const Stdout_to_stderr&) = delete;
-
-private:
-  int m_saved = -1;
-};
-
-// The named parameters of every volume path but the mesher's, from the options.
-auto deformation_parameters(const Options& o, Progress_display& progress)
-{
-  return ARAP::parameters::record_energy(
-    !o.stats.empty(),
-    ARAP::parameters::progress(
-      ARAP::Progress_callback(progress.callback()),
-      ARAP::parameters::threads(
-        o.threads,
-        ARAP::parameters::sr_alpha(
-          o.alpha,
-          ARAP::parameters::smooth_rotation_update(
-            o.sr_update,
-            ARAP::parameters::acceleration(
-              o.accelerate,
-              ARAP::parameters::negative_weights(
-                o.negative_weights,
-                ARAP::parameters::converge_to(
-                  o.converge_to,
-                  ARAP::parameters::tolerance(o.tolerance,
-                                              CGAL::parameters::number_of_iterations(o.iterations))))))))));
-}
-
-// The named parameters of the volume paths: TetGen's switches too when TetGen is there.
-auto volume_parameters(const Options& o, Progress_display& progress)
-{
-#if defined(ARAP_TETGEN_ENABLED)
-  return ARAP::parameters::tetgen_switches(o.tetgen, deformation_parameters(o, progress));
-#else
-  return deformation_parameters(o, progress);
-#endif
-}
-
-// The handle energies of the selection (--soft-handles: every handle soft, --point-handles: points of
-// faces, which are points of the solid) added to `np`, and `f` called with the result, with
-// --rigidity's weights per surface vertex (the library carries them to the solid's cells) or without
-// them (nothing scaled). Empty soft weights and points are the plain run.
-template <class NamedParameters, class F>
-void with_handle_parameters(const Options& o, const Surface_input& in, std::size_t controls, const NamedParameters& np,
-                            const F& f)
-{
-  const auto handles = ARAP::parameters::point_handles(
-    in.point_handles,
-    ARAP::parameters::soft_controls(o.soft_handles > 0 ? std::vector<double>(controls, o.soft_handles) : std::vector<double>(),
-                                    np));
-  if(in.rigidity.empty())
-    f(handles);
-  else
-    f(ARAP::parameters::cell_weight_map(CGAL::make_property_map(in.rigidity), handles));
-}
-
 // Thrown by deform_through_volume() when TetGen cannot mesh the surface as it is but its alpha wrap can
 // stand in for it: why, for the notice.
 struct Needs_wrap
 {
   std::string why;
 };
-
-// The selection as the through-volume functions take it: the ROI vertices, the controls and their
-// targets, by vertex index, in the vertex and point types of the mesh they are given.
-template <class VertexIndex, class TargetPoint>
-void split_selection(const Surface_input& in, std::vector<VertexIndex>& roi, std::vector<VertexIndex>& controls,
-                     std::vector<TargetPoint>& targets)
-{
-  for(std::size_t i = 0; i < in.status.size(); ++i)
-  {
-    const VertexIndex v(static_cast<typename VertexIndex::size_type>(i));
-    if(in.status[i] == ARAP::IO::Selection_status::roi)
-      roi.push_back(v);
-    else if(in.status[i] == ARAP::IO::Selection_status::control)
-    {
-      controls.push_back(v);
-      const Point t = in.target(i);
-      targets.push_back(TargetPoint(t.x(), t.y(), t.z()));
-    }
-  }
-}
 
 // The surface deformed as the boundary of its inside: TetGen or Mesh_3 (--mesher) tetrahedralizes it
 // (surface vertex i is tetrahedral vertex i), the surface statuses apply to the surface vertices,
@@ -267,13 +160,7 @@ Deformation_result deform_through_volume(const Options& o, Surface_input& in)
     in.mesh.point(v) = Point(p.x(), p.y(), p.z());
   }
 
-  Deformation_result result;
-  result.run = std::move(report.run);
-  result.preprocess_seconds = report.preprocess_seconds;
-  result.deform_seconds = (std::max)(0.0, report.deform_seconds - report.preprocess_seconds);
-  result.factorization = report.factorization;
-  result.weights = report.weights;
-  report_weights(o, result);
+  Deformation_result result = result_of(o, report);
   const ARAP::Tetrahedralization_report& meshing = report.meshing;
   result.tetrahedralization = Tetrahedralization{meshing.vertices, meshing.cells, meshing.switches, meshing.seconds};
   result.tetrahedralization->mesher = meshing.mesher;
@@ -285,91 +172,6 @@ Deformation_result deform_through_volume(const Options& o, Surface_input& in)
   return result;
 }
 
-#if defined(ARAP_TETGEN_ENABLED)
-// The surface deformed through the solid of its alpha wrap (ARAP::deform_surface_through_wrap): every
-// mesh vertex is a tetrahedral vertex, the selection applies to them, the wrap's and interior
-// vertices are free.
-template <class EnergyTag>
-Deformation_result deform_through_wrap(const Options& o, Surface_input& in)
-{
-  std::vector<Vertex> roi, controls;
-  std::vector<Point> targets;
-  split_selection(in, roi, controls, targets);
-  Progress_display progress(o.verbosity, o.iterations);
-  const auto np = ARAP::parameters::wrap_alpha(o.wrap_alpha, ARAP::parameters::wrap_offset(o.wrap_offset, volume_parameters(o, progress)));
-  const std::string context = o.mesh + ": --energy " + o.energy + " through the alpha wrap: ";
-  // The mesh is deformed in place only on success; a copy keeps `in` whole if anything throws.
-  Mesh deformed = in.mesh;
-  ARAP::Through_wrap_report report;
-  double meshing_peak_mb = 0;
-  try
-  {
-    Stdout_to_stderr redirect(o.quiet());
-    Meshing_result meshed =
-      mesh_in_child(context, "the alpha wrap or TetGen",
-                    "try other --wrap-alpha, --wrap-offset or --tetgen switches, or a surface energy", o.quiet(), true,
-                    [&](Meshing_result& m) { m.wrap = ARAP::wrap_and_tetrahedralize(deformed, m.volume, m.vertex_of, np); });
-    meshing_peak_mb = meshed.peak_memory_mb;
-    with_handle_parameters(o, in, controls.size(), np, [&](const auto& handle_np) {
-      report = ARAP::deform_surface_in_wrap<EnergyTag>(deformed, std::move(meshed.volume), meshed.vertex_of,
-                                                       meshed.wrap, roi, controls, targets, handle_np);
-    });
-    progress.finish();
-  }
-  catch(const ARAP::Tetrahedralization_error& e)
-  {
-    throw Tool_error{exit_deform, context + "cannot tetrahedralize the wrap: " + e.what()};
-  }
-  catch(const ARAP::Deformation_error& e)
-  {
-    throw Tool_error{exit_deform, context + "deformation through the volume failed (" + ARAP::to_string(e.status()) +
-                                    "): " + e.what() +
-                                    (e.status() == ARAP::Deformation_status::unconstrained_region
-                                       ? " (vertex numbers are the wrapped solid's; no vertex is fixed or a control)"
-                                       : "")};
-  }
-  catch(const std::invalid_argument& e)
-  {
-    throw Tool_error{exit_input, context + e.what()};
-  }
-  in.mesh = std::move(deformed);
-
-  Deformation_result result;
-  result.run = std::move(report.run);
-  result.preprocess_seconds = report.preprocess_seconds;
-  result.deform_seconds = (std::max)(0.0, report.deform_seconds - report.preprocess_seconds);
-  result.factorization = report.factorization;
-  result.weights = report.weights;
-  report_weights(o, result);
-  const ARAP::Wrap_report& w = report.wrap;
-  Tetrahedralization tet{w.meshing.vertices, w.meshing.cells, w.meshing.switches, w.meshing.seconds};
-  tet.path = "wrap";
-  tet.wrap_alpha = w.alpha;
-  tet.wrap_offset = w.offset;
-  tet.wrap_vertices = w.wrap_vertices;
-  tet.wrap_faces = w.wrap_faces;
-  tet.wrap_seconds = w.wrap_seconds;
-  tet.unconstrained_parts = report.unconstrained_parts;
-  tet.embedded_vertices = w.embedded.size();
-  tet.peak_memory_mb = (std::max)(meshing_peak_mb, peak_memory_mb());
-  result.tetrahedralization = tet;
-  notice(o, "alpha wrap (alpha " + std::to_string(w.alpha) + ", offset " + std::to_string(w.offset) + "): " +
-              std::to_string(w.wrap_vertices) + " vertices, " + std::to_string(w.wrap_faces) + " faces in " +
-              std::to_string(w.wrap_seconds) + " s; TetGen: " + std::to_string(w.meshing.vertices) + " vertices, " +
-              std::to_string(w.meshing.cells) + " tetrahedra in " + std::to_string(w.meshing.seconds) +
-              " s; preprocess " + std::to_string(result.preprocess_seconds) + " s (" + result.factorization + ")");
-  if(!w.embedded.empty())
-    notice(o, "note: TetGen did not insert " + std::to_string(w.embedded.size()) +
-                " mesh vertices (too close to others for it); they follow their tetrahedra");
-  if(!w.isolated.empty())
-    notice(o, "note: " + std::to_string(w.isolated.size()) +
-                " mesh vertices are in no face and outside the wrap; they stay in place (a handle goes to its target)");
-  if(report.unconstrained_parts > 0)
-    notice(o, "note: " + std::to_string(report.unconstrained_parts) +
-                " part(s) of the wrapped solid have no fixed or control vertex and stay in place");
-  return result;
-}
-#endif
 } // namespace
 
 int run_volume(const Options& o)
@@ -417,7 +219,7 @@ int run_volume(const Options& o)
           }
         else
           notice(o, "--wrap: deforming through the surface's alpha wrap");
-        result = deform_through_wrap<decltype(tag)>(o, in);
+        result = deform_through_wrap(o, in);
 #endif
       }))
     throw Tool_error{exit_internal, "energy '" + o.energy + "' is not a volume energy"};

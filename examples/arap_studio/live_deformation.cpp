@@ -2,12 +2,12 @@
 // SPDX-License-Identifier: LGPL-3.0-or-later
 
 // The library's fronts behind Live_deformation: ARAP::Surface_deformation_3 for the surface energies,
-// ARAP::Volume_deformation_3 for a tetrahedral mesh file and for the tet-* energies on a closed
-// surface, through the tetrahedral mesh TetGen or Mesh_3 makes of its inside (once, in a child
-// process, as arap_deform does: a crash of the mesher ends the child, not the server). The fronts are
-// made as the tool makes them (make_front() of front_run.h), so that a session and `arap_deform` with
-// the same settings run the same deformation.
+// ARAP::Volume_deformation_3 for a tetrahedral mesh file and for the tet-* energies on a surface,
+// through the tetrahedral mesh TetGen or Mesh_3 makes of its inside or through its alpha wrap
+// (solid_meshing.h). The fronts are made as the tool makes them (make_front() of front_run.h), so
+// that a session and `arap_deform` with the same settings run the same deformation.
 
+#include "solid_meshing.h"
 #include "studio_mesh.h"
 #include "studio_mesh_data.h"
 
@@ -18,14 +18,7 @@
 #include <ARAP/Surface_deformation_3.h>
 #include <ARAP/Volume_deformation_3.h>
 #include <ARAP/Energies/Edge_weights.h>
-#include <ARAP/Meshing/mesh_3_tetrahedralize.h>
 #include <ARAP/Solver/Option_names.h>
-#if defined(ARAP_TETGEN_ENABLED)
-#include <ARAP/Meshing/tetrahedralize.h>
-#endif
-
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/boost/graph/copy_face_graph.h>
 
 #include <array>
 #include <cmath>
@@ -259,18 +252,6 @@ private:
   Mesh_data& m_data;
 };
 
-} // namespace
-
-// The tetrahedral mesh of a surface's alpha wrap, at the rest positions (updated by
-// overwrite_initial_geometry()), and which tetrahedral vertex each surface vertex is.
-struct Wrap_solid
-{
-  arap_tool::Tet_mesh volume;
-  std::vector<std::size_t> vertex_of; // by surface vertex; std::size_t(-1): embedded or isolated
-  ARAP::Wrap_report report;
-};
-
-namespace {
 
 // Through the solid of the alpha wrap, as ARAP::deform_surface_in_wrap() deforms it, kept live: a
 // tetrahedral vertex is a control if a control of the surface is it, fixed if a fixed vertex of the
@@ -410,123 +391,6 @@ private:
   std::vector<char> m_in_roi, m_is_control;
   std::map<std::size_t, std::array<double, 3>> m_embedded_target;
 };
-
-// Whether a tetrahedral mesh made earlier still starts where the surface rests: a surface energy's
-// overwrite_initial_geometry() moves the rest without it, and it is then made again.
-bool same_point(const arap_tool::Point& p, const std::vector<double>& rest, std::size_t v)
-{
-  return p.x() == rest[3 * v] && p.y() == rest[3 * v + 1] && p.z() == rest[3 * v + 2];
-}
-bool at_rest(const arap_tool::Tet_mesh& volume, const std::vector<double>& rest)
-{
-  for(std::size_t v = 0; v < rest.size() / 3; ++v)
-    if(!same_point(volume.point(v), rest, v))
-      return false;
-  return true;
-}
-bool at_rest(const Wrap_solid& solid, const std::vector<double>& rest)
-{
-  for(std::size_t v = 0; v < solid.vertex_of.size(); ++v)
-    if(solid.vertex_of[v] != std::size_t(-1) && !same_point(solid.volume.point(solid.vertex_of[v]), rest, v))
-      return false;
-  return true;
-}
-
-// The solid of the alpha wrap of `mesh` at `rest`, meshed by TetGen, in a child process (as
-// arap_deform's deform_through_wrap()).
-std::shared_ptr<Wrap_solid> wrap_solid(const Loaded_mesh& mesh, const std::vector<double>& rest)
-{
-  const std::string context = mesh.name + ": the tet-* energies through the alpha wrap: ";
-#if defined(ARAP_TETGEN_ENABLED)
-  arap_tool::Mesh surface = mesh.data->surface;
-  for(arap_tool::Vertex v : vertices(surface))
-    surface.point(v) = arap_tool::Point(rest[3 * v.idx()], rest[3 * v.idx() + 1], rest[3 * v.idx() + 2]);
-  try
-  {
-    arap_tool::Meshing_result meshed = arap_tool::mesh_in_child(
-      context, "the alpha wrap or TetGen", "try a surface energy", true, true, [&](arap_tool::Meshing_result& m) {
-        m.wrap = ARAP::wrap_and_tetrahedralize(surface, m.volume, m.vertex_of, CGAL::parameters::default_values());
-      });
-    if(meshed.vertex_of.size() != mesh.vertices())
-      throw Studio_error(context + "the wrap's vertex mapping does not fit the surface");
-    auto solid = std::make_shared<Wrap_solid>();
-    solid->volume = std::move(meshed.volume);
-    solid->vertex_of = std::move(meshed.vertex_of);
-    solid->report = std::move(meshed.wrap);
-    for(std::size_t t : solid->vertex_of)
-      if(t != std::size_t(-1) && t >= solid->volume.number_of_vertices())
-        throw Studio_error(context + "the wrap's vertex mapping does not fit its tetrahedral mesh");
-    for(const ARAP::Wrap_embedding& e : solid->report.embedded)
-      for(std::size_t t : e.tet)
-        if(e.input_vertex >= mesh.vertices() || t >= solid->volume.number_of_vertices())
-          throw Studio_error(context + "an embedded vertex does not fit the meshes");
-    return solid;
-  }
-  catch(const arap_tool::Tool_error& e)
-  {
-    throw Studio_error(e.message);
-  }
-  catch(const ARAP::Tetrahedralization_error& e)
-  {
-    throw Studio_error(context + "cannot tetrahedralize the wrap: " + e.what());
-  }
-  catch(const std::invalid_argument& e)
-  {
-    throw Studio_error(context + e.what());
-  }
-#else
-  (void)rest;
-  throw Studio_error(context + "this build has no TetGen support, which meshes the wrap; choose a surface energy");
-#endif
-}
-
-// The tetrahedral mesh of the inside of `mesh` at `rest`, by `mesher`, in a child process.
-arap_tool::Tet_mesh mesh_inside(const Loaded_mesh& mesh, const std::vector<double>& rest, const std::string& mesher)
-{
-#if defined(ARAP_TETGEN_ENABLED)
-  // TetGen's checks of the surface (self-intersections) need exact predicates: the tool meshes an
-  // EPICK copy, vertex for vertex, and so does the studio.
-  typedef CGAL::Exact_predicates_inexact_constructions_kernel::Point_3 Exact_point;
-  typedef CGAL::Surface_mesh<Exact_point> Exact_mesh;
-  Exact_mesh surface;
-  CGAL::copy_face_graph(mesh.data->surface, surface);
-  for(Exact_mesh::Vertex_index v : vertices(surface))
-    surface.point(v) = Exact_point(rest[3 * v.idx()], rest[3 * v.idx() + 1], rest[3 * v.idx() + 2]);
-  const std::string name = mesher == "cgal" ? "Mesh_3" : "TetGen";
-  const std::string context = mesh.name + ": the inside for the tet-* energies: ";
-  try
-  {
-    arap_tool::Meshing_result meshed = arap_tool::mesh_in_child(
-      context, name, mesher == "cgal" ? "try the mesher tetgen, or a surface energy" : "try a surface energy", true,
-      false, [&](arap_tool::Meshing_result& m) {
-        if(mesher == "cgal")
-          m.meshing = ARAP::Mesh_3_mesher()(surface, m.volume, CGAL::parameters::default_values());
-        else
-          m.meshing = ARAP::Tetgen_mesher()(surface, m.volume, CGAL::parameters::default_values());
-      });
-    if(meshed.meshing.surface_vertices != mesh.vertices() || meshed.volume.number_of_vertices() < mesh.vertices())
-      throw Studio_error(context + name + " did not keep the surface's vertices first");
-    return std::move(meshed.volume);
-  }
-  catch(const arap_tool::Tool_error& e)
-  {
-    throw Studio_error(e.message);
-  }
-  catch(const ARAP::Tetrahedralization_error& e)
-  {
-    throw Studio_error(context + "cannot tetrahedralize the inside: " + e.what());
-  }
-  catch(const std::invalid_argument& e)
-  {
-    throw Studio_error(context + e.what());
-  }
-#else
-  (void)rest;
-  (void)mesher;
-  throw Studio_error(mesh.name + ": this build has no TetGen support, which the studio needs to mesh the inside "
-                                 "in a child process; choose a surface energy");
-#endif
-}
 
 } // namespace
 

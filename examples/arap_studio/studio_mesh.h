@@ -5,8 +5,8 @@
 #define ARAP_STUDIO_STUDIO_MESH_H
 
 // The mesh of a session, read with arap_deform's readers and checks (mesh_input.cpp), and the live
-// deformation on it (live_deformation.cpp): the only two places that see CGAL and the library's
-// fronts. What the rest of the studio needs is here as plain arrays.
+// deformation on it (live_deformation.cpp, and solid_meshing.cpp for the solids it deforms through):
+// the only places that see CGAL and the library's fronts. What the rest of the studio needs is here as plain arrays.
 
 #include <cstddef>
 #include <cstdint>

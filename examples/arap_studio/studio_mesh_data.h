@@ -5,7 +5,7 @@
 #define ARAP_STUDIO_STUDIO_MESH_DATA_H
 
 // What Loaded_mesh holds behind its pointer: the meshes as arap_deform reads them. Only
-// mesh_input.cpp and live_deformation.cpp include it.
+// mesh_input.cpp, live_deformation.cpp and solid_meshing.cpp include it.
 
 #include "studio_mesh.h"
 
@@ -18,7 +18,7 @@
 
 namespace arap_studio {
 
-struct Wrap_solid; // live_deformation.cpp
+struct Wrap_solid; // solid_meshing.h
 
 struct Mesh_data
 {
@@ -30,7 +30,7 @@ struct Mesh_data
   std::string volume_mesher;
   std::optional<arap_tool::Tet_mesh> volume;
   // The solid of the alpha wrap of an open or polygon surface (the tet-* energies as arap_deform
-  // deforms such a surface), made once (live_deformation.cpp; a shared pointer, so that the wrap's
+  // deforms such a surface), made once (solid_meshing.cpp; a shared pointer, so that the wrap's
   // headers stay there).
   std::shared_ptr<Wrap_solid> wrap;
 };
