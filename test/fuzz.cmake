@@ -17,7 +17,16 @@ function(arap_add_fuzz_target name)
     list(APPEND inputs ${ARAP_FUZZ_DIR}/regressions/${name})
   endif()
   add_test(NAME fuzz_${name}_replay COMMAND fuzz_${name}_replay ${inputs})
-  set_tests_properties(fuzz_${name}_replay PROPERTIES TIMEOUT 900 LABELS fuzz)
+  # COST: CTest starts the tests of higher cost first. A replay's time grows with its inputs, and the
+  # largest replays are the sanitizer pass's longest tests (two minutes for the studio's): started
+  # last, as their place in the list would have them, they end the pass alone.
+  set(input_files)
+  foreach(folder ${inputs})
+    file(GLOB_RECURSE folder_files LIST_DIRECTORIES false ${folder}/*)
+    list(APPEND input_files ${folder_files})
+  endforeach()
+  list(LENGTH input_files input_count)
+  set_tests_properties(fuzz_${name}_replay PROPERTIES TIMEOUT 900 LABELS fuzz COST ${input_count})
   if(ARAP_BUILD_FUZZERS)
     if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
       message(FATAL_ERROR "ARAP_BUILD_FUZZERS needs clang (configure with -DCMAKE_CXX_COMPILER=clang++)")
