@@ -35,7 +35,7 @@ set(ARAP_STUDIO_LIGHT ${ARAP_STUDIO_DIR}/protocol.cpp ${ARAP_STUDIO_DIR}/frames.
 set(ARAP_STUDIO_DIR ${ARAP_STUDIO_DIR} CACHE INTERNAL "")
 set(ARAP_STUDIO_HEAVY ${ARAP_STUDIO_HEAVY} CACHE INTERNAL "")
 set(ARAP_STUDIO_LIGHT ${ARAP_STUDIO_LIGHT} CACHE INTERNAL "")
-add_library(arap_studio_objects OBJECT ${ARAP_STUDIO_HEAVY} ${ARAP_STUDIO_LIGHT} ${ARAP_STUDIO_DIR}/server.cpp)
+add_library(arap_studio_objects OBJECT ${ARAP_STUDIO_HEAVY} ${ARAP_STUDIO_LIGHT})
 set_target_properties(arap_studio_objects PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
 set_source_files_properties(${ARAP_STUDIO_HEAVY} PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 set_source_files_properties(${ARAP_STUDIO_LIGHT} PROPERTIES UNITY_GROUP studio_light)
@@ -50,20 +50,24 @@ if(TARGET ARAP::TetGen_support)
   target_link_libraries(arap_studio_objects PUBLIC ARAP::TetGen_support)
 endif()
 
-add_executable(arap_studio ${ARAP_STUDIO_DIR}/main.cpp)
+# The Beast server is the program's alone: the tests and the fuzz target drive the handler without it.
+add_executable(arap_studio ${ARAP_STUDIO_DIR}/main.cpp ${ARAP_STUDIO_DIR}/server.cpp)
 target_link_libraries(arap_studio PRIVATE arap_studio_objects arap_deform_objects ARAP_warnings)
 target_compile_definitions(arap_studio PRIVATE ARAP_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
                                                ARAP_STUDIO_WEB_DIR="${ARAP_STUDIO_WEB_DIR}")
 # three.js in web/node_modules, which the server serves as /static/three/...
 add_dependencies(arap_studio arap_studio_web)
 
-# The headless client: Beast's WebSocket client and the protocol's decoding; no CGAL (the protocol
-# reads the library's option names, Solver/Option_names.h, which need only the standard library).
-add_library(arap_studio_client_lib STATIC ${ARAP_STUDIO_DIR}/client.cpp ${ARAP_STUDIO_DIR}/protocol.cpp
-                                             ${ARAP_STUDIO_DIR}/frames.cpp)
-target_include_directories(arap_studio_client_lib PUBLIC ${ARAP_STUDIO_DIR} PRIVATE ${PROJECT_SOURCE_DIR}/include)
-target_link_libraries(arap_studio_client_lib PUBLIC nlohmann_json::nlohmann_json Threads::Threads PRIVATE ARAP_warnings)
-target_compile_features(arap_studio_client_lib PUBLIC cxx_std_17)
+# The protocol's encoding and decoding (no CGAL, no Beast: it reads the library's option names,
+# Solver/Option_names.h, which need only the standard library), for the headless client and the
+# protocol's tests.
+add_library(arap_studio_protocol STATIC ${ARAP_STUDIO_DIR}/protocol.cpp ${ARAP_STUDIO_DIR}/frames.cpp)
+target_include_directories(arap_studio_protocol PUBLIC ${ARAP_STUDIO_DIR} PRIVATE ${PROJECT_SOURCE_DIR}/include)
+target_link_libraries(arap_studio_protocol PUBLIC nlohmann_json::nlohmann_json PRIVATE ARAP_warnings)
+target_compile_features(arap_studio_protocol PUBLIC cxx_std_17)
+# The headless client: Beast's WebSocket client on the protocol.
+add_library(arap_studio_client_lib STATIC ${ARAP_STUDIO_DIR}/client.cpp)
+target_link_libraries(arap_studio_client_lib PUBLIC arap_studio_protocol Threads::Threads PRIVATE ARAP_warnings)
 if(Boost_FOUND)
   target_include_directories(arap_studio_client_lib PUBLIC ${Boost_INCLUDE_DIRS})
 endif()

@@ -6,7 +6,7 @@ if(NOT TARGET arap_studio)
 endif()
 add_executable(test_studio_protocol studio/protocol.cpp ${PROJECT_SOURCE_DIR}/examples/arap_studio/session.cpp
                                     ${PROJECT_SOURCE_DIR}/examples/arap_studio/access.cpp)
-target_link_libraries(test_studio_protocol PRIVATE arap_studio_client_lib Eigen3::Eigen ARAP_warnings GTest::gtest
+target_link_libraries(test_studio_protocol PRIVATE arap_studio_protocol Eigen3::Eigen ARAP_warnings GTest::gtest
                                                    GTest::gtest_main)
 # Label memory too: the protocol decoding is where a client's bytes meet the server's memory
 # (scripts/test_sanitizers.sh runs it instrumented).
