@@ -43,8 +43,9 @@ target_include_directories(arap_studio_objects PUBLIC ${ARAP_STUDIO_DIR})
 target_link_libraries(arap_studio_objects PUBLIC ARAP::ARAP CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads
                                           PRIVATE ARAP_warnings)
 # The mesh input and the fronts are arap_deform's (input.h, tet_mesh_files.h, front_run.h, child_meshing.h):
-# its objects, compiled once, are linked, not recompiled.
-arap_use_tool_dependencies(arap_studio_objects)
+# its objects, compiled once, are linked into the programs (arap_studio, the fuzz replay), not
+# recompiled. Its headers only here: linking its object library would make these units wait for
+# the tool's, and the two sets are the build's slowest.
 target_include_directories(arap_studio_objects PUBLIC ${ARAP_DEFORM_SOURCE_DIR})
 if(TARGET ARAP::TetGen_support)
   target_link_libraries(arap_studio_objects PUBLIC ARAP::TetGen_support)
@@ -52,7 +53,8 @@ endif()
 
 # The Beast server is the program's alone: the tests and the fuzz target drive the handler without it.
 add_executable(arap_studio ${ARAP_STUDIO_DIR}/main.cpp ${ARAP_STUDIO_DIR}/server.cpp)
-target_link_libraries(arap_studio PRIVATE arap_studio_objects arap_deform_objects ARAP_warnings)
+target_link_libraries(arap_studio PRIVATE arap_studio_objects ARAP_warnings)
+arap_use_tool_dependencies(arap_studio)
 target_compile_definitions(arap_studio PRIVATE ARAP_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
                                                ARAP_STUDIO_WEB_DIR="${ARAP_STUDIO_WEB_DIR}")
 # three.js in web/node_modules, which the server serves as /static/three/...
