@@ -62,10 +62,37 @@ write_basic_package_version_file(${PROJECT_BINARY_DIR}/ARAPConfigVersion.cmake C
 install(FILES ${PROJECT_BINARY_DIR}/ARAPConfig.cmake ${PROJECT_BINARY_DIR}/ARAPConfigVersion.cmake
               cmake/ARAPDependencies.cmake DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ARAP)
 
+# What the CGAL-free solver layer (include/ARAP/Solver) needs: the package's headers, Eigen, and TBB
+# and CHOLMOD as ARAP::ARAP uses them (the solver's layout depends on ARAP_HAS_CHOLMOD: a unit and the
+# compiled solver it links must agree).
+function(arap_link_solver_dependencies target scope)
+  target_include_directories(${target} ${scope} ${PROJECT_SOURCE_DIR}/include)
+  target_compile_features(${target} ${scope} cxx_std_17)
+  target_link_libraries(${target} ${scope} Eigen3::Eigen)
+  if(ARAP_HAS_TBB)
+    target_link_libraries(${target} ${scope} TBB::tbb)
+    target_compile_definitions(${target} ${scope} ARAP_HAS_TBB)
+  endif()
+  if(ARAP_HAS_CHOLMOD)
+    target_link_libraries(${target} ${scope} ARAP_cholmod_imported)
+    target_compile_definitions(${target} ${scope} ARAP_HAS_CHOLMOD)
+  endif()
+endfunction()
+
 if(ARAP_BUILD_EXAMPLES OR ARAP_BUILD_TESTS OR ARAP_BUILD_BENCHMARKS)
   # Warnings for our own code only; CGAL's headers come in as system headers.
   add_library(ARAP_warnings INTERFACE)
   target_compile_options(ARAP_warnings INTERFACE -Wall -Wextra)
+  # Build time: the solver compiled once for the project's programs and tests, which link this (their
+  # units then declare it extern, ARAP_COMPILED_SOLVER, and compile none of it). The manual's
+  # examples, the installed package's consumer and the compile-failure test stay header-only, as a
+  # user builds them.
+  add_library(ARAP_compiled_solver STATIC src/Solver/Local_global_solver.cpp)
+  arap_link_solver_dependencies(ARAP_compiled_solver PUBLIC)
+  target_compile_definitions(ARAP_compiled_solver PUBLIC ARAP_COMPILED_SOLVER)
+  target_link_libraries(ARAP_compiled_solver PRIVATE ARAP_warnings)
+  # The Python module is a shared library.
+  set_target_properties(ARAP_compiled_solver PROPERTIES POSITION_INDEPENDENT_CODE ON)
 endif()
 find_package(Doxygen QUIET)
 option(ARAP_BUILD_DOC "Build the Doxygen manual (target doc)" ${DOXYGEN_FOUND})

@@ -40,8 +40,8 @@ set_target_properties(arap_studio_objects PROPERTIES UNITY_BUILD ON UNITY_BUILD_
 set_source_files_properties(${ARAP_STUDIO_HEAVY} PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 set_source_files_properties(${ARAP_STUDIO_LIGHT} PROPERTIES UNITY_GROUP studio_light)
 target_include_directories(arap_studio_objects PUBLIC ${ARAP_STUDIO_DIR})
-target_link_libraries(arap_studio_objects PUBLIC ARAP::ARAP CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads
-                                          PRIVATE ARAP_warnings)
+target_link_libraries(arap_studio_objects PUBLIC ARAP::ARAP ARAP_compiled_solver CLI11::CLI11 nlohmann_json::nlohmann_json
+                                                 Threads::Threads PRIVATE ARAP_warnings)
 # The mesh input and the fronts are arap_deform's (input.h, tet_mesh_files.h, front_run.h, child_meshing.h):
 # its objects, compiled once, are linked into the programs (arap_studio, the fuzz replay), not
 # recompiled. Its headers only here: linking its object library would make these units wait for

@@ -74,7 +74,7 @@ if(ARAP_HAS_PYTHON)
     target_link_libraries(arap_python PRIVATE ARAP::ARAP)
   endif()
   if(TARGET ARAP_warnings)
-    target_link_libraries(arap_python PRIVATE ARAP_warnings)
+    target_link_libraries(arap_python PRIVATE ARAP_warnings ARAP_compiled_solver)
   endif()
 
   if(NOT DEFINED ARAP_PYTHON_INSTALL_DIR)

@@ -15,10 +15,10 @@ gtest_discover_tests(test_studio_protocol DISCOVERY_TIMEOUT 60 PROPERTIES LABELS
 # The sources as an object library, which compiles without waiting for the programs the tests run:
 # only the link does (the session's unit is CGAL-heavy, and after the studio it would end the build).
 add_library(test_studio_objects OBJECT studio/session.cpp studio/access.cpp)
-target_link_libraries(test_studio_objects PRIVATE ARAP::ARAP arap_studio_client_lib ARAP_warnings GTest::gtest)
+target_link_libraries(test_studio_objects PRIVATE ARAP::ARAP ARAP_compiled_solver arap_studio_client_lib ARAP_warnings GTest::gtest)
 target_include_directories(test_studio_objects PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/studio)
 add_executable(test_studio $<TARGET_OBJECTS:test_studio_objects>)
-target_link_libraries(test_studio PRIVATE ARAP::ARAP arap_studio_client_lib GTest::gtest GTest::gtest_main)
+target_link_libraries(test_studio PRIVATE ARAP::ARAP ARAP_compiled_solver arap_studio_client_lib GTest::gtest GTest::gtest_main)
 target_compile_definitions(test_studio_objects PRIVATE ARAP_DATA_DIR="${ARAP_DATA_DIR}"
                                                        ARAP_STUDIO_EXE="$<TARGET_FILE:arap_studio>"
                                                        ARAP_DEFORM_EXE="$<TARGET_FILE:arap_deform>"

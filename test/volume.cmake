@@ -12,7 +12,8 @@ if(TARGET ARAP::TetGen_support)
   # does (volume/tool_tet_mesh_file.cpp runs the tool). After the tool, the slowest unit of the build
   # would start last and end the build alone.
   add_library(test_volume_objects OBJECT ${ARAP_VOLUME_TESTS})
-  target_link_libraries(test_volume_objects PRIVATE ARAP::ARAP ARAP_warnings GTest::gtest ARAP::TetGen_support)
+  target_link_libraries(test_volume_objects PRIVATE ARAP::ARAP ARAP_compiled_solver ARAP_warnings GTest::gtest
+                                                  ARAP::TetGen_support)
   target_include_directories(test_volume_objects PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(test_volume_objects PRIVATE ARAP_DATA_DIR="${ARAP_DATA_DIR}")
   arap_unity_group(test_volume_objects volume ${ARAP_VOLUME_TESTS})

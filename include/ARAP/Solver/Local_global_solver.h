@@ -476,6 +476,13 @@ private:
   Weight_summary m_weights;
 };
 
+#ifdef ARAP_COMPILED_SOLVER
+// A program that links the solver compiled once (src/Solver/Local_global_solver.cpp, the CMake target
+// ARAP_compiled_solver) instantiates it in that unit only: a unit that runs a deformation spends about
+// a quarter of its compile on the solver's instantiation otherwise.
+extern template class Local_global_solver<Closest_rotation_traits_3>;
+#endif
+
 } // namespace ARAP
 
 #endif // ARAP_LOCAL_GLOBAL_SOLVER_H
