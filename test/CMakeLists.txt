@@ -71,7 +71,7 @@ endfunction()
 # Each solver test includes solver/cgal_free.h last, which fails the build if a CGAL header came in.
 set(ARAP_SOLVER_TESTS solver/local_global_solver.cpp solver/spd_factorization.cpp solver/closest_rotations.cpp
                       solver/sweep_schedule.cpp solver/large_array.cpp solver/stopping_rule.cpp
-                      solver/newton_krylov.cpp)
+                      solver/newton_krylov.cpp solver/rigidity_errors.cpp)
 arap_add_cgal_free_gtest(test_solver ${ARAP_SOLVER_TESTS})
 arap_unity_group(test_solver solver ${ARAP_SOLVER_TESTS})
 

@@ -280,6 +280,14 @@ private:
         f(u, m_vertices[u]);
   }
 
+  // The vertices of tetrahedron t: the cell of key t, with tetrahedron cells.
+  template <class F>
+  void for_each_cell_vertex(std::size_t t, const F& f) const
+  {
+    for(std::size_t v : m_tets[t])
+      f(v);
+  }
+
   // The region tetrahedra, in discovery order from the cell vertices: those around the vertex cells
   // (the region of solution), or, for element cells, those with an ROI vertex, which are the cells.
   std::size_t region_cells(std::vector<std::size_t>& keys)

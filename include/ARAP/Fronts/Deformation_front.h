@@ -50,8 +50,10 @@ namespace ARAP {
 /// `template <class F> void for_each_neighbour(vertex_descriptor v, F f)`, calling `f(index, u)` for
 /// every vertex `u` sharing an element with `v`, in a fixed order; `std::size_t region_cells(std::vector<std::size_t>& keys)`,
 /// called after the region grew, which lists a key per rotation cell (a cell keeps its rotation
-/// while its key stays in the region) and returns the number of possible keys; and
-/// `Deformation_report build_terms(Energy_terms& terms)`, the energy of the region.
+/// while its key stays in the region) and returns the number of possible keys;
+/// `Deformation_report build_terms(Energy_terms& terms)`, the energy of the region; and, for
+/// tetrahedron cells, `template <class F> void for_each_cell_vertex(std::size_t key, F f) const`,
+/// calling `f(index)` for each vertex of the cell of that key.
 /// \tparam FrontTypes the front's types: `vertex_descriptor`, `Vertex_point_map`,
 /// `Deformation_traits` (whose `Closest_rotation_traits` is the local step's closest rotation, a
 /// model of CGAL's `DeformationClosestRotationTraits_3`) and `Energy_tag` (`Energy_list.h`: its
@@ -313,6 +315,34 @@ public:
   /// \brief The solver, for its options and `factorization()`.
   /// \return the solver of this deformation.
   const Solver& solver() const { return m_solver; }
+
+  /// \brief How far the deformed mesh is from rigid around each vertex: the relative fitting error
+  /// of the rotation cells (`Local_global_solver::rigidity_errors()`), per vertex.
+  ///
+  /// A vertex cell gives its value to its vertex; with tetrahedron cells (`Tet_elements_tag`) a
+  /// vertex gets the largest value of its cells. It describes the positions and rotations the last
+  /// `deform()` reached (the rest shape, all 0, before any); it runs `preprocess()` first, which costs
+  /// nothing when the region and the controls did not change since the last `deform()`.
+  /// \return one value per vertex, indexed by the vertex index map, dimensionless and >= 0: 0 for a
+  /// rigid motion of the cells around the vertex, `(s - 1)^2` where they are scaled by `s`; 0 for the
+  /// vertices outside the region of solution (the ROI and its fixed ring), and for every vertex if
+  /// `preprocess()` fails.
+  std::vector<double> rigidity_errors()
+  {
+    std::vector<double> per_vertex(m_num_vertices, 0.0);
+    if(!preprocess())
+      return per_vertex;
+    const std::vector<double> per_cell = m_solver.rigidity_errors(m_solution, m_rotations);
+    for(std::size_t c = 0; c < per_cell.size(); ++c)
+    {
+      if constexpr(EnergyTag::cells == Rotation_cells::vertices)
+        per_vertex[m_cell_keys[c]] = per_cell[c];
+      else
+        front().for_each_cell_vertex(m_cell_keys[c],
+                                     [&](std::size_t v) { per_vertex[v] = std::max(per_vertex[v], per_cell[c]); });
+    }
+    return per_vertex;
+  }
   /// @}
 
   /// \cond SKIP_IN_MANUAL
@@ -352,6 +382,7 @@ protected:
   using Region::m_soft;
   using Region::m_solution;
   using Region::m_vpm;
+  using Region::m_num_vertices;
 
   template <class NamedParameters>
   Deformation_front(const typename FrontTypes::Vertex_point_map& vpm, std::size_t num_vertices, const NamedParameters& np)

@@ -229,14 +229,26 @@ public:
   /// \return the fitting energy, summed in cell order (the same whatever the number of threads).
   double fitting_energy(const Positions& q, const Rotations& R) const
   {
-    return sum_per_cell([&](std::size_t c) {
-      double e = 0;
-      for(std::size_t k = m_terms.cell_offsets[c]; k < m_terms.cell_offsets[c + 1]; ++k)
-      {
-        const Weighted_edge& t = m_terms.edges[k];
-        e += t.w * ((q[t.i] - q[t.j]) - R[c] * internal::rest_edge(m_rest, t)).squaredNorm();
-      }
-      return e;
+    return sum_per_cell([&](std::size_t c) { return cell_fitting(q, R, c); });
+  }
+
+  /// \brief The relative fitting error of every cell, `sum_{(i,j,w) in c} w |(q_i - q_j) - R_c (p_i -
+  /// p_j)|^2 / sum_{(i,j,w) in c} w |p_i - p_j|^2`: how far the cell is from a rigid motion of its
+  /// rest shape, whatever the mesh's size and units.
+  ///
+  /// It is 0 for a cell that `q` moves rigidly with `R_c` its rotation, and `(s - 1)^2` for a cell
+  /// scaled by `s` with `R_c` its rotation; the fronts' `rigidity_errors()` give it per vertex.
+  /// \param q the positions, one per point.
+  /// \param R the rotations, one per cell (those of the last `run()` or `local_step()` for the
+  /// fitting the rounds reached).
+  /// \return one value per cell of the factored terms (`Energy_terms::num_cells()`), dimensionless and
+  /// >= 0; 0 for a cell whose weighted rest length is 0 (no terms, or weights of 0).
+  /// \pre `is_factored()`; `q` and `R` have the sizes of `fitting_energy()`'s.
+  std::vector<double> rigidity_errors(const Positions& q, const Rotations& R) const
+  {
+    return per_cell([&](std::size_t c) {
+      const double rest = m_local.rest_energy(c);
+      return rest > 0 ? cell_fitting(q, R, c) / rest : 0.0;
     });
   }
 
@@ -449,17 +461,37 @@ private:
     m_local.run(m_terms, m_options, q, R, fitting, work, start);
   }
 
+  // Cell c's fitting energy, sum w |q_ij - R_c p_ij|^2 over its terms.
+  double cell_fitting(const Positions& q, const Rotations& R, std::size_t c) const
+  {
+    double e = 0;
+    for(std::size_t k = m_terms.cell_offsets[c]; k < m_terms.cell_offsets[c + 1]; ++k)
+    {
+      const Weighted_edge& t = m_terms.edges[k];
+      e += t.w * ((q[t.i] - q[t.j]) - R[c] * internal::rest_edge(m_rest, t)).squaredNorm();
+    }
+    return e;
+  }
+
+  // f(c) for every cell, in parallel.
+  template <class F>
+  std::vector<double> per_cell(const F& f) const
+  {
+    const std::size_t nc = m_terms.num_cells();
+    std::vector<double> values(nc);
+    internal::parallel_chunks(nc, m_options.threads, [&](std::size_t begin, std::size_t end) {
+      for(std::size_t c = begin; c < end; ++c)
+        values[c] = f(c);
+    });
+    return values;
+  }
+
   template <class F>
   double sum_per_cell(const F& f) const
   {
     // Per-cell values summed in cell order: the same total whatever the number of threads.
-    const std::size_t nc = m_terms.num_cells();
-    std::vector<double> per_cell(nc);
-    internal::parallel_chunks(nc, m_options.threads, [&](std::size_t begin, std::size_t end) {
-      for(std::size_t c = begin; c < end; ++c)
-        per_cell[c] = f(c);
-    });
-    return std::accumulate(per_cell.begin(), per_cell.end(), 0.0);
+    const std::vector<double> values = per_cell(f);
+    return std::accumulate(values.begin(), values.end(), 0.0);
   }
 
   Solver_options m_options;

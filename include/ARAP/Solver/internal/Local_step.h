@@ -121,6 +121,9 @@ public:
     m_layout.build(t, rest, free_index, nf, by_sweep ? &m_sweep.items() : nullptr);
   }
 
+  /// Cell c's `sum w |p_ij|^2` at the rest positions of `build()`.
+  double rest_energy(std::size_t c) const { return m_rest_energy[c]; }
+
   /// The cells' lists, which the right-hand side and Newton's Hessian read too.
   const Cell_layout& layout() const { return m_layout; }
 
