@@ -29,7 +29,7 @@ set(ARAP_STUDIO_HEAVY ${ARAP_STUDIO_DIR}/mesh_input.cpp ${ARAP_STUDIO_DIR}/live_
                       ${ARAP_STUDIO_DIR}/solid_meshing.cpp)
 set(ARAP_STUDIO_LIGHT ${ARAP_STUDIO_DIR}/protocol.cpp ${ARAP_STUDIO_DIR}/frames.cpp ${ARAP_STUDIO_DIR}/session.cpp ${ARAP_STUDIO_DIR}/worker.cpp
                       ${ARAP_STUDIO_DIR}/studio.cpp ${ARAP_STUDIO_DIR}/studio_messages.cpp ${ARAP_STUDIO_DIR}/studio_save.cpp
-                      ${ARAP_STUDIO_DIR}/access.cpp ${ARAP_STUDIO_DIR}/static_files.cpp
+                      ${ARAP_STUDIO_DIR}/studio_overlay.cpp ${ARAP_STUDIO_DIR}/access.cpp ${ARAP_STUDIO_DIR}/static_files.cpp
                       ${ARAP_STUDIO_DIR}/options.cpp)
 # Kept for arap_add_studio_sources(), which test/ calls from its own directory scope.
 set(ARAP_STUDIO_DIR ${ARAP_STUDIO_DIR} CACHE INTERNAL "")

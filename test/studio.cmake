@@ -14,7 +14,7 @@ gtest_discover_tests(test_studio_protocol DISCOVERY_TIMEOUT 60 PROPERTIES LABELS
 
 # The sources as an object library, which compiles without waiting for the programs the tests run:
 # only the link does (the session's unit is CGAL-heavy, and after the studio it would end the build).
-add_library(test_studio_objects OBJECT studio/session.cpp studio/access.cpp)
+add_library(test_studio_objects OBJECT studio/session.cpp studio/access.cpp studio/display.cpp)
 target_link_libraries(test_studio_objects PRIVATE ARAP::ARAP arap_studio_client_lib ARAP_warnings GTest::gtest)
 target_include_directories(test_studio_objects PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/studio)
 add_executable(test_studio $<TARGET_OBJECTS:test_studio_objects>)

@@ -1,8 +1,8 @@
 // Copyright (c) 2026 The ARAP project.
 // SPDX-License-Identifier: LGPL-3.0-or-later
 
-// The binary frames of the protocol (doc/studio.md, "Binary frames"): positions, selection codes and
-// triangles, encoded by the server and decoded, with every length checked, by the client and the
+// The binary frames of the protocol (doc/studio.md, "Binary frames"): positions, selection codes,
+// triangles, rigidity errors and face sizes, encoded by the server and decoded, with every length checked, by the client and the
 // tests.
 #include "protocol.h"
 
@@ -19,6 +19,14 @@ namespace {
 void put_u32(std::string& out, std::uint32_t v)
 {
   const char bytes[4] = {char(v & 0xff), char((v >> 8) & 0xff), char((v >> 16) & 0xff), char((v >> 24) & 0xff)};
+  out.append(bytes, 4);
+}
+
+void put_f32(std::string& out, double x)
+{
+  const float v = float(x);
+  char bytes[4];
+  std::memcpy(bytes, &v, 4);
   out.append(bytes, 4);
 }
 
@@ -61,12 +69,7 @@ std::string encode_positions(std::uint32_t kind, std::uint32_t update, const std
       out.append(reinterpret_cast<const char*>(p), 3 * std::size_t(r.count) * 8);
     else
       for(std::size_t k = 0; k < 3 * std::size_t(r.count); ++k)
-      {
-        const float v = float(p[k]);
-        char bytes[4];
-        std::memcpy(bytes, &v, 4);
-        out.append(bytes, 4);
-      }
+        put_f32(out, p[k]);
   }
   return out;
 }
@@ -87,14 +90,36 @@ std::string encode_selection(const std::vector<std::uint32_t>& codes, const std:
   return out;
 }
 
+// A frame of one run of every item, `per` integers each.
+static std::string encode_integers(std::uint32_t kind, const std::vector<std::uint32_t>& values, std::size_t per)
+{
+  const std::uint32_t n = std::uint32_t(values.size() / per);
+  std::string out = header(kind, 0, n, 1, values.size() * 4);
+  put_u32(out, 0);
+  put_u32(out, n);
+  for(std::uint32_t v : values)
+    put_u32(out, v);
+  return out;
+}
+
 std::string encode_triangles(const std::vector<std::uint32_t>& triangle_ids)
 {
-  const std::uint32_t t = std::uint32_t(triangle_ids.size() / 3);
-  std::string out = header(frame_triangles, 0, t, 1, triangle_ids.size() * 4);
+  return encode_integers(frame_triangles, triangle_ids, 3);
+}
+
+std::string encode_face_sizes(const std::vector<std::uint32_t>& sizes)
+{
+  return encode_integers(frame_face_sizes, sizes, 1);
+}
+
+std::string encode_rigidity(std::uint32_t update, const std::vector<double>& errors)
+{
+  const std::uint32_t n = std::uint32_t(errors.size());
+  std::string out = header(frame_rigidity, update, n, 1, errors.size() * 4);
   put_u32(out, 0);
-  put_u32(out, t);
-  for(std::uint32_t id : triangle_ids)
-    put_u32(out, id);
+  put_u32(out, n);
+  for(double e : errors)
+    put_f32(out, e);
   return out;
 }
 
@@ -115,6 +140,8 @@ Frame decode_frame(const std::string& bytes)
     case frame_positions_f64: width = 8; per = 3; break;
     case frame_triangles: width = 4; per = 3; break;
     case frame_selection: width = 4; per = 1; break;
+    case frame_rigidity: width = 4; per = 1; break;
+    case frame_face_sizes: width = 4; per = 1; break;
     default: throw bad("unknown kind " + std::to_string(f.kind));
   }
   std::size_t at = 16;
@@ -137,7 +164,7 @@ Frame decode_frame(const std::string& bytes)
         std::memcpy(&x, bytes.data() + at, 8);
         f.reals.push_back(x);
       }
-      else if(f.kind == frame_positions_f32)
+      else if(f.kind == frame_positions_f32 || f.kind == frame_rigidity)
       {
         float x;
         std::memcpy(&x, bytes.data() + at, 4);

@@ -20,6 +20,7 @@
 #include <ARAP/Energies/Edge_weights.h>
 #include <ARAP/Solver/Option_names.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <map>
@@ -171,6 +172,12 @@ public:
     }
   }
 
+  void rigidity_errors(std::vector<double>& per_vertex) override
+  {
+    per_vertex = m_front->rigidity_errors();
+    per_vertex.resize(m_vertices); // through the volume, the interior vertices follow the session's
+  }
+
   void reset() override { m_front->reset(); }
   void overwrite_initial_geometry() override { m_front->overwrite_initial_geometry(); }
   std::string description() const override
@@ -238,6 +245,7 @@ public:
     return m_inner->run(rounds, record_energy, std::move(interrupt));
   }
   void positions(std::vector<double>& xyz) const override { m_inner->positions(xyz); }
+  void rigidity_errors(std::vector<double>& per_vertex) override { m_inner->rigidity_errors(per_vertex); }
   void reset() override { m_inner->reset(); }
   void overwrite_initial_geometry() override
   {
@@ -364,6 +372,24 @@ public:
           xyz[3 * v + std::size_t(j)] = c;
         }
       }
+    }
+  }
+
+  // A surface vertex has its tetrahedral vertex's error; one TetGen did not insert, while it follows
+  // its tetrahedron, the largest of the tetrahedron's corners; an isolated one 0.
+  void rigidity_errors(std::vector<double>& per_vertex) override
+  {
+    std::vector<double> tet;
+    m_inner->rigidity_errors(tet);
+    const std::size_t n = m_solid.vertex_of.size();
+    per_vertex.assign(n, 0.0);
+    for(std::size_t v = 0; v < n; ++v)
+    {
+      if(m_solid.vertex_of[v] != none)
+        per_vertex[v] = tet[m_solid.vertex_of[v]];
+      else if(m_in_roi[v] && !m_is_control[v] && m_embedding[v])
+        for(std::size_t corner : m_embedding[v]->tet)
+          per_vertex[v] = std::max(per_vertex[v], tet[corner]);
     }
   }
 

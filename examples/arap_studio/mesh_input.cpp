@@ -97,9 +97,12 @@ Loaded_mesh load_mesh(const std::string& path, const std::string& display_name)
         for(arap_tool::Vertex v : CGAL::vertices_around_face(d.surface.halfedge(f), d.surface))
           corners.push_back(std::uint32_t(v.idx()));
         m.polygon_faces = m.polygon_faces || corners.size() != 3;
+        m.face_sizes.push_back(std::uint32_t(corners.size()));
         for(std::size_t k = 1; k + 1 < corners.size(); ++k)
           m.triangles.insert(m.triangles.end(), {corners[0], corners[k], corners[k + 1]});
       }
+      if(!m.polygon_faces)
+        m.face_sizes.clear();
       m.closed = CGAL::is_closed(d.surface) && !m.polygon_faces;
     }
   }

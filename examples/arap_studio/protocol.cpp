@@ -50,7 +50,8 @@ const std::pair<const char*, Request_type> request_names[] = {
   {"load_transform", Request_type::load_transform},
   {"load_mesh", Request_type::load_mesh},
   {"save", Request_type::save},
-  {"get_positions", Request_type::get_positions}};
+  {"get_positions", Request_type::get_positions},
+  {"overlay", Request_type::overlay}};
 
 // The largest integer a double (hence JavaScript) holds exactly.
 constexpr double max_exact_integer = 9007199254740992.0;
@@ -208,6 +209,13 @@ public:
       listed += (listed.empty() ? "" : ", ") + c;
     }
     fail(std::string("'") + name + "' is \"" + *s + "\"; it must be one of " + listed);
+  }
+
+  bool boolean(const char* name) const
+  {
+    if(!find(name))
+      fail(std::string("missing field '") + name + "' (true or false)");
+    return optional_bool(name, false);
   }
 
   bool optional_bool(const char* name, bool otherwise) const
@@ -389,6 +397,9 @@ Request decode_request(const std::string& text, std::size_t max_vertices)
     }
     case Request_type::get_positions:
       r.precision = f.optional_choice("precision", {"f64", "f32"}).value_or("f64");
+      break;
+    case Request_type::overlay:
+      r.rigidity = f.boolean("rigidity");
       break;
     default:
       break;

@@ -51,7 +51,8 @@ enum class Request_type
   load_transform,
   load_mesh,
   save,
-  get_positions
+  get_positions,
+  overlay
 };
 
 const char* name_of(Request_type t);
@@ -86,6 +87,7 @@ struct Request
   std::string data, ele;           // load_mesh: the decoded bytes
   std::string what, format;        // save
   std::string precision = "f64";   // get_positions
+  bool rigidity = false;           // overlay: the per-vertex rigidity errors with every update
 };
 
 // Decodes and checks one text frame. `max_vertices` bounds the id arrays before the session checks
@@ -109,7 +111,9 @@ enum Frame_kind : std::uint32_t
   frame_positions_f32 = 1,
   frame_positions_f64 = 2,
   frame_triangles = 4,
-  frame_selection = 5
+  frame_selection = 5,
+  frame_rigidity = 6, // one f32 per vertex: the rigidity error of the deformed mesh there
+  frame_face_sizes = 7 // one u32 per face of a polygon mesh: its corners, its fan's triangles + 2
 };
 
 struct Run
@@ -146,6 +150,10 @@ std::string encode_positions(std::uint32_t kind, std::uint32_t update, const std
 std::string encode_selection(const std::vector<std::uint32_t>& codes, const std::vector<Run>& runs);
 // The triangles frame: one run of every triangle.
 std::string encode_triangles(const std::vector<std::uint32_t>& triangle_ids);
+// The rigidity frame of update `update`: one run of every vertex's error, as f32.
+std::string encode_rigidity(std::uint32_t update, const std::vector<double>& errors);
+// The face sizes frame: one run of every face.
+std::string encode_face_sizes(const std::vector<std::uint32_t>& sizes);
 
 // A frame decoded (the client, the tests): its header, and the values of each run widened to
 // double (positions) or kept as integers (triangles, codes).
@@ -153,8 +161,8 @@ struct Frame
 {
   std::uint32_t kind = 0, update = 0, n = 0;
   std::vector<Run> runs;
-  std::vector<double> reals;          // positions: 3 per vertex of each run, in run order
-  std::vector<std::uint32_t> integers; // triangles (3 per triangle), codes (1 per vertex)
+  std::vector<double> reals;          // positions: 3 per vertex of each run, in run order; rigidity: 1
+  std::vector<std::uint32_t> integers; // triangles (3 per triangle), codes (1 per vertex), face sizes
 };
 // \throws Protocol_error if the bytes are no well-formed frame (short, counts beyond n, overlapping
 // the end).

@@ -56,6 +56,7 @@ void Studio::start_session(std::shared_ptr<const Loaded_mesh> mesh, const Deform
   m_edit = 0;
   m_converged = false;
   m_rest_is_file = true;
+  m_rigidity.reset();
   for(const std::shared_ptr<Page>& p : m_pages)
   {
     p->sent.clear();
@@ -73,6 +74,7 @@ void Studio::remove_page(const Page* page)
 {
   m_pages.erase(std::remove_if(m_pages.begin(), m_pages.end(), [page](const auto& p) { return p.get() == page; }),
                 m_pages.end());
+  post_overlay();
 }
 
 void Studio::reply(Page& page, Outgoing o)
@@ -291,6 +293,9 @@ void Studio::apply(Page& page, const Request& r)
     case Request_type::save:
       save(page, r);
       return;
+    case Request_type::overlay:
+      set_overlay(page, r);
+      return;
     case Request_type::get_positions:
     {
       json j{{"type", "positions"}, {"id", r.id ? json(*r.id) : json(nullptr)}, {"update", m_update},
@@ -376,6 +381,11 @@ Page* Studio::requester(std::map<std::int64_t, Pending>& pending, std::optional<
 
 void Studio::on_publication(Publication p)
 {
+  if(p.rigidity_only)
+  {
+    take_rigidity(p);
+    return;
+  }
   if(p.job_id)
   {
     std::optional<std::int64_t> id;
@@ -413,6 +423,8 @@ void Studio::on_publication(Publication p)
     m_update = p.update;
     if(p.positions)
       m_positions = p.positions;
+    if(p.rigidity)
+      take_rigidity(p);
     return;
   }
   if(p.settings_error || p.settings)
@@ -441,6 +453,8 @@ void Studio::on_publication(Publication p)
     m_positions = p.positions;
     m_session.set_current(*p.positions);
   }
+  if(p.rigidity)
+    take_rigidity(p);
   m_converged = p.converged;
   broadcast_status(p);
 }

@@ -42,6 +42,8 @@ struct Page
   std::optional<std::string> status; // the newest status, sent after the positions
   std::vector<double> sent;          // the positions it has (3 per vertex)
   std::vector<std::uint32_t> sent_codes;
+  bool rigidity = false;             // the overlay is on: a rigidity frame follows each update's positions
+  bool rigidity_due = false;
   std::function<void()> wake;        // the server starts writing if it is not
 };
 
@@ -91,6 +93,11 @@ private:
   std::string mesh_message() const;
   std::string state_message(bool selection_frame) const;
   void save(Page& page, const Request& r);
+  // The overlay (studio_overlay.cpp): a page's switch, the worker's errors, the frame due to a page.
+  void set_overlay(Page& page, const Request& r);
+  void post_overlay();
+  void take_rigidity(const Publication& p);
+  std::optional<Outgoing> rigidity_frame(Page& page);
   void load_mesh_upload(Page& page, const Request& r);
   Vec3 bbox_center() const;
   // A request the worker answers later (settings, load_mesh): its id and its page.
@@ -111,6 +118,9 @@ private:
   Deformation_settings m_requested; // the newest `settings` request's, the base of the next
   std::vector<std::shared_ptr<Page>> m_pages;
   std::shared_ptr<const std::vector<double>> m_positions;
+  std::shared_ptr<const std::vector<double>> m_rigidity; // the newest errors, while a page has the overlay on
+  std::uint32_t m_rigidity_update = 0;
+  bool m_rigidity_posted = false; // what the worker was last told
   std::uint32_t m_update = 0;
   std::uint64_t m_edit = 0; // edits posted to the deformation; `state` and `status` carry it
   bool m_converged = false;

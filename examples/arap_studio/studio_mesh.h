@@ -38,6 +38,9 @@ struct Loaded_mesh
   std::vector<std::size_t> copy_of; // by vertex, the file's vertex it copies (empty without a repair)
   std::vector<double> rest;  // 3 per vertex
   std::vector<std::uint32_t> triangles; // what the page draws (polygon faces as fans, a tet mesh's boundary)
+  // With polygon faces, the corners of each face, whose fan from its first corner is the next
+  // size - 2 triangles: what the page's wireframe draws the faces' own edges from. Else empty.
+  std::vector<std::uint32_t> face_sizes;
   std::vector<char> interior; // by vertex: inside a tetrahedral mesh (empty for a surface)
   std::size_t interior_count = 0;
   double diagonal = 0;
@@ -101,6 +104,8 @@ public:
   virtual Round_report run(unsigned rounds, bool record_energy, std::function<bool()> interrupt) = 0;
   // Every vertex of the session's mesh, 3 doubles each.
   virtual void positions(std::vector<double>& xyz) const = 0;
+  // Every vertex of the session's mesh, its rigidity error (ARAP::Deformation_front::rigidity_errors()).
+  virtual void rigidity_errors(std::vector<double>& per_vertex) = 0;
   virtual void reset() = 0;
   virtual void overwrite_initial_geometry() = 0;
   virtual std::string description() const = 0; // for notices: the factorization, the meshing

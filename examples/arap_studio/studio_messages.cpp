@@ -44,6 +44,8 @@ std::optional<Outgoing> Studio::next_message(Page& page)
     if(!runs.empty())
       return Outgoing{true, encode_positions(frame_positions_f32, m_update, xyz, runs)};
   }
+  if(std::optional<Outgoing> o = rigidity_frame(page))
+    return o;
   if(page.status)
   {
     Outgoing o{false, std::move(*page.status)};
@@ -72,6 +74,7 @@ std::string Studio::mesh_message() const
                {"vertices", m.vertices()},
                {"triangles", m.triangles.size() / 3},
                {"polygon_faces", m.polygon_faces},
+               {"faces", m.face_sizes.size()},
                {"tetrahedral", m.tetrahedral},
                {"interior_vertices", m.interior_count},
                {"diagonal", m.diagonal},
@@ -95,12 +98,15 @@ void Studio::greet(Page& page)
   page.queue.clear();
   reply(page, Outgoing{false, mesh_message()});
   reply(page, Outgoing{true, encode_triangles(m_mesh->triangles)});
+  if(!m_mesh->face_sizes.empty())
+    reply(page, Outgoing{true, encode_face_sizes(m_mesh->face_sizes)});
   page.sent = *m_positions;
   reply(page, Outgoing{true, encode_positions(frame_positions_f32, m_update, page.sent,
                                               {Run{0, std::uint32_t(page.sent.size() / 3)}})});
   page.positions_due = false;
   page.sent_codes.clear();
   send_state(page);
+  page.rigidity_due = page.rigidity && m_rigidity;
   if(!m_last_status.empty())
     page.status = m_last_status;
   if(page.wake)

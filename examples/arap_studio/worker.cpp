@@ -166,6 +166,23 @@ void Worker::post_job(std::function<Publication()> job)
   post(std::move(c));
 }
 
+void Worker::post_overlay(bool rigidity)
+{
+  Command c(Command::overlay);
+  c.rigidity = rigidity;
+  post(std::move(c));
+}
+
+// The errors of the shape the deformation holds: 0 everywhere while it is at rest or waits for a
+// preprocessing (which the next update does, publishing the errors after it).
+std::shared_ptr<const std::vector<double>> Worker::rigidity_errors()
+{
+  std::vector<double> errors(m_mesh->vertices(), 0.0);
+  if(!m_need_preprocess && !m_failed && !(m_roi.empty() && m_controls.empty()))
+    m_deformation->rigidity_errors(errors);
+  return std::make_shared<const std::vector<double>>(std::move(errors));
+}
+
 void Worker::post_overwrite(std::uint64_t edit)
 {
   Command c(Command::overwrite);
@@ -234,6 +251,9 @@ void Worker::guarded_turn(std::deque<Command> commands)
 
 void Worker::publish(Publication p)
 {
+  // With the overlay on, every new shape comes with its errors.
+  if(m_rigidity && p.positions && !p.rigidity)
+    p.rigidity = rigidity_errors();
   p.edit = m_edit;
   m_publish(std::move(p));
 }
@@ -276,11 +296,26 @@ void Worker::turn(std::deque<Command> commands)
     }
     if(!m_deformation)
       continue;
+    if(c.kind == Command::overlay)
+    {
+      // No edit either: the errors of the shape as it is.
+      m_rigidity = c.rigidity;
+      if(m_rigidity)
+      {
+        Publication p;
+        p.update = m_update;
+        p.rigidity = rigidity_errors();
+        p.rigidity_only = true;
+        publish(std::move(p));
+      }
+      continue;
+    }
     m_edit = std::max(m_edit, c.edit);
     switch(c.kind)
     {
       case Command::load:
       case Command::job:
+      case Command::overlay:
         break;
       case Command::selection:
         m_roi = std::move(c.a);

@@ -50,6 +50,10 @@ struct Publication
   std::shared_ptr<const Loaded_mesh> loaded;
   std::optional<std::string> load_error;
   std::optional<std::int64_t> load_id;
+  // The rigidity error of every vertex (Worker::post_overlay), with the positions of an update or on
+  // its own (`rigidity_only`: nothing else is set but `update`).
+  std::shared_ptr<const std::vector<double>> rigidity;
+  bool rigidity_only = false;
   // A job's result (Worker::post_job): its id, and its reply or why it failed. Nothing else is set.
   std::optional<std::int64_t> job_id;
   std::optional<std::string> job_reply, job_error;
@@ -82,6 +86,9 @@ public:
   // the deformation thread in its turn; what it returns is published. It must not touch the
   // deformation's state.
   void post_job(std::function<Publication()> job);
+  // Whether every update publishes the rigidity errors too (doc/studio.md, overlay); turned on, the
+  // errors of the shape as it is are published at once. No edit: the shape stays as it is.
+  void post_overlay(bool rigidity);
 
   // One turn of the loop, in the calling thread (without a thread). \return whether there was work.
   bool run_once();
@@ -91,7 +98,7 @@ public:
 private:
   struct Command
   {
-    enum Kind { selection, targets, change_settings, reset, overwrite, load, job } kind;
+    enum Kind { selection, targets, change_settings, reset, overwrite, load, job, overlay } kind;
     explicit Command(Kind k) : kind(k) {}
     std::vector<std::uint32_t> a, b; // selection: roi, controls; targets: controls
     std::vector<double> xyz;
@@ -102,6 +109,7 @@ private:
     std::function<void()> cleanup;
     std::uint64_t edit = 0;
     std::function<Publication()> work; // job
+    bool rigidity = false;             // overlay
   };
   void load(Command& c);
   void post(Command c);
@@ -111,6 +119,7 @@ private:
   void update(bool moving);
   void publish_status(const std::string& phase, const std::string& reason);
   void publish(Publication p);
+  std::shared_ptr<const std::vector<double>> rigidity_errors();
 
   Publish m_publish;
   bool m_threaded;
@@ -131,6 +140,7 @@ private:
   std::vector<std::uint32_t> m_roi, m_controls, m_target_ids;
   std::vector<double> m_targets;
   bool m_need_preprocess = false, m_failed = false;
+  bool m_rigidity = false; // the overlay is on: updates publish the rigidity errors
   std::uint32_t m_update = 0;
   std::uint64_t m_edit = 0;
   unsigned m_total_rounds = 0;

@@ -6,8 +6,8 @@
 // as a page would send them; after each, the deformation takes one turn (Worker::run_once()) and the
 // page's queue is drained (every frame encoded and decoded again). Whatever the messages (malformed
 // JSON, wrong types, huge counts, out-of-range ids, non-finite numbers, any order), what must hold:
-// no crash, every reply valid JSON or a well-formed frame, every position finite, and nothing
-// written outside the output folder.
+// no crash, every reply valid JSON or a well-formed frame, every position finite, every rigidity
+// error finite and >= 0, and nothing written outside the output folder.
 
 #include "studio.h"
 
@@ -62,7 +62,7 @@ void check(const Outgoing& o)
   {
     const Frame f = decode_frame(o.data); // throws (and so aborts the run) on a malformed frame
     for(double x : f.reals)
-      if(!std::isfinite(x))
+      if(!std::isfinite(x) || (f.kind == frame_rigidity && !(x >= 0)))
         std::abort();
     return;
   }

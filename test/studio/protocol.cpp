@@ -96,6 +96,30 @@ TEST(Studio_protocol, refuses_what_it_must_with_a_message)
   }
 }
 
+TEST(Studio_protocol, overlay_takes_a_boolean_rigidity_and_nothing_else)
+{
+  EXPECT_TRUE(decode_request(R"({"type":"overlay","rigidity":true})", 10).rigidity);
+  const Request off = decode_request(R"({"type":"overlay","rigidity":false,"id":4})", 10);
+  EXPECT_EQ(off.type, Request_type::overlay);
+  EXPECT_FALSE(off.rigidity);
+  EXPECT_EQ(*off.id, 4);
+  EXPECT_EQ(refusal(R"({"type":"overlay"})"), "missing field 'rigidity' (true or false)");
+  EXPECT_EQ(refusal(R"({"type":"overlay","rigidity":1})"), "'rigidity' must be true or false, not number");
+  EXPECT_EQ(refusal(R"({"type":"overlay","rigidity":"true"})"), "'rigidity' must be true or false, not string");
+  EXPECT_EQ(refusal(R"({"type":"overlay","rigidity":null})"), "'rigidity' must be true or false, not null");
+  EXPECT_EQ(refusal(R"({"type":"overlay","rigidity":[true]})"), "'rigidity' must be true or false, not array");
+  try
+  {
+    decode_request(R"({"type":"overlay","rigidity":0,"id":9})", 10);
+    FAIL();
+  }
+  catch(const Protocol_error& e)
+  {
+    EXPECT_EQ(e.request, "overlay");
+    EXPECT_EQ(*e.id, 9);
+  }
+}
+
 TEST(Studio_protocol, base64_round_trips_and_is_strict)
 {
   for(const std::string& s : {std::string(), std::string("a"), std::string("ab"), std::string("abc"), std::string("\0\xff\x80", 3)})
@@ -128,6 +152,21 @@ TEST(Studio_protocol, frames_round_trip_with_the_documented_layout)
   const Frame t = decode_frame(encode_triangles({0, 1, 2, 2, 1, 3}));
   EXPECT_EQ(t.n, 2u);
   EXPECT_EQ(t.integers.size(), 6u);
+  // Rigidity errors: kind 6, one f32 per vertex in one run; face sizes: kind 7, one u32 per face.
+  const std::string r = encode_rigidity(12, {0.0, 0.25, 1e-9});
+  EXPECT_EQ(r.size(), 16u + 8 + 3 * 4);
+  EXPECT_EQ(r[0], 6);
+  EXPECT_EQ(r[4], 12);
+  const Frame rd = decode_frame(r);
+  EXPECT_EQ(rd.n, 3u);
+  ASSERT_EQ(rd.reals.size(), 3u);
+  EXPECT_EQ(rd.reals[1], 0.25);
+  EXPECT_EQ(rd.reals[2], double(float(1e-9)));
+  const Frame s = decode_frame(encode_face_sizes({4, 3, 5}));
+  EXPECT_EQ(s.kind, 7u);
+  EXPECT_EQ(s.n, 3u);
+  EXPECT_EQ(s.integers, (std::vector<std::uint32_t>{4, 3, 5}));
+  EXPECT_THROW(decode_frame(r.substr(0, r.size() - 2)), Protocol_error);
   EXPECT_THROW(decode_frame(f64.substr(0, f64.size() - 1)), Protocol_error);
   EXPECT_THROW(decode_frame(f64 + "x"), Protocol_error);
 }
