@@ -53,7 +53,8 @@ if(ARAP_STUDIO_WEB_FOUND AND NOT TARGET arap_studio_web)
             "${ARAP_STUDIO_WEB_DIR}/brush.js" "${ARAP_STUDIO_WEB_DIR}/groups.js" "${ARAP_STUDIO_WEB_DIR}/tools.js"
             "${ARAP_STUDIO_WEB_DIR}/keys.js" "${ARAP_STUDIO_WEB_DIR}/settings.js" "${ARAP_STUDIO_WEB_DIR}/files.js"
             "${ARAP_STUDIO_WEB_DIR}/overlay.js" "${ARAP_STUDIO_WEB_DIR}/connection.js" "${ARAP_STUDIO_WEB_DIR}/frame_loop.js"
-            "${ARAP_STUDIO_WEB_DIR}/protocol.js" "${ARAP_STUDIO_WEB_DIR}/topology.js")
+            "${ARAP_STUDIO_WEB_DIR}/protocol.js" "${ARAP_STUDIO_WEB_DIR}/topology.js" "${ARAP_STUDIO_WEB_DIR}/rigidity.js"
+            "${ARAP_STUDIO_WEB_DIR}/colour_map.js")
 endif()
 
 # The page's tests. `studio_page_units`: the frame decoding and topology in Node (no browser).

@@ -1,13 +1,14 @@
 // The connection: the WebSocket to arap_studio (the token of the page's address), its state in the
 // header and the banner when it drops, sending requests (each with an id, so that an error reply
 // names what failed), and the dispatch of the server's JSON messages and binary frames.
-import { decodeFrame, applyFrame, FRAME_POSITIONS_F32, FRAME_POSITIONS_F64, FRAME_TRIANGLES, FRAME_SELECTION } from './protocol.js';
+import { decodeFrame, applyFrame, FRAME_POSITIONS_F32, FRAME_POSITIONS_F64, FRAME_TRIANGLES, FRAME_SELECTION, FRAME_RIGIDITY, FRAME_FACE_SIZES } from './protocol.js';
 import { $, app, toast } from './app.js';
 import { onMesh, buildMesh } from './mesh.js';
 import { onState, refreshGroups } from './groups.js';
 import { onStatus } from './overlay.js';
-import { onFile } from './files.js';
+import { onFile, fillSaveFormats } from './files.js';
 import { stroke } from './brush.js';
+import { onRigidity } from './rigidity.js';
 
 export function connect() {
   const proto = location.protocol === 'https:' ? 'wss:' : 'ws:';
@@ -16,7 +17,12 @@ export function connect() {
   ws.binaryType = 'arraybuffer';
   app.ws = ws;
   setConn('connecting', 'connecting…');
-  ws.onopen = () => { setConn('on', 'connected'); $('banner').hidden = true; send({ type: 'hello' }); };
+  ws.onopen = () => {
+    setConn('on', 'connected');
+    $('banner').hidden = true;
+    send({ type: 'hello' });
+    if (app.rigidityOn) send({ type: 'overlay', rigidity: true }); // a new connection starts without it
+  };
   ws.onclose = (e) => {
     setConn('off', 'offline');
     const why = e.code === 1006 ? 'the connection was refused or dropped' : `code ${e.code}${e.reason ? ': ' + e.reason : ''}`;
@@ -63,7 +69,7 @@ function onJson(text) {
   const what = m.id !== undefined ? app.pending.get(m.id) : undefined;
   if (m.id !== undefined) app.pending.delete(m.id);
   switch (m.type) {
-    case 'mesh': onMesh(m); break;
+    case 'mesh': onMesh(m); fillSaveFormats(m); break;
     case 'state': onState(m); break;
     case 'status': onStatus(m); break;
     case 'error': toast('error', what ? `${what} failed` : 'The server refused a request', m.message); break;
@@ -77,7 +83,17 @@ function onBinary(buffer) {
   const t0 = performance.now();
   let frame;
   try { frame = decodeFrame(buffer); } catch (err) { toast('error', 'A binary frame from the server does not parse', err.message); return; }
-  if (frame.kind === FRAME_TRIANGLES) { if (app.mesh && frame.vertices === app.mesh.triangles) buildMesh(frame); return; }
+  if (frame.kind === FRAME_TRIANGLES) {
+    if (!app.mesh || frame.vertices !== app.mesh.triangles) return;
+    // A polygon mesh's face sizes follow: the mesh is built when they arrive.
+    if (app.mesh.faces > 0) app.trianglesFrame = frame; else buildMesh(frame);
+    return;
+  }
+  if (frame.kind === FRAME_FACE_SIZES) {
+    if (app.trianglesFrame && app.mesh && frame.vertices === app.mesh.faces) buildMesh(app.trianglesFrame, frame);
+    app.trianglesFrame = null;
+    return;
+  }
   if (!app.geometry || frame.vertices !== app.n) return; // a frame of a mesh we no longer show
   if (frame.kind === FRAME_POSITIONS_F32) {
     const pos = app.geometry.attributes.position;
@@ -93,6 +109,8 @@ function onBinary(buffer) {
     if (!stroke.active) app.preview.set(app.codes);
     app.colourDirty = true;
     refreshGroups();
+  } else if (frame.kind === FRAME_RIGIDITY) {
+    onRigidity(frame);
   } else if (frame.kind === FRAME_POSITIONS_F64) {
     app.lastF64 = frame; // get_positions: the tests read it
   }

@@ -1,6 +1,6 @@
 // Files: opening a mesh, loading a .sel or a .def through the page's file chooser (sent to the
-// server as text or base64), and saving the mesh, the selection or the session (the server's file
-// message, downloaded).
+// server as text or base64), and saving the mesh (in the formats its kind allows), the selection or
+// the session (the server's file message, downloaded).
 import { $, app, toast } from './app.js';
 import { send } from './connection.js';
 
@@ -42,6 +42,24 @@ $('btn-load-def').onclick = () => chooseFile('.def,.txt', async (f) => {
   if (app.activeGroup >= 0) msg.group = app.activeGroup;
   send(msg, `Loading the transform ${f.name}`);
 });
+// The save menu's formats: a tetrahedral mesh is also written whole (doc/studio.md, save), a
+// surface only as a surface. The choice stays when the new mesh offers it.
+const SURFACE_FORMATS = [['off', 'OFF'], ['obj', 'OBJ'], ['ply', 'PLY']];
+const VOLUME_FORMATS = [['mesh', 'MEDIT .mesh (tetrahedra)'], ['vtk', 'VTK (tetrahedra)'], ['vtu', 'VTU (tetrahedra)']];
+export function fillSaveFormats(m) {
+  const select = $('save-format');
+  const was = select.value;
+  select.replaceChildren();
+  for (const [value, label] of m.tetrahedral ? [...SURFACE_FORMATS, ...VOLUME_FORMATS] : SURFACE_FORMATS) {
+    const o = document.createElement('option');
+    o.value = value;
+    o.textContent = label;
+    select.appendChild(o);
+  }
+  select.value = [...select.options].some((o) => o.value === was) ? was : 'off';
+  select.title = m.tetrahedral ? 'format of the saved mesh: its boundary (OFF, OBJ, PLY) or its tetrahedra' : 'format of the saved mesh';
+}
+
 $('btn-save-mesh').onclick = () => send({ type: 'save', what: 'mesh', format: $('save-format').value }, 'Saving the mesh');
 $('btn-save-sel').onclick = () => send({ type: 'save', what: 'selection' }, 'Saving the selection');
 $('btn-save-session').onclick = () => send({ type: 'save', what: 'session' }, 'Saving the session');

@@ -4,27 +4,38 @@
 // codes.
 import * as THREE from 'three';
 import { applyFrame } from './protocol.js';
-import { Topology, NormalUpdater } from './topology.js';
+import { Topology, NormalUpdater, fanLoops } from './topology.js';
 import { $, app } from './app.js';
 import { COLOUR_OUTSIDE, COLOUR_FIXED, COLOUR_ROI, groupColour, CODE_OUTSIDE, CODE_ROI, CODE_CONTROL0 } from './colours.js';
 import { scene, gizmo } from './viewer.js';
 import { showPickMesh, removePickMesh } from './picking.js';
 import { fillSettingsChoices } from './settings.js';
+import { rigidityColour } from './rigidity.js';
 
-// The mesh message announces the triangles frame that follows; the geometry is built from both.
+// The mesh message announces the triangles frame that follows (and, for polygon faces, the face
+// sizes frame after it); the geometry is built from them.
 export function onMesh(m) {
   disposeMesh();
   app.mesh = m;
   app.n = m.vertices;
+  app.framed = false; // until this mesh's first positions
+  app.rigidity = null;
   fillSettingsChoices(m);
 }
 
-export function buildMesh(trianglesFrame) {
+// `sizesFrame`: the corners of each face, whose loops the wireframe draws (null: the triangles).
+export function buildMesh(trianglesFrame, sizesFrame = null) {
   const m = app.mesh;
   const t0 = performance.now();
   const faces = new Uint32Array(3 * m.triangles);
   applyFrame(trianglesFrame, faces);
-  app.topo = new Topology(app.n, faces);
+  let polygons = null;
+  if (sizesFrame) {
+    const sizes = new Uint32Array(sizesFrame.vertices);
+    applyFrame(sizesFrame, sizes);
+    polygons = fanLoops(faces, sizes);
+  }
+  app.topo = new Topology(app.n, faces, polygons);
   const geometry = new THREE.BufferGeometry();
   const positions = new THREE.BufferAttribute(new Float32Array(3 * app.n), 3);
   positions.setUsage(THREE.DynamicDrawUsage);
@@ -66,7 +77,7 @@ export function buildMesh(trianglesFrame) {
   $('ov-vertices').textContent = app.n.toLocaleString('en');
   $('mesh-meta').textContent = `${base} · ${app.n.toLocaleString('en')} vertices · ${m.triangles.toLocaleString('en')} triangles` +
     (m.tetrahedral ? ` · tetrahedral (${(m.interior_vertices || 0).toLocaleString('en')} inside)` : '') +
-    (m.polygon_faces ? ' · polygon faces (drawn as fans)' : '');
+    (m.polygon_faces ? ` · ${(m.faces || 0).toLocaleString('en')} polygon faces (shaded as fans)` : '');
   app.stats.meshMs = performance.now() - t0;
 }
 
@@ -81,7 +92,8 @@ function disposeMesh() {
   app.pivots = []; app.pivotRest = [];
 }
 
-// Writes the per-vertex colours from the codes shown (the server's, or the stroke's preview).
+// Writes the per-vertex colours from the codes shown (the server's, or the stroke's preview), and
+// the rigidity errors in place of the ROI and fixed colours while the overlay is on.
 export function recolour() {
   const C = app.geometry.attributes.color.array;
   const codes = app.preview;
@@ -90,6 +102,7 @@ export function recolour() {
     const c = codes[v];
     let col;
     if (c >= CODE_CONTROL0) col = groupColour(c - CODE_CONTROL0);
+    else if (rigidityColour(v, C)) continue;
     else if (c === CODE_ROI) col = COLOUR_ROI;
     else {
       col = COLOUR_OUTSIDE;

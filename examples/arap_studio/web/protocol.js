@@ -6,6 +6,8 @@ export const FRAME_POSITIONS_F32 = 1;
 export const FRAME_POSITIONS_F64 = 2;
 export const FRAME_TRIANGLES = 4;  // n is the number of triangles, runs of triangles (3 u32 each)
 export const FRAME_SELECTION = 5;  // one u32 code per vertex
+export const FRAME_RIGIDITY = 6;   // one f32 rigidity error per vertex
+export const FRAME_FACE_SIZES = 7; // n is the number of faces, one u32 (its corners) per face
 
 const HEADER_BYTES = 16;
 const RUN_HEADER_BYTES = 8;
@@ -18,6 +20,8 @@ function layout(kind) {
     case FRAME_POSITIONS_F64: return { components: 3, bytes: 8, Array: Float64Array };
     case FRAME_TRIANGLES: return { components: 3, bytes: 4, Array: Uint32Array };
     case FRAME_SELECTION: return { components: 1, bytes: 4, Array: Uint32Array };
+    case FRAME_RIGIDITY: return { components: 1, bytes: 4, Array: Float32Array };
+    case FRAME_FACE_SIZES: return { components: 1, bytes: 4, Array: Uint32Array };
     default: return null;
   }
 }

@@ -102,6 +102,22 @@ export class Topology {
   }
 }
 
+// The faces of a polygon mesh from the server's triangles and face sizes (doc/studio.md, face
+// sizes frame): a face of k corners is the next k - 2 triangles, the fan (c0, c_i, c_i+1), so its
+// loop is c0, c1, then the third corner of each of its triangles.
+export function fanLoops(triangles, sizes) {
+  const loops = [];
+  let t = 0;
+  for (const k of sizes) {
+    if (k < 3 || 3 * (t + k - 2) > triangles.length) throw new Error(`the face sizes do not match the ${triangles.length / 3} triangles`);
+    const loop = [triangles[3 * t], triangles[3 * t + 1]];
+    for (let i = 0; i < k - 2; ++i, ++t) loop.push(triangles[3 * t + 2]);
+    loops.push(loop);
+  }
+  if (3 * t !== triangles.length) throw new Error(`the face sizes cover ${t} of the ${triangles.length / 3} triangles`);
+  return loops;
+}
+
 // Sorts the (a, b) pairs by a then b with a counting sort on a, and drops repeats.
 function uniqueEdges(n, list) {
   const m = list.length / 2;

@@ -9,7 +9,9 @@
 // differ from the background, the others do not); that a ROI painted with the brush, a handle
 // painted with the control brush and a drag of its gizmo give, once converged, the positions of
 // arap_deform run on the saved .sel/.def with the saved command line (to 1e-9 of the diagonal);
-// and that a bad upload through the page's file chooser leaves the session bit for bit as it was.
+// that a bad upload through the page's file chooser leaves the session bit for bit as it was; that the
+// rigidity overlay colours the shape by its errors; and that the save menu offers a tetrahedral
+// mesh's formats and a quad mesh is drawn by its quads.
 import test from 'node:test';
 import assert from 'node:assert/strict';
 import { spawn, execFileSync } from 'node:child_process';
@@ -349,4 +351,71 @@ test('a bad upload gets a message in the page and leaves the session as it was',
   const after = await positionsF64();
   const changed = after.reduce((k, x, i) => k + (x !== dragged[i]), 0);
   assert.equal(changed, 0, `${changed} coordinates changed, by up to ${maxDistance(after, dragged)}`);
+});
+
+test('the rigidity overlay colours the dragged shape by its errors, the handles keeping their colour', async () => {
+  assert.ok(dragged, 'after the drag');
+  const colourOf = (v) => page.evaluate((i) => Array.from(studio.geometry.attributes.color.array.slice(3 * i, 3 * i + 3)), v);
+  const roiVertex = await page.evaluate(() => studio.codes.findIndex((c) => c === 1));
+  const roiColour = await colourOf(roiVertex);
+  await page.click('#view-rigidity');
+  await waitFor(() => studio.rigidity && studio.rigidity.length === studio.n && studio.rigidityClamp > 0 && !studio.colourDirty,
+    'the rigidity errors shown');
+  assert.equal(await page.evaluate(() => document.getElementById('rigidity-legend').hidden), false, 'the legend is shown');
+  const picked = await page.evaluate(() => {
+    const e = studio.rigidity, c = studio.codes;
+    let control = -1, high = -1, outside = -1, largest = 0;
+    for (let v = 0; v < studio.n; ++v) {
+      if (!(e[v] >= 0) || !Number.isFinite(e[v])) return { bad: v };
+      largest = Math.max(largest, e[v]);
+      if (c[v] >= 2 && control < 0) control = v;
+      else if (c[v] === 1 && e[v] >= studio.rigidityClamp && high < 0) high = v;
+      else if (c[v] === 0 && e[v] === 0 && outside < 0) outside = v;
+    }
+    return { control, high, outside, largest, clamp: studio.rigidityClamp, legend: document.getElementById('rigidity-clamp').textContent };
+  });
+  assert.ok(picked.bad === undefined, `vertex ${picked.bad} has a negative or non-finite error`);
+  assert.ok(picked.control >= 0 && picked.high >= 0 && picked.outside >= 0, JSON.stringify(picked));
+  assert.equal(picked.legend, picked.clamp.toExponential(2), 'the legend says the clamp');
+  const { RAMP } = await import('../colour_map.js');
+  const near = (a, b) => a.every((x, i) => Math.abs(x - b[i]) < 1e-6);
+  assert.ok(near(await colourOf(picked.high), RAMP.at(-1)), 'an error at the clamp is red');
+  assert.ok(near(await colourOf(picked.outside), RAMP[0]), 'no error: the surface colour');
+  assert.ok(!near(await colourOf(picked.control), RAMP[0]) && !near(await colourOf(picked.control), RAMP.at(-1)), 'a handle keeps its colour');
+  await page.screenshot({ path: path.join(opt.work, 'studio_rigidity.png') });
+  await page.click('#view-rigidity');
+  await waitFor(() => !studio.rigidity && !studio.colourDirty, 'the overlay off');
+  assert.deepEqual(await colourOf(roiVertex), roiColour, 'the ROI colour is back');
+});
+
+test('a tetrahedral mesh is offered its volume formats, and a quad mesh is drawn by its quads', async () => {
+  const formats = () => page.$$eval('#save-format option', (os) => os.map((o) => o.value));
+  assert.deepEqual(await formats(), ['off', 'obj', 'ply'], 'a surface: the surface formats');
+  const upload = async (file, done, what) => {
+    const [chooser] = await Promise.all([page.waitForFileChooser({ timeout: 10000 }), page.click('#btn-load-mesh')]);
+    await chooser.accept([file]);
+    await waitFor(done, what, 60000);
+  };
+  await upload(path.resolve(path.dirname(opt.mesh), '../tet/cactus.mesh'),
+    () => studio.mesh && studio.mesh.tetrahedral && studio.framed, 'the tetrahedral mesh shown');
+  assert.deepEqual(await formats(), ['off', 'obj', 'ply', 'mesh', 'vtk', 'vtu'], 'a tetrahedral mesh: its tetrahedra too');
+  const before = await page.evaluate(() => studio.lastFile);
+  await page.select('#save-format', 'vtu');
+  await page.click('#btn-save-mesh');
+  await waitFor((b) => studio.lastFile && studio.lastFile !== b, 'the saved mesh', 30000, before);
+  const file = await page.evaluate(() => studio.lastFile);
+  assert.equal(file.files[0].name, 'cactus_deformed.vtu');
+  assert.match(file.files[0].text, /<VTKFile[^>]*UnstructuredGrid/);
+
+  // A 3 x 2 grid of quads: 17 edges; the fans' 6 diagonals are not drawn.
+  const quads = path.join(opt.work, 'quads.off');
+  const lines = ['OFF', '12 6 0'];
+  for (let j = 0; j < 3; ++j) for (let i = 0; i < 4; ++i) lines.push(`${i} ${j} 0`);
+  for (let j = 0; j < 2; ++j) for (let i = 0; i < 3; ++i) { const v = 4 * j + i; lines.push(`4 ${v} ${v + 1} ${v + 5} ${v + 4}`); }
+  fs.writeFileSync(quads, lines.join('\n') + '\n');
+  await upload(quads, () => studio.mesh && studio.mesh.name === 'quads.off' && studio.framed, 'the quad mesh shown');
+  assert.deepEqual(await formats(), ['off', 'obj', 'ply'], 'a surface again');
+  assert.equal(await page.$eval('#save-format', (s) => s.value), 'off');
+  const wire = await page.evaluate(() => ({ edges: studio.topo.edges.length / 2, drawn: studio.wire.geometry.index.count / 2, triangles: studio.mesh.triangles }));
+  assert.deepEqual(wire, { edges: 17, drawn: 17, triangles: 12 });
 });

@@ -1,9 +1,11 @@
 // The page's protocol decoding and topology, in Node (node --test): the frames the server sends
-// (doc/studio.md, "Binary frames") and the brush's k-rings, edges and normals.
+// (doc/studio.md, "Binary frames"), the brush's k-rings, edges and normals, the polygon faces'
+// loops of the wireframe, and the rigidity overlay's colour map.
 import test from 'node:test';
 import assert from 'node:assert/strict';
-import { decodeFrame, applyFrame, encodeFrame, FRAME_POSITIONS_F32, FRAME_POSITIONS_F64, FRAME_TRIANGLES, FRAME_SELECTION } from '../protocol.js';
-import { Topology, NormalUpdater } from '../topology.js';
+import { decodeFrame, applyFrame, encodeFrame, FRAME_POSITIONS_F32, FRAME_POSITIONS_F64, FRAME_TRIANGLES, FRAME_SELECTION, FRAME_RIGIDITY, FRAME_FACE_SIZES } from '../protocol.js';
+import { Topology, NormalUpdater, fanLoops } from '../topology.js';
+import { RAMP, clampValue, rampColour } from '../colour_map.js';
 
 // A frame written byte by byte as doc/studio.md lays it out, independently of encodeFrame.
 function handFrame(kind, update, n, runs, bytesPer) {
@@ -11,10 +13,13 @@ function handFrame(kind, update, n, runs, bytesPer) {
   const u32 = (x) => { const b = Buffer.alloc(4); b.writeUInt32LE(x); parts.push(b); };
   u32(kind); u32(update); u32(n); u32(runs.length);
   for (const r of runs) {
-    u32(r.first); u32(r.values.length / (kind === FRAME_SELECTION ? 1 : 3));
+    const perItem = kind === FRAME_SELECTION || kind === FRAME_RIGIDITY || kind === FRAME_FACE_SIZES ? 1 : 3;
+    u32(r.first); u32(r.values.length / perItem);
     for (const v of r.values) {
       const b = Buffer.alloc(bytesPer);
-      if (kind === FRAME_POSITIONS_F64) b.writeDoubleLE(v); else if (kind === FRAME_POSITIONS_F32) b.writeFloatLE(v); else b.writeUInt32LE(v);
+      if (kind === FRAME_POSITIONS_F64) b.writeDoubleLE(v);
+      else if (kind === FRAME_POSITIONS_F32 || kind === FRAME_RIGIDITY) b.writeFloatLE(v);
+      else b.writeUInt32LE(v);
       parts.push(b);
     }
   }
@@ -52,6 +57,19 @@ test('triangles and selection codes decode as integers', () => {
   const codes = new Uint8Array(4);
   applyFrame(s, codes);
   assert.deepEqual(Array.from(codes), [0, 0, 1, 65]);
+});
+
+test('rigidity errors decode as one float per vertex, face sizes as one integer per face', () => {
+  const r = decodeFrame(handFrame(FRAME_RIGIDITY, 5, 3, [{ first: 0, values: [0, 0.25, 3] }], 4));
+  assert.equal(r.kind, FRAME_RIGIDITY);
+  assert.equal(r.update, 5);
+  const errors = new Float32Array(3);
+  applyFrame(r, errors);
+  assert.deepEqual(Array.from(errors), [0, 0.25, 3]);
+  const s = decodeFrame(handFrame(FRAME_FACE_SIZES, 0, 2, [{ first: 0, values: [4, 5] }], 4));
+  const sizes = new Uint32Array(2);
+  applyFrame(s, sizes);
+  assert.deepEqual(Array.from(sizes), [4, 5]);
 });
 
 test('encodeFrame writes what decodeFrame reads, byte for byte as the layout says', () => {
@@ -146,4 +164,37 @@ test('a time-sliced normal pass resumes where it stopped', () => {
   while (nu.pending) { nu.run(0); ++slices; } // a zero budget: one batch per call
   assert.ok(slices > 1);
   for (let v = 0; v < topo.n; ++v) assert.equal(N[3 * v + 2], 1);
+});
+
+test('a polygon mesh\'s wireframe has its faces\' edges, not the fans\' diagonals', () => {
+  // A quad 0 1 4 3 and a pentagon 1 2 5 7 4 on a strip, as the server fans them from their first corner.
+  const triangles = Uint32Array.from([0, 1, 4, 0, 4, 3, 1, 2, 5, 1, 5, 7, 1, 7, 4]);
+  const loops = fanLoops(triangles, [4, 5]);
+  assert.deepEqual(loops, [[0, 1, 4, 3], [1, 2, 5, 7, 4]]);
+  const topo = new Topology(8, triangles, loops);
+  const edges = [];
+  for (let e = 0; e < topo.edges.length; e += 2) edges.push(`${topo.edges[e]}-${topo.edges[e + 1]}`);
+  assert.deepEqual(edges.sort(), ['0-1', '0-3', '1-2', '1-4', '2-5', '3-4', '4-7', '5-7']);
+  // The brush still crosses the diagonals (the library deforms the triangulation).
+  assert.ok(topo.kRing([0], 1).includes(4));
+  assert.throws(() => fanLoops(triangles, [4, 4]), /cover 4 of the 5 triangles/);
+  assert.throws(() => fanLoops(triangles, [4, 9]), /do not match/);
+  assert.throws(() => fanLoops(triangles, [2, 5]), /do not match/);
+});
+
+test('the rigidity ramp runs from the surface colour at 0 to red at the clamp', () => {
+  const out = new Float32Array(6);
+  rampColour(0, 0.1, out, 0);
+  assert.deepEqual(Array.from(out.subarray(0, 3)), RAMP[0].map(Math.fround));
+  rampColour(0.5, 0.1, out, 3); // above the clamp: the last stop
+  assert.deepEqual(Array.from(out.subarray(3, 6)), RAMP.at(-1).map(Math.fround));
+  rampColour(0.05, 0.1, out, 0); // half way: between the second and third stops
+  for (let c = 0; c < 3; ++c) assert.ok(Math.abs(out[c] - (RAMP[1][c] + RAMP[2][c]) / 2) < 1e-6);
+  rampColour(1, 0, out, 0); // a rigid shape (clamp 0): everything at the first stop
+  assert.deepEqual(Array.from(out.subarray(0, 3)), RAMP[0].map(Math.fround));
+  // The clamp: the 95th percentile of the positive errors; the zeros outside the region do not count.
+  const errors = new Float32Array(300);
+  for (let i = 0; i < 100; ++i) errors[200 + i] = i + 1;
+  assert.equal(clampValue(errors), 96);
+  assert.equal(clampValue(new Float32Array(5)), 0);
 });
