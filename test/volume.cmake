@@ -7,7 +7,7 @@ if(TARGET ARAP::TetGen_support)
   set(ARAP_VOLUME_TESTS volume/energies.cpp volume/through_volume.cpp volume/tetrahedral_mesh_models.cpp
                         volume/bad_input.cpp volume/tetrahedralize.cpp volume/through_wrap.cpp
                         volume/tetrahedral_mesh_files.cpp volume/tool_tet_mesh_file.cpp volume/through_mesh_3.cpp
-                        volume/rigidity_and_handles.cpp)
+                        volume/rigidity_and_handles.cpp volume/rigidity_errors.cpp)
   # The sources compile as an object library, which does not wait for arap_deform: only the link
   # does (volume/tool_tet_mesh_file.cpp runs the tool). After the tool, the slowest unit of the build
   # would start last and end the build alone.
