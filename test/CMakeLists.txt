@@ -33,12 +33,32 @@ function(arap_discover_tests name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES PROPERTIES ${properties})
 endfunction()
 
+# A test executable of the CGAL-level code, from the given sources.
+# RUNS: the programs its tests run (arap_deform, arap_studio; the list may be empty when a program is
+# not built). The sources then compile as the object library <name>_objects, which does not wait for
+# those programs: only the link does. A CGAL-heavy
+# test unit that waited for them would start last and end the build alone. What the sources need
+# more (definitions, include folders) goes to <name>_objects, PUBLIC libraries too.
+# LABELS: as for arap_discover_tests().
 function(arap_add_gtest name)
-  add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE ARAP::ARAP ARAP_compiled_solver ARAP_warnings GTest::gtest GTest::gtest_main)
-  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_compile_definitions(${name} PRIVATE ARAP_DATA_DIR="${ARAP_DATA_DIR}")
-  arap_discover_tests(${name})
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "" "RUNS;LABELS")
+  set(compiled ${name})
+  if("RUNS" IN_LIST ARGN)
+    set(compiled ${name}_objects)
+    add_library(${compiled} OBJECT ${arg_UNPARSED_ARGUMENTS})
+    add_executable(${name})
+    target_link_libraries(${name} PRIVATE ${compiled})
+    if(arg_RUNS)
+      add_dependencies(${name} ${arg_RUNS})
+    endif()
+  else()
+    add_executable(${name} ${arg_UNPARSED_ARGUMENTS})
+  endif()
+  target_link_libraries(${compiled} PUBLIC ARAP::ARAP ARAP_compiled_solver GTest::gtest PRIVATE ARAP_warnings)
+  target_link_libraries(${name} PRIVATE GTest::gtest_main)
+  target_include_directories(${compiled} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${compiled} PRIVATE ARAP_DATA_DIR="${ARAP_DATA_DIR}")
+  arap_discover_tests(${name} LABELS ${arg_LABELS})
 endfunction()
 
 # A test executable of a layer that must build without CGAL: the package's headers, Eigen, and TBB

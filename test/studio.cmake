@@ -12,21 +12,15 @@ target_link_libraries(test_studio_protocol PRIVATE arap_studio_protocol Eigen3::
 # (scripts/test_sanitizers.sh runs it instrumented).
 gtest_discover_tests(test_studio_protocol DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "studio;memory" TIMEOUT 120)
 
-# The sources as an object library, which compiles without waiting for the programs the tests run:
-# only the link does (the session's unit is CGAL-heavy, and after the studio it would end the build).
-add_library(test_studio_objects OBJECT studio/session.cpp studio/access.cpp studio/display.cpp)
-target_link_libraries(test_studio_objects PRIVATE ARAP::ARAP ARAP_compiled_solver arap_studio_client_lib ARAP_warnings GTest::gtest)
+arap_add_gtest(test_studio studio/session.cpp studio/access.cpp studio/display.cpp RUNS arap_studio arap_deform
+               LABELS studio)
+target_link_libraries(test_studio_objects PUBLIC arap_studio_client_lib)
 target_include_directories(test_studio_objects PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/studio)
-add_executable(test_studio $<TARGET_OBJECTS:test_studio_objects>)
-target_link_libraries(test_studio PRIVATE ARAP::ARAP ARAP_compiled_solver arap_studio_client_lib GTest::gtest GTest::gtest_main)
-target_compile_definitions(test_studio_objects PRIVATE ARAP_DATA_DIR="${ARAP_DATA_DIR}"
-                                                       ARAP_STUDIO_EXE="$<TARGET_FILE:arap_studio>"
+target_compile_definitions(test_studio_objects PRIVATE ARAP_STUDIO_EXE="$<TARGET_FILE:arap_studio>"
                                                        ARAP_DEFORM_EXE="$<TARGET_FILE:arap_deform>"
                                                        ARAP_STUDIO_TEST_WEB="${CMAKE_CURRENT_SOURCE_DIR}/studio/web"
                                                        ARAP_STUDIO_TEST_WORK="${CMAKE_CURRENT_BINARY_DIR}/studio_work")
-add_dependencies(test_studio arap_studio arap_deform)
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/studio_work)
-gtest_discover_tests(test_studio DISCOVERY_TIMEOUT 60 PROPERTIES LABELS studio TIMEOUT 300)
 
 # The page in a real browser (examples/arap_studio/web.cmake), label "browser".
 arap_studio_add_browser_tests(arap_studio arap_deform)

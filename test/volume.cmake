@@ -8,20 +8,16 @@ if(TARGET ARAP::TetGen_support)
                         volume/bad_input.cpp volume/tetrahedralize.cpp volume/through_wrap.cpp
                         volume/tetrahedral_mesh_files.cpp volume/tool_tet_mesh_file.cpp volume/through_mesh_3.cpp
                         volume/rigidity_and_handles.cpp volume/rigidity_errors.cpp)
-  # The sources compile as an object library, which does not wait for arap_deform: only the link
-  # does (volume/tool_tet_mesh_file.cpp runs the tool). After the tool, the slowest unit of the build
-  # would start last and end the build alone.
-  add_library(test_volume_objects OBJECT ${ARAP_VOLUME_TESTS})
-  target_link_libraries(test_volume_objects PRIVATE ARAP::ARAP ARAP_compiled_solver ARAP_warnings GTest::gtest
-                                                  ARAP::TetGen_support)
-  target_include_directories(test_volume_objects PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_compile_definitions(test_volume_objects PRIVATE ARAP_DATA_DIR="${ARAP_DATA_DIR}")
-  arap_unity_group(test_volume_objects volume ${ARAP_VOLUME_TESTS})
-  arap_add_gtest(test_volume $<TARGET_OBJECTS:test_volume_objects>)
-  target_link_libraries(test_volume PRIVATE ARAP::TetGen_support)
+  # volume/tool_tet_mesh_file.cpp runs the tool (the build's slowest unit must not wait for it).
+  set(tool)
   if(TARGET arap_deform)
+    set(tool arap_deform)
+  endif()
+  arap_add_gtest(test_volume ${ARAP_VOLUME_TESTS} RUNS ${tool})
+  target_link_libraries(test_volume_objects PUBLIC ARAP::TetGen_support)
+  arap_unity_group(test_volume_objects volume ${ARAP_VOLUME_TESTS})
+  if(tool)
     target_compile_definitions(test_volume_objects PRIVATE ARAP_DEFORM_TOOL="$<TARGET_FILE:arap_deform>")
-    add_dependencies(test_volume arap_deform)
   endif()
 else()
   message(STATUS "TetGen not found: test_volume is not built")

@@ -29,6 +29,31 @@ bool same_point(const arap_tool::Point& p, const std::vector<double>& rest, std:
   return p.x() == rest[3 * v] && p.y() == rest[3 * v + 1] && p.z() == rest[3 * v + 2];
 }
 
+#if defined(ARAP_TETGEN_ENABLED)
+// f()'s result, its meshing failures as the studio's errors: the tool's own (already in words, with
+// the context), a mesher's refusal (`meshing`: what could not be tetrahedralized), a bad argument.
+template <class F>
+auto as_studio_errors(const std::string& context, const std::string& meshing, F&& f)
+{
+  try
+  {
+    return f();
+  }
+  catch(const arap_tool::Tool_error& e)
+  {
+    throw Studio_error(e.message);
+  }
+  catch(const ARAP::Tetrahedralization_error& e)
+  {
+    throw Studio_error(context + "cannot tetrahedralize " + meshing + ": " + e.what());
+  }
+  catch(const std::invalid_argument& e)
+  {
+    throw Studio_error(context + e.what());
+  }
+}
+#endif
+
 } // namespace
 
 bool at_rest(const arap_tool::Tet_mesh& volume, const std::vector<double>& rest)
@@ -53,8 +78,7 @@ std::shared_ptr<Wrap_solid> wrap_solid(const Loaded_mesh& mesh, const std::vecto
   arap_tool::Mesh surface = mesh.data->surface;
   for(arap_tool::Vertex v : vertices(surface))
     surface.point(v) = arap_tool::Point(rest[3 * v.idx()], rest[3 * v.idx() + 1], rest[3 * v.idx() + 2]);
-  try
-  {
+  return as_studio_errors(context, "the wrap", [&] {
     arap_tool::Meshing_result meshed = arap_tool::mesh_in_child(
       context, "the alpha wrap or TetGen", "try a surface energy", true, true, [&](arap_tool::Meshing_result& m) {
         m.wrap = ARAP::wrap_and_tetrahedralize(surface, m.volume, m.vertex_of, CGAL::parameters::default_values());
@@ -73,19 +97,7 @@ std::shared_ptr<Wrap_solid> wrap_solid(const Loaded_mesh& mesh, const std::vecto
         if(e.input_vertex >= mesh.vertices() || t >= solid->volume.number_of_vertices())
           throw Studio_error(context + "an embedded vertex does not fit the meshes");
     return solid;
-  }
-  catch(const arap_tool::Tool_error& e)
-  {
-    throw Studio_error(e.message);
-  }
-  catch(const ARAP::Tetrahedralization_error& e)
-  {
-    throw Studio_error(context + "cannot tetrahedralize the wrap: " + e.what());
-  }
-  catch(const std::invalid_argument& e)
-  {
-    throw Studio_error(context + e.what());
-  }
+  });
 #else
   (void)rest;
   throw Studio_error(context + "this build has no TetGen support, which meshes the wrap; choose a surface energy");
@@ -105,8 +117,7 @@ arap_tool::Tet_mesh mesh_inside(const Loaded_mesh& mesh, const std::vector<doubl
     surface.point(v) = Exact_point(rest[3 * v.idx()], rest[3 * v.idx() + 1], rest[3 * v.idx() + 2]);
   const std::string name = mesher == "cgal" ? "Mesh_3" : "TetGen";
   const std::string context = mesh.name + ": the inside for the tet-* energies: ";
-  try
-  {
+  return as_studio_errors(context, "the inside", [&] {
     arap_tool::Meshing_result meshed = arap_tool::mesh_in_child(
       context, name, mesher == "cgal" ? "try the mesher tetgen, or a surface energy" : "try a surface energy", true,
       false, [&](arap_tool::Meshing_result& m) {
@@ -118,19 +129,7 @@ arap_tool::Tet_mesh mesh_inside(const Loaded_mesh& mesh, const std::vector<doubl
     if(meshed.meshing.surface_vertices != mesh.vertices() || meshed.volume.number_of_vertices() < mesh.vertices())
       throw Studio_error(context + name + " did not keep the surface's vertices first");
     return std::move(meshed.volume);
-  }
-  catch(const arap_tool::Tool_error& e)
-  {
-    throw Studio_error(e.message);
-  }
-  catch(const ARAP::Tetrahedralization_error& e)
-  {
-    throw Studio_error(context + "cannot tetrahedralize the inside: " + e.what());
-  }
-  catch(const std::invalid_argument& e)
-  {
-    throw Studio_error(context + e.what());
-  }
+  });
 #else
   (void)rest;
   (void)mesher;
