@@ -38,7 +38,8 @@ endfunction()
 function(arap_use_tool_dependencies target)
   if(NOT TARGET arap_deform_objects)
     add_library(arap_deform_objects OBJECT)
-    target_link_libraries(arap_deform_objects PRIVATE ARAP_warnings)
+    # The objects' units take the compiled solver's extern declaration, and the programs its library.
+    target_link_libraries(arap_deform_objects PUBLIC ARAP_compiled_solver PRIVATE ARAP_warnings)
     arap_add_tool_sources(arap_deform_objects)
     # The sources that deform nothing (options, reports, statistics, progress) in one translation
     # unit: each alone spends most of its compile reading the same CGAL and CLI11 headers. The
@@ -48,5 +49,5 @@ function(arap_use_tool_dependencies target)
     set_target_properties(arap_deform_objects PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
     set_source_files_properties(${light} PROPERTIES UNITY_GROUP tool_light)
   endif()
-  target_link_libraries(${target} PRIVATE arap_deform_objects ARAP_compiled_solver)
+  target_link_libraries(${target} PRIVATE arap_deform_objects)
 endfunction()
