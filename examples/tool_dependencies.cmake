@@ -16,7 +16,8 @@ set(ARAP_DEFORM_SOURCES
     ${ARAP_DEFORM_SOURCE_DIR}/stats.cpp ${ARAP_DEFORM_SOURCE_DIR}/run_surface.cpp
     ${ARAP_DEFORM_SOURCE_DIR}/run_volume.cpp ${ARAP_DEFORM_SOURCE_DIR}/run_wrap.cpp
     ${ARAP_DEFORM_SOURCE_DIR}/run_tet_mesh.cpp
-    ${ARAP_DEFORM_SOURCE_DIR}/tet_mesh_files.cpp ${ARAP_DEFORM_SOURCE_DIR}/child_meshing.cpp)
+    ${ARAP_DEFORM_SOURCE_DIR}/tet_mesh_files.cpp ${ARAP_DEFORM_SOURCE_DIR}/child_meshing.cpp
+    ${ARAP_DEFORM_SOURCE_DIR}/meshers.cpp)
 
 # The tool's sources compiled into `target` with what they need (for a target with flags of its
 # own, as the instrumented libFuzzer executables).

@@ -10,21 +10,21 @@
 
 #include "child_meshing.h"
 #include "energies.h"
+#include "meshers.h"
 #include "progress.h"
 #include "report.h"
 #include "run.h"
 #include "volume_run.h"
 
-// The Mesh_3 path needs no TetGen: a build without it deforms through the volume with --mesher cgal.
-#include <ARAP/Meshing/mesh_3_tetrahedralize.h>
 #include <ARAP/Tetrahedral_mesh/Tetrahedral_mesh_3.h>
 #include <ARAP/Energies/Volume_energy_tags.h>
 #include <ARAP/deform_surface_through_volume.h>
-#if defined(ARAP_TETGEN_ENABLED)
-#include <ARAP/Meshing/tetrahedralize.h>
+// The Mesh_3 path needs no TetGen: a build without it deforms through the volume with --mesher cgal,
+// meshing in process.
+#if !defined(ARAP_TETGEN_ENABLED)
+#include <ARAP/Meshing/mesh_3_tetrahedralize.h>
 #endif
 
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/property_map.h>
@@ -52,10 +52,8 @@ struct Needs_wrap
 template <class EnergyTag>
 Deformation_result deform_through_volume(const Options& o, Surface_input& in)
 {
-  // The self-intersection check before TetGen needs exact predicates: with Simple_cartesian's,
-  // near-coplanar faces (the bundled cylinder's) read as intersecting. Same vertices, same order.
-  typedef CGAL::Exact_predicates_inexact_constructions_kernel::Point_3 Exact_point;
-  typedef CGAL::Surface_mesh<Exact_point> Exact_mesh;
+  // The surface with exact predicates (Exact_mesh): same vertices, same order.
+  typedef Exact_mesh::Point Exact_point;
   typedef Exact_mesh::Vertex_index Exact_vertex;
   Exact_mesh surface;
   surface.reserve(num_vertices(in.mesh), num_edges(in.mesh), num_faces(in.mesh));
@@ -92,10 +90,7 @@ Deformation_result deform_through_volume(const Options& o, Surface_input& in)
     Meshing_result meshed = mesh_in_child(
       context, mesher,
       mesh_3 ? "try --mesher tetgen, or a surface energy" : "try --wrap, other --tetgen switches, or a surface energy",
-      o.quiet(), false, [&](Meshing_result& m) {
-        m.meshing = mesh_3 ? ARAP::Mesh_3_mesher()(surface, m.volume, meshing_np)
-                           : ARAP::Tetgen_mesher()(surface, m.volume, meshing_np);
-      });
+      o.quiet(), false, [&](Meshing_result& m) { m.meshing = mesh_the_inside(surface, m.volume, o.mesher, o.tetgen); });
     meshing_peak_mb = meshed.peak_memory_mb;
     with_handle_parameters(o, in, controls.size(), meshing_np, [&](const auto& np) {
       report = ARAP::deform_surface_in_volume<EnergyTag>(surface, std::move(meshed.volume), meshed.meshing, roi,

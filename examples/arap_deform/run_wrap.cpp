@@ -10,6 +10,7 @@
 #if defined(ARAP_TETGEN_ENABLED)
 #include "child_meshing.h"
 #include "energies.h"
+#include "meshers.h"
 #include "report.h"
 
 #include <ARAP/deform_surface_through_wrap.h>
@@ -44,7 +45,9 @@ Deformation_result deform_through_wrap_with(const Options& o, Surface_input& in)
     Meshing_result meshed =
       mesh_in_child(context, "the alpha wrap or TetGen",
                     "try other --wrap-alpha, --wrap-offset or --tetgen switches, or a surface energy", o.quiet(), true,
-                    [&](Meshing_result& m) { m.wrap = ARAP::wrap_and_tetrahedralize(deformed, m.volume, m.vertex_of, np); });
+                    [&](Meshing_result& m) {
+                      m.wrap = wrap_and_mesh(deformed, m.volume, m.vertex_of, o.wrap_alpha, o.wrap_offset, o.tetgen);
+                    });
     meshing_peak_mb = meshed.peak_memory_mb;
     with_handle_parameters(o, in, controls.size(), np, [&](const auto& handle_np) {
       report = ARAP::deform_surface_in_wrap<EnergyTag>(deformed, std::move(meshed.volume), meshed.vertex_of,

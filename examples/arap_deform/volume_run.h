@@ -7,8 +7,8 @@
 // What the two volume paths of the tool share (run_volume.cpp: the surface's inside, meshed by TetGen
 // or Mesh_3; run_wrap.cpp: its alpha wrap): the named parameters from the options, the selection split
 // as the through-volume functions take it, TetGen's output kept off standard output. Two translation
-// units, not one: each instantiates the volume front for every tet-* energy with a mesher, and
-// together they were the slowest unit of the build.
+// units, not one: each instantiates the volume front for every tet-* energy (the meshers are
+// meshers.cpp's), and together they were the slowest unit of the build.
 
 #include "front_run.h"
 #include "input.h"

@@ -7,14 +7,8 @@
 #include "solid_meshing.h"
 #include "studio_mesh_data.h"
 
-#include <ARAP/Meshing/mesh_3_tetrahedralize.h>
-#if defined(ARAP_TETGEN_ENABLED)
-#include <ARAP/Meshing/alpha_wrap_tetrahedralize.h>
-#include <ARAP/Meshing/tetrahedralize.h>
-#endif
+#include "meshers.h"
 
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/copy_face_graph.h>
 
 #include <stdexcept>
@@ -81,7 +75,7 @@ std::shared_ptr<Wrap_solid> wrap_solid(const Loaded_mesh& mesh, const std::vecto
   return as_studio_errors(context, "the wrap", [&] {
     arap_tool::Meshing_result meshed = arap_tool::mesh_in_child(
       context, "the alpha wrap or TetGen", "try a surface energy", true, true, [&](arap_tool::Meshing_result& m) {
-        m.wrap = ARAP::wrap_and_tetrahedralize(surface, m.volume, m.vertex_of, CGAL::parameters::default_values());
+        m.wrap = arap_tool::wrap_and_mesh(surface, m.volume, m.vertex_of, 0, 0, std::string());
       });
     if(meshed.vertex_of.size() != mesh.vertices())
       throw Studio_error(context + "the wrap's vertex mapping does not fit the surface");
@@ -107,10 +101,9 @@ std::shared_ptr<Wrap_solid> wrap_solid(const Loaded_mesh& mesh, const std::vecto
 arap_tool::Tet_mesh mesh_inside(const Loaded_mesh& mesh, const std::vector<double>& rest, const std::string& mesher)
 {
 #if defined(ARAP_TETGEN_ENABLED)
-  // TetGen's checks of the surface (self-intersections) need exact predicates: the tool meshes an
-  // EPICK copy, vertex for vertex, and so does the studio.
-  typedef CGAL::Exact_predicates_inexact_constructions_kernel::Point_3 Exact_point;
-  typedef CGAL::Surface_mesh<Exact_point> Exact_mesh;
+  // An exact-predicates copy, vertex for vertex, as the tool meshes (meshers.h).
+  typedef arap_tool::Exact_mesh Exact_mesh;
+  typedef Exact_mesh::Point Exact_point;
   Exact_mesh surface;
   CGAL::copy_face_graph(mesh.data->surface, surface);
   for(Exact_mesh::Vertex_index v : vertices(surface))
@@ -120,12 +113,7 @@ arap_tool::Tet_mesh mesh_inside(const Loaded_mesh& mesh, const std::vector<doubl
   return as_studio_errors(context, "the inside", [&] {
     arap_tool::Meshing_result meshed = arap_tool::mesh_in_child(
       context, name, mesher == "cgal" ? "try the mesher tetgen, or a surface energy" : "try a surface energy", true,
-      false, [&](arap_tool::Meshing_result& m) {
-        if(mesher == "cgal")
-          m.meshing = ARAP::Mesh_3_mesher()(surface, m.volume, CGAL::parameters::default_values());
-        else
-          m.meshing = ARAP::Tetgen_mesher()(surface, m.volume, CGAL::parameters::default_values());
-      });
+      false, [&](arap_tool::Meshing_result& m) { m.meshing = arap_tool::mesh_the_inside(surface, m.volume, mesher, std::string()); });
     if(meshed.meshing.surface_vertices != mesh.vertices() || meshed.volume.number_of_vertices() < mesh.vertices())
       throw Studio_error(context + name + " did not keep the surface's vertices first");
     return std::move(meshed.volume);
