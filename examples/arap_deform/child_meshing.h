@@ -19,8 +19,8 @@ double peak_memory_mb();
 #if defined(ARAP_TETGEN_ENABLED)
 #include "tet_mesh_files.h"
 
-#include <ARAP/deform_surface_through_wrap.h>
-#include <ARAP/Meshing/tetrahedralize.h>
+#include <ARAP/Meshing/Tetrahedralization_error.h>
+#include <ARAP/Meshing/Wrap_report.h>
 
 #include <cstddef>
 #include <functional>

@@ -4,6 +4,7 @@
 #include "meshers.h"
 
 #if defined(ARAP_TETGEN_ENABLED)
+#include <ARAP/Meshing/alpha_wrap_tetrahedralize.h>
 #include <ARAP/Meshing/mesh_3_tetrahedralize.h>
 #include <ARAP/Meshing/tetrahedralize.h>
 #include <ARAP/parameters.h>

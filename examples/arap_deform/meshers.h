@@ -24,7 +24,7 @@ typedef CGAL::Surface_mesh<CGAL::Exact_predicates_inexact_constructions_kernel::
 #include "tool.h"
 
 #include <ARAP/Meshing/Tetrahedralization_error.h>
-#include <ARAP/Meshing/alpha_wrap_tetrahedralize.h>
+#include <ARAP/Meshing/Wrap_report.h>
 
 #include <cstddef>
 #include <string>
