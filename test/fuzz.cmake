@@ -18,7 +18,7 @@ function(arap_add_fuzz_target name)
   endif()
   add_test(NAME fuzz_${name}_replay COMMAND fuzz_${name}_replay ${inputs})
   # COST: CTest starts the tests of higher cost first. A replay's time grows with its inputs, and the
-  # largest replays are the sanitizer pass's longest tests (two minutes for the studio's): started
+  # largest replays are among the sanitizer pass's longest tests: started
   # last, as their place in the list would have them, they end the pass alone.
   set(input_files)
   foreach(folder ${inputs})
