@@ -6,9 +6,8 @@
 
 // The solids the tet-* energies deform a surface through, made as arap_deform makes them (in a child
 // process: a crash of the mesher ends the child, not the server): the inside of a closed surface,
-// meshed by TetGen or Mesh_3, and the solid of its alpha wrap, meshed by TetGen. A translation unit of
-// its own (solid_meshing.cpp), apart from the fronts that deform them (live_deformation.cpp): the two
-// are the studio's slowest code to compile, and build in parallel.
+// meshed by TetGen or Mesh_3, and the solid of its alpha wrap, meshed by TetGen. The meshers
+// themselves are the tool's, compiled once (arap_deform/meshers.h); these check what they made.
 
 #include "studio_mesh.h"
 
