@@ -34,7 +34,9 @@ with open(work + "/script", "w") as f:
     f.write("drag 0 %r %r %r 240 16\n" % (d[0][3], d[1][3], d[2][3]))
     f.write("bench %s/drag.json\n" % work)
     # A brush stroke: half the controls become free, which refactors.
+    # Each stroke from a settled shape, so that the time is of the stroke's own first update.
     f.write("time " + json.dumps({"type": "select", "mode": "roi", "vertices": []}) + "\n")
+    f.write("wait converged\n")
     f.write("time " + json.dumps({"type": "select", "mode": "erase", "vertices": half[:1]}) + "\n")
 PY
 "$build/examples/arap_studio_client" "$(head -1 "$work/url")" --script "$work/script" > "$work/log"

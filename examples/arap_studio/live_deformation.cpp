@@ -64,7 +64,8 @@ class Front_deformation final : public Live_deformation
 public:
   Front_deformation(Mesh_type mesh, std::size_t vertices, const arap_tool::Options& o,
                     const std::vector<std::size_t>& copies, std::string description)
-    : m_mesh(std::move(mesh)), m_vertices(vertices), m_tolerance(o.tolerance), m_description(std::move(description))
+    : m_mesh(std::move(mesh)), m_vertices(vertices), m_tolerance(o.tolerance), m_converge_to(o.converge_to),
+      m_acceleration(o.accelerate), m_description(std::move(description))
   {
     arap_tool::make_front(o, m_mesh, std::vector<double>(), m_front, copies);
     m_front->set_acceleration(o.accelerate);
@@ -134,12 +135,17 @@ public:
       m_front->set_target_position(vertex(controls[k]), Point(xyz[3 * k], xyz[3 * k + 1], xyz[3 * k + 2]));
   }
 
-  Round_report run(unsigned rounds, bool record_energy, std::function<bool()> interrupt) override
+  Round_report run(unsigned rounds, Run_mode mode, std::function<bool()> interrupt) override
   {
     Round_report r;
-    m_front->set_record_energy(record_energy);
+    const bool drag = mode == Run_mode::drag;
+    m_front->set_record_energy(!drag);
+    // A drag's rounds are plain and have no rule (converge_to 0 and tolerance 0: the solver computes
+    // no energy for them); the settings' acceleration and rule come back for the settle.
+    m_front->set_acceleration(drag ? ARAP::Acceleration::none : m_acceleration);
+    m_front->set_converge_to(drag ? 0.0 : m_converge_to);
     m_front->set_interrupt(std::move(interrupt));
-    const bool ok = m_front->deform(rounds, m_tolerance);
+    const bool ok = m_front->deform(rounds, drag ? 0.0 : m_tolerance);
     m_front->set_interrupt({}); // it refers to the caller's state
     if(!ok)
     {
@@ -215,7 +221,8 @@ private:
 
   Mesh_type m_mesh;
   std::size_t m_vertices;
-  double m_tolerance;
+  double m_tolerance, m_converge_to;
+  ARAP::Acceleration m_acceleration;
   std::string m_description;
   std::optional<Deformation> m_front;
   std::vector<char> m_roi, m_control;
@@ -240,9 +247,9 @@ public:
   {
     m_inner->set_targets(controls, xyz);
   }
-  Round_report run(unsigned rounds, bool record_energy, std::function<bool()> interrupt) override
+  Round_report run(unsigned rounds, Run_mode mode, std::function<bool()> interrupt) override
   {
-    return m_inner->run(rounds, record_energy, std::move(interrupt));
+    return m_inner->run(rounds, mode, std::move(interrupt));
   }
   void positions(std::vector<double>& xyz) const override { m_inner->positions(xyz); }
   void rigidity_errors(std::vector<double>& per_vertex) override { m_inner->rigidity_errors(per_vertex); }
@@ -342,9 +349,9 @@ public:
     m_inner->set_targets(tet_controls, tet_xyz);
   }
 
-  Round_report run(unsigned rounds, bool record_energy, std::function<bool()> interrupt) override
+  Round_report run(unsigned rounds, Run_mode mode, std::function<bool()> interrupt) override
   {
-    return m_inner->run(rounds, record_energy, std::move(interrupt));
+    return m_inner->run(rounds, mode, std::move(interrupt));
   }
 
   void positions(std::vector<double>& xyz) const override

@@ -146,7 +146,7 @@ void Studio::post_selection()
   m_worker.post_selection(m_session.roi_vertices(), m_session.control_vertices(), ++m_edit);
 }
 
-void Studio::post_targets()
+void Studio::post_targets(bool dragging)
 {
   m_converged = false;
   const std::vector<Vec3> targets = m_session.targets();
@@ -154,7 +154,7 @@ void Studio::post_targets()
   xyz.reserve(3 * targets.size());
   for(const Vec3& t : targets)
     xyz.insert(xyz.end(), t.begin(), t.end());
-  m_worker.post_targets(m_session.control_vertices(), std::move(xyz), ++m_edit);
+  m_worker.post_targets(m_session.control_vertices(), std::move(xyz), ++m_edit, dragging);
 }
 
 void Studio::apply(Page& page, const Request& r)
@@ -193,7 +193,8 @@ void Studio::apply(Page& page, const Request& r)
     {
       const std::size_t undo = m_session.undo_steps(), redo = m_session.redo_steps();
       m_session.transform(std::size_t(*r.group), r.matrix, r.end, m_mesh->diagonal, bbox_center());
-      post_targets();
+      // A move of a drag that goes on gets the drag's rounds; its end (the mouse-up) settles.
+      post_targets(!r.end);
       // The dragging page knows its matrix: the others hear of it with the undo step or the end.
       if(r.end || undo != m_session.undo_steps() || redo != m_session.redo_steps())
         send_state_to_all();

@@ -85,7 +85,8 @@ private:
   void send_state_to_all();
   void send_state(Page& page);
   void post_selection();
-  void post_targets();
+  // `dragging`: the targets of a drag's move that goes on (Worker::post_targets()).
+  void post_targets(bool dragging = false);
   void reply(Page& page, Outgoing o);
   void reply_error(Page& page, const Protocol_error& e);
   void broadcast_status(const Publication& p);

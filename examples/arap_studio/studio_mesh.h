@@ -88,6 +88,19 @@ struct Round_report
   bool energy_recorded = false;
 };
 
+// Which rounds a call of Live_deformation::run() makes.
+enum class Run_mode
+{
+  // While the handles move: plain local-global rounds warm-started from the last solution, with no
+  // stopping rule and no energy. Each costs one solve with the kept factorization, so the worker can
+  // fit them to the frame budget; an accelerated round (a truncated Newton round is several
+  // conjugate-gradient steps) cannot be cut and overshoots it.
+  drag,
+  // Once they stop: the configured acceleration to the configured stopping rule (the distance rule
+  // by default), recording the energy.
+  settle
+};
+
 // The library's front on the session's mesh, behind one interface for every energy.
 class Live_deformation
 {
@@ -100,8 +113,8 @@ public:
   virtual void set_targets(const std::vector<std::uint32_t>& controls, const std::vector<double>& xyz) = 0;
   // At most `rounds` rounds in one call of the front's deform(), so that the acceleration keeps its
   // history through them; `interrupt` (may be empty) is asked between rounds, from the second on,
-  // whether to stop there (Solver_options::interrupt).
-  virtual Round_report run(unsigned rounds, bool record_energy, std::function<bool()> interrupt) = 0;
+  // whether to stop there (Solver_options::interrupt). `mode` says which rounds (Run_mode).
+  virtual Round_report run(unsigned rounds, Run_mode mode, std::function<bool()> interrupt) = 0;
   // Every vertex of the session's mesh, 3 doubles each.
   virtual void positions(std::vector<double>& xyz) const = 0;
   // Every vertex of the session's mesh, its rigidity error (ARAP::Deformation_front::rigidity_errors()).

@@ -134,12 +134,14 @@ void Worker::post_selection(std::vector<std::uint32_t> roi, std::vector<std::uin
   post(std::move(c));
 }
 
-void Worker::post_targets(std::vector<std::uint32_t> controls, std::vector<double> xyz, std::uint64_t edit)
+void Worker::post_targets(std::vector<std::uint32_t> controls, std::vector<double> xyz, std::uint64_t edit,
+                          bool dragging)
 {
   Command c(Command::targets);
   c.a = std::move(controls);
   c.xyz = std::move(xyz);
   c.edit = edit;
+  c.dragging = dragging;
   post(std::move(c));
 }
 
@@ -204,6 +206,12 @@ void Worker::loop()
     m_wake.wait(lock, [this] { return m_stop || !m_mailbox.empty() || m_active; });
     if(m_stop)
       return;
+    if(m_mailbox.empty() && std::chrono::steady_clock::now() < m_settle_at)
+    {
+      // A drag's handles stopped a moment ago: the next move, if it comes soon, takes over.
+      m_wake.wait_until(lock, m_settle_at, [this] { return m_stop || !m_mailbox.empty(); });
+      continue;
+    }
     std::deque<Command> commands;
     commands.swap(m_mailbox);
     m_pending.store(false, std::memory_order_relaxed);
@@ -271,7 +279,7 @@ void Worker::publish_status(const std::string& phase, const std::string& reason)
 
 void Worker::turn(std::deque<Command> commands)
 {
-  bool moving = false, changed = false;
+  bool dragging = false, changed = false;
   // Whether the shape was still converging: a command that changes nothing (an upload that fails to
   // read, settings that cannot be applied) must not run rounds on a converged shape, which would
   // move it by round-off and so not leave the session as it was.
@@ -285,7 +293,7 @@ void Worker::turn(std::deque<Command> commands)
     if(c.kind == Command::load)
     {
       load(c);
-      moving = changed = false;
+      dragging = changed = false;
       continue;
     }
     if(c.kind == Command::job)
@@ -327,7 +335,11 @@ void Worker::turn(std::deque<Command> commands)
       case Command::targets:
         m_target_ids = std::move(c.a);
         m_targets = std::move(c.xyz);
-        moving = changed = true;
+        // The newest targets decide: a drag's move, or a change to settle at once.
+        dragging = c.dragging;
+        if(dragging)
+          m_last_move = c.posted;
+        changed = true;
         break;
       case Command::change_settings:
       {
@@ -413,12 +425,13 @@ void Worker::turn(std::deque<Command> commands)
     m_active = false;
     return;
   }
-  update(moving);
+  update(changed, dragging);
 }
 
-void Worker::update(bool moving)
+void Worker::update(bool changed, bool dragging)
 {
   const auto start = std::chrono::steady_clock::now();
+  bool preprocessed = false;
   if(m_need_preprocess)
   {
     publish_status("preprocessing", "");
@@ -434,20 +447,45 @@ void Worker::update(bool moving)
     }
     m_preprocess_ms = ms_since(t);
     m_need_preprocess = false;
+    // Another region (or energy): its rounds cost what they cost, measured again.
+    m_round_ms = m_overhead_ms = 0;
+    preprocessed = true;
   }
   m_deformation->set_targets(m_target_ids, m_targets);
-  // One call of the front's deform() per update, so that the acceleration keeps its history through
-  // the update's rounds: while the targets move it ends at the frame budget; once they stopped it runs
-  // on to the stopping rule in one call (many short calls would start the history again at each).
-  // Either way new input cuts it short (from the second round on: the distance rule estimates from
-  // two), so that the next update takes it.
-  const auto deadline = start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                  std::chrono::duration<double, std::milli>(m_settings.frame_budget_ms));
-  const unsigned rounds = m_settings.iterations > m_total_rounds ? m_settings.iterations - m_total_rounds : 2u;
+  const unsigned left = m_settings.iterations > m_total_rounds ? m_settings.iterations - m_total_rounds : 2u;
+  unsigned rounds = left;
+  std::function<bool()> interrupt;
+  if(changed)
+  {
+    // After a change (a drag's move, and any other, so that a brush stroke or a release is answered
+    // within the frame too): plain rounds, as many as the last updates' cost says fit the frame
+    // budget with the update's other work (one at least, and one after a preprocessing, which spent
+    // the budget already). The interrupt (asked from the second round on) stops them before a round
+    // that would end past the budget, or at once when a newer move is in the mailbox.
+    const double budget = m_settings.frame_budget_ms;
+    double fit = 1;
+    if(m_round_ms > 0 && !preprocessed)
+      fit = std::floor((budget - m_overhead_ms) / m_round_ms);
+    rounds = std::min(left, unsigned(std::clamp(fit, 1.0, double(left))));
+    const auto deadline = start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                    std::chrono::duration<double, std::milli>(budget));
+    interrupt = [this, deadline] {
+      const auto next_end = std::chrono::steady_clock::now() +
+                            std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                              std::chrono::duration<double, std::milli>(m_round_ms));
+      return m_pending.load(std::memory_order_relaxed) || next_end > deadline;
+    };
+  }
+  else
+  {
+    // Once they stopped: one call of the front's deform() to the stopping rule, so that the
+    // acceleration keeps its history through its rounds (many short calls would start it again at
+    // each); new input cuts it short (from the second round on), and the next update takes it.
+    interrupt = [this] { return m_pending.load(std::memory_order_relaxed); };
+  }
   const auto t = std::chrono::steady_clock::now();
-  const Round_report r = m_deformation->run(rounds, !moving, [this, moving, deadline] {
-    return m_pending.load(std::memory_order_relaxed) || (moving && std::chrono::steady_clock::now() >= deadline);
-  });
+  const Round_report r =
+    m_deformation->run(rounds, changed ? Run_mode::drag : Run_mode::settle, std::move(interrupt));
   const double ms = ms_since(t);
   if(!r.ok)
   {
@@ -466,12 +504,15 @@ void Worker::update(bool moving)
   p.positions = std::make_shared<const std::vector<double>>(std::move(xyz));
   p.rounds = r.rounds;
   p.total_rounds = m_total_rounds;
-  if(std::isfinite(r.distance))
+  // The plain rounds after a change estimate no distance worth showing (a round or two, towards
+  // targets that may move on); the settle's do.
+  if(!changed && std::isfinite(r.distance))
     p.distance = r.distance;
   if(r.energy_recorded)
     p.energy = r.energy;
   const bool stopped = !r.converged && m_total_rounds >= m_settings.iterations;
-  p.converged = r.converged && !moving;
+  p.converged = r.converged && !changed;
+  const bool converged = p.converged;
   p.phase = p.converged ? "converged" : stopped ? "stopped" : "deforming";
   p.reason = r.stop;
   p.server_ms = ms;
@@ -482,10 +523,21 @@ void Worker::update(bool moving)
     m_recent.pop_front();
   p.updates_per_second = double(m_recent.size());
   publish(std::move(p));
+  if(changed && r.rounds > 0)
+  {
+    // What the next change's update fits to the budget: the mean of this update's and the last's.
+    const double round = ms / r.rounds, overhead = std::max(0.0, ms_since(start) - ms);
+    m_round_ms = m_round_ms > 0 ? 0.5 * (m_round_ms + round) : round;
+    m_overhead_ms = m_overhead_ms > 0 ? 0.5 * (m_overhead_ms + overhead) : overhead;
+  }
   std::lock_guard<std::mutex> lock(m_mutex);
-  // While the targets move, the next message wakes the thread; once they stop, it goes on until the
+  // After a drag's move the next move wakes the thread, or the settle starts when none came for
+  // rest_ms; after another change it starts at once; after a settle's update it goes on until the
   // rule holds or the budget is spent.
-  m_active = !(r.converged && !moving) && !stopped;
+  m_active = !converged && !stopped;
+  m_settle_at = dragging ? m_last_move + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                           std::chrono::duration<double, std::milli>(rest_ms))
+                         : std::chrono::steady_clock::time_point();
 }
 
 } // namespace arap_studio

@@ -7,9 +7,10 @@
 // The deformation thread (doc/studio.md, Threads and the live update): it owns the Live_deformation,
 // takes what the I/O thread posts into its mailbox (a mutex and a condition variable; targets
 // coalesce), re-preprocesses when the selection or the settings changed, runs rounds within the frame
-// budget and publishes each update through a callback, which must not block (the server posts it to
-// its I/O thread). Without a thread (`threaded` false: the fuzz target, some tests) `run_once()` does
-// one turn of the loop in the caller's thread.
+// budget while a drag moves the handles and on to the stopping rule once they stop, and publishes each
+// update through a callback, which must not block (the server posts it to its I/O thread). Without a
+// thread (`threaded` false: the fuzz target, some tests) `run_once()` does one turn of the loop in the
+// caller's thread, and the settle after a drag follows at once (there is no pause to wait for).
 
 #include "studio_mesh.h"
 
@@ -78,7 +79,16 @@ public:
                  std::function<void()> cleanup);
   // Each edit carries the session's edit number, which the publications after it echo.
   void post_selection(std::vector<std::uint32_t> roi, std::vector<std::uint32_t> controls, std::uint64_t edit);
-  void post_targets(std::vector<std::uint32_t> controls, std::vector<double> xyz, std::uint64_t edit);
+  // `dragging`: a move of a drag that goes on (a `transform` without `end`): it gets plain rounds
+  // within the frame budget, and the settle waits until no move came for `rest_ms`. Any other change
+  // of the targets (the release, a reset, a load) settles at once.
+  void post_targets(std::vector<std::uint32_t> controls, std::vector<double> xyz, std::uint64_t edit,
+                    bool dragging = false);
+
+  // How long the handles must stay still, in a drag, before the settle starts: about four frames at
+  // 60 Hz, so that a drag whose moves come at the page's frame rate never settles between two moves
+  // (a settle's accelerated round cannot be cut short in its middle).
+  static constexpr double rest_ms = 60;
   void post_settings(const Deformation_settings& s, std::optional<std::int64_t> id, std::uint64_t edit);
   void post_reset(std::uint64_t edit);
   void post_overwrite(std::uint64_t edit);
@@ -108,6 +118,8 @@ private:
     std::string path, name;                  // to read
     std::function<void()> cleanup;
     std::uint64_t edit = 0;
+    bool dragging = false; // targets: a move of a drag that goes on
+    std::chrono::steady_clock::time_point posted = std::chrono::steady_clock::now();
     std::function<Publication()> work; // job
     bool rigidity = false;             // overlay
   };
@@ -116,7 +128,9 @@ private:
   void loop();
   void turn(std::deque<Command> commands);
   void guarded_turn(std::deque<Command> commands);
-  void update(bool moving);
+  // `changed`: the targets, the selection or the settings changed since the last update (plain rounds
+  // within the frame budget); else the settle. `dragging`: the change is a drag's move.
+  void update(bool changed, bool dragging);
   void publish_status(const std::string& phase, const std::string& reason);
   void publish(Publication p);
   std::shared_ptr<const std::vector<double>> rigidity_errors();
@@ -128,6 +142,9 @@ private:
   std::deque<Command> m_mailbox;
   bool m_stop = false;
   bool m_active = false; // guarded by m_mutex
+  // Guarded by m_mutex: after a drag's update, the time before which the threaded loop waits for the
+  // next move rather than settle (the last move's time plus rest_ms).
+  std::chrono::steady_clock::time_point m_settle_at;
   // Set when a command is posted, cleared when the deformation thread takes the mailbox: the
   // interrupt of the running update reads it without the mutex.
   std::atomic<bool> m_pending{false};
@@ -145,6 +162,10 @@ private:
   std::uint64_t m_edit = 0;
   unsigned m_total_rounds = 0;
   double m_preprocess_ms = 0;
+  // A drag round's milliseconds and an update's besides its rounds (positions, publication), as the
+  // last drag updates took them (0: not measured since the last preprocessing): what fits the budget.
+  double m_round_ms = 0, m_overhead_ms = 0;
+  std::chrono::steady_clock::time_point m_last_move;
   std::deque<std::chrono::steady_clock::time_point> m_recent; // updates of the last second
   std::thread m_thread;
 };
