@@ -88,16 +88,18 @@ inline Positions bent_targets(const Block& b, double scale)
 }
 
 // A run of `a` from `start` on one thread, recording the trace; `result`, if not null, receives the
-// positions; `interrupt`, if set, is the run's Solver_options::interrupt.
+// positions; `interrupt`, if set, is the run's Solver_options::interrupt, asked inside rounds too if
+// `inside_rounds`.
 inline ARAP::Run_report run_block(const Block& b, const ARAP::Local_global_solver<>::Positions& start, ARAP::Acceleration a, double converge_to,
                            unsigned iterations, double tolerance, ARAP::Local_global_solver<>::Positions* result = nullptr,
-                           std::function<bool()> interrupt = {})
+                           std::function<bool()> interrupt = {}, bool inside_rounds = false)
 {
   ARAP::Solver_options options;
   options.acceleration = a;
   options.converge_to = converge_to;
   options.threads = 1;
   options.interrupt = std::move(interrupt);
+  options.interrupt_inside_rounds = inside_rounds;
   ARAP::Local_global_solver<> solver(options);
   EXPECT_TRUE(solver.factor(b.terms, b.rest, b.is_free));
   ARAP::Local_global_solver<>::Positions q = start;

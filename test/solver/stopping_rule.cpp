@@ -235,6 +235,41 @@ TEST(Stopping_rule, an_interrupt_stops_between_rounds_with_the_rounds_done)
   EXPECT_STREQ(ARAP::to_string(ARAP::Stop_reason::interrupted), "interrupted");
 }
 
+// Asked inside rounds too (Solver_options::interrupt_inside_rounds), the interrupt cuts a truncated
+// Newton round's solve between its conjugate-gradient steps, and the run ends without that round.
+// Between rounds only, an interrupt true at its fifth call stops the run after round 6; inside them it
+// is asked more often (more calls than the rounds left behind, so some came from inside a solve), the
+// run stops sooner, and its shape is that of a run given exactly the rounds it kept. A plain run has
+// no steps inside its rounds: inside or not, the interrupt stops it after round 2.
+TEST(Stopping_rule, an_interrupt_inside_rounds_cuts_a_truncated_newton_solve_and_drops_its_round)
+{
+  const Block b = make_block(identity_labels(), 1.0);
+  const Solver::Positions start = bent_targets(b, 1.0);
+  const ARAP::Acceleration nk = ARAP::Acceleration::newton_krylov;
+  unsigned calls = 0;
+  const ARAP::Run_report between = run_block(b, start, nk, 1e-12, 5000, 0, nullptr, [&] { return ++calls == 5; });
+  EXPECT_EQ(between.iterations, 6u);
+  calls = 0;
+  Solver::Positions cut, kept;
+  const ARAP::Run_report r = run_block(b, start, nk, 1e-12, 5000, 0, &cut, [&] { return ++calls == 5; }, true);
+  ASSERT_TRUE(r.status);
+  EXPECT_EQ(r.stop, ARAP::Stop_reason::interrupted);
+  EXPECT_FALSE(r.converged);
+  EXPECT_EQ(calls, 5u);
+  EXPECT_LT(r.iterations, 6u);
+  EXPECT_GE(calls, r.iterations); // at most r.iterations - 1 calls were between rounds
+  const ARAP::Run_report budget = run_block(b, start, nk, 1e-12, r.iterations, 0, &kept);
+  EXPECT_EQ(budget.stop, ARAP::Stop_reason::budget);
+  double largest = 0;
+  for(std::size_t k = 0; k < cut.size(); ++k)
+    largest = (std::max)(largest, (cut[k] - kept[k]).norm());
+  EXPECT_EQ(largest, 0.0);
+  const ARAP::Run_report plain = run_block(b, start, ARAP::Acceleration::none, 1e-12, 5000, 0, nullptr,
+                                           [] { return true; }, true);
+  EXPECT_EQ(plain.iterations, 2u);
+  EXPECT_EQ(plain.stop, ARAP::Stop_reason::interrupted);
+}
+
 } // namespace
 
 // A stalled extrapolation moves the points little whatever their distance: a rate read from two such

@@ -142,7 +142,14 @@ public:
   /// and cuts it short when new input arrives, so that the acceleration keeps its history.
   /// \param interrupt returns true to stop; `last_run().stop` is then `Stop_reason::interrupted` and
   /// the shape is that of the rounds done. An empty function (the default) is not called.
-  void set_interrupt(std::function<bool()> interrupt) { m_solver.options().interrupt = std::move(interrupt); }
+  /// \param inside_rounds whether it is also asked between the conjugate-gradient steps of truncated
+  /// Newton rounds, which then end the run without the round cut
+  /// (`Solver_options::interrupt_inside_rounds`); false by default.
+  void set_interrupt(std::function<bool()> interrupt, bool inside_rounds = false)
+  {
+    m_solver.options().interrupt = std::move(interrupt);
+    m_solver.options().interrupt_inside_rounds = inside_rounds;
+  }
   /// @}
 
 

@@ -147,6 +147,16 @@ struct Solver_options
   /// accelerated run takes plain to start from. It must be cheap (an atomic flag, a clock); the
   /// result does not depend on it otherwise.
   std::function<bool()> interrupt;
+  /// \brief Whether `interrupt` is also asked inside a round, between the conjugate-gradient steps
+  /// of a truncated Newton round (`Acceleration::newton_krylov`, and `automatic` when it runs it),
+  /// whose solve may take hundreds of steps, each about a plain round's cost.
+  ///
+  /// Off (the default), a round always runs to its end. On, an interrupt inside a round ends the run
+  /// without that round (the positions and rotations of the rounds before it, so that a run may then
+  /// end after its first round; `Stop_reason::interrupted`), or, in the solve that certifies a stop
+  /// of the distance rule, after the round just taken, not converged. An editor turns it on so that
+  /// new input never waits for a long solve.
+  bool interrupt_inside_rounds = false;
 };
 
 /// \brief The distance rule's recommended bound, for accelerated runs (`Solver_options::converge_to`):

@@ -38,12 +38,19 @@ struct Cg_result
   unsigned products = 0;        ///< Hessian-vector products (a step, or the test that stopped it)
   bool converged = false;       ///< the residual fell below the forcing term's fraction
   bool negative_curvature = false; ///< a direction of non-positive curvature stopped it (Steihaug)
+  bool interrupted = false;     ///< the `stop` of `truncated_cg()` returned true between two steps
 };
 
 /// A `truncated_cg()` that keeps none of its directions.
 struct No_record
 {
   void operator()(unsigned, const Eigen::VectorXd&, const Eigen::VectorXd&) const {}
+};
+
+/// A `truncated_cg()` that runs to its own stopping rules.
+struct No_stop
+{
+  bool operator()() const { return false; }
 };
 
 /// Conjugate gradients on H s = -g from s = 0, preconditioned by M (`precondition(v)`: v := M^-1 v,
@@ -53,12 +60,14 @@ struct No_record
 /// -z0 (the preconditioned gradient's step) if that was the first direction. Every iterate of
 /// conjugate gradients from 0 on directions of positive curvature descends (g^T s < 0), so `s` is a
 /// descent direction whatever the stop. `product(p, out)` sets out := H p; `record(j, p, Hp)`
-/// receives the j-th direction of positive curvature and its product. False if the preconditioner
-/// failed; `s` is then not to be used.
-template <class Product, class Precondition, class Record = No_record>
+/// receives the j-th direction of positive curvature and its product. `stop()` is asked after each
+/// step but the last: true ends the solve there (`Cg_result::interrupted`; `s` is then the iterate,
+/// still a descent direction, which the caller may drop). False if the preconditioner failed; `s` is
+/// then not to be used.
+template <class Product, class Precondition, class Record = No_record, class Stop = No_stop>
 bool truncated_cg(const Product& product, const Precondition& precondition, const Eigen::VectorXd& g,
                   const Eigen::VectorXd& z0, double forcing, unsigned max_iterations, Eigen::VectorXd& s,
-                  Cg_result& result, Record&& record = Record())
+                  Cg_result& result, Record&& record = Record(), const Stop& stop = Stop())
 {
   result = Cg_result();
   const Eigen::Index n = g.size();
@@ -99,6 +108,11 @@ bool truncated_cg(const Product& product, const Precondition& precondition, cons
     }
     p = z + (rz_next / rz) * p;
     rz = rz_next;
+    if(result.iterations < max_iterations && stop())
+    {
+      result.interrupted = true;
+      return true;
+    }
   }
   return true;
 }
@@ -397,18 +411,25 @@ Run_report newton_krylov_rounds(Run& run, unsigned iterations, double tolerance,
   Eigen::VectorXd plain = g, plain_next;
   if(!laplacian_inverse(plain))
     return run.fail(2);
-  // The truncated solve from the current point, with the forcing term `term`.
+  // The truncated solve from the current point, with the forcing term `term`. With
+  // `Solver_options::interrupt_inside_rounds` the interrupt is asked between its steps too: a solve
+  // may take hundreds (each a preconditioner solve, about a plain round), and an editor's new input
+  // must not wait for them. A cut solve's round is not taken.
+  const bool inside = run.options().interrupt_inside_rounds;
+  auto cut = [&] { return inside && run.interrupted(); };
   Cg_result cg;
   auto solve = [&](double term, unsigned steps) {
     z0 = quasi_newton.size() > 0 ? g : plain;
     if(quasi_newton.size() > 0 && !precondition(z0))
       return false;
     hessian.prepare(work_q, work_R);
-    if(!truncated_cg(hessian, precondition, g, z0, term, steps, s, cg, quasi_newton))
+    if(!truncated_cg(hessian, precondition, g, z0, term, steps, s, cg, quasi_newton, cut))
       return false;
-    quasi_newton.next_solve();
     report.cg_iterations += cg.iterations;
     report.hessian_products += cg.products;
+    if(cg.interrupted)
+      return true; // its directions are not the next solve's: the round is dropped
+    quasi_newton.next_solve();
     return true;
   };
   const double converge_to = run.options().converge_to;
@@ -422,6 +443,8 @@ Run_report newton_krylov_rounds(Run& run, unsigned iterations, double tolerance,
       eta = forcing.next(std::sqrt((std::max)(0.0, g.dot(plain))));
       if(!solve(eta, max_cg))
         return run.fail(ite + 1);
+      if(cg.interrupted)
+        break; // the run ends with the rounds before this one
     }
     have_step = false;
     // The energy's Armijo line search: the step halved until the energy falls by 1e-4 of the slope.
@@ -484,6 +507,8 @@ Run_report newton_krylov_rounds(Run& run, unsigned iterations, double tolerance,
         eta = certifying_forcing;
         if(!solve(eta, certifying_cg_steps))
           return run.fail(ite + 1);
+        if(cg.interrupted)
+          break; // this round is taken; its stop is not certified, so the run is not converged
         const double step_length = cg.negative_curvature ? std::numeric_limits<double>::infinity()
                                                          : largest_point_length(s) / run.diagonal();
         run.raise_estimate(step_length);
