@@ -35,43 +35,8 @@ Eigen::MatrixXd spd(int n, double shift)
   return A;
 }
 
-// A solve's `stop` is asked after each step but the last: true at its first ask ends the solve after
-// one step, marked interrupted (not converged), with that step's iterate, a descent direction.
-TEST(Newton_krylov, a_stop_ends_the_solve_between_two_steps)
-{
-  const int n = 12;
-  const Eigen::MatrixXd A = spd(n, 0.5), M = A.diagonal().asDiagonal();
-  const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(n, -1.0, 2.0), x0 = Eigen::VectorXd::Ones(n);
-  const Eigen::VectorXd g = A * x0 - b;
-  const Eigen::VectorXd z0 = M.ldlt().solve(g);
-  auto product = [&](const Eigen::VectorXd& p, Eigen::VectorXd& out) { out = A * p; };
-  auto precondition = [&](Eigen::VectorXd& v) {
-    v = M.ldlt().solve(v);
-    return true;
-  };
-  Eigen::VectorXd s;
-  ARAP::internal::Cg_result cg;
-  ASSERT_TRUE(ARAP::internal::truncated_cg(product, precondition, g, z0, 1e-14, 100, s, cg));
-  ASSERT_GT(cg.iterations, 2u); // unstopped, it takes several steps
-  EXPECT_FALSE(cg.interrupted);
-  unsigned asked = 0;
-  ASSERT_TRUE(ARAP::internal::truncated_cg(product, precondition, g, z0, 1e-14, 100, s, cg,
-                                           ARAP::internal::No_record(), [&] { return ++asked >= 1; }));
-  EXPECT_TRUE(cg.interrupted);
-  EXPECT_FALSE(cg.converged);
-  EXPECT_EQ(cg.iterations, 1u);
-  EXPECT_EQ(asked, 1u);
-  EXPECT_LT(g.dot(s), 0.0);
-  // Never asked after the last step a budget allows.
-  asked = 0;
-  ASSERT_TRUE(ARAP::internal::truncated_cg(product, precondition, g, z0, 1e-14, 3, s, cg,
-                                           ARAP::internal::No_record(), [&] { return ++asked > 100; }));
-  EXPECT_EQ(cg.iterations, 3u);
-  EXPECT_EQ(asked, 2u);
-}
-
 // On a quadratic energy with a positive definite Hessian, a tight forcing term makes the solve
-// exact: one round lands on the minimum.
+// exact: one round lands on the minimum. A stop cuts the solve between two steps.
 TEST(Newton_krylov, a_quadratic_converges_in_one_round_with_an_exact_solve)
 {
   const int n = 12;
@@ -107,6 +72,22 @@ TEST(Newton_krylov, a_quadratic_converges_in_one_round_with_an_exact_solve)
   EXPECT_TRUE(cg.converged);
   EXPECT_LT(cg.iterations, 6u);
   EXPECT_LT(g.dot(s), 0);
+  // A solve's `stop` is asked after each step but the last: true at its first ask ends the solve
+  // after one step, marked interrupted (not converged), with that step's iterate, a descent direction.
+  unsigned asked = 0;
+  ASSERT_TRUE(ARAP::internal::truncated_cg(product, precondition, g, z0, 1e-14, 100, s, cg,
+                                           ARAP::internal::No_record(), [&] { return ++asked >= 1; }));
+  EXPECT_TRUE(cg.interrupted);
+  EXPECT_FALSE(cg.converged);
+  EXPECT_EQ(cg.iterations, 1u);
+  EXPECT_EQ(asked, 1u);
+  EXPECT_LT(g.dot(s), 0.0);
+  asked = 0;
+  ASSERT_TRUE(ARAP::internal::truncated_cg(product, precondition, g, z0, 1e-14, 3, s, cg,
+                                           ARAP::internal::No_record(), [&] { return ++asked > 100; }));
+  EXPECT_EQ(cg.iterations, 3u);
+  EXPECT_EQ(asked, 2u); // never after the last step the budget allows
+  EXPECT_FALSE(cg.interrupted);
 }
 
 // Steihaug's stop: a direction of non-positive curvature ends the solve; on the first direction the
