@@ -144,7 +144,9 @@ public:
     // no energy for them); the settings' acceleration and rule come back for the settle.
     m_front->set_acceleration(drag ? ARAP::Acceleration::none : m_acceleration);
     m_front->set_converge_to(drag ? 0.0 : m_converge_to);
-    m_front->set_interrupt(std::move(interrupt));
+    // Inside rounds too: a settle's truncated Newton solve may take seconds on a large mesh, and a new
+    // move must not wait for it (the cut round is dropped; the next update goes on from the last).
+    m_front->set_interrupt(std::move(interrupt), true);
     const bool ok = m_front->deform(rounds, drag ? 0.0 : m_tolerance);
     m_front->set_interrupt({}); // it refers to the caller's state
     if(!ok)

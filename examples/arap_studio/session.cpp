@@ -25,6 +25,7 @@ void Session::start(const std::vector<double>& rest, std::vector<char> interior)
   m_rest = rest;
   m_current = rest;
   m_codes.assign(n, code_fixed);
+  codes_changed();
   m_interior = std::move(interior);
   m_interior.resize(n, 0);
   m_origins.assign(n, Vec3{0, 0, 0});
@@ -85,6 +86,7 @@ Session::Snapshot Session::snapshot() const
 void Session::restore(const Snapshot& s)
 {
   m_codes = s.codes;
+  codes_changed();
   m_matrices = s.matrices;
   for(const auto& [v, o] : s.origins)
     m_origins[v] = o;
@@ -166,6 +168,7 @@ bool Session::select(const std::string& mode, const std::vector<std::uint32_t>& 
       m_origins[v] = current_of(v);
     m_codes[v] = wanted;
   }
+  codes_changed();
   return true;
 }
 
@@ -177,6 +180,7 @@ bool Session::select_all_roi()
   for(std::size_t v = 0; v < m_codes.size(); ++v)
     if(m_codes[v] == code_fixed && !m_interior[v])
       m_codes[v] = code_roi;
+  codes_changed();
   return true;
 }
 
@@ -186,6 +190,7 @@ bool Session::clear_selection()
     return false;
   begin_step(std::string());
   std::fill(m_codes.begin(), m_codes.end(), code_fixed);
+  codes_changed();
   m_matrices.clear();
   return true;
 }
@@ -213,6 +218,7 @@ bool Session::delete_group(std::size_t group)
     }
     else if(c > code_control + group)
       --c;
+  codes_changed();
   m_matrices.erase(m_matrices.begin() + std::ptrdiff_t(group));
   return changed;
 }
@@ -224,7 +230,7 @@ void Session::transform(std::size_t group, const std::array<double, 16>& m, bool
     throw refused("group " + std::to_string(group) + " does not exist: there are " + std::to_string(m_matrices.size()) +
                   " groups");
   const double bound = 1000 * diagonal;
-  for(std::size_t v = 0; v < m_codes.size(); ++v)
+  for(std::uint32_t v : controls())
     if(m_codes[v] == code_control + group)
     {
       const Vec3 t = transform_point(m, m_origins[v]);
@@ -258,6 +264,7 @@ void Session::load_selection(const std::vector<std::uint8_t>& statuses)
       m_origins[v] = current_of(v);
     }
   }
+  codes_changed();
   if(controls)
     m_matrices.push_back(identity_matrix());
 }
@@ -315,21 +322,30 @@ std::vector<std::uint32_t> Session::roi_vertices() const
   return roi;
 }
 
+const std::vector<std::uint32_t>& Session::controls() const
+{
+  if(!m_controls_valid)
+  {
+    m_controls.clear();
+    for(std::size_t v = 0; v < m_codes.size(); ++v)
+      if(m_codes[v] >= code_control)
+        m_controls.push_back(std::uint32_t(v));
+    m_controls_valid = true;
+  }
+  return m_controls;
+}
+
 std::vector<std::uint32_t> Session::control_vertices() const
 {
-  std::vector<std::uint32_t> controls;
-  for(std::size_t v = 0; v < m_codes.size(); ++v)
-    if(m_codes[v] >= code_control)
-      controls.push_back(std::uint32_t(v));
-  return controls;
+  return controls();
 }
 
 std::vector<Vec3> Session::targets() const
 {
   std::vector<Vec3> t;
-  for(std::size_t v = 0; v < m_codes.size(); ++v)
-    if(m_codes[v] >= code_control)
-      t.push_back(transform_point(m_matrices[m_codes[v] - code_control], m_origins[v]));
+  t.reserve(controls().size());
+  for(std::uint32_t v : controls())
+    t.push_back(transform_point(m_matrices[m_codes[v] - code_control], m_origins[v]));
   return t;
 }
 

@@ -97,8 +97,15 @@ private:
   Vec3 current_of(std::size_t v) const { return {m_current[3 * v], m_current[3 * v + 1], m_current[3 * v + 2]}; }
   Vec3 rest_of(std::size_t v) const { return {m_rest[3 * v], m_rest[3 * v + 1], m_rest[3 * v + 2]}; }
   void check_vertices(const std::vector<std::uint32_t>& vertices) const;
+  // The controls in vertex order, kept between changes of the codes: a drag's every move reads them
+  // (its check, its targets), and scanning every code for them cost a large mesh's I/O thread
+  // milliseconds per move. Every write of m_codes calls codes_changed().
+  const std::vector<std::uint32_t>& controls() const;
+  void codes_changed() { m_controls_valid = false; }
 
   std::vector<std::uint8_t> m_codes;
+  mutable std::vector<std::uint32_t> m_controls;
+  mutable bool m_controls_valid = false;
   std::vector<char> m_interior;
   std::vector<Vec3> m_origins; // by vertex, meaningful for controls
   std::vector<std::array<double, 16>> m_matrices;

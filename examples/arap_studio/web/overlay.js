@@ -12,7 +12,8 @@ export function onStatus(m) {
   $('ov-ups').textContent = num(m.updates_per_second) ? m.updates_per_second.toFixed(1) : '–';
   $('ov-server-ms').textContent = num(m.server_ms) ? m.server_ms.toFixed(1) : '–';
   $('ov-rounds').textContent = m.rounds === undefined ? '–' : `${m.rounds}` + (num(m.total_rounds) ? ` (${m.total_rounds} since the change)` : '');
-  // The library reports the energy of a converged shape only; the distance from the second round.
+  // The server reports the energy and the estimated distance in the settle after a drag only (its
+  // second round on); the plain updates while the handles move have neither (doc/studio.md).
   $('ov-energy').textContent = num(m.energy) ? m.energy.toPrecision(5) : '–';
   $('ov-distance').textContent = num(m.distance) ? m.distance.toExponential(2) : '–';
   const badge = $('ov-converged');
