@@ -6,6 +6,7 @@
 // tests.
 #include "protocol.h"
 
+#include <algorithm>
 #include <cstdint>
 #include <cstring>
 #include <optional>
@@ -68,8 +69,18 @@ std::string encode_positions(std::uint32_t kind, std::uint32_t update, const std
     if(kind == frame_positions_f64)
       out.append(reinterpret_cast<const char*>(p), 3 * std::size_t(r.count) * 8);
     else
-      for(std::size_t k = 0; k < 3 * std::size_t(r.count); ++k)
-        put_f32(out, p[k]);
+    {
+      // Converted in place rather than appended value by value: a live frame of a large mesh holds
+      // millions of values, encoded on the I/O thread while the next moves wait to be read.
+      const std::size_t at = out.size(), values = 3 * std::size_t(r.count);
+      out.resize(at + 4 * values);
+      char* dst = &out[at];
+      for(std::size_t k = 0; k < values; ++k)
+      {
+        const float v = float(p[k]);
+        std::memcpy(dst + 4 * k, &v, 4);
+      }
+    }
   }
   return out;
 }
@@ -156,6 +167,18 @@ Frame decode_frame(const std::string& bytes)
     const std::size_t size = std::size_t(r.count) * per * width;
     if(bytes.size() - at < size)
       throw bad("the values of run " + std::to_string(k) + " are cut off");
+    // Reserved per run (its length is checked above), at least doubling, so that a frame of thousands
+    // of runs does not copy its values over and over: the client, standing in for a page in the
+    // benchmarks, must not fall behind on a large mesh's frames.
+    auto make_room = [&](auto& values) {
+      const std::size_t needed = values.size() + std::size_t(r.count) * per;
+      if(needed > values.capacity())
+        values.reserve(std::max(needed, 2 * values.capacity()));
+    };
+    if(f.kind == frame_positions_f64 || f.kind == frame_positions_f32 || f.kind == frame_rigidity)
+      make_room(f.reals);
+    else
+      make_room(f.integers);
     for(std::size_t v = 0; v < std::size_t(r.count) * per; ++v, at += width)
     {
       if(f.kind == frame_positions_f64)

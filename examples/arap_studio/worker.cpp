@@ -535,8 +535,13 @@ void Worker::update(bool changed, bool dragging)
   // rest_ms; after another change it starts at once; after a settle's update it goes on until the
   // rule holds or the budget is spent.
   m_active = !converged && !stopped;
+  // The pause that counts as a stop is rest_ms, or two of these updates when they are longer: while
+  // the rounds of a large mesh run, the moves reach the mailbox in bursts (the I/O thread reads them
+  // between sending frames of millions of values), and a gap of one update between two bursts is no
+  // stop.
+  const double rest = std::max(rest_ms, 2 * ms_since(start));
   m_settle_at = dragging ? m_last_move + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                           std::chrono::duration<double, std::milli>(rest_ms))
+                                           std::chrono::duration<double, std::milli>(rest))
                          : std::chrono::steady_clock::time_point();
 }
 

@@ -87,7 +87,7 @@ public:
 
   // How long the handles must stay still, in a drag, before the settle starts: about four frames at
   // 60 Hz, so that a drag whose moves come at the page's frame rate never settles between two moves
-  // (a settle's accelerated round cannot be cut short in its middle).
+  // (a cut settle wasted its work); or two of the drag's updates, when they take longer.
   static constexpr double rest_ms = 60;
   void post_settings(const Deformation_settings& s, std::optional<std::int64_t> id, std::uint64_t edit);
   void post_reset(std::uint64_t edit);
