@@ -103,7 +103,7 @@ int main(int argc, char** argv)
     Studio_client client(parse_address(argv[1]));
     const auto long_wait = std::chrono::minutes(10);
     // The drag's record, for bench.
-    std::vector<double> server_ms, gaps;
+    std::vector<double> server_ms, gaps, latencies;
     double drag_seconds = 0, settle_ms = 0;
     std::size_t drag_updates = 0, drag_edits = 0;
     for(std::string line; std::getline(*script, line);)
@@ -149,8 +149,10 @@ int main(int argc, char** argv)
         words >> group >> d[0] >> d[1] >> d[2] >> frames >> ms;
         const std::size_t first_status = client.statuses().size();
         const auto start = std::chrono::steady_clock::now();
+        std::vector<std::chrono::steady_clock::time_point> sent;
         for(int k = 1; k <= frames; ++k)
         {
+          sent.push_back(std::chrono::steady_clock::now());
           const double s = double(k) / frames;
           json m = json::array({1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, s * d[0], s * d[1], s * d[2], 1});
           client.send(json{{"type", "transform"}, {"group", group}, {"matrix", m}, {"end", k == frames}});
@@ -189,6 +191,27 @@ int main(int argc, char** argv)
               gaps.push_back(std::chrono::duration<double, std::milli>(st[k].at - st[k - 1].at).count());
           }
         drag_edits = edits.size();
+        // From each move to the first update that took it: each accepted move is one edit of the
+        // session, so the last move's edit is the newest one the updates report, and move k's is
+        // frames - k before it.
+        latencies.clear();
+        if(!edits.empty())
+        {
+          const std::uint64_t last = *edits.rbegin();
+          for(int k = 1; k <= frames; ++k)
+          {
+            if(last < std::uint64_t(frames - k))
+              continue;
+            const std::uint64_t edit = last - std::uint64_t(frames - k);
+            for(std::size_t j = first_status; j < st.size(); ++j)
+              if(st[j].status.value("rounds", 0) > 0 && st[j].status.value("edit", std::uint64_t(0)) >= edit &&
+                 st[j].at >= sent[std::size_t(k - 1)])
+              {
+                latencies.push_back(std::chrono::duration<double, std::milli>(st[j].at - sent[std::size_t(k - 1)]).count());
+                break;
+              }
+          }
+        }
       }
       else if(word == "bench")
       {
@@ -203,6 +226,8 @@ int main(int argc, char** argv)
                      {"server_ms_p95", percentile(server_ms, 0.95)},
                      {"gap_ms_median", percentile(gaps, 0.5)},
                      {"gap_ms_p95", percentile(gaps, 0.95)},
+                     {"input_to_update_ms_median", percentile(latencies, 0.5)},
+                     {"input_to_update_ms_p95", percentile(latencies, 0.95)},
                      {"settle_ms", settle_ms}};
         std::ofstream(file) << j.dump(2) << '\n';
       }
