@@ -57,6 +57,9 @@ Studio_client::Studio_client(const Studio_address& a, const std::optional<std::s
     tcp::resolver resolver(m_impl->io);
     const std::string host = a.host == "[::1]" ? "::1" : a.host;
     beast::get_lowest_layer(m_impl->ws).connect(resolver.resolve(host, std::to_string(a.port)));
+    // A drag's moves are small messages every few milliseconds: none may wait for the last one's
+    // acknowledgement (Nagle), as a page's do not.
+    beast::get_lowest_layer(m_impl->ws).socket().set_option(net::ip::tcp::no_delay(true));
     m_impl->ws.set_option(websocket::stream_base::decorator([&](websocket::request_type& req) {
       req.set(http::field::origin, origin.value_or("http://" + authority));
     }));

@@ -192,12 +192,14 @@ int main(int argc, char** argv)
           }
         drag_edits = edits.size();
         // From each move to the first update that took it: each accepted move is one edit of the
-        // session, so the last move's edit is the newest one the updates report, and move k's is
-        // frames - k before it.
+        // session, so the last move's (the release's) edit is the newest one the statuses report,
+        // the settle's included, and move k's is frames - k before it.
         latencies.clear();
-        if(!edits.empty())
+        std::uint64_t last = 0;
+        for(std::size_t k = first_status; k < st.size(); ++k)
+          last = std::max(last, st[k].status.value("edit", std::uint64_t(0)));
+        if(last > 0)
         {
-          const std::uint64_t last = *edits.rbegin();
           for(int k = 1; k <= frames; ++k)
           {
             if(last < std::uint64_t(frames - k))

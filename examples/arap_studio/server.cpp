@@ -273,7 +273,13 @@ void Server::Impl::accept()
 {
   acceptor.async_accept(net::make_strand(io), [self = shared_from_this()](beast::error_code ec, tcp::socket socket) {
     if(!ec)
+    {
+      // No Nagle delay: a status of 200 bytes after a positions frame would wait for the frame's
+      // acknowledgement, which the peer may delay by tens of milliseconds.
+      beast::error_code ignored;
+      socket.set_option(tcp::no_delay(true), ignored);
       std::make_shared<Http_session>(std::move(socket), self)->start();
+    }
     if(self->acceptor.is_open())
       self->accept();
   });
