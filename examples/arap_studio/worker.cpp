@@ -451,6 +451,7 @@ void Worker::update(bool changed, bool dragging)
     m_round_ms = m_overhead_ms = 0;
     preprocessed = true;
   }
+  const auto prepared = std::chrono::steady_clock::now(); // the update's own work starts here
   m_deformation->set_targets(m_target_ids, m_targets);
   const unsigned left = m_settings.iterations > m_total_rounds ? m_settings.iterations - m_total_rounds : 2u;
   unsigned rounds = left;
@@ -480,7 +481,8 @@ void Worker::update(bool changed, bool dragging)
   {
     // Once they stopped: one call of the front's deform() to the stopping rule, so that the
     // acceleration keeps its history through its rounds (many short calls would start it again at
-    // each); new input cuts it short (from the second round on), and the next update takes it.
+    // each); new input cuts it short (between rounds from the second on, and inside a truncated Newton
+    // round between its conjugate-gradient steps: Live_deformation::run()), and the next update takes it.
     interrupt = [this] { return m_pending.load(std::memory_order_relaxed); };
   }
   const auto t = std::chrono::steady_clock::now();
@@ -526,7 +528,8 @@ void Worker::update(bool changed, bool dragging)
   if(changed && r.rounds > 0)
   {
     // What the next change's update fits to the budget: the mean of this update's and the last's.
-    const double round = ms / r.rounds, overhead = std::max(0.0, ms_since(start) - ms);
+    // (A preprocessing is no part of the next updates' cost.)
+    const double round = ms / r.rounds, overhead = std::max(0.0, ms_since(prepared) - ms);
     m_round_ms = m_round_ms > 0 ? 0.5 * (m_round_ms + round) : round;
     m_overhead_ms = m_overhead_ms > 0 ? 0.5 * (m_overhead_ms + overhead) : overhead;
   }
@@ -539,7 +542,7 @@ void Worker::update(bool changed, bool dragging)
   // the rounds of a large mesh run, the moves reach the mailbox in bursts (the I/O thread reads them
   // between sending frames of millions of values), and a gap of one update between two bursts is no
   // stop.
-  const double rest = std::max(rest_ms, 2 * ms_since(start));
+  const double rest = std::max(rest_ms, 2 * ms_since(prepared));
   m_settle_at = dragging ? m_last_move + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                                            std::chrono::duration<double, std::milli>(rest))
                          : std::chrono::steady_clock::time_point();
